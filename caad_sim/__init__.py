@@ -1,0 +1,6 @@
+"""caad-sim: closed-loop Bench2Drive-protocol evaluation on SUMO and highway-env."""
+
+__version__ = "0.1.0"
+
+STEP_S = 0.1  # fixed simulation, policy and metric step (10 Hz)
+MAX_STEPS = 2000  # Bench2Drive's tick cap: 4000 ticks at 20 Hz = 200 s of simulated time

@@ -1,0 +1,236 @@
+"""SumoBackend: one libsumo simulation per process."""
+
+from __future__ import annotations
+
+import math
+import shutil
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from caad_sim.backends.base import EngineError
+from caad_sim.backends.sumo.actors import BEHAVIOURS, SumoContext, sumo_pose
+from caad_sim.backends.sumo.mapdata import build_map, build_route
+from caad_sim.backends.sumo.netgen import build_network
+from caad_sim.scenario.roads import TEMPLATES
+from caad_sim.scenario.spec import RouteEntry, load_scenario
+from caad_sim.world.progress import RouteTracker
+from caad_sim.world.types import Agents, EgoState, Scene
+
+WARMUP_S = 40.0
+SUMO_OPTIONS = [
+    "--step-length", "0.1", "--no-step-log", "true", "--time-to-teleport", "-1",
+    "--collision.action", "warn", "--collision.mingap-factor", "0", "--collision.check-junctions", "true",
+    "--lanechange.duration", "2", "--no-warnings", "true", "--default.speeddev", "0.1",
+]
+KIND_OF_CLASS = {"passenger": "car", "truck": "truck", "trailer": "truck", "bus": "bus", "coach": "bus",
+                 "bicycle": "bicycle", "emergency": "emergency", "delivery": "car", "motorcycle": "car"}
+BLUE_LIGHT_BIT = 1 << 11
+VTYPES = """
+  <vType id="ego" vClass="passenger" length="{length}" width="{width}" accel="3.0" decel="8.0" emergencyDecel="9.0" minGap="0.5" maxSpeed="40"/>
+  <vType id="bg_car" vClass="passenger" length="4.6" width="1.85" accel="2.6" decel="4.5" emergencyDecel="9.0" sigma="0.5"/>
+  <vType id="bg_truck" vClass="truck" length="8.0" width="2.4" accel="1.3" decel="4.0" emergencyDecel="8.0" sigma="0.5"/>
+  <vTypeDistribution id="bg" vTypes="bg_car bg_truck" probabilities="0.9 0.1"/>
+  <vType id="sc_car" vClass="passenger" length="4.6" width="1.85" accel="2.6" decel="4.5" emergencyDecel="9.0" sigma="0"/>
+  <vType id="parked_car" vClass="passenger" length="4.6" width="1.85" sigma="0"/>
+"""
+
+_NET_CACHE: dict[str, tuple] = {}  # net path -> (sumolib net, MapData): a worker reuses them across routes
+
+
+def _libsumo():
+    import libsumo
+
+    return libsumo
+
+
+class SumoBackend:
+    name = "sumo"
+
+    def __init__(self):
+        self.ls = None
+        self.tmp = None
+        self.running = False
+
+    # -- reset -----------------------------------------------------------------------------------
+    def reset(self, entry: RouteEntry, seed: int, ego_size=(4.89, 1.84)):
+        self.close()
+        spec = load_scenario(entry.scenario_type, entry.source)
+        layout = TEMPLATES[spec.road["template"]](spec.road, entry)
+        net_path = build_network(layout)
+        key = str(net_path)
+        if key not in _NET_CACHE:
+            import sumolib
+
+            net = sumolib.net.readNet(key, withInternal=True)
+            _NET_CACHE[key] = (net, build_map(net))
+        net, map_data = _NET_CACHE[key]
+        route, ego_edges = build_route(net, map_data, layout)
+        self.spec, self.entry, self.map, self.route, self.layout = spec, entry, map_data, route, layout
+        self.ego_length, self.ego_width = ego_size
+        self.rng = np.random.default_rng(seed)
+        self.tmp = Path(tempfile.mkdtemp(prefix="caad-sumo-"))
+        rou = self.tmp / "episode.rou.xml"
+        rou.write_text(self._demand(layout, spec))
+        self.ls = _libsumo()
+        try:
+            self.ls.start(["sumo", "-n", key, "-r", str(rou), "--seed", str(seed % (2**31)), *SUMO_OPTIONS])
+        except Exception as e:  # libsumo raises its own exception types
+            raise EngineError(f"SUMO failed to start: {e}") from e
+        self.running = True
+        ls = self.ls
+        try:
+            for _ in range(int(WARMUP_S / 0.1)):
+                ls.simulationStep()
+            self.t0 = ls.simulation.getTime()
+            ls.route.add("ego.route", ego_edges)
+            ls.vehicle.add("ego", "ego.route", typeID="ego", depart="now", departPos="0", departSpeed="0")
+            ls.vehicle.setSpeedMode("ego", 0)
+            ls.vehicle.setLaneChangeMode("ego", 0)
+            self.ctx = SumoContext(ls, map_data, route, entry, self.rng, ego_edges)
+            self.actors = [BEHAVIOURS[a["behaviour"]](a, self.ctx, i) for i, a in enumerate(spec.actors)]
+            setup_events = [m for a in self.actors for m in a.setup()]
+            self._clear_start(route.points[0], [p for a in self.actors for p in a.protected_points()])
+            self._tls_lanes()
+            x, y = route.points[0]
+            yaw = float(route.heading[0])
+            self.tracker = RouteTracker(route)
+            self.progress = 0.0
+            self.triggered_at = None
+            self._place_ego(EgoState(x, y, yaw, 0.0, length=self.ego_length, width=self.ego_width))
+            ls.simulationStep()
+        except EngineError:
+            raise
+        except Exception as e:
+            raise EngineError(f"SUMO failed while setting up route {entry.id}: {e}") from e
+        self.step_count = 0
+        ego = EgoState(x, y, yaw, 0.0, length=self.ego_length, width=self.ego_width)
+        return map_data, route, self._scene(ego, tuple(setup_events))
+
+    def _demand(self, layout, spec) -> str:
+        vph = float(spec.background.get("vehicles_per_hour", 300.0))
+        lines = ["<routes>", VTYPES.format(length=self.ego_length, width=self.ego_width)]
+        flows = []
+        for k, edges in enumerate(layout.traffic_edges):
+            first = layout.edges[edges[0]]
+            share = vph * len(first.driving_lanes) / sum(
+                1 for r in layout.traffic_edges if r[0] == edges[0])
+            lines.append(f'  <route id="bg.r{k}" edges="{" ".join(edges)}"/>')
+            if share > 0:
+                flows.append(f'  <flow id="bg.{k}" type="bg" route="bg.r{k}" begin="0" end="100000" '
+                             f'probability="{min(share / 3600.0, 1.0):.5f}" departLane="random" departSpeed="max"/>')
+        lines += flows + ["</routes>", ""]
+        return "\n".join(lines)
+
+    def _clear_start(self, ego_xy, protected):
+        """Background vehicles standing where the ego or a scenario actor starts are removed."""
+        ls = self.ls
+        for vid in ls.vehicle.getIDList():
+            if not vid.startswith("bg."):
+                continue
+            x, y = ls.vehicle.getPosition(vid)
+            if math.hypot(x - ego_xy[0], y - ego_xy[1]) < 25.0 or any(
+                    math.hypot(x - p[0], y - p[1]) < 15.0 for p in protected):
+                ls.vehicle.remove(vid)
+
+    def _tls_lanes(self):
+        """For each traffic-light stop line, the link indices of its lane in its TLS state string."""
+        self.tls_links = {}
+        for sl in self.map.stop_lines:
+            if sl.kind == "traffic_light":
+                idx = [lk.link_index for lk in self.map.links if lk.from_lane == sl.lane_id and lk.tls_id == sl.tls_id]
+                self.tls_links[sl.id] = (sl.tls_id, idx)
+        self.tls_via = {lk.via[0]: (lk.tls_id, lk.link_index) for lk in self.map.links if lk.tls_id and lk.via}
+
+    # -- step ------------------------------------------------------------------------------------
+    def _place_ego(self, ego: EgoState):
+        fx, fy, angle = sumo_pose(ego.x, ego.y, ego.yaw, ego.length)
+        self.ls.vehicle.moveToXY("ego", "", -1, fx, fy, angle, keepRoute=3)
+        self.ls.vehicle.setSpeed("ego", max(float(ego.speed), 0.0))
+
+    def step(self, ego: EgoState) -> Scene:
+        if not self.running:
+            raise EngineError("step() before reset()")
+        try:
+            self.progress = self.tracker.update(ego.xy)
+            t = self.ls.simulation.getTime() - self.t0
+            events = []
+            for a in self.actors:
+                events += a.update(self.progress, t)
+            if self.triggered_at is None and self.progress >= self.entry.trigger_at_m:
+                self.triggered_at = t
+                events.append(f"scenario {self.entry.scenario_name} triggered")
+            self._place_ego(ego)
+            self.ls.simulationStep()
+        except Exception as e:
+            raise EngineError(f"SUMO step failed: {e}") from e
+        self.step_count += 1
+        return self._scene(ego, tuple(events))
+
+    def _blackboard(self, time: float) -> dict:
+        flags = self.spec.flags
+        started = self.triggered_at is not None
+        end_after = flags.get("end_after_trigger_m")
+        ended = started and end_after is not None and self.progress >= self.entry.trigger_at_m + float(end_after)
+        running = started and not ended
+        return {
+            "scenario_started_at": self.triggered_at,
+            "scenario_running": running,
+            "actor_blocked_test": not (running and flags.get("timeout_scenario", False)),
+            "wrong_direction_test": not (running and flags.get("opposite_lane_allowed", False)),
+            "emergency_vehicle": flags.get("emergency_vehicle", "") if running else "",
+        }
+
+    def _scene(self, ego: EgoState, events) -> Scene:
+        ls = self.ls
+        rows = []
+        for vid in ls.vehicle.getIDList():
+            if vid == "ego":
+                continue
+            fx, fy = ls.vehicle.getPosition(vid)
+            angle = math.radians(ls.vehicle.getAngle(vid))
+            length, width = ls.vehicle.getLength(vid), ls.vehicle.getWidth(vid)
+            vclass = ls.vehicle.getVehicleClass(vid)
+            role = "background" if vid.startswith("bg.") else "parked" if vid.startswith("pk.") else "scenario"
+            rows.append({
+                "id": vid, "kind": KIND_OF_CLASS.get(vclass, "car"), "type_id": f"vehicle.{ls.vehicle.getTypeID(vid)}",
+                "role": role, "x": fx - 0.5 * length * math.sin(angle), "y": fy - 0.5 * length * math.cos(angle),
+                "yaw": math.radians(90.0) - angle, "speed": ls.vehicle.getSpeed(vid), "length": length, "width": width,
+                "emergency_lights": bool(ls.vehicle.getSignals(vid) & BLUE_LIGHT_BIT), "door_open": False,
+            })
+        for pid in ls.person.getIDList():
+            x, y = ls.person.getPosition(pid)
+            rows.append({
+                "id": pid, "kind": "pedestrian", "type_id": "walker.pedestrian", "role": "scenario" if pid.startswith("sc.") else "background",
+                "x": x, "y": y, "yaw": math.radians(90.0 - ls.person.getAngle(pid)), "speed": ls.person.getSpeed(pid),
+                "length": ls.person.getLength(pid), "width": ls.person.getWidth(pid),
+                "emergency_lights": False, "door_open": False,
+            })
+        signals, link_states, tls_state = {}, {}, {}
+        for sl in self.map.stop_lines:
+            if sl.kind == "stop_sign":
+                signals[sl.id] = "stop"
+                continue
+            tls, idx = self.tls_links[sl.id]
+            if tls not in tls_state:
+                tls_state[tls] = ls.trafficlight.getRedYellowGreenState(tls)
+            chars = [tls_state[tls][i] for i in idx if i < len(tls_state[tls])]
+            signals[sl.id] = "green" if any(c in "Gg" for c in chars) else "yellow" if any(c in "yY" for c in chars) else "red"
+        for via, (tls, i) in self.tls_via.items():
+            if tls in tls_state and i < len(tls_state[tls]):
+                link_states[via] = tls_state[tls][i]
+        time = round(self.step_count * 0.1, 6)
+        return Scene(step=self.step_count, time=time, ego=ego, agents=Agents.from_rows(rows), signals=signals,
+                     blackboard={**self._blackboard(time), "link_states": link_states}, scenario_events=events)
+
+    def close(self):
+        if self.running and self.ls is not None:
+            try:
+                self.ls.close()
+            except Exception:
+                pass
+        self.running = False
+        if self.tmp is not None:
+            shutil.rmtree(self.tmp, ignore_errors=True)
+            self.tmp = None

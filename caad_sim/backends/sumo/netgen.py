@@ -1,0 +1,93 @@
+"""RoadLayout -> plain XML (nodes, edges, connections) -> netconvert, cached by content hash."""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import subprocess
+import tempfile
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+from caad_sim.scenario.roads import RoadLayout
+
+NETCONVERT_OPTIONS = (
+    "--no-turnarounds", "true",
+    "--offset.disable-normalization", "true",  # keep our coordinates: the ego's frame math relies on them
+    "--junctions.corner-detail", "5",
+    "--tls.green.time", "20",
+    "--tls.yellow.time", "3",
+    "--no-warnings", "true",
+)
+
+
+def cache_dir() -> Path:
+    root = os.environ.get("CAAD_SIM_CACHE") or os.path.join(os.path.expanduser("~"), ".cache", "caad-sim")
+    path = Path(root) / "nets"
+    path.mkdir(parents=True, exist_ok=True)
+    return path
+
+
+def _fmt(v: float) -> str:
+    return f"{float(v):.3f}"
+
+
+def plain_xml(layout: RoadLayout) -> dict[str, str]:
+    nodes = ["<nodes>"]
+    for n in layout.nodes:
+        nodes.append(f'  <node id="{n["id"]}" x="{_fmt(n["x"])}" y="{_fmt(n["y"])}" type="{n["type"]}"/>')
+    nodes.append("</nodes>")
+    edges = ["<edges>"]
+    for e in layout.edges.values():
+        shape = " ".join(f"{_fmt(x)},{_fmt(y)}" for x, y in e.shape)
+        edges.append(f'  <edge id="{e.id}" from="{e.from_node}" to="{e.to_node}" priority="{e.priority}" '
+                     f'numLanes="{len(e.lanes)}" speed="{_fmt(e.speed)}" shape="{shape}">')
+        for i, lane in enumerate(e.lanes):
+            allow = f" allow={quoteattr(lane.allow)}" if lane.allow else ""
+            edges.append(f'    <lane index="{i}" width="{_fmt(lane.width)}"{allow}/>')
+        edges.append("  </edge>")
+    edges.append("</edges>")
+    cons = ["<connections>"]
+    for c in layout.connections:
+        cons.append(f'  <connection from="{c["from"]}" to="{c["to"]}" fromLane="{c["fromLane"]}" toLane="{c["toLane"]}"/>')
+    cons.append("</connections>")
+    return {"nod": "\n".join(nodes) + "\n", "edg": "\n".join(edges) + "\n", "con": "\n".join(cons) + "\n"}
+
+
+def netconvert_binary() -> str:
+    import sumolib
+
+    return sumolib.checkBinary("netconvert")
+
+
+def build_network(layout: RoadLayout) -> Path:
+    """The .net.xml for a layout, from the cache when the same inputs were converted before."""
+    import sumo
+
+    files = plain_xml(layout)
+    key = hashlib.sha256()
+    for k in ("nod", "edg", "con"):
+        key.update(files[k].encode())
+    key.update(" ".join(NETCONVERT_OPTIONS).encode())
+    key.update(str(getattr(sumo, "__version__", "")).encode())
+    digest = key.hexdigest()[:20]
+    out = cache_dir() / f"{layout.template}_{digest}.net.xml"
+    if out.exists():
+        return out
+    with tempfile.TemporaryDirectory(prefix="caad-net-") as tmp:
+        paths = {}
+        for k, text in files.items():
+            paths[k] = Path(tmp) / f"net.{k}.xml"
+            paths[k].write_text(text)
+        target = Path(tmp) / "net.net.xml"
+        cmd = [netconvert_binary(), "-n", str(paths["nod"]), "-e", str(paths["edg"]), "-x", str(paths["con"]),
+               "-o", str(target), *NETCONVERT_OPTIONS]
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        if proc.returncode != 0 or not target.exists():
+            raise RuntimeError(f"netconvert failed for a {layout.template} road: {proc.stderr.strip()[-500:]}")
+        # Atomic publish: parallel workers building the same net never see a half-written file.
+        fd, tmp_out = tempfile.mkstemp(dir=out.parent, suffix=".tmp")
+        os.close(fd)
+        Path(tmp_out).write_bytes(target.read_bytes())
+        os.replace(tmp_out, out)
+    return out

@@ -1,0 +1,62 @@
+"""Bench2Drive's five ability groups (tools/ability_benchmark.py, v0.0.4), Traffic_Signs partial
+credit included."""
+
+from __future__ import annotations
+
+ABILITIES = {
+    "Overtaking": [
+        "Accident", "AccidentTwoWays", "ConstructionObstacle", "ConstructionObstacleTwoWays",
+        "HazardAtSideLaneTwoWays", "HazardAtSideLane", "ParkedObstacleTwoWays", "ParkedObstacle",
+        "VehicleOpensDoorTwoWays",
+    ],
+    "Merging": [
+        "CrossingBicycleFlow", "EnterActorFlow", "HighwayExit", "InterurbanActorFlow", "HighwayCutIn",
+        "InterurbanAdvancedActorFlow", "MergerIntoSlowTrafficV2", "MergerIntoSlowTraffic",
+        "NonSignalizedJunctionLeftTurn", "NonSignalizedJunctionRightTurn", "NonSignalizedJunctionLeftTurnEnterFlow",
+        "ParkingExit", "SequentialLaneChange", "SignalizedJunctionLeftTurn", "SignalizedJunctionRightTurn",
+        "SignalizedJunctionLeftTurnEnterFlow",
+    ],
+    "Emergency_Brake": [
+        "BlockedIntersection", "DynamicObjectCrossing", "HardBreakRoute", "OppositeVehicleTakingPriority",
+        "OppositeVehicleRunningRedLight", "ParkingCutIn", "PedestrianCrossing", "ParkingCrossingPedestrian",
+        "StaticCutIn", "VehicleTurningRoute", "VehicleTurningRoutePedestrian", "ControlLoss",
+    ],
+    "Give_Way": ["InvadingTurn", "YieldToEmergencyVehicle"],
+    "Traffic_Signs": [  # as written upstream, duplicates included; membership is what counts
+        "BlockedIntersection", "OppositeVehicleTakingPriority", "OppositeVehicleRunningRedLight", "PedestrianCrossing",
+        "VehicleTurningRoute", "VehicleTurningRoutePedestrian", "EnterActorFlow", "CrossingBicycleFlow",
+        "NonSignalizedJunctionLeftTurn", "NonSignalizedJunctionRightTurn", "NonSignalizedJunctionLeftTurnEnterFlow",
+        "OppositeVehicleTakingPriority", "OppositeVehicleRunningRedLight", "PedestrianCrossing",
+        "SignalizedJunctionLeftTurn", "SignalizedJunctionRightTurn", "SignalizedJunctionLeftTurnEnterFlow",
+        "T_Junction", "VanillaNonSignalizedTurn", "VanillaSignalizedTurnEncounterGreenLight",
+        "VanillaSignalizedTurnEncounterRedLight", "VanillaNonSignalizedTurnEncounterStopsign",
+        "VehicleTurningRoute", "VehicleTurningRoutePedestrian",
+    ],
+}
+SCENARIO_TYPES = sorted({t for types in ABILITIES.values() for t in types})  # the 44 types
+
+
+def abilities_of(scenario_type: str) -> list[str]:
+    return [a for a, types in ABILITIES.items() if scenario_type in types]
+
+
+def ability_scores(rows: list[dict]) -> dict[str, float | None]:
+    """rows: one per route with a record: scenario_type, success, score_route, red_light, stop,
+    route_points, first_junction_index (0-based or None). Returns succ/total per ability (None when
+    an ability has no route) and their mean over the abilities that have routes."""
+    succ = {a: 0 for a in ABILITIES}
+    total = {a: 0 for a in ABILITIES}
+    for r in rows:
+        for a in abilities_of(r["scenario_type"]):
+            total[a] += 1
+            if r["success"]:
+                succ[a] += 1
+            elif a == "Traffic_Signs" and r["first_junction_index"] is not None:
+                count = r["first_junction_index"] + 1  # upstream's 1-based index
+                junction_completion = (count + 8) / r["route_points"]
+                if r["score_route"] / 100.0 > junction_completion and not r["red_light"] and not r["stop"]:
+                    succ[a] += 1
+    scores = {a: (succ[a] / total[a] if total[a] else None) for a in ABILITIES}
+    present = [v for v in scores.values() if v is not None]
+    scores["mean"] = sum(present) / len(present) if present else None
+    return scores

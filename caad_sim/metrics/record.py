@@ -1,0 +1,77 @@
+"""Per-route scores, status and the leaderboard-format record (statistics_manager's rules)."""
+
+from __future__ import annotations
+
+from caad_sim.metrics import events as ev
+
+ROUND_SCORES = 6
+ROUND_META = 3
+
+
+def score_penalty(events: list[ev.Event]) -> float:
+    """Product of the fixed factors, times (1 - pct/100) for outside-route-lanes; min speed unused."""
+    penalty = 1.0
+    for e in events:
+        if e.key in ev.PENALTY_FACTOR:
+            penalty *= ev.PENALTY_FACTOR[e.key]
+        elif e.key == "outside_route_lanes":
+            penalty *= 1.0 - float(e.value) / 100.0
+    return penalty
+
+
+def infractions_dict(events: list[ev.Event]) -> dict[str, list[str]]:
+    out = {k: [] for k in ev.INFRACTION_KEYS}
+    for e in events:
+        if e.key in out:
+            out[e.key].append(e.message)
+    return out
+
+
+def route_status(route_completion: float, infractions: dict, failure: str | None) -> str:
+    """`failure` is a crash message (Agent crashed, Simulation crashed, TickRuntime) or None."""
+    if failure:
+        return f"Failed - {failure}"
+    if route_completion >= 100.0:
+        return "Completed" if sum(len(v) for v in infractions.values()) > 0 else "Perfect"
+    for key, message in ev.FAILURE_MESSAGE.items():
+        if infractions[key]:
+            return f"Failed - {message}"
+    return "Failed"
+
+
+def is_success(record: dict) -> bool:
+    """Bench2Drive's success: Completed or Perfect, and no infraction but min speed."""
+    if record["status"] not in ("Completed", "Perfect"):
+        return False
+    return all(not v for k, v in record["infractions"].items() if k != "min_speed_infractions")
+
+
+def build_record(
+    *, index: int, route_id: str, scenario_name: str, weather_id: str, save_name: str, town: str,
+    route_completion: float, events: list[ev.Event], failure: str | None, route_length: float,
+    duration_game: float, duration_system: float,
+) -> dict:
+    infractions = infractions_dict(events)
+    penalty = score_penalty(events)
+    score_route = round(route_completion, ROUND_SCORES)
+    return {
+        "index": index,
+        "route_id": f"RouteScenario_{route_id}_rep0",
+        "scenario_name": scenario_name,
+        "weather_id": str(weather_id),
+        "save_name": save_name,
+        "status": route_status(route_completion, infractions, failure),
+        "num_infractions": sum(len(v) for v in infractions.values()),
+        "infractions": infractions,
+        "scores": {
+            "score_route": score_route,
+            "score_penalty": round(penalty, ROUND_SCORES),
+            "score_composed": round(max(score_route * penalty, 0.0), ROUND_SCORES),
+        },
+        "meta": {
+            "route_length": round(route_length, ROUND_META),
+            "duration_game": round(duration_game, ROUND_META),
+            "duration_system": round(duration_system, ROUND_META),
+        },
+        "town_name": town,
+    }

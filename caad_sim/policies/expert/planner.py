@@ -1,0 +1,264 @@
+"""The expert's planning loop: reference path, rules (lights, stop signs, right of way), proposals,
+one batched rollout and scoring, then the first control of the best proposal.
+
+It acts like a model-predictive controller: it returns the first acceleration and steering of the
+winning rollout as a Control, with that rollout as the Plan for drawing. Rolling out with the very
+bicycle model that moves the ego keeps the plan and the motion consistent."""
+
+from __future__ import annotations
+
+import numpy as np
+import shapely
+from shapely.geometry import LineString
+
+from caad_sim.geometry.boxes import box_polygons
+from caad_sim.geometry.frames import to_ego_frame, wrap_angle
+from caad_sim.geometry.polyline import resample_polyline
+from caad_sim.policies.base import TEMPORAL_DT, TEMPORAL_STEPS, Control, EpisodeInfo, Plan, WorldView
+from caad_sim.policies.expert import proposals as pr
+from caad_sim.policies.expert.prediction import LanePredictor
+from caad_sim.policies.expert.scoring import score
+from caad_sim.policies.idm import IDMParams
+from caad_sim.vehicle.bicycle import BicycleModel, BicycleState
+from caad_sim.world.progress import RouteTracker
+
+LOOK_BEHIND = 4.0  # m of reference path behind the ego
+LOOK_AHEAD = 90.0
+MAX_LAT_ACCEL = 2.0  # m/s^2 used to cap speed in curves
+AGENT_RANGE = 70.0
+YIELD_HORIZON = 7.0  # s of constant-velocity prediction for right-of-way checks
+YIELD_MARGIN = 1.5  # s
+YIELDING_LINKS = ("minor", "stop", "allway_stop", "right_before_left")
+
+
+class ExpertPolicy:
+    name = "expert"
+    privileged = True
+
+    def __init__(self, idm: IDMParams | None = None):
+        self.idm = idm or IDMParams(min_gap=2.0, headway=1.2, accel=2.0, decel=3.5)
+        self.model = BicycleModel()
+
+    def reset(self, episode: EpisodeInfo) -> None:
+        self.tracker = None
+        self.preferred = 0.0
+        self.stopped_signs: set[str] = set()
+        self.committed: set[int] = set()
+
+    # -- static route analysis (once per episode) ------------------------------------------------
+    def _prepare(self, world: WorldView):
+        route, m = world.route, world.map
+        self.tracker = RouteTracker(route)
+        self.route = route
+        self.map = m
+        hd = np.unwrap(route.heading)
+        curv = np.abs(np.gradient(hd, route.s)) if len(route.s) > 2 else np.zeros(len(route.s))
+        # smooth curvature over +-3 m so corners of the 1 m polyline do not spike
+        kernel = np.ones(7) / 7.0
+        self.curvature = np.convolve(curv, kernel, mode="same")
+        lane_of = {lid: i for i, lid in enumerate(route.lane_ids)}
+        self.stop_lines = []  # (route s, stop line)
+        for sl in m.stop_lines:
+            if sl.lane_id in lane_of:
+                s, _ = route.polyline.project(sl.position)
+                self.stop_lines.append((float(s), sl))
+        self.stop_lines.sort(key=lambda t: t[0])
+        self.junctions = []  # (entry index, exit index, link)
+        inj = route.in_junction
+        i = 0
+        while i < len(inj):
+            if inj[i]:
+                j = i
+                while j + 1 < len(inj) and inj[j + 1]:
+                    j += 1
+                link = m.link_via(route.lane_ids[i])
+                self.junctions.append((i, j, link))
+                i = j + 1
+            else:
+                i += 1
+        self.predictor = LanePredictor(m)
+        self.speed_limits = np.array([m.lanes[lid].speed_limit if lid in m.lanes else 13.9 for lid in route.lane_ids])
+
+    # -- helpers --------------------------------------------------------------------------------
+    def _reference(self, s_ego):
+        r = self.route
+        s_grid = np.arange(s_ego - LOOK_BEHIND, s_ego + LOOK_AHEAD, 1.0)
+        xy = np.stack([np.interp(s_grid, r.s, r.points[:, 0]), np.interp(s_grid, r.s, r.points[:, 1])], -1)
+        # past the route's end, continue straight along its last heading
+        beyond = s_grid > r.s[-1]
+        if np.any(beyond):
+            h = r.heading[-1]
+            xy[beyond] = r.points[-1] + (s_grid[beyond] - r.s[-1])[:, None] * np.array([np.cos(h), np.sin(h)])
+        before = s_grid < 0
+        if np.any(before):
+            h = r.heading[0]
+            xy[before] = r.points[0] + (s_grid[before])[:, None] * np.array([np.cos(h), np.sin(h)])
+        heading = np.interp(s_grid, r.s, np.unwrap(r.heading))
+        return s_grid, xy, heading
+
+    def _target_speed(self, s_ego, v):
+        r = self.route
+        ahead = (r.s >= s_ego) & (r.s <= s_ego + 60.0)
+        limit = float(self.speed_limits[min(self.tracker.index, len(self.speed_limits) - 1)])
+        if not np.any(ahead):
+            return limit
+        v_curve = np.sqrt(MAX_LAT_ACCEL / np.maximum(self.curvature[ahead], 1e-4))
+        v_curve = np.minimum(v_curve, self.speed_limits[ahead])
+        reachable = np.sqrt(v_curve**2 + 2.0 * 2.0 * np.maximum(r.s[ahead] - s_ego - 5.0, 0.0))
+        return float(max(min(limit, reachable.min()), 2.0))
+
+    def _lane_targets(self, d_ego):
+        lane = self.map.lanes.get(self.route.lane_ids[self.tracker.index])
+        targets = [0.0, -0.5 * pr.NUDGE, 0.5 * pr.NUDGE, -pr.NUDGE, pr.NUDGE]
+        if lane is not None and not lane.in_junction:
+            if lane.left_neighbour:
+                targets.append(self.map.lanes[lane.left_neighbour].width * 0.5 + lane.width * 0.5)
+            if lane.right_neighbour:
+                targets.append(-(self.map.lanes[lane.right_neighbour].width * 0.5 + lane.width * 0.5))
+        if abs(d_ego) > 1.5 and not any(abs(t - d_ego) < 0.75 for t in targets):
+            targets.append(float(d_ego))
+        return np.array(targets)
+
+    def _stops(self, scene, s_ego, v, ego) -> list[float]:
+        """Route coordinates where the front bumper must stop now."""
+        out = []
+        front = s_ego + 0.5 * ego.length
+        for s_line, sl in self.stop_lines:
+            if s_line < front - 0.5 or s_line > s_ego + 80.0:
+                continue
+            state = scene.signals.get(sl.id, "green")
+            if sl.kind == "traffic_light":
+                comfortable = v * v / (2.0 * 3.5) + 0.5
+                if state == "red" or (state == "yellow" and s_line - front > comfortable):
+                    out.append(s_line)
+            elif sl.id not in self.stopped_signs:
+                if v < 0.1 and s_line - front < 3.0:
+                    self.stopped_signs.add(sl.id)
+                else:
+                    out.append(s_line)
+        return out
+
+    def _must_yield(self, scene, s_ego, v, ego) -> list[float]:
+        """A stop point at the entry of the next junction when a foe would reach our path through it
+        before we have cleared it."""
+        r = self.route
+        out = []
+        front = s_ego + 0.5 * ego.length
+        for n, (i0, i1, link) in enumerate(self.junctions):
+            s_in, s_out = float(r.s[i0]), float(r.s[i1])
+            if s_out < s_ego or s_in > s_ego + 60.0:
+                continue
+            if n in self.committed or front > s_in + 1.0:
+                self.committed.add(n)
+                continue
+            prio = link.priority if link is not None else "major"
+            if prio == "signal":
+                via = link.via[0] if link.via else ""
+                state = scene.blackboard.get("link_states", {}).get(via, "G")
+                if state != "g":
+                    continue
+            elif prio not in YIELDING_LINKS:
+                continue
+            if self._conflict(scene, i0, i1, s_in, s_out, s_ego, v, ego):
+                out.append(s_in - 0.5)
+            elif v < 0.5 and front > s_in - 3.0:
+                self.committed.add(n)  # standing at the line with a clear gap: go, and do not hesitate
+        return out
+
+    def _conflict(self, scene, i0, i1, s_in, s_out, s_ego, v, ego) -> bool:
+        r = self.route
+        j1 = min(i1 + 6, len(r.points) - 1)
+        corridor = LineString(r.points[i0:j1 + 1]).buffer(2.2)
+        shapely.prepare(corridor)
+        a = scene.agents
+        if len(a) == 0:
+            return False
+        dist = s_out + 6.0 - s_ego
+        # time for the ego to clear, accelerating at 2 m/s^2 towards 8 m/s
+        v_c = max(v, 0.0)
+        t_acc = max((8.0 - v_c) / 2.0, 0.0)
+        d_acc = v_c * t_acc + t_acc**2
+        t_clear = (np.roots([1.0, v_c, -dist]).max() if dist <= d_acc else t_acc + (dist - d_acc) / 8.0)
+        ts = np.arange(0.0, YIELD_HORIZON + 1e-9, 0.25)
+        moving = (a.speed > 0.3) & (a.kind != "pedestrian") & (a.role != "parked")
+        for k in np.flatnonzero(moving):
+            # traffic going our way on our path is a leader or a follower, not a foe
+            _, lat = r.polyline.project(np.array([a.x[k], a.y[k]]))
+            idx = int(np.argmin(np.hypot(r.points[:, 0] - a.x[k], r.points[:, 1] - a.y[k])))
+            if abs(lat) < 2.0 and abs(float(wrap_angle(a.yaw[k] - r.heading[idx]))) < 0.5:
+                continue
+            px = a.x[k] + a.speed[k] * ts * np.cos(a.yaw[k])
+            py = a.y[k] + a.speed[k] * ts * np.sin(a.yaw[k])
+            inside = shapely.contains_xy(corridor, px, py)
+            if np.any(inside) and ts[np.argmax(inside)] < t_clear + YIELD_MARGIN:
+                return True
+        return False
+
+    # -- act ------------------------------------------------------------------------------------
+    def act(self, obs, world: WorldView):
+        if self.tracker is None:
+            self._prepare(world)
+        scene = world.scene
+        ego = scene.ego
+        s_ego = self.tracker.update(ego.xy)
+        v = float(ego.speed)
+        s_grid, ref_xy, ref_h = self._reference(s_ego)
+        u0, d_ego = pr.project_on_grid(ref_xy, s_grid, ego.xy[None])
+        u0, d_ego = float(u0[0]), float(d_ego[0])
+        targets = self._lane_targets(d_ego)
+        paths = pr.build_paths(ref_xy, ref_h, s_grid, u0, d_ego, targets, v)
+        v_target = self._target_speed(s_ego, v)
+        K = len(targets)
+        fr = np.array(pr.SPEED_FRACTIONS)
+        path_of = np.repeat(np.arange(K), len(fr))
+        v0 = np.tile(fr, K) * v_target
+        # agents near enough to matter, predicted at constant velocity
+        a = scene.agents
+        near = np.hypot(a.x - ego.x, a.y - ego.y) < AGENT_RANGE + 4.0 * v
+        a = a.select(near)
+        t = np.arange(pr.HORIZON_STEPS + 1) * pr.DT
+        ax, ay, ayaw = self.predictor.predict(a, t)
+        if len(a):
+            au, alat = pr.project_on_grid(ref_xy, s_grid, np.stack([ax.ravel(), ay.ravel()], -1))
+            au, alat = au.reshape(ax.shape), alat.reshape(ax.shape)
+            # speed along the path; agents crossing or coming towards us are obstacles at their projection
+            along = a.speed[:, None] * np.cos(wrap_angle(ayaw - np.interp(au, s_grid, ref_h)))
+            av = np.maximum(along, 0.0)
+            far = (np.abs(alat) > 8.0) | (au <= s_grid[0] + 0.5) | (au >= s_grid[-1] - 0.5)
+            alat = np.where(far, 99.0, alat)
+        else:
+            au = alat = av = np.zeros((0, len(t)))
+        stops = self._stops(scene, s_ego, v, ego) + self._must_yield(scene, s_ego, v, ego)
+        stops_u = np.array([[s - s_ego + u0 for s in stops]] * len(path_of)).reshape(len(path_of), len(stops))
+        state = BicycleState(ego.x, ego.y, ego.yaw, v, ego.steer, ego.acc_lon)
+        roll = pr.rollout(self.model, state, paths, path_of, v0, ref_xy, au, alat, av, a.length, a.width,
+                          stops_u, ego.length, ego.width, self.idm)
+        # Agents our box already overlaps are left out, so that we can still move away from them.
+        ignore = np.zeros(len(a), dtype=bool)
+        if len(a):
+            ego_box = box_polygons(ego.x, ego.y, ego.yaw, ego.length, ego.width)
+            ignore = shapely.intersects(ego_box, box_polygons(a.x, a.y, a.yaw, a.length, a.width))
+        scores, valid, coll = score(roll, (ax, ay, ayaw, a.length, a.width), ego.length, ego.width,
+                                    self.map.drivable_area, paths.targets[path_of], self.preferred, ignore)
+        if np.any(valid):
+            best = int(np.argmax(scores))
+            accel, steer = float(roll.first_accel_cmd[best]), float(roll.first_steer_cmd[best])
+            self.preferred = float(paths.targets[path_of[best]])
+        else:  # every proposal collides: brake hard on the path that collides latest
+            best = int(np.argmax(coll * 10 - path_of))
+            accel, steer = -self.model.params.max_decel, float(roll.first_steer_cmd[best])
+        plan = self._plan(roll, best, paths, path_of, ego, scores)
+        return Control(accel=accel, steer=steer, plan=plan)
+
+    def _plan(self, roll, best, paths, path_of, ego, scores) -> Plan:
+        idx = (np.arange(1, TEMPORAL_STEPS + 1) * TEMPORAL_DT / pr.DT).astype(int)
+        idx = np.minimum(idx, roll.x.shape[1] - 1)
+        modes = to_ego_frame(np.stack([roll.x[:, idx], roll.y[:, idx]], -1), ego.x, ego.y, ego.yaw)
+        path = to_ego_frame(paths.points[path_of[best]], ego.x, ego.y, ego.yaw)
+        path = path[path[:, 0] >= 0.0]
+        path = np.vstack([np.zeros((1, 2)), path]) if len(path) else np.array([[0.0, 0.0], [1.0, 0.0]])
+        spatial = resample_polyline(path, 2.0)[1:11]
+        if len(spatial) < 10:
+            spatial = np.vstack([spatial, np.repeat(spatial[-1:], 10 - len(spatial), axis=0)])
+        return Plan(temporal=modes[best], spatial=spatial,
+                    extras={"modes": modes, "mode_scores": np.asarray(scores, dtype=float), "selected_mode": best})

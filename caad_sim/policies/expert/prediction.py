@@ -1,0 +1,83 @@
+"""Agent forecasts for the expert: vehicles follow their lane at constant speed, keeping their
+lateral offset (privileged: it reads the map, never the scenario script); the rest move at
+constant velocity. At a junction a vehicle is assumed to go straight on (the least-turning link)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from caad_sim.geometry.frames import wrap_angle
+from caad_sim.geometry.polyline import Polyline
+from caad_sim.world.types import MapData
+
+MAX_LANE_DIST = 2.5  # m from a lane centre to count as on it
+MAX_HEADING_DIFF = 0.6  # rad
+
+
+class LanePredictor:
+    def __init__(self, map_data: MapData, horizon_m: float = 120.0):
+        self.map = map_data
+        self.horizon_m = horizon_m
+        self._chains: dict[str, Polyline] = {}
+
+    def _chain(self, lane_id: str) -> Polyline:
+        """The lane continued through its least-turning successors for horizon_m."""
+        if lane_id in self._chains:
+            return self._chains[lane_id]
+        lanes = self.map.lanes
+        pts = [lanes[lane_id].centreline]
+        length = Polyline(pts[0]).length
+        cur = lanes[lane_id]
+        seen = {lane_id}
+        while length < self.horizon_m + 60.0 and cur.successors:
+            end_h = np.arctan2(*(cur.centreline[-1] - cur.centreline[-2])[::-1])
+            best, best_d = None, np.inf
+            for nid in cur.successors:
+                if nid in lanes and nid not in seen:
+                    c = lanes[nid].centreline
+                    h = np.arctan2(*(c[-1] - c[-2])[::-1])
+                    d = abs(float(wrap_angle(h - end_h)))
+                    if d < best_d:
+                        best, best_d = nid, d
+            if best is None:
+                break
+            seen.add(best)
+            cur = lanes[best]
+            pts.append(cur.centreline[1:] if np.allclose(cur.centreline[0], pts[-1][-1]) else cur.centreline)
+            length += Polyline(cur.centreline).length
+        poly = Polyline(np.vstack(pts))
+        self._chains[lane_id] = poly
+        return poly
+
+    def predict(self, agents, times: np.ndarray):
+        """(x, y, yaw), each (A, T)."""
+        A, T = len(agents), len(times)
+        x = agents.x[:, None] + agents.speed[:, None] * times[None] * np.cos(agents.yaw)[:, None]
+        y = agents.y[:, None] + agents.speed[:, None] * times[None] * np.sin(agents.yaw)[:, None]
+        yaw = np.repeat(agents.yaw[:, None], T, axis=1)
+        for i in range(A):
+            if agents.kind[i] == "pedestrian" or agents.speed[i] < 0.2:
+                continue
+            ids, dist, heading = self.map.lane_distances((agents.x[i], agents.y[i]), kinds=("driving",))
+            ok = (dist < MAX_LANE_DIST) & (np.abs(wrap_angle(heading - agents.yaw[i])) < MAX_HEADING_DIFF)
+            if not np.any(ok):
+                continue
+            k = int(np.argmin(np.where(ok, dist, np.inf)))
+            chain = self._chain(ids[k])
+            s0, lat = chain.project(np.array([agents.x[i], agents.y[i]]))
+            s = float(s0) + agents.speed[i] * times
+            pts, hd = chain.interpolate(s)
+            normal = np.stack([-np.sin(hd), np.cos(hd)], -1)
+            pts = pts + float(lat) * normal
+            beyond = s > chain.length
+            if np.any(beyond):  # past the chain: straight on
+                h_end = hd[~beyond][-1] if np.any(~beyond) else hd[0]
+                base = pts[~beyond][-1] if np.any(~beyond) else pts[0]
+                extra = s[beyond] - (s[~beyond][-1] if np.any(~beyond) else s[0])
+                pts[beyond] = base + extra[:, None] * np.array([np.cos(h_end), np.sin(h_end)])
+                hd = np.where(beyond, h_end, hd)
+            x[i], y[i], yaw[i] = pts[:, 0], pts[:, 1], hd
+        return x, y, yaw
+
+
+

@@ -1,0 +1,76 @@
+"""Batched scoring of rollouts, the shape of PDM-Closed's scorer: multiplicative no-collision and
+drivable-area terms, weighted progress, time-to-collision, lane keeping and comfort."""
+
+from __future__ import annotations
+
+import numpy as np
+import shapely
+
+from caad_sim.geometry.boxes import box_corners
+
+CIRCLES = 3  # circles per box along its length
+WEIGHTS = {"progress": 5.0, "ttc": 5.0, "lane": 2.0, "comfort": 2.0}
+TTC_HORIZONS = (5, 10)  # steps: 0.5 s and 1.0 s
+
+
+def _circles(x, y, yaw, length, width):
+    """Centres (..., C, 2) and radius (...) of circles covering boxes."""
+    offs = (np.arange(CIRCLES) - (CIRCLES - 1) / 2.0) * (length[..., None] / CIRCLES)
+    cx = x[..., None] + offs * np.cos(yaw)[..., None]
+    cy = y[..., None] + offs * np.sin(yaw)[..., None]
+    r = np.sqrt((length / (2 * CIRCLES)) ** 2 + (width / 2.0) ** 2)
+    return np.stack([cx, cy], -1), r
+
+
+def first_collision(ex, ey, eyaw, ev, ego_len, ego_wid, ax, ay, ayaw, alen, awid, ignore):
+    """Step index of the first at-fault overlap per proposal (T+1 = none).
+
+    e*: (P, T+1); a*: (A, T+1); ignore: (A,) agents already overlapping at t = 0.
+    An overlap does not count while the ego stands still, nor with an agent behind the ego."""
+    P, T1 = ex.shape
+    if ax.shape[0] == 0:
+        return np.full(P, T1)
+    ec, er = _circles(ex, ey, eyaw, np.full_like(ex, ego_len), np.full_like(ex, ego_wid))  # (P,T,C,2), (P,T)
+    ac, ar = _circles(ax, ay, ayaw, np.broadcast_to(alen[:, None], ax.shape), np.broadcast_to(awid[:, None], ax.shape))
+    d = np.linalg.norm(ec[:, None, :, :, None, :] - ac[None, :, :, None, :, :], axis=-1)  # (P,A,T,C,C)
+    hit = (d < (er[:, None, :, None, None] + ar[None, :, :, None, None])).any(axis=(-1, -2))  # (P,A,T)
+    # agent behind the ego: relative position in the ego frame
+    rx = (ax[None] - ex[:, None]) * np.cos(eyaw)[:, None] + (ay[None] - ey[:, None]) * np.sin(eyaw)[:, None]
+    behind = rx < -0.25 * ego_len
+    hit &= ~behind & (ev[:, None] > 0.05) & ~ignore[None, :, None]
+    any_t = hit.any(axis=1)  # (P, T)
+    return np.where(any_t.any(axis=1), np.argmax(any_t, axis=1), T1)
+
+
+def drivable(ex, ey, eyaw, ego_len, ego_wid, area, every: int = 5) -> np.ndarray:
+    corners = box_corners(ex[:, ::every], ey[:, ::every], eyaw[:, ::every], ego_len, ego_wid)  # (P, t, 4, 2)
+    inside = shapely.contains_xy(area, corners[..., 0], corners[..., 1])
+    return inside.all(axis=(1, 2))
+
+
+def score(roll, agents, ego_len, ego_wid, area, path_targets, preferred_target, ignore):
+    """Scores (P,), the multiplicative mask (P,) and the first collision step (P,)."""
+    ax, ay, ayaw, alen, awid = agents
+    T1 = roll.x.shape[1]
+    coll = first_collision(roll.x, roll.y, roll.yaw, roll.v, ego_len, ego_wid, ax, ay, ayaw, alen, awid, ignore)
+    nc = coll >= T1
+    dac = drivable(roll.x, roll.y, roll.yaw, ego_len, ego_wid, area)
+    multi = nc & dac
+    progress = roll.u[:, -1] - roll.u[:, 0]
+    best = progress[multi].max() if np.any(multi) else progress.max()
+    ep = np.clip(progress / best, 0.0, 1.0) if best > 5.0 else np.ones_like(progress)
+    ttc = np.ones(len(progress))
+    for h in TTC_HORIZONS:
+        fx = roll.x[:, :-h] + roll.v[:, :-h] * h * 0.1 * np.cos(roll.yaw[:, :-h])
+        fy = roll.y[:, :-h] + roll.v[:, :-h] * h * 0.1 * np.sin(roll.yaw[:, :-h])
+        if ax.shape[0]:
+            c = first_collision(fx[:, ::2], fy[:, ::2], roll.yaw[:, :-h:2], roll.v[:, :-h:2], ego_len, ego_wid,
+                                ax[:, h::2], ay[:, h::2], ayaw[:, h::2], alen, awid, ignore)
+            ttc = np.where(c < fx[:, ::2].shape[1], 0.0, ttc)
+    off = np.abs(path_targets)
+    lane = np.select([off < 0.25, off < 0.75, off < 1.5], [1.0, 0.8, 0.6], 0.4)
+    lane = np.where(np.abs(path_targets - preferred_target) < 0.25, np.minimum(lane + 0.3, 1.0), lane)
+    comfort = ((roll.accel > -4.05) & (roll.accel < 2.4)).all(axis=1).astype(float)
+    w = WEIGHTS
+    weighted = (w["progress"] * ep + w["ttc"] * ttc + w["lane"] * lane + w["comfort"] * comfort) / sum(w.values())
+    return multi * weighted, multi, coll

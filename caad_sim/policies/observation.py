@@ -1,0 +1,141 @@
+"""The Observation contract: a fixed-size, ego-frame, vectorised view of the Scene with a short
+history, which is all a learned policy may read."""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from caad_sim.geometry.frames import to_ego_frame, wrap_angle
+from caad_sim.world.progress import RouteTracker
+from caad_sim.world.types import AGENT_KINDS, LANE_KINDS, MapData, Route, Scene
+
+OBSERVATION_VERSION = "caad-obs-1"
+HISTORY_STEPS = 21  # 2 s at 10 Hz, the present included
+MAX_AGENTS = 32
+AGENT_RADIUS = 60.0  # m
+ROUTE_POINTS = 25  # every 2 m, 50 m ahead
+ROUTE_STEP = 2.0
+MAX_POLYLINES = 32
+POLYLINE_POINTS = 20
+MAP_RADIUS = 50.0
+AGENT_FEATURES = ("x", "y", "cos_yaw", "sin_yaw", "speed", "length", "width")
+LIGHT_STATES = ("none", "green", "yellow", "red")
+STOP_KINDS = ("none", "traffic_light", "stop_sign")
+STOP_LOOKAHEAD = 60.0
+
+
+@dataclass(frozen=True)
+class Observation:
+    version: str
+    ego_status: np.ndarray  # (6,) speed, acc_lon, acc_lat, yaw_rate, steer, speed_limit
+    command: int  # index into world.COMMANDS
+    target_point: np.ndarray  # (2,)
+    route: np.ndarray  # (ROUTE_POINTS, 2)
+    route_mask: np.ndarray  # (ROUTE_POINTS,)
+    agents: np.ndarray  # (MAX_AGENTS, HISTORY_STEPS, 7), oldest first, in the present ego frame
+    agents_mask: np.ndarray  # (MAX_AGENTS, HISTORY_STEPS)
+    agents_kind: np.ndarray  # (MAX_AGENTS,) index into AGENT_KINDS, -1 if empty
+    map_polylines: np.ndarray  # (MAX_POLYLINES, POLYLINE_POINTS, 2)
+    map_mask: np.ndarray  # (MAX_POLYLINES, POLYLINE_POINTS)
+    map_kind: np.ndarray  # (MAX_POLYLINES,) index into LANE_KINDS, -1 if empty
+    traffic_light: int  # index into LIGHT_STATES for the next stop line on the route
+    stop_kind: int  # index into STOP_KINDS
+    stop_distance: float  # m along the route from the ego centre to that stop line, -1 if none
+
+
+class ObservationBuilder:
+    """Keeps the history and the ego's route progress; one per episode."""
+
+    def __init__(self, map_data: MapData, route: Route):
+        self.map, self.route = map_data, route
+        self.history: deque = deque(maxlen=HISTORY_STEPS)
+        self.tracker = RouteTracker(route)
+        route_lanes = {lid: i for i, lid in enumerate(route.lane_ids)}
+        self.stops = []  # (route s of the line, stop line)
+        for sl in map_data.stop_lines:
+            if sl.lane_id in route_lanes:
+                s, _ = route.polyline.project(sl.position)
+                self.stops.append((float(s), sl))
+        self.stops.sort(key=lambda t: t[0])
+        lanes = list(map_data.lanes.values())
+        self._lane_pts = [lane.polyline.interpolate(np.linspace(0.0, lane.polyline.length, POLYLINE_POINTS))[0] for lane in lanes]
+        self._lane_kind = [LANE_KINDS.index(lane.kind) for lane in lanes]
+
+    def build(self, scene: Scene) -> Observation:
+        ego = scene.ego
+        self.history.append(scene.agents)
+        s_ego = self.tracker.update(ego.xy)
+        route = self.route
+        lane = route.lane_ids[self.tracker.index]
+        speed_limit = self.map.lanes[lane].speed_limit if lane in self.map.lanes else 13.9
+        ego_status = np.array([ego.speed, ego.acc_lon, ego.acc_lat, ego.yaw_rate, ego.steer, speed_limit])
+        # route ahead
+        s_pts = s_ego + np.arange(ROUTE_POINTS) * ROUTE_STEP
+        mask = s_pts <= route.length
+        xy = np.stack([np.interp(s_pts, route.s, route.points[:, 0]), np.interp(s_pts, route.s, route.points[:, 1])], -1)
+        route_pts = np.where(mask[:, None], to_ego_frame(xy, ego.x, ego.y, ego.yaw), 0.0)
+        # target point: the first sparse target at least 5 m ahead along the route
+        tgt_s = np.array([route.polyline.project(t)[0] for t in route.target_points])
+        ahead = np.flatnonzero(tgt_s > s_ego + 5.0)
+        k = int(ahead[0]) if len(ahead) else len(tgt_s) - 1
+        target = to_ego_frame(route.target_points[k], ego.x, ego.y, ego.yaw)
+        command = int(route.command[self.tracker.index])
+        agents, agents_mask, agents_kind = self._agents(scene)
+        polylines, map_mask, map_kind = self._map(ego)
+        light, kind, dist = 0, 0, -1.0
+        for s_line, sl in self.stops:
+            if s_line - s_ego > -1.0 and s_line - s_ego < STOP_LOOKAHEAD:
+                kind = STOP_KINDS.index(sl.kind)
+                state = scene.signals.get(sl.id, "green")
+                light = LIGHT_STATES.index(state) if sl.kind == "traffic_light" and state in LIGHT_STATES else 0
+                dist = s_line - s_ego
+                break
+        return Observation(
+            OBSERVATION_VERSION, ego_status, command, target, route_pts, mask, agents, agents_mask, agents_kind,
+            polylines, map_mask, map_kind, light, kind, float(dist),
+        )
+
+    def _agents(self, scene: Scene):
+        ego = scene.ego
+        now = scene.agents
+        out = np.zeros((MAX_AGENTS, HISTORY_STEPS, len(AGENT_FEATURES)))
+        mask = np.zeros((MAX_AGENTS, HISTORY_STEPS), dtype=bool)
+        kinds = np.full(MAX_AGENTS, -1, dtype=int)
+        if len(now) == 0:
+            return out, mask, kinds
+        d = np.hypot(now.x - ego.x, now.y - ego.y)
+        order = np.argsort(d, kind="stable")
+        chosen = [i for i in order if d[i] <= AGENT_RADIUS][:MAX_AGENTS]
+        slot = {now.ids[i]: j for j, i in enumerate(chosen)}
+        for j, i in enumerate(chosen):
+            kinds[j] = AGENT_KINDS.index(now.kind[i])
+        offset = HISTORY_STEPS - len(self.history)
+        for t, past in enumerate(self.history):
+            for i, aid in enumerate(past.ids):
+                j = slot.get(aid)
+                if j is None:
+                    continue
+                xy = to_ego_frame([past.x[i], past.y[i]], ego.x, ego.y, ego.yaw)
+                yaw = wrap_angle(past.yaw[i] - ego.yaw)
+                out[j, offset + t] = (xy[0], xy[1], np.cos(yaw), np.sin(yaw), past.speed[i], past.length[i], past.width[i])
+                mask[j, offset + t] = True
+        return out, mask, kinds
+
+    def _map(self, ego):
+        polylines = np.zeros((MAX_POLYLINES, POLYLINE_POINTS, 2))
+        mask = np.zeros((MAX_POLYLINES, POLYLINE_POINTS), dtype=bool)
+        kinds = np.full(MAX_POLYLINES, -1, dtype=int)
+        near = []
+        for k, pts in enumerate(self._lane_pts):
+            d = float(np.min(np.hypot(pts[:, 0] - ego.x, pts[:, 1] - ego.y)))
+            if d <= MAP_RADIUS:
+                near.append((d, k))
+        near.sort()
+        for j, (_, k) in enumerate(near[:MAX_POLYLINES]):
+            polylines[j] = to_ego_frame(self._lane_pts[k], ego.x, ego.y, ego.yaw)
+            mask[j] = True
+            kinds[j] = self._lane_kind[k]
+        return polylines, mask, kinds

@@ -1,0 +1,237 @@
+"""Road templates: one builder per template, shared by every scenario type that needs it.
+
+A template turns the scenario's `road` block and the route entry (length, turn angle) into a
+RoadLayout: nodes, edges with explicit lane lists, optional explicit connections, and the ego's
+lane-level path. The layout is backend-agnostic; backends/sumo turns it into plain XML for netconvert.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from caad_sim.scenario.errors import SpecError
+
+DEFAULT_LANE_WIDTH = 3.5
+SIDEWALK_WIDTH = 2.0
+BIKE_WIDTH = 1.5
+PARKING_WIDTH = 2.5
+BACK_MARGIN = 60.0  # m of road behind the ego's start, where background traffic comes from
+FRONT_MARGIN = 60.0
+
+
+@dataclass
+class LaneSpec:
+    kind: str  # driving | parking | bike | sidewalk
+    width: float
+
+    @property
+    def allow(self) -> str | None:
+        return {"sidewalk": "pedestrian", "bike": "bicycle", "parking": "custom1"}.get(self.kind)
+
+
+@dataclass
+class EdgeSpec:
+    id: str
+    from_node: str
+    to_node: str
+    shape: np.ndarray  # (N, 2) including the end nodes
+    lanes: list[LaneSpec]  # index 0 = rightmost
+    speed: float
+    priority: int = 1
+
+    def driving_index(self, k: int) -> int:
+        """SUMO lane index of the k-th driving lane from the right."""
+        idx = [i for i, lane in enumerate(self.lanes) if lane.kind == "driving"]
+        if not 0 <= k < len(idx):
+            raise IndexError(f"edge {self.id} has {len(idx)} driving lanes, not lane {k}")
+        return idx[k]
+
+    @property
+    def driving_lanes(self) -> list[int]:
+        return [i for i, lane in enumerate(self.lanes) if lane.kind == "driving"]
+
+
+@dataclass
+class Leg:
+    """One piece of the ego's path: a lane of an edge, until `until` m along it (None = to its end)."""
+
+    edge: str
+    lane: int  # SUMO lane index
+    until: float | None = None
+
+
+@dataclass
+class RoadLayout:
+    template: str
+    nodes: list[dict]  # id, x, y, type
+    edges: dict[str, EdgeSpec]
+    connections: list[dict] = field(default_factory=list)  # from, to, fromLane, toLane
+    ego_legs: list[Leg] = field(default_factory=list)
+    ego_start: float = BACK_MARGIN  # m along the first leg's lane
+    route_length: float = 100.0
+    junction: str = ""  # the junction the scenario is about, if any
+    # Edges with background traffic and how many vehicles/hour each driving lane gets
+    traffic_edges: list[list[str]] = field(default_factory=list)  # each an edge route for a flow
+    meta: dict = field(default_factory=dict)
+
+
+def _lanes(block: dict, n_driving: int, width: float, with_extras: bool) -> list[LaneSpec]:
+    lanes = []
+    if with_extras and block.get("sidewalk"):
+        lanes.append(LaneSpec("sidewalk", SIDEWALK_WIDTH))
+    if with_extras and block.get("parking_lane"):
+        lanes.append(LaneSpec("parking", PARKING_WIDTH))
+    if with_extras and block.get("bike_lane"):
+        lanes.append(LaneSpec("bike", BIKE_WIDTH))
+    lanes += [LaneSpec("driving", width) for _ in range(n_driving)]
+    return lanes
+
+
+def _bend_polyline(total: float, bend_start: float, turn_deg: float, radius: float, step: float = 2.0) -> np.ndarray:
+    """Straight, circular arc of `turn_deg`, straight; starting at the origin heading +x."""
+    theta = np.deg2rad(turn_deg)
+    arc = abs(theta) * radius
+    pts = [np.array([0.0, 0.0])]
+    heading, pos, s = 0.0, np.array([0.0, 0.0]), 0.0
+    while s < total - 1e-9:
+        ds = min(step, total - s)
+        if bend_start <= s < bend_start + arc and arc > 0:
+            heading += np.sign(theta) * ds / radius
+        pos = pos + ds * np.array([np.cos(heading), np.sin(heading)])
+        s += ds
+        pts.append(pos.copy())
+    return np.array(pts)
+
+
+def road_template(block: dict, entry) -> RoadLayout:
+    """A straight or bent road, N lanes the ego's way and M the other (M may be 0)."""
+    width = float(block.get("lane_width", DEFAULT_LANE_WIDTH))
+    n_fwd = int(block.get("lanes", 1))
+    n_back = int(block.get("opposite_lanes", 1))
+    speed = float(block.get("speed_limit", 13.9))
+    curve = block.get("curve", "route")
+    turn = float(entry.turn_deg if curve == "route" else curve)
+    length = float(entry.length_m)
+    total = BACK_MARGIN + length + FRONT_MARGIN
+    radius = float(block.get("curve_radius", 40.0))
+    if abs(np.deg2rad(turn)) * radius > 0.6 * length:
+        radius = max(0.6 * length / max(abs(np.deg2rad(turn)), 1e-6), 12.0)
+    arc = abs(np.deg2rad(turn)) * radius
+    bend_start = BACK_MARGIN + max(0.5 * (length - arc), 0.0)
+    shape = _bend_polyline(total, bend_start, turn, radius)
+    # The reference line is the road's centre: forward lanes lie to its right, opposite lanes to its left.
+    fwd = EdgeSpec("road_fwd", "A", "B", shape, _lanes(block, n_fwd, width, True), speed, 2)
+    edges = {fwd.id: fwd}
+    if n_back > 0:
+        back_block = {**block, "parking_lane": block.get("opposite_parking_lane", False)}
+        edges["road_back"] = EdgeSpec("road_back", "B", "A", shape[::-1].copy(), _lanes(back_block, n_back, width, True), speed, 2)
+    nodes = [{"id": "A", "x": shape[0, 0], "y": shape[0, 1], "type": "dead_end"},
+             {"id": "B", "x": shape[-1, 0], "y": shape[-1, 1], "type": "dead_end"}]
+    ego_lane = fwd.driving_index(int(block.get("ego_lane", 0)))
+    traffic = [["road_fwd"]] + ([["road_back"]] if n_back > 0 else [])
+    return RoadLayout("road", nodes, edges, [], [Leg("road_fwd", ego_lane)], BACK_MARGIN, length,
+                      traffic_edges=traffic, meta={"turn_deg": turn})
+
+
+ARMS = {"N": (0.0, 1.0), "E": (1.0, 0.0), "S": (0.0, -1.0), "W": (-1.0, 0.0)}
+LEFT_OF = {"S": "W", "W": "N", "N": "E", "E": "S"}  # arriving from S (heading north), a left turn exits W
+RIGHT_OF = {v: k for k, v in LEFT_OF.items()}
+OPPOSITE = {"N": "S", "S": "N", "E": "W", "W": "E"}
+CONTROLS = {"traffic_light": "traffic_light", "priority": "priority", "allway_stop": "allway_stop",
+            "priority_stop": "priority_stop", "right_before_left": "right_before_left"}
+
+
+def turn_of(block: dict, entry) -> str:
+    turn = block.get("ego_turn", "route")
+    if turn == "route":
+        t = float(entry.turn_deg)
+        return "straight" if abs(t) < 30 else ("left" if t > 0 else "right")
+    return str(turn)
+
+
+def junction_template(block: dict, entry) -> RoadLayout:
+    """A four-way junction; the major road runs W-E (for priority control)."""
+    control = block.get("control", "priority")
+    if control not in CONTROLS:
+        raise SpecError(block.get("_file", "?"), "road.control", f"one of {sorted(CONTROLS)}", control)
+    width = float(block.get("lane_width", DEFAULT_LANE_WIDTH))
+    n = int(block.get("lanes", 1))
+    speed = float(block.get("speed_limit", 13.9))
+    length = float(entry.length_m)
+    approach = max(float(block.get("approach", 0.45 * length)), 15.0)
+    arm = max(float(block.get("arm_length", 0.0)), approach + BACK_MARGIN, length - approach + FRONT_MARGIN, 80.0)
+    ego_from = block.get("ego_approach", "W" if block.get("ego_major", False) else "S")
+    turn = turn_of(block, entry)
+    ego_to = {"left": LEFT_OF[ego_from], "right": RIGHT_OF[ego_from], "straight": OPPOSITE[ego_from]}[turn]
+    nodes = [{"id": "C", "x": 0.0, "y": 0.0, "type": CONTROLS[control]}]
+    edges = {}
+    for a, (dx, dy) in ARMS.items():
+        far = np.array([dx, dy]) * arm
+        nodes.append({"id": a, "x": far[0], "y": far[1], "type": "dead_end"})
+        prio = 2 if a in ("W", "E") else 1
+        edges[f"{a}_in"] = EdgeSpec(f"{a}_in", a, "C", np.array([far, [0.0, 0.0]]), _lanes(block, n, width, True), speed, prio)
+        edges[f"{a}_out"] = EdgeSpec(f"{a}_out", "C", a, np.array([[0.0, 0.0], far]), _lanes(block, n, width, True), speed, prio)
+    first = edges[f"{ego_from}_in"]
+    drv = first.driving_lanes
+    ego_lane = drv[-1] if turn == "left" else drv[0]
+    exit_lane = edges[f"{ego_to}_out"].driving_lanes[0 if turn != "left" else -1]
+    legs = [Leg(f"{ego_from}_in", ego_lane), Leg(f"{ego_to}_out", exit_lane)]
+    # route starts `approach` m before the junction; the in-edge's lane is shortened by netconvert, so
+    # the builder places the start relative to the lane end (negative = from the end)
+    traffic = [[f"{a}_in", f"{b}_out"] for a in ARMS for b in ARMS if a != b]
+    return RoadLayout("junction", nodes, edges, [], legs, -approach, length, junction="C", traffic_edges=traffic,
+                      meta={"turn": turn, "ego_from": ego_from, "ego_to": ego_to, "control": control})
+
+
+def highway_template(block: dict, entry) -> RoadLayout:
+    """A motorway with an on-ramp: main_in (N lanes) -> weave (N+1, lane 0 an acceleration lane that
+    ends) -> main_out (N). The ego starts on the ramp unless `ego_on: main`."""
+    width = float(block.get("lane_width", 3.5))
+    n = int(block.get("lanes", 2))
+    speed = float(block.get("speed_limit", 25.0))
+    ramp_speed = float(block.get("ramp_speed_limit", 16.7))
+    length = float(entry.length_m)
+    weave = float(block.get("weave_length", 120.0))
+    ramp_len = float(block.get("ramp_length", max(0.35 * length, 40.0)))
+    main_len = ramp_len + BACK_MARGIN
+    out_len = max(length - ramp_len - weave, 0.0) + FRONT_MARGIN + 40.0
+    angle = np.deg2rad(float(block.get("ramp_angle_deg", 8.0)))
+    # The ramp's shape (its lane's left edge) meets the weave's lane 0 and runs parallel to the
+    # motorway for its last 15 m, so netconvert needs no odd junction shape.
+    lateral = n * width
+    run = ramp_len + BACK_MARGIN
+    ramp_shape = np.array([
+        [-15.0 - run * np.cos(angle), -lateral - run * np.sin(angle)], [-15.0, -lateral], [0.0, -lateral]])
+    nodes = [
+        {"id": "H0", "x": -main_len, "y": 0.0, "type": "priority"},
+        {"id": "M1", "x": 0.0, "y": 0.0, "type": "priority"},
+        {"id": "M2", "x": weave, "y": 0.0, "type": "priority"},
+        {"id": "H3", "x": weave + out_len, "y": 0.0, "type": "dead_end"},
+        {"id": "R0", "x": ramp_shape[0, 0], "y": ramp_shape[0, 1], "type": "dead_end"},
+    ]
+    main = lambda k: [LaneSpec("driving", width) for _ in range(k)]  # noqa: E731
+    edges = {
+        "main_in": EdgeSpec("main_in", "H0", "M1", np.array([[-main_len, 0.0], [0.0, 0.0]]), main(n), speed, 3),
+        "weave": EdgeSpec("weave", "M1", "M2", np.array([[0.0, 0.0], [weave, 0.0]]), main(n + 1), speed, 3),
+        "main_out": EdgeSpec("main_out", "M2", "H3", np.array([[weave, 0.0], [weave + out_len, 0.0]]), main(n), speed, 3),
+        "ramp": EdgeSpec("ramp", "R0", "M1", ramp_shape, main(1), ramp_speed, 1),
+    }
+    conns = [{"from": "main_in", "to": "weave", "fromLane": i, "toLane": i + 1} for i in range(n)]
+    conns += [{"from": "ramp", "to": "weave", "fromLane": 0, "toLane": 0}]
+    conns += [{"from": "weave", "to": "main_out", "fromLane": i + 1, "toLane": i} for i in range(n)]
+    change_at = float(block.get("merge_at", 0.45 * weave))
+    # The ego starts ramp_len m before the merge: on the ramp, or on the motorway beside it.
+    if block.get("ego_on", "ramp") == "ramp":
+        legs = [Leg("ramp", 0), Leg("weave", 0, until=change_at), Leg("weave", 1), Leg("main_out", 0)]
+    else:
+        k = int(block.get("ego_lane", 0))
+        legs = [Leg("main_in", k), Leg("weave", k + 1), Leg("main_out", k)]
+    start = -ramp_len
+    traffic = [["main_in", "weave", "main_out"], ["ramp", "weave", "main_out"]]
+    return RoadLayout("highway", nodes, edges, conns, legs, start, length, traffic_edges=traffic,
+                      meta={"weave_length": weave, "lanes": n})
+
+
+TEMPLATES = {"road": road_template, "junction": junction_template, "highway": highway_template}

@@ -1,0 +1,11 @@
+"""The contracts between stages: MapData and Route (static per route), Scene (each step)."""
+
+from caad_sim.world.types import (
+    AGENT_KINDS, COMMANDS, COMMAND_INDEX, LANE_KINDS, LINK_PRIORITIES,
+    Agents, EgoState, Lane, LaneLink, MapData, Route, Scene, StopLine,
+)
+
+__all__ = [
+    "AGENT_KINDS", "COMMANDS", "COMMAND_INDEX", "LANE_KINDS", "LINK_PRIORITIES",
+    "Agents", "EgoState", "Lane", "LaneLink", "MapData", "Route", "Scene", "StopLine",
+]

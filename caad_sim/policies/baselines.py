@@ -86,9 +86,22 @@ class IDMPolicy:
             return np.inf
         return max(front_gap, 0.0)
 
+    @staticmethod
+    def _curve_speed(path: np.ndarray, limit: float) -> float:
+        """Slow for the bends ahead: at most sqrt(a_lat / curvature), reachable by braking at 2 m/s^2."""
+        if len(path) < 4:
+            return limit
+        d = np.diff(path, axis=0)
+        seg = np.linalg.norm(d, axis=1)
+        heading = np.unwrap(np.arctan2(d[:, 1], d[:, 0]))
+        curv = np.abs(np.diff(heading)) / np.maximum(0.5 * (seg[1:] + seg[:-1]), 1e-3)
+        s = np.cumsum(seg)[:-1]
+        v_curve = np.sqrt(2.0 / np.maximum(curv, 1e-4))
+        return float(min(limit, np.min(np.sqrt(v_curve**2 + 4.0 * np.maximum(s - 4.0, 0.0)))))
+
     def act(self, obs: Observation, world=None) -> Plan:
         path = _route_path(obs)
-        v0 = max(float(obs.ego_status[5]), 1.0)
+        v0 = max(self._curve_speed(path, float(obs.ego_status[5])), 1.0)
         speed = float(obs.ego_status[0])
         gap, lead_speed = self._leader(obs, path)
         stop_gap = self._stop_gap(obs, speed)

@@ -1,0 +1,120 @@
+"""The `caad-sim` command."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from caad_sim import __version__
+
+EXIT_BAD_INPUT = 2
+
+
+def _error(msg: str) -> int:
+    print(f"caad-sim: error: {msg}", file=sys.stderr)
+    return EXIT_BAD_INPUT
+
+
+def cmd_run(args) -> int:
+    from caad_sim.runner.executor import run_routes
+    from caad_sim.scenario.spec import load_route_set
+
+    route_set = load_route_set(args.routes)
+    out = args.out or str(Path("results") / f"{route_set.name}_{args.policy}_seed{args.seed}")
+    summary = run_routes(route_set, args.policy, out, jobs=args.jobs, seed=args.seed, backend=args.backend,
+                         resume=args.resume, route_ids=args.route_ids, progress=not args.quiet)
+    print(format_summary(summary, out))
+    return 0
+
+
+def format_summary(s: dict, out: str) -> str:
+    fmt = lambda v: "  n/a" if v is None else f"{v:6.2f}"  # noqa: E731
+    rows = [
+        f"\nResults in {out}  ({s['routes_evaluated']}/{s['routes_total']} routes)",
+        f"  Driving Score        {fmt(s['driving_score'])}",
+        f"  Success Rate (%)     {fmt(s['success_rate'])}",
+        f"  Efficiency           {fmt(s['efficiency'])}",
+        f"  Comfortness (B2D)    {fmt(s['comfortness'])}",
+        f"  Comfortness (fixed)  {fmt(s['comfortness_corrected'])}",
+    ]
+    rows += [f"  {k:<20} {fmt(v)}" for k, v in s["abilities"].items()]
+    rows.append("\n  per type                                      routes     DS     SR")
+    for t, v in s["per_type"].items():
+        rows.append(f"  {t:<44} {v['routes']:>4} {fmt(v['driving_score'])} {fmt(v['success_rate'])}")
+    return "\n".join(rows)
+
+
+def cmd_list(args) -> int:
+    if args.what == "routes":
+        from caad_sim.scenario.spec import available_route_sets, load_route_set
+
+        for name in available_route_sets():
+            rs = load_route_set(name)
+            print(f"{name:<12} {len(rs.routes):>4} routes  {rs.description.strip().splitlines()[0] if rs.description else ''}")
+    elif args.what == "scenarios":
+        from caad_sim.metrics.abilities import SCENARIO_TYPES, abilities_of
+        from caad_sim.scenario.spec import available_scenarios, load_scenario
+
+        have = set(available_scenarios())
+        for t in SCENARIO_TYPES:
+            mark = "sumo" if t in have else "-   "
+            summary = load_scenario(t).summary.strip().split(".")[0] if t in have else "(not yet recreated)"
+            print(f"{t:<44} {mark}  {', '.join(abilities_of(t)):<30} {summary}")
+    else:
+        from caad_sim.policies.registry import available_policies
+
+        for name, desc in available_policies().items():
+            print(f"{name:<10} {desc}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="caad-sim",
+        description="Closed-loop Bench2Drive-protocol evaluation of driving planners on SUMO, on a CPU.",
+        epilog="Example: caad-sim run --routes smoke --policy expert --jobs 2",
+    )
+    p.add_argument("--version", action="version", version=f"caad-sim {__version__}")
+    sub = p.add_subparsers(dest="command", required=True)
+    run = sub.add_parser("run", help="evaluate a policy on a route set",
+                         description="Run every route of a set closed-loop and score it with Bench2Drive's metrics. "
+                                     "Writes checkpoint.json (leaderboard format), one metric_info.json per route, "
+                                     "summary.json and summary.md to the results folder.")
+    run.add_argument("--routes", required=True, metavar="NAME|FILE",
+                     help="a shipped route set (see `caad-sim list routes`) or a route-set YAML file")
+    run.add_argument("--policy", default="expert", help="policy name (see `caad-sim list policies`; default: expert)")
+    run.add_argument("--backend", default="sumo", choices=["sumo"], help="traffic engine (default: sumo)")
+    run.add_argument("--jobs", type=int, default=1, help="worker processes, one simulation each (default: 1)")
+    run.add_argument("--out", help="results folder (default: results/<routes>_<policy>_seed<seed>)")
+    run.add_argument("--resume", action="store_true", help="continue a results folder, skipping routes already scored")
+    run.add_argument("--seed", type=int, default=0, help="run seed, combined with each route's own seed (default: 0)")
+    run.add_argument("--route-ids", nargs="+", metavar="ID", help="run only these route ids of the set")
+    run.add_argument("--quiet", action="store_true", help="no progress bar")
+    run.set_defaults(func=cmd_run)
+    ls = sub.add_parser("list", help="list route sets, scenario types or policies")
+    ls.add_argument("what", choices=["routes", "scenarios", "policies"])
+    ls.set_defaults(func=cmd_list)
+    return p
+
+
+def main(argv=None) -> int:
+    from caad_sim.scenario.errors import SpecError
+
+    args = build_parser().parse_args(argv)
+    if getattr(args, "jobs", 1) is not None and getattr(args, "jobs", 1) < 1:
+        return _error("--jobs: expected a positive number of worker processes")
+    try:
+        return args.func(args)
+    except SpecError as e:
+        return _error(str(e))
+    except FileNotFoundError as e:
+        return _error(str(e))
+    except KeyboardInterrupt:
+        print("\ncaad-sim: interrupted; the routes already finished are saved, rerun with --resume to continue",
+              file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,142 @@
+"""Runs a route set: one simulation per worker process, results written as routes finish."""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import asdict
+
+from caad_sim import __version__
+from caad_sim.metrics import events as ev
+from caad_sim.metrics.abilities import abilities_of
+from caad_sim.metrics.record import build_record
+from caad_sim.metrics.summary import summarize
+from caad_sim.policies.registry import make_policy
+from caad_sim.runner.results import ResultsFolder, summary_markdown
+from caad_sim.scenario.errors import SpecError
+from caad_sim.scenario.spec import RouteEntry, RouteSet, load_scenario
+
+_BACKEND = None  # one simulation per worker process, reused across its routes
+
+
+def make_backend(name: str):
+    if name == "sumo":
+        from caad_sim.backends.sumo import SumoBackend
+
+        return SumoBackend()
+    raise SpecError("--backend", "backend", "sumo", name)
+
+
+def run_route(entry: RouteEntry, policy_name: str, backend_name: str, seed: int, options: dict | None = None) -> dict:
+    """Worker entry point: one route, returned as plain data."""
+    global _BACKEND
+    from caad_sim.runner.episode import run_episode
+
+    if _BACKEND is None or _BACKEND.name != backend_name:
+        _BACKEND = make_backend(backend_name)
+    policy = make_policy(policy_name)
+    result = run_episode(entry, policy, _BACKEND, run_seed=seed)
+    out = asdict(result)
+    out["events"] = [e for e in result.events]
+    return out
+
+
+def _crash_payload(entry: RouteEntry, message: str) -> dict:
+    return {"route_completion": 0.0, "events": [], "failure": ev.SIMULATION_CRASHED, "route_length": entry.length_m,
+            "duration_game": 0.0, "duration_system": 0.0, "metric_info": {}, "error": message,
+            "route_info": {"route_id": entry.id, "scenario_type": entry.scenario_type,
+                           "abilities": abilities_of(entry.scenario_type), "route_points": max(int(entry.length_m), 1),
+                           "first_junction_index": None, "events": []}}
+
+
+def save_name(entry: RouteEntry, stamp: str) -> str:
+    return f"RouteScenario_{entry.id}_rep0_{entry.town}_{entry.scenario_name}_{entry.weather_id}_{stamp}"
+
+
+def validate(route_set: RouteSet, policy_name: str) -> None:
+    """Fail before anything runs: every scenario type has a valid spec, the policy exists."""
+    for entry in route_set.routes:
+        load_scenario(entry.scenario_type, entry.source)
+    make_policy(policy_name)
+
+
+def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1, seed: int = 0,
+               backend: str = "sumo", resume: bool = False, route_ids: list[str] | None = None,
+               progress: bool = True, log=print) -> dict:
+    entries = list(route_set.routes)
+    if route_ids:
+        known = {e.id for e in entries}
+        missing = [r for r in route_ids if r not in known]
+        if missing:
+            raise SpecError(route_set.path, "--route-ids", f"ids of routes in this set", ", ".join(missing))
+        entries = [e for e in entries if e.id in set(route_ids)]
+    validate(route_set, policy_name)
+    folder = ResultsFolder(out)
+    run = {"caad_sim": __version__, "route_set": route_set.name, "route_set_file": route_set.path,
+           "route_ids": [e.id for e in entries], "policy": policy_name, "seed": seed, "backend": backend,
+           "started": time.strftime("%m_%d_%H_%M_%S")}
+    run, records = folder.open(run, resume)
+    index_of = {e.id: i for i, e in enumerate(entries)}
+    done = {r["route_id"] for r in records}
+    todo = [e for e in entries if f"RouteScenario_{e.id}_rep0" not in done]
+    total = len(entries)
+    if records:
+        log(f"resuming: {len(records)} of {total} routes already in {out}")
+
+    def finish(entry: RouteEntry, payload: dict):
+        name = save_name(entry, run["started"])
+        rec = build_record(
+            index=index_of[entry.id], route_id=entry.id, scenario_name=entry.scenario_name,
+            weather_id=str(entry.weather_id), save_name=name, town=entry.town,
+            route_completion=payload["route_completion"], events=payload["events"], failure=payload["failure"],
+            route_length=payload["route_length"], duration_game=payload["duration_game"],
+            duration_system=payload["duration_system"],
+        )
+        info = dict(payload["route_info"])
+        if payload.get("error"):
+            info["error"] = payload["error"]
+        folder.write_route(name, payload["metric_info"], info)
+        records.append(rec)
+        folder.write_checkpoint(records, total, finished=len(records) == total)
+        return rec
+
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=total, initial=total - len(todo), unit="route", desc=f"{route_set.name}/{policy_name}",
+                   dynamic_ncols=True)
+    ctx = mp.get_context("spawn")
+    pending = list(todo)
+    try:
+        while pending:
+            with ProcessPoolExecutor(max_workers=max(1, min(jobs, len(pending))), mp_context=ctx) as pool:
+                futures = {pool.submit(run_route, e, policy_name, backend, seed): e for e in pending}
+                broken = False
+                for fut in as_completed(futures):
+                    entry = futures[fut]
+                    try:
+                        payload = fut.result()
+                    except BrokenProcessPool:
+                        broken = True
+                        payload = _crash_payload(entry, "the worker process died")
+                    except Exception as e:  # a bug outside the episode loop must not stop the run
+                        payload = _crash_payload(entry, f"{type(e).__name__}: {e}")
+                    rec = finish(entry, payload)
+                    pending.remove(entry)
+                    if bar:
+                        bar.set_postfix_str(f"{entry.id} {rec['status']} DS {rec['scores']['score_composed']:.1f}")
+                        bar.update(1)
+                    if broken:
+                        break
+    finally:
+        if bar:
+            bar.close()
+    if not records:
+        folder.write_checkpoint(records, total, finished=True)
+    infos, metrics = folder.load_route_files(records)
+    summary = summarize(sorted(records, key=lambda r: r["index"]), infos, metrics, total)
+    folder.write_summary(summary, summary_markdown(summary, run))
+    return summary

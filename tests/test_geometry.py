@@ -1,0 +1,35 @@
+import numpy as np
+import shapely
+
+from caad_sim.geometry import Polyline, box_corners, box_polygons, from_ego_frame, resample_polyline, to_ego_frame
+
+
+def test_box_corners_follow_heading():
+    c = box_corners(10.0, 5.0, np.pi / 2, 4.0, 2.0)
+    # heading north: the front-left corner is north-west of the centre
+    assert np.allclose(c[0], [9.0, 7.0])
+    assert np.allclose(c[2], [11.0, 3.0])
+
+
+def test_boxes_touching_and_apart():
+    a = box_polygons(0.0, 0.0, 0.0, 4.0, 2.0)
+    assert shapely.intersects(a, box_polygons(3.9, 0.0, 0.0, 4.0, 2.0))
+    assert not shapely.intersects(a, box_polygons(4.05, 0.0, 0.0, 4.0, 2.0))
+    # rotated by 45 degrees, its corner reaches 2.12 m back towards the first box
+    assert shapely.intersects(a, box_polygons(4.05, 0.0, np.pi / 4, 4.0, 2.0))
+
+
+def test_polyline_projection_is_signed():
+    p = Polyline(np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0]]))
+    s, lat = p.project(np.array([[5.0, 1.0], [11.0, 5.0]]))
+    assert np.allclose(s, [5.0, 15.0])
+    assert np.allclose(lat, [1.0, -1.0])  # left of the first leg, right of the second
+
+
+def test_resample_and_frames_round_trip():
+    pts = resample_polyline(np.array([[0.0, 0.0], [10.5, 0.0]]), 1.0)
+    assert len(pts) == 12 and np.isclose(pts[-1, 0], 10.5)
+    xy = np.array([[3.0, 4.0], [-1.0, 2.0]])
+    back = from_ego_frame(to_ego_frame(xy, 1.0, 2.0, 0.7), 1.0, 2.0, 0.7)
+    assert np.allclose(back, xy)
+    assert np.allclose(to_ego_frame([[1.0, 3.0]], 1.0, 2.0, np.pi / 2), [[1.0, 0.0]])

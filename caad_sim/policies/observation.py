@@ -114,14 +114,16 @@ class ObservationBuilder:
             kinds[j] = AGENT_KINDS.index(now.kind[i])
         offset = HISTORY_STEPS - len(self.history)
         for t, past in enumerate(self.history):
-            for i, aid in enumerate(past.ids):
-                j = slot.get(aid)
-                if j is None:
-                    continue
-                xy = to_ego_frame([past.x[i], past.y[i]], ego.x, ego.y, ego.yaw)
-                yaw = wrap_angle(past.yaw[i] - ego.yaw)
-                out[j, offset + t] = (xy[0], xy[1], np.cos(yaw), np.sin(yaw), past.speed[i], past.length[i], past.width[i])
-                mask[j, offset + t] = True
+            slots = np.array([slot.get(aid, -1) for aid in past.ids], dtype=int)
+            ok = slots >= 0
+            if not np.any(ok):
+                continue
+            j = slots[ok]
+            xy = to_ego_frame(np.stack([past.x[ok], past.y[ok]], -1), ego.x, ego.y, ego.yaw)
+            yaw = wrap_angle(past.yaw[ok] - ego.yaw)
+            out[j, offset + t] = np.stack([xy[:, 0], xy[:, 1], np.cos(yaw), np.sin(yaw), past.speed[ok],
+                                           past.length[ok], past.width[ok]], -1)
+            mask[j, offset + t] = True
         return out, mask, kinds
 
     def _map(self, ego):

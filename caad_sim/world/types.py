@@ -6,6 +6,7 @@ All arrays are numpy, SI units, world frame x east / y north / yaw counter-clock
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from types import MappingProxyType
 from typing import Mapping
 
@@ -37,7 +38,7 @@ class Lane:
     left_neighbour: str | None = None  # same-direction lane to the left, if any
     right_neighbour: str | None = None
 
-    @property
+    @cached_property
     def polyline(self) -> Polyline:
         return Polyline(self.centreline)
 
@@ -165,7 +166,7 @@ class Route:
     def length(self) -> float:
         return float(self.s[-1])
 
-    @property
+    @cached_property
     def polyline(self) -> Polyline:
         return Polyline(self.points)
 

@@ -194,7 +194,7 @@ class SumoBackend:
             vclass = ls.vehicle.getVehicleClass(vid)
             role = "background" if vid.startswith("bg.") else "parked" if vid.startswith("pk.") else "scenario"
             rows.append({
-                "id": vid, "kind": KIND_OF_CLASS.get(vclass, "car"), "type_id": f"vehicle.{ls.vehicle.getTypeID(vid)}",
+                "id": vid, "kind": KIND_OF_CLASS.get(vclass, "car"), "type_id": "vehicle." + ls.vehicle.getTypeID(vid).split("@")[0],
                 "role": role, "x": fx - 0.5 * length * math.sin(angle), "y": fy - 0.5 * length * math.cos(angle),
                 "yaw": math.radians(90.0) - angle, "speed": ls.vehicle.getSpeed(vid), "length": length, "width": width,
                 "emergency_lights": bool(ls.vehicle.getSignals(vid) & BLUE_LIGHT_BIT), "door_open": False,

@@ -29,6 +29,8 @@ AGENT_RANGE = 70.0
 YIELD_HORIZON = 7.0  # s of constant-velocity prediction for right-of-way checks
 YIELD_MARGIN = 1.5  # s
 YIELDING_LINKS = ("minor", "stop", "allway_stop", "right_before_left")
+FOE_COMFORT_DECEL = 3.0  # m/s^2 a foe may be asked to brake at, to give way to us on the junction
+FOE_STOP_BUFFER = 5.0  # m it keeps from our path when it does
 
 
 class ExpertPolicy:
@@ -44,6 +46,7 @@ class ExpertPolicy:
         self.preferred = 0.0
         self.stopped_signs: set[str] = set()
         self.committed: set[int] = set()
+        self.hold: dict = {}
 
     # -- static route analysis (once per episode) ------------------------------------------------
     def _prepare(self, world: WorldView):
@@ -139,60 +142,93 @@ class ExpertPolicy:
         return out
 
     def _must_yield(self, scene, s_ego, v, ego) -> list[float]:
-        """A stop point at the entry of the next junction when a foe would reach our path through it
-        before we have cleared it."""
+        """A stop point at the entry of the next junction where we lack the right of way, while a
+        foe that could not stop comfortably would reach our path before we have cleared it. Foes
+        that can still stop are expected to give way once we are in the junction (SUMO's drivers,
+        like Bench2Drive's flow actors, brake for a car already on the junction)."""
         r = self.route
         out = []
         front = s_ego + 0.5 * ego.length
+        self.hold = {}
         for n, (i0, i1, link) in enumerate(self.junctions):
             s_in, s_out = float(r.s[i0]), float(r.s[i1])
             if s_out < s_ego or s_in > s_ego + 60.0:
                 continue
-            if n in self.committed or front > s_in + 1.0:
-                self.committed.add(n)
-                continue
             prio = link.priority if link is not None else "major"
             if prio == "signal":
-                via = link.via[0] if link.via else ""
-                state = scene.blackboard.get("link_states", {}).get(via, "G")
+                state = scene.blackboard.get("link_states", {}).get(link.via[0] if link.via else "", "G")
                 if state != "g":
                     continue
             elif prio not in YIELDING_LINKS:
                 continue
-            if self._conflict(scene, i0, i1, s_in, s_out, s_ego, v, ego):
+            blocking, yielding = self._foes(scene, i0, i1, s_in, s_out, s_ego, v, ego)
+            if n in self.committed or front > s_in + 1.0:
+                # On the junction: every foe that can still stop is expected to let us clear it.
+                self.committed.add(n)
+                self.hold.update(yielding)
+            elif blocking:
                 out.append(s_in - 0.5)
-            elif v < 0.5 and front > s_in - 3.0:
-                self.committed.add(n)  # standing at the line with a clear gap: go, and do not hesitate
+            else:
+                self.hold.update(yielding)
         return out
 
-    def _conflict(self, scene, i0, i1, s_in, s_out, s_ego, v, ego) -> bool:
+    def _foes(self, scene, i0, i1, s_in, s_out, s_ego, v, ego):
+        """(a foe we must wait for?, {id: distance it can still drive} for the foes that can stop)."""
         r = self.route
         j1 = min(i1 + 6, len(r.points) - 1)
-        corridor = LineString(r.points[i0:j1 + 1]).buffer(2.2)
+        corridor = LineString(r.points[max(i0 - 2, 0):j1 + 1]).buffer(2.4)
         shapely.prepare(corridor)
         a = scene.agents
+        yielding = {}
         if len(a) == 0:
-            return False
-        dist = s_out + 6.0 - s_ego
-        # time for the ego to clear, accelerating at 2 m/s^2 towards 8 m/s
-        v_c = max(v, 0.0)
-        t_acc = max((8.0 - v_c) / 2.0, 0.0)
-        d_acc = v_c * t_acc + t_acc**2
-        t_clear = (np.roots([1.0, v_c, -dist]).max() if dist <= d_acc else t_acc + (dist - d_acc) / 8.0)
-        ts = np.arange(0.0, YIELD_HORIZON + 1e-9, 0.25)
+            return False, yielding
+        t_clear = self._time_to_cover(s_out + 6.0 - s_ego, v)
+        ts = np.arange(0.0, YIELD_HORIZON + 1e-9, 0.1)
         moving = (a.speed > 0.3) & (a.kind != "pedestrian") & (a.role != "parked")
-        for k in np.flatnonzero(moving):
+        near = np.hypot(a.x - ego.x, a.y - ego.y) < 90.0
+        idx = np.flatnonzero(moving & near)
+        if not len(idx):
+            return False, yielding
+        sub = a.select(idx)
+        px, py, _ = self.predictor.predict(sub, ts)
+        blocking = False
+        for k in range(len(sub)):
             # traffic going our way on our path is a leader or a follower, not a foe
-            _, lat = r.polyline.project(np.array([a.x[k], a.y[k]]))
-            idx = int(np.argmin(np.hypot(r.points[:, 0] - a.x[k], r.points[:, 1] - a.y[k])))
-            if abs(lat) < 2.0 and abs(float(wrap_angle(a.yaw[k] - r.heading[idx]))) < 0.5:
+            j = int(np.argmin(np.hypot(r.points[:, 0] - sub.x[k], r.points[:, 1] - sub.y[k])))
+            if np.hypot(*(r.points[j] - (sub.x[k], sub.y[k]))) < 2.0 and abs(float(wrap_angle(sub.yaw[k] - r.heading[j]))) < 0.5:
                 continue
-            px = a.x[k] + a.speed[k] * ts * np.cos(a.yaw[k])
-            py = a.y[k] + a.speed[k] * ts * np.sin(a.yaw[k])
-            inside = shapely.contains_xy(corridor, px, py)
-            if np.any(inside) and ts[np.argmax(inside)] < t_clear + YIELD_MARGIN:
-                return True
-        return False
+            inside = shapely.contains_xy(corridor, px[k], py[k])
+            if not np.any(inside):
+                continue
+            k_in = int(np.argmax(inside))
+            t_in = float(ts[k_in])
+            if t_in > t_clear + YIELD_MARGIN:
+                continue
+            after = np.flatnonzero(~inside[k_in:])
+            t_out = float(ts[k_in + after[0]]) if len(after) else np.inf
+            # when would our front reach the place where this foe crosses our path?
+            s_cross, _ = r.polyline.project(np.array([px[k, k_in], py[k, k_in]]))
+            t_arrive = self._time_to_cover(float(s_cross) - 2.0 - (s_ego + 0.5 * ego.length), v)
+            if t_out + 0.5 < t_arrive:
+                continue  # it will have crossed before we get there
+            d_in = float(sub.speed[k]) * t_in
+            if inside[0] or d_in < sub.speed[k] ** 2 / (2.0 * FOE_COMFORT_DECEL) + FOE_STOP_BUFFER:
+                blocking = True
+            else:
+                yielding[str(sub.ids[k])] = d_in - FOE_STOP_BUFFER
+        return blocking, yielding
+
+    @staticmethod
+    def _time_to_cover(d: float, v: float, accel: float = 2.0, v_max: float = 8.0) -> float:
+        """Seconds to drive d metres from speed v, accelerating at `accel` up to v_max."""
+        if d <= 0:
+            return 0.0
+        v = max(v, 0.0)
+        t_acc = max((v_max - v) / accel, 0.0)
+        d_acc = v * t_acc + 0.5 * accel * t_acc**2
+        if d <= d_acc:
+            return float((-v + np.sqrt(v * v + 2 * accel * d)) / accel)
+        return t_acc + (d - d_acc) / max(v_max, v, 0.1)
 
     # -- act ------------------------------------------------------------------------------------
     def act(self, obs, world: WorldView):
@@ -217,7 +253,8 @@ class ExpertPolicy:
         near = np.hypot(a.x - ego.x, a.y - ego.y) < AGENT_RANGE + 4.0 * v
         a = a.select(near)
         t = np.arange(pr.HORIZON_STEPS + 1) * pr.DT
-        ax, ay, ayaw = self.predictor.predict(a, t)
+        stops = self._stops(scene, s_ego, v, ego) + self._must_yield(scene, s_ego, v, ego)
+        ax, ay, ayaw = self.predictor.predict(a, t, self.hold)
         if len(a):
             au, alat = pr.project_on_grid(ref_xy, s_grid, np.stack([ax.ravel(), ay.ravel()], -1))
             au, alat = au.reshape(ax.shape), alat.reshape(ax.shape)
@@ -228,7 +265,6 @@ class ExpertPolicy:
             alat = np.where(far, 99.0, alat)
         else:
             au = alat = av = np.zeros((0, len(t)))
-        stops = self._stops(scene, s_ego, v, ego) + self._must_yield(scene, s_ego, v, ego)
         stops_u = np.array([[s - s_ego + u0 for s in stops]] * len(path_of)).reshape(len(path_of), len(stops))
         state = BicycleState(ego.x, ego.y, ego.yaw, v, ego.steer, ego.acc_lon)
         roll = pr.rollout(self.model, state, paths, path_of, v0, ref_xy, au, alat, av, a.length, a.width,
@@ -238,8 +274,16 @@ class ExpertPolicy:
         if len(a):
             ego_box = box_polygons(ego.x, ego.y, ego.yaw, ego.length, ego.width)
             ignore = shapely.intersects(ego_box, box_polygons(a.x, a.y, a.yaw, a.length, a.width))
-        scores, valid, coll = score(roll, (ax, ay, ayaw, a.length, a.width), ego.length, ego.width,
-                                    self.map.drivable_area, paths.targets[path_of], self.preferred, ignore)
+        # Only agents that come near some rollout can collide with it.
+        if len(a):
+            lo = np.array([roll.x.min(), roll.y.min()]) - 8.0
+            hi = np.array([roll.x.max(), roll.y.max()]) + 8.0
+            reach = ((ax >= lo[0]) & (ax <= hi[0]) & (ay >= lo[1]) & (ay <= hi[1])).any(axis=1)
+        else:
+            reach = np.zeros(0, dtype=bool)
+        scores, valid, coll = score(roll, (ax[reach], ay[reach], ayaw[reach], a.length[reach], a.width[reach]),
+                                    ego.length, ego.width, self.map.drivable_area, paths.targets[path_of],
+                                    self.preferred, ignore[reach])
         if np.any(valid):
             best = int(np.argmax(scores))
             accel, steer = float(roll.first_accel_cmd[best]), float(roll.first_steer_cmd[best])

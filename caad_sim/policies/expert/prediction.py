@@ -49,8 +49,10 @@ class LanePredictor:
         self._chains[lane_id] = poly
         return poly
 
-    def predict(self, agents, times: np.ndarray):
-        """(x, y, yaw), each (A, T)."""
+    def predict(self, agents, times: np.ndarray, hold: dict | None = None):
+        """(x, y, yaw), each (A, T). `hold` maps agent ids to the distance (m) after which they are
+        expected to stand: foes we expect to give way to us at a junction."""
+        hold = hold or {}
         A, T = len(agents), len(times)
         x = agents.x[:, None] + agents.speed[:, None] * times[None] * np.cos(agents.yaw)[:, None]
         y = agents.y[:, None] + agents.speed[:, None] * times[None] * np.sin(agents.yaw)[:, None]
@@ -65,7 +67,10 @@ class LanePredictor:
             k = int(np.argmin(np.where(ok, dist, np.inf)))
             chain = self._chain(ids[k])
             s0, lat = chain.project(np.array([agents.x[i], agents.y[i]]))
-            s = float(s0) + agents.speed[i] * times
+            travel = agents.speed[i] * times
+            if agents.ids[i] in hold:
+                travel = np.minimum(travel, max(hold[agents.ids[i]], 0.0))
+            s = float(s0) + travel
             pts, hd = chain.interpolate(s)
             normal = np.stack([-np.sin(hd), np.cos(hd)], -1)
             pts = pts + float(lat) * normal

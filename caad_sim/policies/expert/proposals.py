@@ -88,25 +88,30 @@ def rollout(model: BicycleModel, state0: BicycleState, paths: PathSet, path_of: 
     T = HORIZON_STEPS
     out = {k: np.zeros((P, T + 1)) for k in ("x", "y", "yaw", "v", "accel", "u")}
     u, _ = project_on_grid(ref_xy, paths.s, np.stack([st.x, st.y], -1))
+    ref_heading = np.unwrap(np.arctan2(np.gradient(ref_xy[:, 1]), np.gradient(ref_xy[:, 0])))
     first_a = first_s = None
     L = model.params.wheelbase
+    A = agents_u.shape[0]
+    if A:
+        # each path's lateral offset where each agent is predicted, for all times at once: (P, A, T+1)
+        off = np.stack([np.interp(agents_u.ravel(), paths.s, paths.offsets[k]).reshape(agents_u.shape)
+                        for k in range(paths.offsets.shape[0])])[path_of]
+        in_corr = np.abs(agents_lat[None] - off) < 0.5 * (ego_wid + agents_wid[None, :, None]) + 0.3
+        half_len = 0.5 * (agents_len[None, :] + ego_len)
+    rows = np.arange(P)
     for t in range(T + 1):
         out["x"][:, t], out["y"][:, t], out["yaw"][:, t] = st.x, st.y, st.yaw
         out["v"][:, t], out["accel"][:, t], out["u"][:, t] = st.speed, st.accel, u
         if t == T:
             break
-        # leader along each proposal's corridor at this time
         gap = np.full(P, np.inf)
         lead_v = np.zeros(P)
-        if agents_u.shape[0]:
-            au, alat = agents_u[:, t], agents_lat[:, t]  # (A,)
-            off = np.stack([np.interp(au, paths.s, paths.offsets[k]) for k in range(paths.offsets.shape[0])])  # (K, A)
-            off = off[path_of]  # (P, A)
-            in_corr = np.abs(alat[None] - off) < 0.5 * (ego_wid + agents_wid[None]) + 0.3
-            g = au[None] - u[:, None] - 0.5 * (agents_len[None] + ego_len)
-            g = np.where(in_corr & (au[None] > u[:, None]), g, np.inf)
+        if A:
+            au = agents_u[:, t]
+            g = au[None] - u[:, None] - half_len
+            g = np.where(in_corr[:, :, t] & (au[None] > u[:, None]), g, np.inf)
             j = np.argmin(g, axis=1)
-            gap = g[np.arange(P), j]
+            gap = g[rows, j]
             lead_v = np.where(np.isfinite(gap), agents_v[j, t], 0.0)
         if obstacles_u.shape[1]:
             og = obstacles_u - (u[:, None] + 0.5 * ego_len)
@@ -126,5 +131,6 @@ def rollout(model: BicycleModel, state0: BicycleState, paths: PathSet, path_of: 
         if t == 0:
             first_a, first_s = a_cmd.copy(), steer.copy()
         st = model.step(st, a_cmd, steer, DT)
-        u = np.maximum(u, project_on_grid(ref_xy, paths.s, np.stack([st.x, st.y], -1))[0])
+        # progress along the reference: the travelled distance projected on its direction there
+        u = u + st.speed * DT * np.cos(st.yaw - np.interp(u, paths.s, ref_heading))
     return Rollout(out["x"], out["y"], out["yaw"], out["v"], out["accel"], out["u"], first_a, first_s)

@@ -26,7 +26,7 @@ def first_collision(ex, ey, eyaw, ev, ego_len, ego_wid, ax, ay, ayaw, alen, awid
     """Step index of the first at-fault overlap per proposal (T+1 = none).
 
     e*: (P, T+1); a*: (A, T+1); ignore: (A,) agents already overlapping at t = 0.
-    An overlap does not count while the ego stands still, nor with an agent behind the ego."""
+    An overlap does not count while the ego stands still."""
     P, T1 = ex.shape
     if ax.shape[0] == 0:
         return np.full(P, T1)
@@ -34,10 +34,13 @@ def first_collision(ex, ey, eyaw, ev, ego_len, ego_wid, ax, ay, ayaw, alen, awid
     ac, ar = _circles(ax, ay, ayaw, np.broadcast_to(alen[:, None], ax.shape), np.broadcast_to(awid[:, None], ax.shape))
     d = np.linalg.norm(ec[:, None, :, :, None, :] - ac[None, :, :, None, :, :], axis=-1)  # (P,A,T,C,C)
     hit = (d < (er[:, None, :, None, None] + ar[None, :, :, None, None])).any(axis=(-1, -2))  # (P,A,T)
-    # agent behind the ego: relative position in the ego frame
-    rx = (ax[None] - ex[:, None]) * np.cos(eyaw)[:, None] + (ay[None] - ey[:, None]) * np.sin(eyaw)[:, None]
-    behind = rx < -0.25 * ego_len
-    hit &= ~behind & (ev[:, None] > 0.05) & ~ignore[None, :, None]
+    # An agent straight behind us (same lane) that runs into us is its fault; one beside or behind
+    # in the lane we move into is ours (we cut in).
+    c, s = np.cos(eyaw)[:, None], np.sin(eyaw)[:, None]
+    dx, dy = ax[None] - ex[:, None], ay[None] - ey[:, None]
+    rx, ry = dx * c + dy * s, -dx * s + dy * c
+    rear_end = (rx < -0.25 * ego_len) & (np.abs(ry) < 0.5 * ego_wid)
+    hit &= ~rear_end & (ev[:, None] > 0.05) & ~ignore[None, :, None]
     any_t = hit.any(axis=1)  # (P, T)
     return np.where(any_t.any(axis=1), np.argmax(any_t, axis=1), T1)
 

@@ -1,0 +1,116 @@
+"""Cost of one harness step against one raw libsumo step of the same scene, measured in one run.
+
+Pass 1 runs the route closed-loop and times each stage of every step (observation, policy,
+controller + bicycle, criteria, backend step). Pass 2 resets the same route and seed and replays the
+recorded ego poses, timing only libsumo.simulationStep(). The ratio is per-step harness time over
+per-step raw SUMO time; medians over the steps, so a noisy neighbour moves both passes alike.
+
+    python benchmarks/step_cost.py --route 2084 --policies cruise idm expert
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+import numpy as np
+
+from caad_sim.backends.sumo import SumoBackend
+from caad_sim.metrics.criteria import CriteriaSet
+from caad_sim.policies.base import Control, EpisodeInfo, Plan, WorldView
+from caad_sim.policies.observation import ObservationBuilder
+from caad_sim.policies.registry import make_policy
+from caad_sim.runner.episode import episode_seed
+from caad_sim.scenario.spec import load_route_set
+from caad_sim.vehicle import BicycleModel, BicycleParams, BicycleState, PlanController
+from caad_sim.world.types import EgoState
+
+STAGES = ("observation", "policy", "controller", "criteria", "backend")
+
+
+def harness_pass(entry, policy_name, steps, seed):
+    backend = SumoBackend()
+    p = BicycleParams()
+    map_data, route, scene = backend.reset(entry, seed)
+    crit, obs_b = CriteriaSet(map_data, route), ObservationBuilder(map_data, route)
+    model, ctrl, policy = BicycleModel(p), PlanController(), make_policy(policy_name)
+    policy.reset(EpisodeInfo(entry.id, entry.scenario_type, seed))
+    st = BicycleState(scene.ego.x, scene.ego.y, scene.ego.yaw, 0.0, 0.0, 0.0)
+    times = {k: [] for k in STAGES}
+    poses = []
+    for _ in range(steps):
+        t0 = time.perf_counter()
+        obs = obs_b.build(scene)
+        t1 = time.perf_counter()
+        out = policy.act(obs, WorldView(scene, map_data, route) if policy.privileged else None)
+        t2 = time.perf_counter()
+        if isinstance(out, Plan):
+            a, d = ctrl.control(out.temporal, out.spatial, float(st.speed))
+        else:
+            a, d = out.accel, out.steer
+        st = model.step(st, a, d, 0.1)
+        ego = EgoState(float(st.x), float(st.y), float(st.yaw), float(st.speed), float(st.accel), float(st.lat_accel),
+                       float(st.yaw_rate), float(st.steer), p.length, p.width)
+        t3 = time.perf_counter()
+        scene = backend.step(ego)
+        t4 = time.perf_counter()
+        crit.update(scene)
+        t5 = time.perf_counter()
+        for k, dt in zip(STAGES, (t1 - t0, t2 - t1, t3 - t2, t5 - t4, t4 - t3)):
+            times[k].append(dt)
+        poses.append(ego)
+    backend.close()
+    return times, poses
+
+
+def raw_pass(entry, poses, seed):
+    """The same scene with the same ego motion; only simulationStep() is timed."""
+    backend = SumoBackend()
+    backend.reset(entry, seed)
+    ls = backend.ls
+    raw = []
+    for ego in poses:
+        backend._place_ego(ego)
+        t0 = time.perf_counter()
+        ls.simulationStep()
+        raw.append(time.perf_counter() - t0)
+    n_vehicles = len(ls.vehicle.getIDList())
+    backend.close()
+    return raw, n_vehicles
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--routes", default="smoke")
+    ap.add_argument("--route", default="2084", help="route id (default: 2084, a junction with an actor flow)")
+    ap.add_argument("--policies", nargs="+", default=["cruise", "idm", "expert"])
+    ap.add_argument("--steps", type=int, default=200)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--json", help="also write the numbers to this file")
+    args = ap.parse_args()
+    entry = next(e for e in load_route_set(args.routes).routes if e.id == args.route)
+    seed = episode_seed(entry.seed, args.seed)
+    rows = []
+    for name in args.policies:
+        times, poses = harness_pass(entry, name, args.steps, seed)
+        raw, n_veh = raw_pass(entry, poses, seed)
+        med = {k: float(np.median(v)) * 1e3 for k, v in times.items()}
+        harness = float(np.median(np.sum([times[k] for k in STAGES], axis=0))) * 1e3
+        raw_ms = float(np.median(raw)) * 1e3
+        rows.append({"policy": name, "route": entry.id, "steps": args.steps, "vehicles_at_end": n_veh,
+                     "harness_step_ms": round(harness, 4), "raw_sumo_step_ms": round(raw_ms, 4),
+                     "ratio": round(harness / raw_ms, 2), **{f"{k}_ms": round(v, 4) for k, v in med.items()}})
+    hdr = f"{'policy':<8} {'harness ms':>10} {'raw SUMO ms':>11} {'ratio':>7}  " + "  ".join(f"{k:>11}" for k in STAGES)
+    print(f"route {entry.id} ({entry.scenario_type}), {args.steps} steps, medians per step")
+    print(hdr)
+    for r in rows:
+        print(f"{r['policy']:<8} {r['harness_step_ms']:>10.3f} {r['raw_sumo_step_ms']:>11.3f} {r['ratio']:>7.1f}  "
+              + "  ".join(f"{r[k + '_ms']:>11.3f}" for k in STAGES))
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(rows, f, indent=2)
+
+
+if __name__ == "__main__":
+    main()

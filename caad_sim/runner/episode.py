@@ -143,6 +143,9 @@ def run_episode(entry: RouteEntry, policy, backend, run_seed: int = 0, observer:
         except Exception:
             failure, error = ev.AGENT_CRASHED, traceback.format_exc(limit=4)
             break
+        noise = scene.blackboard.get("control_noise")  # ControlLoss: the scenario shakes the ego's controls
+        if noise:
+            accel, steer = accel + noise[0], steer + noise[1]
         state = model.step(state, accel, steer, STEP_S)
         try:
             scene = backend.step(_ego_from_state(state, params))

@@ -60,6 +60,7 @@ class Leg:
     edge: str
     lane: int  # SUMO lane index
     until: float | None = None
+    change_length: float = 30.0  # m over which the change to the next leg's lane is blended
 
 
 @dataclass
@@ -129,9 +130,21 @@ def road_template(block: dict, entry) -> RoadLayout:
         edges["road_back"] = EdgeSpec("road_back", "B", "A", shape[::-1].copy(), _lanes(back_block, n_back, width, True), speed, 2)
     nodes = [{"id": "A", "x": shape[0, 0], "y": shape[0, 1], "type": "dead_end"},
              {"id": "B", "x": shape[-1, 0], "y": shape[-1, 1], "type": "dead_end"}]
-    ego_lane = fwd.driving_index(int(block.get("ego_lane", 0)))
+    lane_sel = block.get("ego_lane", 0)
+    if isinstance(lane_sel, dict):  # chosen by a route parameter, e.g. {param: direction, right: 1, left: 0}
+        lane_sel = lane_sel.get(str(entry.params.get(lane_sel["param"], "")), lane_sel.get("default", 0))
+    if lane_sel == "parking":
+        ego_lane = next(i for i, lane in enumerate(fwd.lanes) if lane.kind == "parking")
+    else:
+        ego_lane = fwd.driving_index(int(lane_sel))
+    legs, lane = [], ego_lane
+    for change in block.get("lane_changes", []) or []:  # [{after_m: 40, to: 1, length: 30}, ...] along the route
+        legs.append(Leg("road_fwd", lane, until=BACK_MARGIN + float(change["after_m"]),
+                        change_length=float(change.get("length", 30.0))))
+        lane = fwd.driving_index(int(change["to"]))
+    legs.append(Leg("road_fwd", lane))
     traffic = [["road_fwd"]] + ([["road_back"]] if n_back > 0 else [])
-    return RoadLayout("road", nodes, edges, [], [Leg("road_fwd", ego_lane)], BACK_MARGIN, length,
+    return RoadLayout("road", nodes, edges, [], legs, BACK_MARGIN, length,
                       traffic_edges=traffic, meta={"turn_deg": turn})
 
 
@@ -165,9 +178,14 @@ def junction_template(block: dict, entry) -> RoadLayout:
     ego_from = block.get("ego_approach", "W" if block.get("ego_major", False) else "S")
     turn = turn_of(block, entry)
     ego_to = {"left": LEFT_OF[ego_from], "right": RIGHT_OF[ego_from], "straight": OPPOSITE[ego_from]}[turn]
+    arms = [a for a in ARMS if a in block.get("arms", list(ARMS))]
+    for needed in (ego_from, ego_to):
+        if needed not in arms:
+            raise SpecError(block.get("_file", "?"), "road.arms", f"arms that include the ego's approach and exit ({ego_from}, {ego_to})", arms)
     nodes = [{"id": "C", "x": 0.0, "y": 0.0, "type": CONTROLS[control]}]
     edges = {}
-    for a, (dx, dy) in ARMS.items():
+    for a in arms:
+        dx, dy = ARMS[a]
         far = np.array([dx, dy]) * arm
         nodes.append({"id": a, "x": far[0], "y": far[1], "type": "dead_end"})
         prio = 2 if a in ("W", "E") else 1
@@ -180,7 +198,7 @@ def junction_template(block: dict, entry) -> RoadLayout:
     legs = [Leg(f"{ego_from}_in", ego_lane), Leg(f"{ego_to}_out", exit_lane)]
     # route starts `approach` m before the junction; the in-edge's lane is shortened by netconvert, so
     # the builder places the start relative to the lane end (negative = from the end)
-    traffic = [[f"{a}_in", f"{b}_out"] for a in ARMS for b in ARMS if a != b]
+    traffic = [[f"{a}_in", f"{b}_out"] for a in arms for b in arms if a != b]
     return RoadLayout("junction", nodes, edges, [], legs, -approach, length, junction="C", traffic_edges=traffic,
                       meta={"turn": turn, "ego_from": ego_from, "ego_to": ego_to, "control": control})
 
@@ -234,4 +252,45 @@ def highway_template(block: dict, entry) -> RoadLayout:
                       meta={"weave_length": weave, "lanes": n})
 
 
-TEMPLATES = {"road": road_template, "junction": junction_template, "highway": highway_template}
+def highway_exit_template(block: dict, entry) -> RoadLayout:
+    """A motorway with an off-ramp: main_in (N lanes) -> X, where lane 0 may leave onto `exit` and
+    main_out continues with N lanes. The ego starts on lane `ego_lane` and must reach lane 0 before
+    the exit (lane changes at `lane_changes`)."""
+    width = float(block.get("lane_width", 3.5))
+    n = int(block.get("lanes", 3))
+    speed = float(block.get("speed_limit", 25.0))
+    length = float(entry.length_m)
+    approach = float(block.get("approach", max(0.6 * length, 50.0)))
+    main_len = approach + BACK_MARGIN
+    angle = np.deg2rad(float(block.get("exit_angle_deg", 10.0)))
+    exit_len = max(length - approach, 20.0) + FRONT_MARGIN
+    lateral = n * width  # the exit's shape starts at the right edge of the motorway
+    exit_shape = np.array([[0.0, -lateral], [15.0, -lateral], [15.0 + exit_len * np.cos(angle), -lateral - exit_len * np.sin(angle)]])
+    out_len = exit_len + 40.0
+    nodes = [
+        {"id": "H0", "x": -main_len, "y": 0.0, "type": "dead_end"},
+        {"id": "X", "x": 0.0, "y": 0.0, "type": "priority"},
+        {"id": "H1", "x": out_len, "y": 0.0, "type": "dead_end"},
+        {"id": "E1", "x": exit_shape[-1, 0], "y": exit_shape[-1, 1], "type": "dead_end"},
+    ]
+    main = lambda k: [LaneSpec("driving", width) for _ in range(k)]  # noqa: E731
+    edges = {
+        "main_in": EdgeSpec("main_in", "H0", "X", np.array([[-main_len, 0.0], [0.0, 0.0]]), main(n), speed, 3),
+        "main_out": EdgeSpec("main_out", "X", "H1", np.array([[0.0, 0.0], [out_len, 0.0]]), main(n), speed, 3),
+        "exit": EdgeSpec("exit", "X", "E1", exit_shape, main(1), float(block.get("exit_speed_limit", 16.7)), 1),
+    }
+    conns = [{"from": "main_in", "to": "main_out", "fromLane": i, "toLane": i} for i in range(n)]
+    conns += [{"from": "main_in", "to": "exit", "fromLane": 0, "toLane": 0}]
+    lane = int(block.get("ego_lane", 1))
+    legs = []
+    for change in block.get("lane_changes", []) or []:
+        legs.append(Leg("main_in", lane, until=main_len - approach + float(change["after_m"])))
+        lane = int(change["to"])
+    legs += [Leg("main_in", lane), Leg("exit", 0)]
+    traffic = [["main_in", "main_out"], ["main_in", "exit"]]
+    return RoadLayout("highway_exit", nodes, edges, conns, legs, -approach, length, traffic_edges=traffic,
+                      meta={"lanes": n})
+
+
+TEMPLATES = {"road": road_template, "junction": junction_template, "highway": highway_template,
+             "highway_exit": highway_exit_template}

@@ -12,7 +12,7 @@ from caad_sim.metrics.abilities import SCENARIO_TYPES
 from caad_sim.paths import data_dir
 from caad_sim.scenario.errors import SpecError
 
-TEMPLATES = ("road", "junction", "highway")
+TEMPLATES = ("road", "junction", "highway", "highway_exit")
 
 
 @dataclass(frozen=True)

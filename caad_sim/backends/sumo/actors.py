@@ -70,6 +70,14 @@ class Actor:
         """Places where background vehicles must not stand when the episode starts."""
         return []
 
+    def agent_rows(self) -> list[dict]:
+        """Agents this actor plays outside SUMO (pedestrians, an open door), for the Scene."""
+        return []
+
+    def blackboard(self) -> dict:
+        """Scenario state for the criteria (emergency vehicle id, control noise, ...)."""
+        return {}
+
 
 class ParkedVehicle(Actor):
     """A vehicle standing in (or leaning into) the ego's lane at `distance` m past the trigger."""
@@ -213,10 +221,12 @@ class ActorFlow(Actor):
         ls = self.ctx.ls
         vid = f"sc.flow{self.index}.{self.count}"
         self.count += 1
-        ls.vehicle.add(vid, self.route_ids[k], typeID="sc_car", departLane=str(self._lane_on(k)),
+        ls.vehicle.add(vid, self.route_ids[k], typeID=self.spec.get("vtype", "sc_car"), departLane=str(self._lane_on(k)),
                        departPos=f"{max(pos, 0.0):.2f}", departSpeed=f"{speed:.2f}")
         ls.vehicle.setMaxSpeed(vid, speed)
         ls.vehicle.setLaneChangeMode(vid, 0)
+        if self.spec.get("ignore_lights"):
+            ls.vehicle.setSpeedMode(vid, 7)  # keeps safe speeds, disregards lights and right of way
         if k == 0:
             self.last = vid
 
@@ -321,7 +331,435 @@ class InvadingFlow(Actor):
         return []
 
 
+def _route_pose(ctx: SumoContext, s: float, lateral: float):
+    """Point and heading on the route at arc length s, shifted `lateral` m to its left."""
+    r = ctx.route
+    if s < 0.0:  # behind the route's start: straight back along its first heading
+        heading = float(r.heading[0])
+        xy = r.points[0] + s * np.array([np.cos(heading), np.sin(heading)])
+    else:
+        xy, heading = r.polyline.interpolate(min(s, r.s[-1]))
+        heading = float(heading)
+    return xy + lateral * np.array([-np.sin(heading), np.cos(heading)]), heading
+
+
+def _ego_state(ls):
+    if "ego" not in ls.vehicle.getIDList():
+        return None
+    return ls.vehicle.getSpeed("ego")
+
+
+VTYPE_OF = {"car": "parked_car", "police": "police", "cone": "cone", "sign": "sign", "barrier": "barrier",
+            "advertisement": "advertisement", "bicycle": "sc_bicycle", "truck": "parked_truck"}
+STATIC_KINDS = ("cone", "sign", "barrier", "advertisement", "debris")
+
+
+class Obstacle(Actor):
+    """Things standing in or beside the ego's lane: parked and crashed vehicles, a police car,
+    construction cones and signs, a car whose door opens. Each item is placed `ahead` m past the
+    reference point (`distance` m past the trigger, or past the route start with `from: start`)
+    and `lateral` m towards `direction` from the route's centre line."""
+
+    def setup(self):
+        ctx, ls = self.ctx, self.ctx.ls
+        ref = self.spec.get("from", "trigger")
+        if ref == "junction_exit" and ctx.route.first_junction_index is not None:
+            j = np.flatnonzero(ctx.route.in_junction)
+            origin = float(ctx.route.s[j[-1]])
+        else:
+            origin = 0.0 if ref == "start" else ctx.entry.trigger_at_m
+        base = float(self.get("distance", 40)) + origin
+        side = -1.0 if self.get("direction", "right") == "right" else 1.0
+        self.items = []
+        for j, item in enumerate(self.spec.get("items", [{}])):
+            kind = item.get("kind", "car")
+            s = base + float(item.get("sign", 1.0)) * float(param(ctx.entry, item.get("ahead", 0.0), 0.0)) \
+                + float(item.get("ahead_offset", 0.0))
+            lateral = side * float(param(ctx.entry, item.get("lateral", 0.3), 0.3))
+            xy, heading = _route_pose(ctx, s, lateral)
+            heading += np.deg2rad(float(item.get("yaw_deg", 0.0))) * side
+            vid = f"{'st' if kind in STATIC_KINDS else 'pk'}.{self.index}.{j}"
+            lane_id, pos, _, _ = route_lane_position(ctx, max(s, 0.0))
+            edge = ctx.map.lanes[lane_id].road_id
+            ls.route.add(f"{vid}.route", [edge])
+            ls.vehicle.add(vid, f"{vid}.route", typeID=VTYPE_OF.get(kind, "parked_car"),
+                           departLane=str(ctx.map.lanes[lane_id].index), departPos=f"{pos:.2f}", departSpeed="0")
+            ls.vehicle.setSpeedMode(vid, 0)
+            ls.vehicle.setLaneChangeMode(vid, 0)
+            length = ls.vehicletype.getLength(VTYPE_OF.get(kind, "parked_car"))
+            width = ls.vehicletype.getWidth(VTYPE_OF.get(kind, "parked_car"))
+            self.items.append({"id": vid, "xy": xy, "heading": heading, "length": length, "width": width,
+                               "door": bool(item.get("door", False)), "side": side, "released": False})
+        self.door_open = False
+        self.release_after = self.spec.get("release_after_s")
+        self.waited = 0.0
+        self._hold()
+        return [f"{len(self.items)} obstacle(s) {base:.0f} m along the route"]
+
+    def _hold(self):
+        ls = self.ctx.ls
+        for it in self.items:
+            if it["released"]:
+                continue
+            fx, fy, angle = sumo_pose(*it["xy"], it["heading"], it["length"])
+            ls.vehicle.moveToXY(it["id"], "", -1, fx, fy, angle, keepRoute=2)
+            ls.vehicle.setSpeed(it["id"], 0.0)
+
+    def update(self, progress, time):
+        events = []
+        ls = self.ctx.ls
+        first = self.items[0]
+        s_item, _ = self.ctx.route.polyline.project(first["xy"])
+        gap = float(s_item) - progress
+        if any(it["door"] for it in self.items) and not self.door_open and gap < float(self.get("door_gap", 20.0)):
+            self.door_open = True
+            events.append("a parked car opens its door into the lane")
+        if self.release_after is not None and not first["released"]:
+            v = _ego_state(ls) or 0.0
+            if gap < 20.0 and v < 0.5:
+                self.waited += self.ctx.step_s
+            if self.waited >= float(self.release_after):
+                for it in self.items:
+                    it["released"] = True
+                    ls.vehicle.setSpeedMode(it["id"], 31)
+                    ls.vehicle.setSpeed(it["id"], -1)
+                events.append("the blocking vehicle drives off")
+        self._hold()
+        return events
+
+    def protected_points(self):
+        return [it["xy"] for it in self.items]
+
+    def agent_rows(self):
+        if not self.door_open:
+            return []
+        rows = []
+        for it in self.items:
+            if not it["door"]:
+                continue
+            h = it["heading"]
+            fwd, left = np.array([np.cos(h), np.sin(h)]), np.array([-np.sin(h), np.cos(h)])
+            # the driver's door, hinged near the front, swung ~1 m out towards the traffic lane
+            xy = it["xy"] + 0.6 * fwd - it["side"] * (0.5 * it["width"] + 0.5) * left
+            rows.append({"id": f"{it['id']}.door", "kind": "static", "type_id": "static.prop.door", "role": "scenario",
+                         "x": xy[0], "y": xy[1], "yaw": h, "speed": 0.0, "length": 0.9, "width": 1.0,
+                         "emergency_lights": False, "door_open": True})
+        return rows
+
+
+class Crossing(Actor):
+    """A pedestrian (or a group, or a cyclist) that crosses the ego's path `distance` m past the
+    trigger (or `after_junction` m past the end of the route's first junction), from the
+    `direction` side, starting when the ego is `start_gap` m from the crossing point. Played by
+    caad-sim outside SUMO: SUMO's drivers ignore people off the crossings anyway (research, sumo §3)."""
+
+    def setup(self):
+        ctx = self.ctx
+        r = ctx.route
+        if "after_junction" in self.spec and r.first_junction_index is not None:
+            j = np.flatnonzero(r.in_junction)
+            s_cross = float(r.s[j[-1]]) + float(self.spec["after_junction"])
+        else:
+            s_cross = ctx.entry.trigger_at_m + float(self.get("distance", 40))
+        self.s_cross = s_cross
+        side = -1.0 if self.get("direction", "right") == "right" else 1.0
+        angle = np.deg2rad(float(self.get("crossing_angle", 0.0) or 0.0))
+        start_lat = float(self.spec.get("start_lateral", 5.0))
+        end_lat = float(self.spec.get("end_lateral", 6.0))
+        p0, heading = _route_pose(ctx, s_cross, side * start_lat)
+        p1, _ = _route_pose(ctx, s_cross, -side * end_lat)
+        d = p1 - p0
+        rot = np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
+        self.p0, self.dir = p0, rot @ (d / np.linalg.norm(d))
+        self.length = float(np.linalg.norm(d)) + 2.0
+        self.kind = self.spec.get("kind", "pedestrian")
+        self.speed = float(self.get("speed", 1.8 if self.kind == "pedestrian" else 4.0))
+        self.start_gap = float(self.get("start_gap", 22.0))
+        self.count = int(self.spec.get("count", 1))
+        self.t0, self.done, self.now = None, False, 0.0
+        self.size = (0.5, 0.5) if self.kind == "pedestrian" else (1.8, 0.7)
+        return []
+
+    def update(self, progress, time):
+        if self.t0 is None and progress >= self.s_cross - self.start_gap:
+            self.t0 = time
+            return [f"{self.kind} starts crossing {self.s_cross - progress:.0f} m ahead of the ego"]
+        if self.t0 is not None and not self.done and (time - self.t0) * self.speed > self.length + 2.0 * self.count:
+            self.done = True
+        self.now = time
+        return []
+
+    def agent_rows(self):
+        if self.done:
+            return []
+        travelled = 0.0 if self.t0 is None else (self.now - self.t0) * self.speed
+        rows = []
+        normal = np.array([-self.dir[1], self.dir[0]])
+        for k in range(self.count):
+            lag = 1.2 * k  # a group walks a little apart
+            xy = self.p0 + self.dir * max(travelled - lag, 0.0) + normal * (0.8 * (k % 2) - 0.4 * (k > 0))
+            moving = self.t0 is not None and travelled > lag
+            rows.append({"id": f"sc.cross{self.index}.{k}", "kind": self.kind,
+                         "type_id": "walker.pedestrian" if self.kind == "pedestrian" else "vehicle.bicycle",
+                         "role": "scenario", "x": xy[0], "y": xy[1], "yaw": float(np.arctan2(self.dir[1], self.dir[0])),
+                         "speed": self.speed if moving else 0.0, "length": self.size[0], "width": self.size[1],
+                         "emergency_lights": False, "door_open": False})
+        return rows
+
+
+class ScriptedVehicle(Actor):
+    """A SUMO vehicle moved along the route by the script (moveToXY every step)."""
+
+    def _add(self, vid, vtype, s, lateral):
+        ctx, ls = self.ctx, self.ctx.ls
+        lane_id, pos, _, _ = route_lane_position(ctx, s)
+        edge = ctx.map.lanes[lane_id].road_id
+        ls.route.add(f"{vid}.route", ctx.ego_edges[ctx.ego_edges.index(edge):] if edge in ctx.ego_edges else [edge])
+        ls.vehicle.add(vid, f"{vid}.route", typeID=vtype, departLane=str(ctx.map.lanes[lane_id].index),
+                       departPos=f"{pos:.2f}", departSpeed="0")
+        ls.vehicle.setSpeedMode(vid, 0)
+        ls.vehicle.setLaneChangeMode(vid, 0)
+
+    def _place(self, vid, s, lateral, speed, length=4.6, yaw_extra=0.0):
+        xy, heading = _route_pose(self.ctx, s, lateral)
+        fx, fy, angle = sumo_pose(xy[0], xy[1], heading + yaw_extra, length)
+        self.ctx.ls.vehicle.moveToXY(vid, "", -1, fx, fy, angle, keepRoute=2)
+        self.ctx.ls.vehicle.setSpeed(vid, max(speed, 0.0))
+        return xy
+
+
+class CutIn(ScriptedVehicle):
+    """A vehicle beside the ego's lane (`lateral` m, e.g. a parking spot or the next lane) that
+    pulls into the ego's lane just ahead of it. `mode: static` waits standing until the ego is
+    `start_gap` m behind it; `mode: sync` (HighwayCutIn) first drives `lead` m ahead of the ego at
+    its speed, then cuts in once the ego is `distance` m past the trigger."""
+
+    def setup(self):
+        ctx = self.ctx
+        side = -1.0 if self.get("direction", "right") == "right" else 1.0
+        self.lat0 = side * float(self.spec.get("lateral", 3.5))
+        self.mode = self.spec.get("mode", "static")
+        self.s = ctx.entry.trigger_at_m + float(self.get("distance", 30))
+        if self.mode == "sync":
+            self.s = float(self.spec.get("lead", 8.0)) + 5.0
+        self.id = f"sc.cut{self.index}"
+        self._add(self.id, "sc_car", self.s, self.lat0)
+        self.speed_after = float(self.get("speed", 6.0))
+        self.duration = float(self.get("duration", 2.5))
+        self.start_gap = float(self.get("start_gap", 16.0))
+        self.state, self.t = "waiting", 0.0
+        self.v = 0.0
+        self.lat = self.lat0
+        self.xy = self._place(self.id, self.s, self.lat, 0.0)
+        return []
+
+    def update(self, progress, time):
+        ls = self.ctx.ls
+        if self.id not in ls.vehicle.getIDList():
+            return []
+        ego_v = _ego_state(ls) or 0.0
+        events = []
+        dt = self.ctx.step_s
+        if self.state == "waiting":
+            if self.mode == "sync":
+                self.v = ego_v
+                self.s = max(self.s, progress + float(self.spec.get("lead", 8.0)))
+                self.s += self.v * dt
+                go = progress >= self.ctx.entry.trigger_at_m + float(self.get("distance", 30))
+            else:
+                go = self.s - progress <= self.start_gap
+            if go:
+                self.state, self.t = "cutting", time
+                events.append(f"{self.id} cuts in {self.s - progress:.1f} m ahead of the ego")
+        elif self.state == "cutting":
+            frac = min((time - self.t) / self.duration, 1.0)
+            self.lat = self.lat0 * (1.0 - frac * frac * (3 - 2 * frac))
+            target = self.speed_after if self.mode == "static" else max(self.v, self.speed_after)
+            self.v = min(self.v + 2.5 * dt, target) if self.v < target else target
+            self.s += self.v * dt
+            if frac >= 1.0:
+                self.state = "following"
+        else:
+            self.v = min(self.v + 1.5 * dt, self.speed_after if self.mode == "static" else max(self.v, self.speed_after))
+            self.s += self.v * dt
+            if self.s >= self.ctx.route.s[-1] - 1.0:
+                ls.vehicle.remove(self.id)
+                return events
+        yaw = 0.0
+        if self.state == "cutting":
+            yaw = -np.sign(self.lat0) * 0.3
+        self.xy = self._place(self.id, self.s, self.lat, self.v, yaw_extra=yaw)
+        return events
+
+    def protected_points(self):
+        return [self.xy]
+
+
+class SideRiders(ScriptedVehicle):
+    """Slow cyclists riding at the right edge of the ego's lane (HazardAtSideLane), from
+    `distance` m past the trigger for `drive_distance` m at `speed_kmh`."""
+
+    def setup(self):
+        ctx = self.ctx
+        lane = ctx.map.lanes[ctx.route.lane_ids[0]]
+        self.lat = -(0.5 * lane.width - 0.6)
+        self.s0 = ctx.entry.trigger_at_m + float(self.get("distance", 40))
+        self.speed = float(self.get("speed_kmh", 11)) / 3.6
+        self.drive = float(self.get("drive_distance", 80))
+        n = int(self.spec.get("count", 2))
+        self.riders = []
+        for k in range(n):
+            vid = f"sc.bike{self.index}.{k}"
+            s = self.s0 + 6.0 * k
+            self._add(vid, "sc_bicycle", s, self.lat)
+            self.riders.append([vid, s])
+        self.t_start = None
+        for vid, s in self.riders:
+            self._place(vid, s, self.lat, 0.0, length=1.8)
+        return [f"{n} cyclists ride at the lane edge {self.s0:.0f} m along the route"]
+
+    def update(self, progress, time):
+        ls = self.ctx.ls
+        if self.t_start is None and progress >= self.ctx.entry.trigger_at_m:
+            self.t_start = time
+        events = []
+        for r in self.riders:
+            if r[0] not in ls.vehicle.getIDList():
+                continue
+            moving = self.t_start is not None and r[1] < self.s0 + self.drive + 6.0 * self.riders.index(r)
+            if moving:
+                r[1] += self.speed * self.ctx.step_s
+            if r[1] >= self.ctx.route.s[-1] - 1.0:
+                ls.vehicle.remove(r[0])
+                continue
+            self._place(r[0], r[1], self.lat, self.speed if moving else 0.0, length=1.8)
+        return events
+
+    def protected_points(self):
+        return [_route_pose(self.ctx, s, self.lat)[0] for _, s in self.riders]
+
+
+class EmergencyVehicle(Actor):
+    """At the trigger, an emergency vehicle with its blue lights on enters the ego's lane
+    `distance` m behind it, faster than the traffic (YieldToEmergencyVehicle)."""
+
+    def setup(self):
+        self.id = f"sc.ev{self.index}"
+        self.added, self.done = False, False
+        return []
+
+    def update(self, progress, time):
+        ls, ctx = self.ctx.ls, self.ctx
+        if not self.added and progress >= ctx.entry.trigger_at_m:
+            self.added = True
+            lane = ls.vehicle.getLaneID("ego")
+            if not lane or lane.startswith(":"):
+                lane = ctx.route.lane_ids[0]
+            pos = max(ls.vehicle.getLanePosition("ego") - float(self.get("distance", 27)), 0.0)
+            edge = lane.rsplit("_", 1)[0]
+            ls.route.add(f"{self.id}.route", ctx.ego_edges[ctx.ego_edges.index(edge):])
+            speed = float(self.get("speed", 16.0))
+            ls.vehicle.add(self.id, f"{self.id}.route", typeID="emergency", departLane=lane.rsplit("_", 1)[1],
+                           departPos=f"{pos:.2f}", departSpeed=f"{min(speed, ls.vehicle.getSpeed('ego') + 4.0):.2f}")
+            ls.vehicle.setMaxSpeed(self.id, speed)
+            ls.vehicle.setLaneChangeMode(self.id, 0)
+            # a commanded speed overrides SUMO's keep-right speed adaptation (safe gaps still hold)
+            ls.vehicle.setSpeed(self.id, speed)
+            return [f"emergency vehicle {self.id} approaches from {self.get('distance', 27)} m behind"]
+        if self.added and not self.done:
+            if self.id not in ls.vehicle.getIDList():
+                self.done = True
+                return ["the emergency vehicle has gone"]
+            ex, ey = ls.vehicle.getPosition("ego")
+            vx, vy = ls.vehicle.getPosition(self.id)
+            a = np.radians(ls.vehicle.getAngle(self.id))
+            if (ex - vx) * np.sin(a) + (ey - vy) * np.cos(a) < -10.0:  # the ego is 10 m behind it
+                self.done = True
+                return ["the emergency vehicle has passed the ego"]
+        return []
+
+    def blackboard(self):
+        return {"emergency_vehicle": self.id} if self.added and not self.done else {}
+
+
+class ControlLoss(Actor):
+    """Noise on the ego's steering and acceleration for `duration` s after the trigger,
+    a new random offset every `period` s (Bench2Drive's ControlLoss)."""
+
+    def setup(self):
+        self.t0, self.noise = None, (0.0, 0.0)
+        self.next_change = 0.0
+        return []
+
+    def update(self, progress, time):
+        events = []
+        if self.t0 is None and progress >= self.ctx.entry.trigger_at_m:
+            self.t0 = time
+            events.append("the ego loses control: noise on steering and throttle")
+        if self.t0 is not None and time - self.t0 <= float(self.get("duration", 6.0)):
+            if time >= self.next_change:
+                rng = self.ctx.rng
+                self.noise = (float(rng.uniform(-1, 1)) * float(self.get("accel", 0.6)),
+                              float(rng.uniform(-1, 1)) * float(self.get("steer", 0.05)))
+                self.next_change = time + float(self.get("period", 0.5))
+        else:
+            self.noise = (0.0, 0.0)
+        return events
+
+    def blackboard(self):
+        return {"control_noise": self.noise} if self.noise != (0.0, 0.0) else {}
+
+
+class PriorityRunner(Actor):
+    """A vehicle that crosses the junction ahead of the ego ignoring the light and the right of
+    way, timed to arrive with the ego (OppositeVehicleRunningRedLight / TakingPriority)."""
+
+    def setup(self):
+        from caad_sim.scenario.roads import LEFT_OF, OPPOSITE, RIGHT_OF
+
+        ctx = self.ctx
+        meta = self.spec.get("_meta", {})
+        ego_from = meta.get("ego_from", "S")
+        direction = self.get("direction", "right")
+        src = {"right": RIGHT_OF[ego_from], "left": LEFT_OF[ego_from], "opposite": OPPOSITE[ego_from]}[direction]
+        dst = OPPOSITE[src] if direction != "opposite" else LEFT_OF[src]
+        self.edges = [f"{src}_in", f"{dst}_out"]
+        self.id = f"sc.run{self.index}"
+        self.speed = float(self.get("speed", 12.0))
+        self.vtype = "emergency" if self.spec.get("kind") == "emergency" else "sc_car"
+        j = np.flatnonzero(ctx.route.in_junction)
+        self.s_junction = float(ctx.route.s[j[0]]) if len(j) else ctx.route.s[-1] / 2
+        self.added = False
+        return []
+
+    def update(self, progress, time):
+        ls, ctx = self.ctx.ls, self.ctx
+        if self.added or progress < ctx.entry.trigger_at_m:
+            return []
+        v = max(_ego_state(ls) or 0.0, 5.0)
+        t_ego = (self.s_junction - progress) / v
+        if t_ego > float(self.spec.get("spawn_within_s", 4.0)):
+            return []
+        self.added = True
+        lane = f"{self.edges[0]}_{ctx.map.lanes[f'{self.edges[0]}_0'].index if f'{self.edges[0]}_0' in ctx.map.lanes else 0}"
+        length = ls.lane.getLength(lane)
+        pos = max(length - self.speed * (t_ego + float(self.spec.get("lead_s", 0.3))), 0.0)
+        ls.route.add(f"{self.id}.route", self.edges)
+        ls.vehicle.add(self.id, f"{self.id}.route", typeID=self.vtype, departLane="best", departPos=f"{pos:.2f}",
+                       departSpeed=f"{self.speed:.2f}")
+        ls.vehicle.setSpeedMode(self.id, 0)  # ignores lights, right of way and everyone
+        ls.vehicle.setSpeed(self.id, self.speed)
+        return [f"{self.id} runs through the junction from the {self.get('direction', 'right')}"]
+
+
 BEHAVIOURS = {
+    "obstacle": Obstacle,
+    "crossing": Crossing,
+    "cut_in": CutIn,
+    "side_riders": SideRiders,
+    "emergency_vehicle": EmergencyVehicle,
+    "control_loss": ControlLoss,
+    "priority_runner": PriorityRunner,
     "parked_vehicle": ParkedVehicle,
     "hard_brake": HardBrakeLeader,
     "actor_flow": ActorFlow,

@@ -23,6 +23,7 @@ SUMO_OPTIONS = [
     "--step-length", "0.1", "--no-step-log", "true", "--time-to-teleport", "-1",
     "--collision.action", "warn", "--collision.mingap-factor", "0", "--collision.check-junctions", "true",
     "--lanechange.duration", "2", "--no-warnings", "true", "--default.speeddev", "0.1",
+    "--lanechange.overtake-right", "true",  # CARLA traffic has no keep-right rule; an emergency vehicle must pass either side
 ]
 KIND_OF_CLASS = {"passenger": "car", "truck": "truck", "trailer": "truck", "bus": "bus", "coach": "bus",
                  "bicycle": "bicycle", "emergency": "emergency", "delivery": "car", "motorcycle": "car"}
@@ -33,7 +34,18 @@ VTYPES = """
   <vType id="bg_truck" vClass="truck" length="8.0" width="2.4" accel="1.3" decel="4.0" emergencyDecel="8.0" sigma="0.5"/>
   <vTypeDistribution id="bg" vTypes="bg_car bg_truck" probabilities="0.9 0.1"/>
   <vType id="sc_car" vClass="passenger" length="4.6" width="1.85" accel="2.6" decel="4.5" emergencyDecel="9.0" sigma="0"/>
-  <vType id="parked_car" vClass="passenger" length="4.6" width="1.85" sigma="0"/>
+  <vType id="parked_car" vClass="custom1" length="4.6" width="1.85" sigma="0"/>
+  <vType id="parked_truck" vClass="custom1" length="7.5" width="2.4" sigma="0"/>
+  <vType id="police" vClass="custom1" length="4.9" width="1.9" sigma="0"/>
+  <vType id="cone" vClass="custom1" length="0.4" width="0.4" minGap="0.3" sigma="0"/>
+  <vType id="sign" vClass="custom1" length="0.6" width="1.6" minGap="0.3" sigma="0"/>
+  <vType id="barrier" vClass="custom1" length="0.5" width="2.5" minGap="0.3" sigma="0"/>
+  <vType id="advertisement" vClass="custom1" length="1.0" width="2.4" minGap="0.3" sigma="0"/>
+  <vType id="sc_bicycle" vClass="bicycle" length="1.8" width="0.7" maxSpeed="8" sigma="0"/>
+  <vType id="bg_bicycle" vClass="bicycle" length="1.8" width="0.7" maxSpeed="6" sigma="0.3"/>
+  <vType id="emergency" vClass="emergency" length="5.5" width="2.1" accel="3.0" decel="6.0" maxSpeed="30" speedFactor="1.6" sigma="0" lcOvertakeRight="1" guiShape="emergency">
+    <param key="has.bluelight.device" value="true"/>
+  </vType>
 """
 
 _NET_CACHE: dict[str, tuple] = {}  # net path -> (sumolib net, MapData): a worker reuses them across routes
@@ -89,7 +101,8 @@ class SumoBackend:
             ls.vehicle.setSpeedMode("ego", 0)
             ls.vehicle.setLaneChangeMode("ego", 0)
             self.ctx = SumoContext(ls, map_data, route, entry, self.rng, ego_edges)
-            self.actors = [BEHAVIOURS[a["behaviour"]](a, self.ctx, i) for i, a in enumerate(spec.actors)]
+            self.actors = [BEHAVIOURS[a["behaviour"]]({**a, "_meta": layout.meta}, self.ctx, i)
+                           for i, a in enumerate(spec.actors)]
             setup_events = [m for a in self.actors for m in a.setup()]
             self._clear_start(route.points[0], [p for a in self.actors for p in a.protected_points()])
             self._tls_lanes()
@@ -174,13 +187,16 @@ class SumoBackend:
         end_after = flags.get("end_after_trigger_m")
         ended = started and end_after is not None and self.progress >= self.entry.trigger_at_m + float(end_after)
         running = started and not ended
-        return {
+        board = {
             "scenario_started_at": self.triggered_at,
             "scenario_running": running,
             "actor_blocked_test": not (running and flags.get("timeout_scenario", False)),
             "wrong_direction_test": not (running and flags.get("opposite_lane_allowed", False)),
-            "emergency_vehicle": flags.get("emergency_vehicle", "") if running else "",
+            "emergency_vehicle": "",
         }
+        for a in self.actors:
+            board.update(a.blackboard())
+        return board
 
     def _scene(self, ego: EgoState, events) -> Scene:
         ls = self.ls
@@ -192,12 +208,17 @@ class SumoBackend:
             angle = math.radians(ls.vehicle.getAngle(vid))
             length, width = ls.vehicle.getLength(vid), ls.vehicle.getWidth(vid)
             vclass = ls.vehicle.getVehicleClass(vid)
-            role = "background" if vid.startswith("bg.") else "parked" if vid.startswith("pk.") else "scenario"
+            role = "background" if vid.startswith("bg.") else "parked" if vid[:3] in ("pk.", "st.") else "scenario"
+            vtype = ls.vehicle.getTypeID(vid).split("@")[0]
+            static = vid.startswith("st.")
             rows.append({
-                "id": vid, "kind": KIND_OF_CLASS.get(vclass, "car"), "type_id": "vehicle." + ls.vehicle.getTypeID(vid).split("@")[0],
+                "id": vid, "kind": "static" if static else KIND_OF_CLASS.get(vclass, "car"),
+                "type_id": f"static.prop.{vtype}" if static else f"vehicle.{vtype}",
                 "role": role, "x": fx - 0.5 * length * math.sin(angle), "y": fy - 0.5 * length * math.cos(angle),
                 "yaw": math.radians(90.0) - angle, "speed": ls.vehicle.getSpeed(vid), "length": length, "width": width,
-                "emergency_lights": bool(ls.vehicle.getSignals(vid) & BLUE_LIGHT_BIT), "door_open": False,
+                # the blue-light bit blinks; an emergency vehicle with its device on counts as lit throughout
+                "emergency_lights": vclass == "emergency" or bool(ls.vehicle.getSignals(vid) & BLUE_LIGHT_BIT),
+                "door_open": False,
             })
         for pid in ls.person.getIDList():
             x, y = ls.person.getPosition(pid)
@@ -207,6 +228,8 @@ class SumoBackend:
                 "length": ls.person.getLength(pid), "width": ls.person.getWidth(pid),
                 "emergency_lights": False, "door_open": False,
             })
+        for a in self.actors:
+            rows.extend(a.agent_rows())
         signals, link_states, tls_state = {}, {}, {}
         for sl in self.map.stop_lines:
             if sl.kind == "stop_sign":

@@ -113,45 +113,38 @@ def build_route(net, map_data: MapData, layout: RoadLayout) -> tuple[Route, list
     """The ego's Route along its legs, and its SUMO edge route."""
     pts, lane_ids, commands = [], [], []
     legs = layout.ego_legs
-    change_len = 30.0
 
     def add(points, lane_id, command="follow_lane"):
         pts.extend(points)
         lane_ids.extend([lane_id] * len(points))
         commands.extend([command] * len(points))
 
-    k = 0
+    k, s_cur = 0, None
     while k < len(legs):
         leg = legs[k]
         lid = f"{leg.edge}_{leg.lane}"
         shape = map_data.lanes[lid].centreline
         poly = Polyline(shape)
-        s0 = 0.0
-        if k == 0:
-            s0 = layout.ego_start if layout.ego_start >= 0 else poly.length + layout.ego_start
-            s0 = float(np.clip(s0, 0.0, poly.length - 1.0))
+        if s_cur is None:  # the route's start, on the first leg
+            s_cur = layout.ego_start if layout.ego_start >= 0 else poly.length + layout.ego_start
+            s_cur = float(np.clip(s_cur, 0.0, poly.length - 1.0))
         if k + 1 < len(legs) and legs[k + 1].edge == leg.edge:  # a lane change on this edge
             nxt = legs[k + 1]
             nid = f"{nxt.edge}_{nxt.lane}"
             until = float(leg.until if leg.until is not None else 0.5 * poly.length)
-            seg_s = np.arange(s0, until, 0.5)
-            add(list(poly.interpolate(seg_s)[0]), lid)
-            blend, w = _lane_change_points(shape, map_data.lanes[nid].centreline, until, until + change_len, change_len)
+            add(list(poly.interpolate(np.arange(s_cur, until, 0.5))[0]), lid)
+            blend, w = _lane_change_points(shape, map_data.lanes[nid].centreline, until, until + leg.change_length,
+                                           leg.change_length)
             cmd = "change_lane_left" if nxt.lane > leg.lane else "change_lane_right"
             for p, wi in zip(blend, w):
                 add([p], lid if wi < 0.5 else nid, cmd)
-            # continue on the new lane from where the blend ended
-            pn = Polyline(map_data.lanes[nid].centreline)
-            s_end, _ = pn.project(blend[-1])
-            rest = np.arange(float(s_end) + 0.5, pn.length, 0.5)
-            legs_rest = legs[k + 2:]
-            add(list(pn.interpolate(rest)[0]), nid)
-            _continue_through(net, map_data, nid, legs_rest, add)
-            break
-        seg_s = np.arange(s0, poly.length, 0.5)
-        add(list(poly.interpolate(seg_s)[0]), lid)
-        if k + 1 < len(legs):
-            _add_via(net, map_data, lid, legs[k + 1], add)
+            s_end, _ = Polyline(map_data.lanes[nid].centreline).project(blend[-1])
+            s_cur = float(s_end) + 0.5
+        else:
+            add(list(poly.interpolate(np.arange(s_cur, poly.length, 0.5))[0]), lid)
+            if k + 1 < len(legs):
+                _add_via(net, map_data, lid, legs[k + 1], add)
+            s_cur = 0.0
         k += 1
     dense = np.array(pts)
     keep = np.concatenate([[True], np.linalg.norm(np.diff(dense, axis=0), axis=1) > 1e-6])
@@ -207,13 +200,3 @@ def _add_via(net, map_data, from_lane: str, leg, add) -> None:
                 add(list(poly.interpolate(np.arange(0.0, poly.length, 0.5))[0]), via, command)
             return
     raise RuntimeError(f"no connection from lane {from_lane} to lane {target} in the generated network")
-
-
-def _continue_through(net, map_data, lane_id: str, legs, add) -> None:
-    current = lane_id
-    for leg in legs:
-        _add_via(net, map_data, current, leg, add)
-        lid = f"{leg.edge}_{leg.lane}"
-        poly = Polyline(map_data.lanes[lid].centreline)
-        add(list(poly.interpolate(np.arange(0.0, poly.length, 0.5))[0]), lid)
-        current = lid

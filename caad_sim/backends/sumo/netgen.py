@@ -15,6 +15,7 @@ NETCONVERT_OPTIONS = (
     "--no-turnarounds", "true",
     "--offset.disable-normalization", "true",  # keep our coordinates: the ego's frame math relies on them
     "--junctions.corner-detail", "5",
+    "--default.junctions.radius", "8",  # town-like kerb radii: SUMO's 4 m corners are too tight for a car
     "--tls.green.time", "20",
     "--tls.yellow.time", "3",
     "--no-warnings", "true",

@@ -29,6 +29,7 @@ AGENT_RANGE = 70.0
 YIELD_HORIZON = 7.0  # s of constant-velocity prediction for right-of-way checks
 YIELD_MARGIN = 1.5  # s
 YIELDING_LINKS = ("minor", "stop", "allway_stop", "right_before_left")
+STATIC_STANDOFF = 5.0  # m of extra room kept behind parked cars and props, to steer round them
 FOE_COMFORT_DECEL = 3.0  # m/s^2 a foe may be asked to brake at, to give way to us on the junction
 FOE_STOP_BUFFER = 5.0  # m it keeps from our path when it does
 
@@ -80,6 +81,8 @@ class ExpertPolicy:
             else:
                 i += 1
         self.predictor = LanePredictor(m)
+        self.drivable = m.drivable_area.buffer(0.3)  # nuPlan's drivable-area tolerance
+        shapely.prepare(self.drivable)
         self.speed_limits = np.array([m.lanes[lid].speed_limit if lid in m.lanes else 13.9 for lid in route.lane_ids])
 
     # -- helpers --------------------------------------------------------------------------------
@@ -110,17 +113,97 @@ class ExpertPolicy:
         reachable = np.sqrt(v_curve**2 + 2.0 * 2.0 * np.maximum(r.s[ahead] - s_ego - 5.0, 0.0))
         return float(max(min(limit, reachable.min()), 2.0))
 
-    def _lane_targets(self, d_ego):
+    def _lane_targets(self, d_ego, scene, s_ego):
+        """Lateral offsets to try: PDM-Closed's nudges, the neighbour lanes of our direction, and
+        the oncoming lane when our lane is blocked by something that will not move."""
         lane = self.map.lanes.get(self.route.lane_ids[self.tracker.index])
         targets = [0.0, -0.5 * pr.NUDGE, 0.5 * pr.NUDGE, -pr.NUDGE, pr.NUDGE]
+        self.opposite_target = None
+        self.opposite_committed = False
         if lane is not None and not lane.in_junction:
             if lane.left_neighbour:
                 targets.append(self.map.lanes[lane.left_neighbour].width * 0.5 + lane.width * 0.5)
+            else:
+                opp = self._opposite_offset(lane)
+                blocked_until = self._blocked_ahead(scene, s_ego)
+                committed = opp is not None and d_ego > 0.4 * opp
+                if opp is not None and (committed or (blocked_until and self._opposite_clear(scene, s_ego, blocked_until))):
+                    targets.append(opp)
+                    self.opposite_target = opp
+                    self.opposite_committed = committed and blocked_until is not None
             if lane.right_neighbour:
                 targets.append(-(self.map.lanes[lane.right_neighbour].width * 0.5 + lane.width * 0.5))
-        if abs(d_ego) > 1.5 and not any(abs(t - d_ego) < 0.75 for t in targets):
+        if abs(d_ego) > 1.5 and len(targets) == 5 and not any(abs(t - d_ego) < 0.75 for t in targets):
             targets.append(float(d_ego))
         return np.array(targets)
+
+    def _opposite_offset(self, lane):
+        """Offset of the oncoming lane to our left, if there is one."""
+        i = self.tracker.index
+        p, h = self.route.points[i], self.route.heading[i]
+        probe = p + lane.width * np.array([-np.sin(h), np.cos(h)])
+        ids, dist, heading = self.map.lane_distances(probe, kinds=("driving",))
+        k = int(np.argmin(dist))
+        if dist[k] < 1.0 and abs(float(wrap_angle(heading[k] - h))) > 2.5:
+            return float(lane.width * 0.5 + self.map.lanes[ids[k]].width * 0.5)
+        return None
+
+    def _blocked_ahead(self, scene, s_ego) -> float | None:
+        """Route coordinate past the last thing ahead on our lane that will not clear it (parked,
+        static, a cyclist; those within 12 m of each other count as one), or None."""
+        a = scene.agents
+        if len(a) == 0:
+            return None
+        r = self.route
+        ends = []
+        for k in range(len(a)):
+            if not (a.role[k] == "parked" or a.kind[k] in ("static", "bicycle")):
+                continue
+            if np.hypot(a.x[k] - scene.ego.x, a.y[k] - scene.ego.y) > 60.0:
+                continue
+            s_k, lat = r.polyline.project(np.array([a.x[k], a.y[k]]))
+            if float(s_k) > s_ego and abs(float(lat)) < 2.5:
+                ends.append((float(s_k) - 0.5 * a.length[k], float(s_k) + 0.5 * a.length[k]))
+        if not ends:
+            return None
+        ends.sort()
+        end = ends[0][1]
+        for lo, hi in ends[1:]:
+            if lo - end < 12.0:
+                end = max(end, hi)
+        return end
+
+    def _opposite_clear(self, scene, s_ego, s_end) -> bool:
+        """True when no oncoming vehicle reaches the overtaking zone (up to 10 m past the last
+        obstacle) before we have driven through it. Oncoming SUMO drivers do not react to a car in
+        their lane, so the whole manoeuvre must fit in the gap."""
+        a, r = scene.agents, self.route
+        zone_end = s_end + 10.0
+        t_need = self._time_to_cover(zone_end - s_ego, scene.ego.speed, accel=2.0, v_max=8.0) + 1.0
+        for k in range(len(a)):
+            if a.kind[k] == "pedestrian" or a.role[k] == "parked":
+                continue
+            s_k, lat = r.polyline.project(np.array([a.x[k], a.y[k]]))
+            j = min(int(s_k), len(r.heading) - 1)
+            if not (1.5 < float(lat) < 6.0) or abs(float(wrap_angle(a.yaw[k] - r.heading[j]))) < 2.0:
+                continue  # not on the oncoming lane, or not oncoming
+            if float(s_k) < s_ego - 0.5 * (scene.ego.length + a.length[k]) - 1.0:
+                continue  # already past us
+            if float(s_k) <= zone_end:
+                return False  # in the zone now
+            if (float(s_k) - zone_end) / max(float(a.speed[k]), 0.1) < t_need:
+                return False
+        return True
+
+    def _emergency_behind(self, scene) -> bool:
+        a, ego = scene.agents, scene.ego
+        for k in np.flatnonzero(a.emergency_lights):
+            dx, dy = a.x[k] - ego.x, a.y[k] - ego.y
+            rx = dx * np.cos(ego.yaw) + dy * np.sin(ego.yaw)
+            ry = -dx * np.sin(ego.yaw) + dy * np.cos(ego.yaw)
+            if -70.0 < rx < 2.0 and abs(ry) < 3.0:  # behind us, in our lane or the one we just left
+                return True
+        return False
 
     def _stops(self, scene, s_ego, v, ego) -> list[float]:
         """Route coordinates where the front bumper must stop now."""
@@ -241,9 +324,11 @@ class ExpertPolicy:
         s_grid, ref_xy, ref_h = self._reference(s_ego)
         u0, d_ego = pr.project_on_grid(ref_xy, s_grid, ego.xy[None])
         u0, d_ego = float(u0[0]), float(d_ego[0])
-        targets = self._lane_targets(d_ego)
-        paths = pr.build_paths(ref_xy, ref_h, s_grid, u0, d_ego, targets, v)
-        v_target = self._target_speed(s_ego, v)
+        targets = self._lane_targets(d_ego, scene, s_ego)
+        make_way = self._emergency_behind(scene)
+        # making way for an emergency vehicle: a brisk lane change, and slower, so it gets past
+        paths = pr.build_paths(ref_xy, ref_h, s_grid, u0, d_ego, targets, 0.4 * v if make_way else v)
+        v_target = self._target_speed(s_ego, v) * (0.6 if make_way else 1.0)
         K = len(targets)
         fr = np.array(pr.SPEED_FRACTIONS)
         path_of = np.repeat(np.arange(K), len(fr))
@@ -267,8 +352,9 @@ class ExpertPolicy:
             au = alat = av = np.zeros((0, len(t)))
         stops_u = np.array([[s - s_ego + u0 for s in stops]] * len(path_of)).reshape(len(path_of), len(stops))
         state = BicycleState(ego.x, ego.y, ego.yaw, v, ego.steer, ego.acc_lon)
+        static = (a.role == "parked") | (a.kind == "static")
         roll = pr.rollout(self.model, state, paths, path_of, v0, ref_xy, au, alat, av, a.length, a.width,
-                          stops_u, ego.length, ego.width, self.idm)
+                          stops_u, ego.length, ego.width, self.idm, np.where(static, STATIC_STANDOFF, 0.0))
         # Agents our box already overlaps are left out, so that we can still move away from them.
         ignore = np.zeros(len(a), dtype=bool)
         if len(a):
@@ -282,8 +368,9 @@ class ExpertPolicy:
         else:
             reach = np.zeros(0, dtype=bool)
         scores, valid, coll = score(roll, (ax[reach], ay[reach], ayaw[reach], a.length[reach], a.width[reach]),
-                                    ego.length, ego.width, self.map.drivable_area, paths.targets[path_of],
-                                    self.preferred, ignore[reach])
+                                    ego.length, ego.width, self.drivable, paths.targets[path_of],
+                                    self.preferred, ignore[reach], self.opposite_target, make_way,
+                                    self.opposite_committed)
         if np.any(valid):
             best = int(np.argmax(scores))
             accel, steer = float(roll.first_accel_cmd[best]), float(roll.first_steer_cmd[best])

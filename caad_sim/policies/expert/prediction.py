@@ -11,7 +11,7 @@ from caad_sim.geometry.polyline import Polyline
 from caad_sim.world.types import MapData
 
 MAX_LANE_DIST = 2.5  # m from a lane centre to count as on it
-MAX_HEADING_DIFF = 0.6  # rad
+MAX_HEADING_DIFF = 0.2  # rad: a car turned further from its lane (a cut-in) is forecast straight on
 
 
 class LanePredictor:

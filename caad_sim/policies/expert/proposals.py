@@ -35,7 +35,7 @@ def build_paths(ref_xy, ref_heading, s_grid, s_ego, d_ego, targets, speed) -> Pa
     """Paths that blend from the ego's current lateral offset to each target offset."""
     targets = np.asarray(targets, dtype=float)
     normal = np.stack([-np.sin(ref_heading), np.cos(ref_heading)], axis=-1)  # (N, 2)
-    blend_len = np.where(np.abs(targets - d_ego) > 2.0, np.clip(2.5 * speed, 15.0, 35.0), np.clip(1.5 * speed, 8.0, 20.0))
+    blend_len = np.where(np.abs(targets - d_ego) > 2.0, np.clip(2.5 * speed, 9.0, 35.0), np.clip(1.5 * speed, 6.0, 20.0))
     w = smoothstep((s_grid[None, :] - s_ego) / blend_len[:, None])  # (K, N)
     offsets = d_ego + (targets[:, None] - d_ego) * w
     points = ref_xy[None] + offsets[..., None] * normal[None]
@@ -80,7 +80,7 @@ class Rollout:
 
 def rollout(model: BicycleModel, state0: BicycleState, paths: PathSet, path_of: np.ndarray, v0: np.ndarray,
             ref_xy, agents_u, agents_lat, agents_v, agents_len, agents_wid, obstacles_u, ego_len, ego_wid,
-            idm: IDMParams) -> Rollout:
+            idm: IDMParams, agents_extra_gap=None) -> Rollout:
     """Closed-loop unroll of P proposals. agents_* are (A, T+1) route-coordinate predictions;
     obstacles_u (P, O) virtual stop points (route coordinate of where the front bumper must stop)."""
     P = len(path_of)
@@ -98,6 +98,8 @@ def rollout(model: BicycleModel, state0: BicycleState, paths: PathSet, path_of: 
                         for k in range(paths.offsets.shape[0])])[path_of]
         in_corr = np.abs(agents_lat[None] - off) < 0.5 * (ego_wid + agents_wid[None, :, None]) + 0.3
         half_len = 0.5 * (agents_len[None, :] + ego_len)
+        if agents_extra_gap is not None:  # keep room to steer round things that will not move
+            half_len = half_len + agents_extra_gap[None, :]
     rows = np.arange(P)
     for t in range(T + 1):
         out["x"][:, t], out["y"][:, t], out["yaw"][:, t] = st.x, st.y, st.yaw

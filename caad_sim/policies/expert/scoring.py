@@ -51,7 +51,8 @@ def drivable(ex, ey, eyaw, ego_len, ego_wid, area, every: int = 5) -> np.ndarray
     return inside.all(axis=(1, 2))
 
 
-def score(roll, agents, ego_len, ego_wid, area, path_targets, preferred_target, ignore):
+def score(roll, agents, ego_len, ego_wid, area, path_targets, preferred_target, ignore, opposite_target=None, make_way=False,
+          opposite_committed=False):
     """Scores (P,), the multiplicative mask (P,) and the first collision step (P,)."""
     ax, ay, ayaw, alen, awid = agents
     T1 = roll.x.shape[1]
@@ -59,6 +60,8 @@ def score(roll, agents, ego_len, ego_wid, area, path_targets, preferred_target, 
     nc = coll >= T1
     dac = drivable(roll.x, roll.y, roll.yaw, ego_len, ego_wid, area)
     multi = nc & dac
+    if not np.any(multi):  # already off the drivable area (a tight corner): stay collision-free at least
+        multi = nc
     progress = roll.u[:, -1] - roll.u[:, 0]
     best = progress[multi].max() if np.any(multi) else progress.max()
     ep = np.clip(progress / best, 0.0, 1.0) if best > 5.0 else np.ones_like(progress)
@@ -72,7 +75,12 @@ def score(roll, agents, ego_len, ego_wid, area, path_targets, preferred_target, 
             ttc = np.where(c < fx[:, ::2].shape[1], 0.0, ttc)
     off = np.abs(path_targets)
     lane = np.select([off < 0.25, off < 0.75, off < 1.5], [1.0, 0.8, 0.6], 0.4)
+    if opposite_target is not None:  # the oncoming lane only to get round a blocked lane
+        # low to enter it, high to finish the overtake once we are in it and still beside the obstacle
+        lane = np.where(np.abs(path_targets - opposite_target) < 0.25, 0.9 if opposite_committed else 0.1, lane)
     lane = np.where(np.abs(path_targets - preferred_target) < 0.25, np.minimum(lane + 0.3, 1.0), lane)
+    if make_way:  # an emergency vehicle behind us: leave our lane
+        lane = np.where(np.abs(path_targets) < 1.5, 0.0, 1.0)
     comfort = ((roll.accel > -4.05) & (roll.accel < 2.4)).all(axis=1).astype(float)
     w = WEIGHTS
     weighted = (w["progress"] * ep + w["ttc"] * ttc + w["lane"] * lane + w["comfort"] * comfort) / sum(w.values())

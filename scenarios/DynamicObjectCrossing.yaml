@@ -1,0 +1,20 @@
+type: DynamicObjectCrossing
+summary: >
+  A pedestrian steps out from behind a roadside advertisement and crosses in front of the ego,
+  which must brake.
+road: {template: road, lanes: 1, opposite_lanes: 1, speed_limit: 13.9, curve: route, sidewalk: true}
+background: {vehicles_per_hour: 120}
+actors:
+  - behaviour: obstacle
+    distance: $distance
+    direction: $direction
+    items: [{kind: advertisement, ahead: -2.0, lateral: 4.2}]
+  - behaviour: crossing
+    kind: pedestrian
+    distance: $distance
+    direction: $direction
+    crossing_angle: $crossing_angle
+    speed: 2.0
+    start_lateral: 4.0
+    start_gap: 22
+flags: {timeout_scenario: true}

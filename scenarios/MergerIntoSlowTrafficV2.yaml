@@ -1,0 +1,13 @@
+type: MergerIntoSlowTrafficV2
+summary: >
+  The ego's lane runs parallel to the motorway and ends; the ego must merge into a slow, dense flow
+  in the lane beside it.
+road: {template: highway, lanes: 2, speed_limit: 25.0, ramp_speed_limit: 16.7, ramp_angle_deg: 1.5, weave_length: 130, merge_at: 45}
+background: {vehicles_per_hour: 250}
+actors:
+  - behaviour: actor_flow
+    edges: [main_in, weave, main_out]
+    lanes: [0, 1, 0]
+    speed: $flow_speed
+    gap: $source_dist_interval
+flags: {timeout_scenario: true}

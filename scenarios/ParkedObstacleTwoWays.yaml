@@ -1,0 +1,13 @@
+type: ParkedObstacleTwoWays
+summary: >
+  A badly parked vehicle blocks the ego's lane on a two-lane road; the ego must pass through the
+  oncoming lane, between oncoming vehicles spaced by the route's frequency.
+road: {template: road, lanes: 1, opposite_lanes: 1, speed_limit: 13.9, curve: route}
+background: {vehicles_per_hour: 0}
+actors:
+  - behaviour: obstacle
+    distance: $distance
+    direction: right
+    items: [{kind: car, ahead: 0, lateral: 0.3}]
+  - {behaviour: actor_flow, edges: [road_back], lane: 0, speed: 10.0, gap: $frequency}
+flags: {timeout_scenario: true, opposite_lane_allowed: true, end_after_trigger_m: 70}

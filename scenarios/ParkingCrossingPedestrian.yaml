@@ -1,0 +1,20 @@
+type: ParkingCrossingPedestrian
+summary: >
+  A pedestrian walks out from behind a car parked at the roadside and crosses in front of the
+  ego, which must brake.
+road: {template: road, lanes: 1, opposite_lanes: 1, speed_limit: 13.9, curve: route, parking_lane: true, sidewalk: true}
+background: {vehicles_per_hour: 120}
+actors:
+  - behaviour: obstacle
+    distance: $distance
+    direction: $direction
+    items: [{kind: car, ahead: -3.0, lateral: 3.0}]
+  - behaviour: crossing
+    kind: pedestrian
+    distance: $distance
+    direction: $direction
+    crossing_angle: $crossing_angle
+    speed: 1.8
+    start_lateral: 3.2
+    start_gap: 20
+flags: {timeout_scenario: true}

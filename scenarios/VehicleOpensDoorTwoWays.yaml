@@ -1,0 +1,14 @@
+type: VehicleOpensDoorTwoWays
+summary: >
+  A car parked at the right edge of the ego's lane opens its door into the lane as the ego comes
+  near; the ego must pass through the oncoming lane, between oncoming vehicles.
+road: {template: road, lanes: 1, opposite_lanes: 1, speed_limit: 13.9, curve: route}
+background: {vehicles_per_hour: 0}
+actors:
+  - behaviour: obstacle
+    distance: $distance
+    direction: right
+    door_gap: 25
+    items: [{kind: car, ahead: 0, lateral: 1.1, door: true}]
+  - {behaviour: actor_flow, edges: [road_back], lane: 0, speed: 10.0, gap: $frequency}
+flags: {timeout_scenario: true, opposite_lane_allowed: true, end_after_trigger_m: 70}

@@ -221,6 +221,7 @@ class ActorFlow(Actor):
         ls = self.ctx.ls
         vid = f"sc.flow{self.index}.{self.count}"
         self.count += 1
+        speed = min(speed, ls.vehicletype.getMaxSpeed(self.spec.get("vtype", "sc_car")))
         ls.vehicle.add(vid, self.route_ids[k], typeID=self.spec.get("vtype", "sc_car"), departLane=str(self._lane_on(k)),
                        departPos=f"{max(pos, 0.0):.2f}", departSpeed=f"{speed:.2f}")
         ls.vehicle.setMaxSpeed(vid, speed)

@@ -41,7 +41,7 @@ VTYPES = """
   <vType id="sign" vClass="custom1" length="0.6" width="1.6" minGap="0.3" sigma="0"/>
   <vType id="barrier" vClass="custom1" length="0.5" width="2.5" minGap="0.3" sigma="0"/>
   <vType id="advertisement" vClass="custom1" length="1.0" width="2.4" minGap="0.3" sigma="0"/>
-  <vType id="sc_bicycle" vClass="bicycle" length="1.8" width="0.7" maxSpeed="8" sigma="0"/>
+  <vType id="sc_bicycle" vClass="bicycle" length="1.8" width="0.7" maxSpeed="12" sigma="0"/>
   <vType id="bg_bicycle" vClass="bicycle" length="1.8" width="0.7" maxSpeed="6" sigma="0.3"/>
   <vType id="emergency" vClass="emergency" length="5.5" width="2.1" accel="3.0" decel="6.0" maxSpeed="30" speedFactor="1.6" sigma="0" lcOvertakeRight="1" guiShape="emergency">
     <param key="has.bluelight.device" value="true"/>

@@ -1,0 +1,61 @@
+"""The shipped route sets: what they hold, checked against the Bench2Drive reference table where
+this checkout has it, and every bench220 route building and running in SUMO."""
+
+import csv
+import json
+from pathlib import Path
+
+import pytest
+
+from caad_sim.backends.sumo import SumoBackend
+from caad_sim.metrics.abilities import SCENARIO_TYPES
+from caad_sim.scenario.spec import available_scenarios, load_route_set
+from caad_sim.world.types import EgoState
+
+REFERENCE = Path(__file__).resolve().parents[2] / "shared" / "reference" / "bench2drive220_routes.csv"
+
+
+def test_every_type_has_a_scenario_file():
+    assert set(available_scenarios()) == set(SCENARIO_TYPES)
+
+
+def test_mini54_and_bench220_sizes_and_types():
+    mini, bench = load_route_set("mini54"), load_route_set("bench220")
+    assert len(mini.routes) == 54 and len(bench.routes) == 220
+    assert {e.id for e in mini.routes} <= {e.id for e in bench.routes}
+    counts = {}
+    for e in bench.routes:
+        counts[e.scenario_type] = counts.get(e.scenario_type, 0) + 1
+    assert set(counts) == set(SCENARIO_TYPES) and set(counts.values()) == {5}
+
+
+def test_training_routes_never_reuse_an_evaluation_seed():
+    train, bench = load_route_set("train"), load_route_set("bench220")
+    assert {e.scenario_type for e in train.routes} == set(SCENARIO_TYPES)
+    assert not {e.seed for e in train.routes} & {e.seed for e in bench.routes}
+
+
+@pytest.mark.skipif(not REFERENCE.exists(), reason="the Bench2Drive reference table is not beside this checkout")
+def test_route_sets_carry_the_reference_values():
+    rows = {r["route_id"]: r for r in csv.DictReader(REFERENCE.open())}
+    mini = load_route_set("mini54")
+    order = sorted((r for r in rows.values() if r["in_mini54"] == "True"), key=lambda r: int(r["mini54_order"]))
+    assert [e.id for e in mini.routes] == [r["route_id"] for r in order]
+    for e in load_route_set("bench220").routes:
+        r = rows[e.id]
+        assert e.scenario_type == r["scenario_type"] and e.length_m == float(r["length_m"])
+        assert e.turn_deg == float(r["turn_deg"]) and e.trigger_at_m == float(r["trigger_at_m"])
+        assert e.params == json.loads(r["params"])
+
+
+def test_every_bench220_route_builds_and_runs_in_sumo():
+    backend = SumoBackend()
+    for e in load_route_set("bench220").routes:
+        map_data, route, scene = backend.reset(e, e.seed)
+        assert route.length > 0.95 * e.length_m - 1.0, e.id
+        ego = scene.ego
+        for k in range(1, 16):  # drive the route's first metres, the actors set up and the traffic running
+            x, y = route.points[min(k, len(route.points) - 1)]
+            scene = backend.step(EgoState(x, y, float(route.heading[min(k, len(route.points) - 1)]), 5.0))
+        assert scene.step == 15
+    backend.close()

@@ -35,8 +35,21 @@ def test_training_routes_never_reuse_an_evaluation_seed():
     assert not {e.seed for e in train.routes} & {e.seed for e in bench.routes}
 
 
-@pytest.mark.skipif(not REFERENCE.exists(), reason="the Bench2Drive reference table is not beside this checkout")
+def test_mini54_entries_equal_their_bench220_entries():
+    bench = {e.id: e for e in load_route_set("bench220").routes}
+    for e in load_route_set("mini54").routes:
+        b = bench[e.id]
+        assert (e.scenario_type, e.length_m, e.turn_deg, e.trigger_at_m, e.params, e.seed) == \
+               (b.scenario_type, b.length_m, b.turn_deg, b.trigger_at_m, b.params, b.seed)
+
+
 def test_route_sets_carry_the_reference_values():
+    """Against the Bench2Drive-220 table where it lies beside the checkout (as in CI); a user's
+    machine without it still gets the check that mini54's order is the paper's (table A1)."""
+    first = ["1711", "1773", "1790", "1825", "1852", "1956", "2050", "2082", "2084", "2115"]
+    assert [e.id for e in load_route_set("mini54").routes][:10] == first
+    if not REFERENCE.exists():
+        return
     rows = {r["route_id"]: r for r in csv.DictReader(REFERENCE.open())}
     mini = load_route_set("mini54")
     order = sorted((r for r in rows.values() if r["in_mini54"] == "True"), key=lambda r: int(r["mini54_order"]))

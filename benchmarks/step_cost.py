@@ -18,7 +18,7 @@ import numpy as np
 
 from caad_sim.backends.sumo import SumoBackend
 from caad_sim.metrics.criteria import CriteriaSet
-from caad_sim.policies.base import Control, EpisodeInfo, Plan, WorldView
+from caad_sim.policies.base import EpisodeInfo, Plan, WorldView
 from caad_sim.policies.observation import ObservationBuilder
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.episode import episode_seed

@@ -4,8 +4,8 @@ summary: >
 road: {template: road, lanes: 2, opposite_lanes: 1, speed_limit: 13.9, curve: route}
 background: {vehicles_per_hour: 150}
 actors:
-  - behaviour: parked_vehicle
+  - behaviour: obstacle
     distance: $distance     # m past the trigger point
     direction: $direction   # the side of the lane it leans to
-    lateral_offset: 0.3
+    items: [{kind: car, ahead: 0, lateral: 0.3}]
 flags: {timeout_scenario: true, end_after_trigger_m: 70}

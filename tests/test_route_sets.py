@@ -5,7 +5,6 @@ import csv
 import json
 from pathlib import Path
 
-import pytest
 
 from caad_sim.backends.sumo import SumoBackend
 from caad_sim.metrics.abilities import SCENARIO_TYPES
@@ -66,7 +65,6 @@ def test_every_bench220_route_builds_and_runs_in_sumo():
     for e in load_route_set("bench220").routes:
         map_data, route, scene = backend.reset(e, e.seed)
         assert route.length > 0.95 * e.length_m - 1.0, e.id
-        ego = scene.ego
         for k in range(1, 16):  # drive the route's first metres, the actors set up and the traffic running
             x, y = route.points[min(k, len(route.points) - 1)]
             scene = backend.step(EgoState(x, y, float(route.heading[min(k, len(route.points) - 1)]), 5.0))

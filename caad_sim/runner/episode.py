@@ -9,7 +9,6 @@ import time
 import traceback
 from dataclasses import dataclass, field
 
-import numpy as np
 
 from caad_sim import MAX_STEPS, STEP_S
 from caad_sim.backends.base import EngineError

@@ -70,7 +70,7 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
         known = {e.id for e in entries}
         missing = [r for r in route_ids if r not in known]
         if missing:
-            raise SpecError(route_set.path, "--route-ids", f"ids of routes in this set", ", ".join(missing))
+            raise SpecError(route_set.path, "--route-ids", "ids of routes in this set", ", ".join(missing))
         entries = [e for e in entries if e.id in set(route_ids)]
     validate(route_set, policy_name)
     folder = ResultsFolder(out)

@@ -79,42 +79,6 @@ class Actor:
         return {}
 
 
-class ParkedVehicle(Actor):
-    """A vehicle standing in (or leaning into) the ego's lane at `distance` m past the trigger."""
-
-    def setup(self):
-        ls, ctx = self.ctx.ls, self.ctx
-        s = ctx.entry.trigger_at_m + float(self.get("distance", 40))
-        lane_id, pos, xy, heading = route_lane_position(ctx, s)
-        side = self.get("direction", "right")
-        offset = float(self.get("lateral_offset", 0.4)) * (-1.0 if side == "right" else 1.0)
-        self.xy = xy + offset * np.array([-np.sin(heading), np.cos(heading)])
-        self.heading = heading
-        self.length = float(self.spec.get("length", 4.6))
-        self.id = f"pk.{self.index}"
-        edge = ctx.map.lanes[lane_id].road_id
-        ls.route.add(f"{self.id}.route", [edge])
-        ls.vehicle.add(self.id, f"{self.id}.route", typeID="parked_car", departLane=str(ctx.map.lanes[lane_id].index),
-                       departPos=f"{pos:.2f}", departSpeed="0")
-        ls.vehicle.setSpeedMode(self.id, 0)
-        ls.vehicle.setLaneChangeMode(self.id, 0)
-        self._hold()
-        return [f"parked vehicle {self.id} blocks the lane {s:.0f} m along the route"]
-
-    def _hold(self):
-        ls = self.ctx.ls
-        fx, fy, angle = sumo_pose(*self.xy, self.heading, self.length)
-        ls.vehicle.moveToXY(self.id, "", -1, fx, fy, angle, keepRoute=2)
-        ls.vehicle.setSpeed(self.id, 0.0)
-
-    def update(self, progress, time):
-        self._hold()
-        return []
-
-    def protected_points(self):
-        return [self.xy]
-
-
 class HardBrakeLeader(Actor):
     """A vehicle ahead of the ego in its lane; once the ego is `brake_after_m` past the trigger it
     brakes at `decel` to a stop, stands for `hold_s` and drives on (Bench2Drive's HardBreakRoute)."""
@@ -761,7 +725,6 @@ BEHAVIOURS = {
     "emergency_vehicle": EmergencyVehicle,
     "control_loss": ControlLoss,
     "priority_runner": PriorityRunner,
-    "parked_vehicle": ParkedVehicle,
     "hard_brake": HardBrakeLeader,
     "actor_flow": ActorFlow,
     "traffic_light": TrafficLightEvent,

@@ -34,20 +34,16 @@ def test_malformed_yaml(tmp_path):
     assert rc == 2 and str(bad) in line and "valid YAML" in line and "line" in line
 
 
-def test_unknown_scenario_type(tmp_path):
+@pytest.mark.parametrize("entry, field, words", [
+    ("{id: '1', scenario_type: FlyingCar, length_m: 100}", "routes[0].scenario_type", ["FlyingCar", "44"]),
+    ("{id: '1', scenario_type: Accident}", "routes[0].length_m", ["missing"]),
+])
+def test_bad_route_entry(tmp_path, entry, field, words):
     f = tmp_path / "r.yaml"
-    f.write_text("name: r\nroutes:\n  - {id: '1', scenario_type: FlyingCar, length_m: 100}\n")
+    f.write_text(f"name: r\nroutes:\n  - {entry}\n")
     rc, _, err = cli("run", "--routes", str(f))
     line = one_line(err)
-    assert rc == 2 and str(f) in line and "routes[0].scenario_type" in line and "FlyingCar" in line
-
-
-def test_missing_field(tmp_path):
-    f = tmp_path / "r.yaml"
-    f.write_text("name: r\nroutes:\n  - {id: '1', scenario_type: Accident}\n")
-    rc, _, err = cli("run", "--routes", str(f))
-    line = one_line(err)
-    assert rc == 2 and "routes[0].length_m" in line and "missing" in line
+    assert rc == 2 and str(f) in line and field in line and all(w in line for w in words)
 
 
 def test_unknown_policy():

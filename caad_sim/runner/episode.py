@@ -15,6 +15,7 @@ from caad_sim.backends.base import EngineError
 from caad_sim.metrics import events as ev
 from caad_sim.metrics.abilities import abilities_of
 from caad_sim.metrics.criteria import CriteriaSet
+from caad_sim.metrics.record import score_penalty
 from caad_sim.policies.base import Control, EpisodeInfo, Plan, WorldView
 from caad_sim.policies.observation import ObservationBuilder
 from caad_sim.scenario.spec import RouteEntry
@@ -76,12 +77,6 @@ def _ego_from_state(st: BicycleState, p: BicycleParams) -> EgoState:
                     float(st.yaw_rate), float(st.steer), p.length, p.width)
 
 
-def _running_penalty(events) -> float:
-    from caad_sim.metrics.record import score_penalty
-
-    return score_penalty(events)
-
-
 def run_episode(entry: RouteEntry, policy, backend, run_seed: int = 0, observer: EpisodeObserver | None = None,
                 max_steps: int = MAX_STEPS) -> EpisodeResult:
     t_wall = time.perf_counter()
@@ -117,7 +112,7 @@ def run_episode(entry: RouteEntry, policy, backend, run_seed: int = 0, observer:
         for msg in scene.scenario_events:
             log.append({"step": scene.step, "time": scene.time, "key": "scenario", "message": msg})
         if observer:
-            observer.on_step(scene, plan, new, criteria.completion.value, _running_penalty(events))
+            observer.on_step(scene, plan, new, criteria.completion.value, score_penalty(events))
         if criteria.completion.success or any(e.terminal for e in new):
             break
         if step >= max_steps:

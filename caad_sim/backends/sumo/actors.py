@@ -355,6 +355,7 @@ class Obstacle(Actor):
             width = ls.vehicletype.getWidth(VTYPE_OF.get(kind, "parked_car"))
             self.items.append({"id": vid, "xy": xy, "heading": heading, "length": length, "width": width,
                                "door": bool(item.get("door", False)), "side": side, "released": False})
+        self.s_first = float(ctx.route.polyline.project(self.items[0]["xy"])[0])  # fixed: project once
         self.door_open = False
         self.release_after = self.spec.get("release_after_s")
         self.waited = 0.0
@@ -374,8 +375,7 @@ class Obstacle(Actor):
         events = []
         ls = self.ctx.ls
         first = self.items[0]
-        s_item, _ = self.ctx.route.polyline.project(first["xy"])
-        gap = float(s_item) - progress
+        gap = self.s_first - progress
         if any(it["door"] for it in self.items) and not self.door_open and gap < float(self.get("door_gap", 20.0)):
             self.door_open = True
             events.append("a parked car opens its door into the lane")

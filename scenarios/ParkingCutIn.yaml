@@ -9,7 +9,7 @@ actors:
     direction: $direction
     lateral: 3.0
     distance: 35
-    start_gap: 14
+    start_gap: 24
     speed: 6.0
     duration: 2.5
 flags: {timeout_scenario: true}

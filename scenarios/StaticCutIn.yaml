@@ -18,7 +18,7 @@ actors:
     direction: $direction
     lateral: 3.5
     distance: $distance
-    start_gap: 15
+    start_gap: 22
     speed: 5.0
     duration: 2.5
 flags: {timeout_scenario: true}

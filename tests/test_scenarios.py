@@ -4,6 +4,7 @@ the Scenes, and the expert passes the route."""
 import numpy as np
 import pytest
 
+from caad_sim.backends.highway import HighwayBackend
 from caad_sim.backends.sumo import SumoBackend
 from caad_sim.metrics.record import build_record, is_success
 from caad_sim.policies.registry import make_policy
@@ -11,6 +12,9 @@ from caad_sim.runner.episode import EpisodeObserver, run_episode
 from caad_sim.scenario.spec import load_route_set
 
 MINI = {e.id: e for e in load_route_set("mini54").routes}
+BENCH = {e.id: e for e in load_route_set("bench220").routes}
+ENGINES = {"sumo": SumoBackend, "highway": HighwayBackend}
+BOTH = pytest.mark.parametrize("engine", sorted(ENGINES))  # the types highway-env plays: the same test on both
 
 
 class Recorder(EpisodeObserver):
@@ -21,9 +25,9 @@ class Recorder(EpisodeObserver):
         self.scenes.append(scene)
 
 
-def play(route_id, policy="expert"):
+def play(route_id, policy="expert", engine="sumo"):
     rec = Recorder()
-    res = run_episode(MINI[route_id], make_policy(policy), SumoBackend(), observer=rec)
+    res = run_episode(MINI.get(route_id) or BENCH[route_id], make_policy(policy), ENGINES[engine](), observer=rec)
     record = build_record(index=0, route_id=route_id, scenario_name="x", weather_id="0", save_name="x", town="x",
                           route_completion=res.route_completion, events=res.events, failure=res.failure,
                           route_length=res.route_length, duration_game=res.duration_game, duration_system=0.0)
@@ -39,8 +43,9 @@ def assert_expert_passes(record):
     assert is_success(record), (record["status"], {k: v for k, v in record["infractions"].items() if v})
 
 
-def test_hard_brake_leader_stops_just_ahead_of_the_ego():
-    rec, _, record = play("3540")
+@BOTH
+def test_hard_brake_leader_stops_just_ahead_of_the_ego(engine):
+    rec, _, record = play("3540", engine=engine)
     gaps = []
     for sc in rec.scenes:
         a = sc.agents
@@ -54,9 +59,10 @@ def test_hard_brake_leader_stops_just_ahead_of_the_ego():
     assert_expert_passes(record)
 
 
+@BOTH
 @pytest.mark.parametrize("route_id", ["1773", "2534", "2509"])  # ParkedObstacle, Accident, ConstructionObstacle
-def test_obstacle_blocks_the_ego_lane_and_is_passed(route_id):
-    rec, res, record = play(route_id)
+def test_obstacle_blocks_the_ego_lane_and_is_passed(route_id, engine):
+    rec, res, record = play(route_id, engine=engine)
     first = rec.scenes[0].agents
     blockers = np.flatnonzero(first.role == "parked")
     s_b, lat_b = route_coords(rec.route, first.x[blockers], first.y[blockers])
@@ -120,8 +126,9 @@ def test_invading_vehicles_cut_into_the_ego_lane():
     assert_expert_passes(record)
 
 
-def test_merge_into_a_slow_flow():
-    rec, _, record = play("2273")
+@BOTH
+def test_merge_into_a_slow_flow(engine):
+    rec, _, record = play("2273", engine=engine)
     speeds = [sc.agents.speed[k] for sc in rec.scenes for k in np.flatnonzero(sc.agents.role == "scenario")]
     assert speeds and np.median(speeds) < 10.0  # the flow is slow (9 m/s on this route)
     assert_expert_passes(record)
@@ -130,3 +137,97 @@ def test_merge_into_a_slow_flow():
 def test_cruise_runs_the_red_light():
     _, _, record = play("2373", policy="cruise")
     assert record["infractions"]["red_light"]
+
+
+def lane_entries(rec, role="scenario"):
+    """(step, gap m from the ego's front bumper to the agent's rear along the route, ego speed) at
+    each step where a scenario vehicle's body is inside the ego's lane (1.75 m either side of the
+    route) and ahead of the ego, having been outside it the step before."""
+    out, inside_before = [], set()
+    for sc in rec.scenes:
+        a = sc.agents
+        s_e, _ = route_coords(rec.route, sc.ego.x, sc.ego.y)
+        inside_now = set()
+        for k in np.flatnonzero(a.role == role):
+            s_a, lat = route_coords(rec.route, a.x[k], a.y[k])
+            if abs(lat[0]) - 0.5 * a.width[k] < 1.75 and s_a[0] > s_e[0]:
+                inside_now.add(a.ids[k])
+                if a.ids[k] not in inside_before and sc.step > 0:
+                    out.append((sc.step, s_a[0] - 0.5 * a.length[k] - (s_e[0] + 0.5 * sc.ego.length), sc.ego.speed))
+        inside_before = inside_now
+    return out
+
+
+@BOTH
+@pytest.mark.parametrize("route_id", ["1711", "2709", "2286"])  # ParkingCutIn, StaticCutIn, HighwayCutIn
+def test_cut_in_enters_the_ego_lane_close_ahead(route_id, engine):
+    rec, _, record = play(route_id, engine=engine)
+    entries = lane_entries(rec)
+    assert entries, "no vehicle cut into the ego's lane"
+    step, gap, speed = min(entries, key=lambda e: e[1])
+    assert gap < 15.0 and speed > 4.0, (step, gap, speed)  # close ahead of a moving ego
+    assert_expert_passes(record)
+
+
+@BOTH
+def test_cruise_hits_the_parked_car_that_cuts_in(engine):
+    _, _, record = play("1711", policy="cruise", engine=engine)
+    assert record["infractions"]["collisions_vehicle"]
+
+
+@BOTH
+def test_cyclists_ride_in_the_ego_lane_and_are_passed(engine):
+    rec, _, record = play("1790", engine=engine)
+    bikes_in_lane = []
+    for sc in rec.scenes:
+        a = sc.agents
+        for k in np.flatnonzero((a.kind == "bicycle") & (a.role == "scenario")):
+            _, lat = route_coords(rec.route, a.x[k], a.y[k])
+            if abs(lat[0]) < 1.75 and a.speed[k] > 0.5:
+                bikes_in_lane.append(a.speed[k])
+    assert bikes_in_lane and max(bikes_in_lane) < 4.0  # slow riders inside the ego's lane
+    last = rec.scenes[-1]
+    bikes = last.agents.select(last.agents.kind == "bicycle")
+    s_last, _ = route_coords(rec.route, last.ego.x, last.ego.y)
+    if len(bikes):
+        s_b, _ = route_coords(rec.route, bikes.x, bikes.y)
+        assert s_last[0] > s_b.max()  # the ego got past them
+    assert_expert_passes(record)
+
+
+@BOTH
+def test_sequential_lane_changes_end_two_lanes_over(engine):
+    rec, _, record = play("17563", engine=engine)
+    lanes = [rec.map.lanes[lid] for lid in dict.fromkeys(rec.route.lane_ids) if not rec.map.lanes[lid].in_junction]
+    changes = sum(1 for a, b in zip(lanes, lanes[1:]) if a.road_id == b.road_id and a.index != b.index)
+    assert changes >= 2
+    ego = rec.scenes[-1].ego
+    end_lane = rec.map.nearest_lane((ego.x, ego.y))[0]
+    assert end_lane.index != rec.map.lanes[rec.route.lane_ids[0]].index
+    assert_expert_passes(record)
+
+
+@BOTH
+def test_control_loss_shakes_the_controls(engine):
+    rec, _, record = play("3561", engine=engine)
+    noisy = [sc.blackboard.get("control_noise") for sc in rec.scenes if sc.blackboard.get("control_noise")]
+    assert len(noisy) >= 20 and len({n for n in noisy}) >= 3  # seconds of changing noise
+    assert_expert_passes(record)
+
+
+@BOTH
+def test_highway_exit_crosses_the_fast_flow(engine):
+    rec, _, record = play("23658", engine=engine)
+    flow_speeds = [sc.agents.speed[k] for sc in rec.scenes for k in np.flatnonzero(sc.agents.role == "scenario")]
+    assert flow_speeds and np.median(flow_speeds) > 10.0
+    exit_lanes = {lid for lid in rec.route.lane_ids if rec.map.lanes[lid].road_id.startswith("exit")}
+    assert exit_lanes  # the route leaves the motorway
+    assert_expert_passes(record)
+
+
+@BOTH
+def test_merge_into_slow_traffic_v2(engine):
+    rec, _, record = play("23771", engine=engine)
+    speeds = [sc.agents.speed[k] for sc in rec.scenes for k in np.flatnonzero(sc.agents.role == "scenario")]
+    assert speeds and np.median(speeds) < 12.0
+    assert_expert_passes(record)

@@ -23,7 +23,8 @@ def cmd_run(args) -> int:
     route_set = load_route_set(args.routes)
     out = args.out or str(Path("results") / f"{route_set.name}_{args.policy}_seed{args.seed}")
     summary = run_routes(route_set, args.policy, out, jobs=args.jobs, seed=args.seed, backend=args.backend,
-                         resume=args.resume, route_ids=args.route_ids, progress=not args.quiet)
+                         resume=args.resume, route_ids=args.route_ids, progress=not args.quiet,
+                         rerun=args.rerun)
     print(format_summary(summary, out))
     return 0
 
@@ -69,6 +70,30 @@ def cmd_list(args) -> int:
     return 0
 
 
+def cmd_replay(args) -> int:
+    from caad_sim.viz import replay
+
+    paths = replay.find_recordings(args.result_dir, args.route)
+    if args.screenshot:
+        if len(paths) > 1:
+            from caad_sim.scenario.errors import SpecError
+
+            raise SpecError(args.result_dir, "--route", "one route id with --screenshot "
+                            f"(the folder has {len(paths)} recordings)")
+        return replay.screenshot(paths[0], args.screenshot, step=args.step)
+    return replay.open_viewer(paths, web=args.web)
+
+
+def cmd_compare(args) -> int:
+    from caad_sim.runner.compare import compare, compare_markdown, write_report
+
+    c = compare(args.a, args.b)
+    if args.out:
+        write_report(c, args.out)
+    print(compare_markdown(c))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="caad-sim",
@@ -84,14 +109,34 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--routes", required=True, metavar="NAME|FILE",
                      help="a shipped route set (see `caad-sim list routes`) or a route-set YAML file")
     run.add_argument("--policy", default="expert", help="policy name (see `caad-sim list policies`; default: expert)")
-    run.add_argument("--backend", default="sumo", choices=["sumo"], help="traffic engine (default: sumo)")
+    run.add_argument("--backend", default="sumo", choices=["sumo", "highway"],
+                     help="traffic engine: sumo (every type) or highway (highway-env; the highway and road types)")
     run.add_argument("--jobs", type=int, default=1, help="worker processes, one simulation each (default: 1)")
     run.add_argument("--out", help="results folder (default: results/<routes>_<policy>_seed<seed>)")
     run.add_argument("--resume", action="store_true", help="continue a results folder, skipping routes already scored")
     run.add_argument("--seed", type=int, default=0, help="run seed, combined with each route's own seed (default: 0)")
     run.add_argument("--route-ids", nargs="+", metavar="ID", help="run only these route ids of the set")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
+    run.add_argument("--rerun", action="store_true",
+                     help="write a Rerun recording per route (RouteScenario_<id>_rep0.rrd); see `caad-sim replay`")
     run.set_defaults(func=cmd_run)
+    rp = sub.add_parser("replay", help="open the Rerun recordings of a results folder",
+                        description="Open the recordings written by `caad-sim run ... --rerun` in the Rerun viewer: "
+                                    "native, in the browser (--web, bound to 127.0.0.1), or as a headless PNG.")
+    rp.add_argument("result_dir", metavar="RESULT_DIR", help="a results folder")
+    rp.add_argument("--route", metavar="ID", help="only this route id (default: every recording in the folder)")
+    rp.add_argument("--web", action="store_true", help="serve the web viewer on http://127.0.0.1:9090 instead")
+    rp.add_argument("--screenshot", metavar="FILE.png", help="render one frame headless to FILE.png and exit")
+    rp.add_argument("--step", type=int, help="the step --screenshot renders (default: the first infraction, else the last)")
+    rp.set_defaults(func=cmd_replay)
+    cp = sub.add_parser("compare", help="two results folders side by side, route by route",
+                        description="Put each route's Driving Score from two results folders side by side: the same "
+                                    "policy on --backend sumo and --backend highway (the cross-engine report), or two "
+                                    "checkpoints on one engine.")
+    cp.add_argument("a", metavar="RESULTS_A")
+    cp.add_argument("b", metavar="RESULTS_B")
+    cp.add_argument("--out", metavar="FILE", help="also write the report (.md, or .json for the numbers)")
+    cp.set_defaults(func=cmd_compare)
     ls = sub.add_parser("list", help="list route sets, scenario types or policies")
     ls.add_argument("what", choices=["routes", "scenarios", "policies"])
     ls.set_defaults(func=cmd_list)

@@ -9,7 +9,6 @@ import time
 import traceback
 from dataclasses import dataclass, field
 
-
 from caad_sim import MAX_STEPS, STEP_S
 from caad_sim.backends.base import EngineError
 from caad_sim.metrics import events as ev
@@ -69,6 +68,9 @@ class EpisodeObserver:
 
     def on_step(self, scene, plan, events, completion: float, penalty: float) -> None: ...
 
+    def on_plan(self, scene, plan) -> None:
+        """The plan (or None) the policy made from `scene`."""
+
     def on_end(self, result: EpisodeResult) -> None: ...
 
 
@@ -77,85 +79,139 @@ def _ego_from_state(st: BicycleState, p: BicycleParams) -> EgoState:
                     float(st.yaw_rate), float(st.steer), p.length, p.width)
 
 
-def run_episode(entry: RouteEntry, policy, backend, run_seed: int = 0, observer: EpisodeObserver | None = None,
-                max_steps: int = MAX_STEPS) -> EpisodeResult:
-    t_wall = time.perf_counter()
-    seed = episode_seed(entry.seed, run_seed)
-    params = BicycleParams()
-    route_info = {"route_id": entry.id, "scenario_type": entry.scenario_type, "abilities": abilities_of(entry.scenario_type),
-                  "seed": seed, "route_points": 0, "first_junction_index": None, "events": []}
-    try:
-        map_data, route, scene = backend.reset(entry, seed, ego_size=(params.length, params.width))
-    except EngineError as e:
-        return EpisodeResult(0.0, [], ev.SIMULATION_CRASHED, entry.length_m, 0.0, time.perf_counter() - t_wall, {},
-                             route_info, error=str(e))
-    route_info.update(route_points=len(route.points), first_junction_index=route.first_junction_index,
-                      route_length=round(route.length, 3))
-    if observer:
-        observer.on_reset(entry, map_data, route, scene)
-    criteria = CriteriaSet(map_data, route)
-    obs_builder = ObservationBuilder(map_data, route)
-    model, controller = BicycleModel(params), PlanController()
-    ego = scene.ego
-    state = BicycleState(ego.x, ego.y, ego.yaw, ego.speed, 0.0, 0.0)
-    policy.reset(EpisodeInfo(entry.id, entry.scenario_type, seed))
-    events: list[ev.Event] = []
-    log: list[dict] = []
-    metric_info: dict = {}
-    failure, error = None, ""
-    plan = None
-    step = 0
-    while True:
-        new = criteria.update(scene)
-        events += new
-        metric_info[str(step)] = metric_frame(scene.ego)
-        for msg in scene.scenario_events:
-            log.append({"step": scene.step, "time": scene.time, "key": "scenario", "message": msg})
-        if observer:
-            observer.on_step(scene, plan, new, criteria.completion.value, score_penalty(events))
-        if criteria.completion.success or any(e.terminal for e in new):
-            break
-        if step >= max_steps:
-            failure = ev.TICK_RUNTIME
-            break
-        obs = obs_builder.build(scene)
+class Episode:
+    """One route, stepped from outside: `start()` gives the first Observation, each `advance(out)`
+    applies a policy's Plan or Control and gives the next, until `done`; `result()` ends it.
+    run_episode and the gymnasium environment both drive this one loop."""
+
+    def __init__(self, entry: RouteEntry, backend, run_seed: int = 0, observer: EpisodeObserver | None = None,
+                 max_steps: int = MAX_STEPS):
+        self.entry, self.backend, self.observer, self.max_steps = entry, backend, observer, max_steps
+        self.seed = episode_seed(entry.seed, run_seed)
+        self.t_wall = time.perf_counter()
+        self.params = BicycleParams()
+        self.route_info = {"route_id": entry.id, "scenario_type": entry.scenario_type,
+                           "abilities": abilities_of(entry.scenario_type), "seed": self.seed, "route_points": 0,
+                           "first_junction_index": None, "events": []}
+        self.events: list[ev.Event] = []
+        self.new_events: list[ev.Event] = []
+        self.log: list[dict] = []
+        self.metric_info: dict = {}
+        self.failure, self.error = None, ""
+        self.plan = None
+        self.step = 0
+        self.done = False
+        self._result = None
+
+    def start(self):
+        """Reset the engine; the first Observation (None when the engine failed: done is then True)."""
         try:
-            world = WorldView(scene, map_data, route) if policy.privileged else None
-            out = policy.act(obs, world)
+            self.map, self.route, self.scene = self.backend.reset(self.entry, self.seed,
+                                                                  ego_size=(self.params.length, self.params.width))
+        except EngineError as e:
+            self.failure, self.error, self.done = ev.SIMULATION_CRASHED, str(e), True
+            self.route, self.scene = None, None
+            return None
+        self.route_info.update(route_points=len(self.route.points), first_junction_index=self.route.first_junction_index,
+                               route_length=round(self.route.length, 3))
+        if self.observer:
+            self.observer.on_reset(self.entry, self.map, self.route, self.scene)
+        self.criteria = CriteriaSet(self.map, self.route)
+        self.obs_builder = ObservationBuilder(self.map, self.route)
+        self.model, self.controller = BicycleModel(self.params), PlanController()
+        ego = self.scene.ego
+        self.state = BicycleState(ego.x, ego.y, ego.yaw, ego.speed, 0.0, 0.0)
+        return self._observe()
+
+    def world(self) -> WorldView:
+        return WorldView(self.scene, self.map, self.route)
+
+    def _observe(self):
+        """Score the present Scene; the Observation of it, or None when the route has ended."""
+        scene = self.scene
+        self.new_events = self.criteria.update(scene)
+        self.events += self.new_events
+        self.metric_info[str(self.step)] = metric_frame(scene.ego)
+        for msg in scene.scenario_events:
+            self.log.append({"step": scene.step, "time": scene.time, "key": "scenario", "message": msg})
+        if self.observer:
+            self.observer.on_step(scene, self.plan, self.new_events, self.criteria.completion.value,
+                                  score_penalty(self.events))
+        if self.criteria.completion.success or any(e.terminal for e in self.new_events):
+            self.done = True
+        elif self.step >= self.max_steps:
+            self.failure, self.done = ev.TICK_RUNTIME, True
+        return None if self.done else self.obs_builder.build(scene)
+
+    def fail_agent(self, error: str) -> None:
+        self.failure, self.error, self.done = ev.AGENT_CRASHED, error, True
+
+    def advance(self, out):
+        """Apply the policy's output to the present Scene; the next Observation, or None when done."""
+        try:
             if isinstance(out, Plan):
                 if not out.is_finite():
                     raise ValueError("the policy returned a plan with NaN or inf")
-                plan = out
-                accel, steer = controller.control(out.temporal, out.spatial, float(state.speed))
+                self.plan = out
+                accel, steer = self.controller.control(out.temporal, out.spatial, float(self.state.speed))
             elif isinstance(out, Control):
                 if not out.is_finite():
                     raise ValueError("the policy returned a control with NaN or inf")
-                plan = out.plan
+                self.plan = out.plan
                 accel, steer = out.accel, out.steer
             else:
                 raise TypeError(f"the policy returned {type(out).__name__}, expected Plan or Control")
         except Exception:
-            failure, error = ev.AGENT_CRASHED, traceback.format_exc(limit=4)
-            break
-        noise = scene.blackboard.get("control_noise")  # ControlLoss: the scenario shakes the ego's controls
+            self.fail_agent(traceback.format_exc(limit=4))
+            return None
+        if self.observer:
+            self.observer.on_plan(self.scene, self.plan)
+        noise = self.scene.blackboard.get("control_noise")  # ControlLoss: the scenario shakes the ego's controls
         if noise:
             accel, steer = accel + noise[0], steer + noise[1]
-        state = model.step(state, accel, steer, STEP_S)
+        self.state = self.model.step(self.state, accel, steer, STEP_S)
         try:
-            scene = backend.step(_ego_from_state(state, params))
+            self.scene = self.backend.step(_ego_from_state(self.state, self.params))
         except EngineError as e:
-            failure, error = ev.SIMULATION_CRASHED, str(e)
+            self.failure, self.error, self.done = ev.SIMULATION_CRASHED, str(e), True
+            return None
+        self.step += 1
+        return self._observe()
+
+    def result(self) -> EpisodeResult:
+        if self._result is not None:
+            return self._result
+        if self.route is None:  # the engine never started
+            self._result = EpisodeResult(0.0, [], self.failure, self.entry.length_m, 0.0,
+                                         time.perf_counter() - self.t_wall, {}, self.route_info, error=self.error)
+            return self._result
+        events = self.events + self.criteria.terminate(self.scene)
+        events.sort(key=lambda e: (e.step, e.key))
+        self.route_info["events"] = sorted(self.log + [e.to_dict() for e in events], key=lambda d: (d["step"], d["key"]))
+        self.route_info["outside_route_lanes_percentage"] = round(self.criteria.outside.percentage, 4)
+        self._result = EpisodeResult(
+            route_completion=float(self.criteria.completion.value), events=events, failure=self.failure,
+            route_length=self.route.length, duration_game=self.scene.time,
+            duration_system=time.perf_counter() - self.t_wall, metric_info=self.metric_info,
+            route_info=self.route_info, error=self.error,
+        )
+        if self.observer:
+            self.observer.on_end(self._result)
+        return self._result
+
+
+def run_episode(entry: RouteEntry, policy, backend, run_seed: int = 0, observer: EpisodeObserver | None = None,
+                max_steps: int = MAX_STEPS) -> EpisodeResult:
+    episode = Episode(entry, backend, run_seed, observer, max_steps)
+    obs = episode.start()
+    if episode.done:
+        return episode.result()
+    policy.reset(EpisodeInfo(entry.id, entry.scenario_type, episode.seed))
+    while obs is not None:
+        try:
+            out = policy.act(obs, episode.world() if policy.privileged else None)
+        except Exception:
+            episode.fail_agent(traceback.format_exc(limit=4))
             break
-        step += 1
-    events += criteria.terminate(scene)
-    events.sort(key=lambda e: (e.step, e.key))
-    route_info["events"] = sorted(log + [e.to_dict() for e in events], key=lambda d: (d["step"], d["key"]))
-    route_info["outside_route_lanes_percentage"] = round(criteria.outside.percentage, 4)
-    result = EpisodeResult(
-        route_completion=float(criteria.completion.value), events=events, failure=failure,
-        route_length=route.length, duration_game=scene.time, duration_system=time.perf_counter() - t_wall,
-        metric_info=metric_info, route_info=route_info, error=error,
-    )
-    if observer:
-        observer.on_end(result)
-    return result
+        obs = episode.advance(out)
+    return episode.result()

@@ -3,10 +3,13 @@
 from __future__ import annotations
 
 import multiprocessing as mp
+import signal
+import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import asdict
+from pathlib import Path
 
 from caad_sim import __version__
 from caad_sim.metrics import events as ev
@@ -19,6 +22,14 @@ from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.spec import RouteEntry, RouteSet, load_scenario
 
 _BACKEND = None  # one simulation per worker process, reused across its routes
+# Each Rerun RecordingStream leaves two threads and a few MB behind when closed (rerun-io/rerun#2116),
+# so with --rerun a worker process is replaced after this many routes: memory and threads stay flat.
+ROUTES_PER_RECORDING_WORKER = 6
+
+
+def _worker_init() -> None:
+    # SIGTERM as an exception, so that finally-blocks (the recording's footer) still run
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
 
 
 def make_backend(name: str):
@@ -26,7 +37,11 @@ def make_backend(name: str):
         from caad_sim.backends.sumo import SumoBackend
 
         return SumoBackend()
-    raise SpecError("--backend", "backend", "sumo", name)
+    if name == "highway":
+        from caad_sim.backends.highway import HighwayBackend
+
+        return HighwayBackend()
+    raise SpecError("--backend", "backend", "one of sumo, highway", name)
 
 
 def run_route(entry: RouteEntry, policy_name: str, backend_name: str, seed: int, options: dict | None = None) -> dict:
@@ -37,7 +52,16 @@ def run_route(entry: RouteEntry, policy_name: str, backend_name: str, seed: int,
     if _BACKEND is None or _BACKEND.name != backend_name:
         _BACKEND = make_backend(backend_name)
     policy = make_policy(policy_name)
-    result = run_episode(entry, policy, _BACKEND, run_seed=seed)
+    recorder = None
+    if options and options.get("rerun_dir"):
+        from caad_sim.viz.recorder import RerunRecorder, rrd_name
+
+        recorder = RerunRecorder(Path(options["rerun_dir"]) / rrd_name(entry.id))
+    try:
+        result = run_episode(entry, policy, _BACKEND, run_seed=seed, observer=recorder)
+    finally:
+        if recorder:  # a complete file even when something outside the episode loop raised
+            recorder.close()
     out = asdict(result)
     out["events"] = [e for e in result.events]
     return out
@@ -64,7 +88,7 @@ def validate(route_set: RouteSet, policy_name: str) -> None:
 
 def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1, seed: int = 0,
                backend: str = "sumo", resume: bool = False, route_ids: list[str] | None = None,
-               progress: bool = True, log=print) -> dict:
+               progress: bool = True, rerun: bool = False, log=print) -> dict:
     entries = list(route_set.routes)
     if route_ids:
         known = {e.id for e in entries}
@@ -73,10 +97,23 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
             raise SpecError(route_set.path, "--route-ids", "ids of routes in this set", ", ".join(missing))
         entries = [e for e in entries if e.id in set(route_ids)]
     validate(route_set, policy_name)
+    left_out = {}
+    if backend == "highway":  # an engine plays only what it can; the rest is named, not silently dropped
+        from caad_sim.backends.highway import refuse
+
+        left_out = {e.id: refuse(e.scenario_type) for e in entries if refuse(e.scenario_type)}
+        entries = [e for e in entries if e.id not in left_out]
+        if left_out:
+            types = sorted({e.scenario_type for e in route_set.routes if e.id in left_out})
+            log(f"--backend highway leaves out {len(left_out)} route(s) of {len(types)} type(s) it cannot play "
+                f"(junctions, lights, pedestrians, emergency vehicles, opposite-lane passing; run them with "
+                f"--backend sumo): {', '.join(types)}")
+        if not entries:
+            raise SpecError(route_set.path, "scenario_type", "at least one route of a type the highway engine plays")
     folder = ResultsFolder(out)
     run = {"caad_sim": __version__, "route_set": route_set.name, "route_set_file": route_set.path,
            "route_ids": [e.id for e in entries], "policy": policy_name, "seed": seed, "backend": backend,
-           "started": time.strftime("%m_%d_%H_%M_%S")}
+           "started": time.strftime("%m_%d_%H_%M_%S"), "left_out": left_out}
     run, records = folder.open(run, resume)
     index_of = {e.id: i for i, e in enumerate(entries)}
     done = {r["route_id"] for r in records}
@@ -110,10 +147,15 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
                    dynamic_ncols=True)
     ctx = mp.get_context("spawn")
     pending = list(todo)
+    options = {"rerun_dir": str(folder.out)} if rerun else {}
     try:
         while pending:
-            with ProcessPoolExecutor(max_workers=max(1, min(jobs, len(pending))), mp_context=ctx) as pool:
-                futures = {pool.submit(run_route, e, policy_name, backend, seed): e for e in pending}
+            # with --rerun, a pool (and its workers) lives for a batch of routes; max_tasks_per_child
+            # would do it, but on Python 3.11 the executor hung once the first workers retired (measured)
+            batch = pending[:max(1, jobs) * ROUTES_PER_RECORDING_WORKER] if rerun else list(pending)
+            with ProcessPoolExecutor(max_workers=max(1, min(jobs, len(batch))), mp_context=ctx,
+                                     initializer=_worker_init) as pool:
+                futures = {pool.submit(run_route, e, policy_name, backend, seed, options): e for e in batch}
                 broken = False
                 for fut in as_completed(futures):
                     entry = futures[fut]

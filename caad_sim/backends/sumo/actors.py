@@ -155,6 +155,7 @@ class ActorFlow(Actor):
         self.gap_spec = self.get("gap", {"from": 15, "to": 25})
         self.count = 0
         self.last = None
+        self.prefilled: list[str] = []
         self.next_gap = _gap(self.gap_spec, ctx.rng)
         self.route_ids = {}
         for k in range(len(self.edges)):
@@ -174,7 +175,7 @@ class ActorFlow(Actor):
                 while k < len(lengths) - 1 and s > acc + lengths[k]:
                     acc += lengths[k]
                     k += 1
-                self._spawn(k, min(s - acc, lengths[k] - 0.5), self.speed)
+                self.prefilled.append(self._spawn(k, min(s - acc, lengths[k] - 0.5), self.speed))
         return [f"actor flow {self.index}: {self.speed:.1f} m/s, gaps {self.gap_spec}"]
 
     def _lane_on(self, k: int) -> int:
@@ -194,9 +195,18 @@ class ActorFlow(Actor):
             ls.vehicle.setSpeedMode(vid, 7)  # keeps safe speeds, disregards lights and right of way
         if k == 0:
             self.last = vid
+        return vid
 
     def update(self, progress, time):
         ls = self.ctx.ls
+        if self.prefilled:  # a prefill vehicle SUMO could not insert at its place would appear there later, beside the ego
+            pending = set(ls.simulation.getPendingVehicles())
+            for vid in self.prefilled:
+                if vid in pending:
+                    ls.vehicle.remove(vid)
+                    if vid == self.last:
+                        self.last = None
+            self.prefilled = []
         ids = set(ls.vehicle.getIDList())
         if self.last is not None and self.last in ids and ls.vehicle.getRoadID(self.last) == self.edges[0]:
             if ls.vehicle.getLanePosition(self.last) < self.next_gap:
@@ -635,6 +645,9 @@ class EmergencyVehicle(Actor):
             if self.id not in ls.vehicle.getIDList():
                 self.done = True
                 return ["the emergency vehicle has gone"]
+            # SUMO's keep-right rules make it hold back beside a car on its left lane; an emergency
+            # vehicle with a clear lane ahead passes, so drop the safe-speed rule until a leader shows up
+            ls.vehicle.setSpeedMode(self.id, 7 if ls.vehicle.getLeader(self.id, 60.0) else 6)
             ex, ey = ls.vehicle.getPosition("ego")
             vx, vy = ls.vehicle.getPosition(self.id)
             a = np.radians(ls.vehicle.getAngle(self.id))

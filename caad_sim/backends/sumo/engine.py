@@ -48,6 +48,18 @@ VTYPES = """
   </vType>
 """
 
+def background_flows(layout, spec) -> list[tuple[list[str], float]]:
+    """(edge route, insertion probability per second) of each background flow: the scenario's
+    vehicles/hour per driving lane, shared among the flows that start on the same edge."""
+    vph = float(spec.background.get("vehicles_per_hour", 300.0))
+    flows = []
+    for edges in layout.traffic_edges:
+        first = layout.edges[edges[0]]
+        share = vph * len(first.driving_lanes) / sum(1 for r in layout.traffic_edges if r[0] == edges[0])
+        flows.append((list(edges), min(share / 3600.0, 1.0)))
+    return flows
+
+
 _NET_CACHE: dict[str, tuple] = {}  # net path -> (sumolib net, MapData): a worker reuses them across routes
 
 
@@ -82,14 +94,7 @@ class SumoBackend:
         self.spec, self.entry, self.map, self.route, self.layout = spec, entry, map_data, route, layout
         self.ego_length, self.ego_width = ego_size
         self.rng = np.random.default_rng(seed)
-        self.tmp = Path(tempfile.mkdtemp(prefix="caad-sumo-"))
-        rou = self.tmp / "episode.rou.xml"
-        rou.write_text(self._demand(layout, spec))
-        self.ls = _libsumo()
-        try:
-            self.ls.start(["sumo", "-n", key, "-r", str(rou), "--seed", str(seed % (2**31)), *SUMO_OPTIONS])
-        except Exception as e:  # libsumo raises its own exception types
-            raise EngineError(f"SUMO failed to start: {e}") from e
+        self._start_engine(key, layout, spec, seed)
         self.running = True
         ls = self.ls
         try:
@@ -116,23 +121,30 @@ class SumoBackend:
         except EngineError:
             raise
         except Exception as e:
-            raise EngineError(f"SUMO failed while setting up route {entry.id}: {e}") from e
+            raise EngineError(f"{self.name} failed while setting up route {entry.id}: {e}") from e
         self.step_count = 0
         ego = EgoState(x, y, yaw, 0.0, length=self.ego_length, width=self.ego_width)
         return map_data, route, self._scene(ego, tuple(setup_events))
 
+    def _start_engine(self, net_path: str, layout, spec, seed: int) -> None:
+        """Start the traffic engine on the network; self.ls then speaks TraCI."""
+        self.tmp = Path(tempfile.mkdtemp(prefix="caad-sumo-"))
+        rou = self.tmp / "episode.rou.xml"
+        rou.write_text(self._demand(layout, spec))
+        self.ls = _libsumo()
+        try:
+            self.ls.start(["sumo", "-n", net_path, "-r", str(rou), "--seed", str(seed % (2**31)), *SUMO_OPTIONS])
+        except Exception as e:  # libsumo raises its own exception types
+            raise EngineError(f"SUMO failed to start: {e}") from e
+
     def _demand(self, layout, spec) -> str:
-        vph = float(spec.background.get("vehicles_per_hour", 300.0))
         lines = ["<routes>", VTYPES.format(length=self.ego_length, width=self.ego_width)]
         flows = []
-        for k, edges in enumerate(layout.traffic_edges):
-            first = layout.edges[edges[0]]
-            share = vph * len(first.driving_lanes) / sum(
-                1 for r in layout.traffic_edges if r[0] == edges[0])
+        for k, (edges, per_second) in enumerate(background_flows(layout, spec)):
             lines.append(f'  <route id="bg.r{k}" edges="{" ".join(edges)}"/>')
-            if share > 0:
+            if per_second > 0:
                 flows.append(f'  <flow id="bg.{k}" type="bg" route="bg.r{k}" begin="0" end="100000" '
-                             f'probability="{min(share / 3600.0, 1.0):.5f}" departLane="random" departSpeed="max"/>')
+                             f'probability="{per_second:.5f}" departLane="random" departSpeed="max"/>')
         lines += flows + ["</routes>", ""]
         return "\n".join(lines)
 
@@ -177,7 +189,7 @@ class SumoBackend:
             self._place_ego(ego)
             self.ls.simulationStep()
         except Exception as e:
-            raise EngineError(f"SUMO step failed: {e}") from e
+            raise EngineError(f"{self.name} step failed: {e}") from e
         self.step_count += 1
         return self._scene(ego, tuple(events))
 

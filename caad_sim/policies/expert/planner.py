@@ -318,6 +318,7 @@ class ExpertPolicy:
         if self.tracker is None:
             self._prepare(world)
         scene = world.scene
+        self.predictor.observe(scene.agents, scene.time)
         ego = scene.ego
         s_ego = self.tracker.update(ego.xy)
         v = float(ego.speed)
@@ -340,6 +341,7 @@ class ExpertPolicy:
         t = np.arange(pr.HORIZON_STEPS + 1) * pr.DT
         stops = self._stops(scene, s_ego, v, ego) + self._must_yield(scene, s_ego, v, ego)
         ax, ay, ayaw = self.predictor.predict(a, t, self.hold)
+        futures = (a.ids, ax, ay)
         if len(a):
             au, alat = pr.project_on_grid(ref_xy, s_grid, np.stack([ax.ravel(), ay.ravel()], -1))
             au, alat = au.reshape(ax.shape), alat.reshape(ax.shape)
@@ -378,13 +380,15 @@ class ExpertPolicy:
         else:  # every proposal collides: brake hard on the path that collides latest
             best = int(np.argmax(coll * 10 - path_of))
             accel, steer = -self.model.params.max_decel, float(roll.first_steer_cmd[best])
-        plan = self._plan(roll, best, paths, path_of, ego, scores)
+        plan = self._plan(roll, best, paths, path_of, ego, scores, futures)
         return Control(accel=accel, steer=steer, plan=plan)
 
-    def _plan(self, roll, best, paths, path_of, ego, scores) -> Plan:
+    def _plan(self, roll, best, paths, path_of, ego, scores, futures) -> Plan:
         idx = (np.arange(1, TEMPORAL_STEPS + 1) * TEMPORAL_DT / pr.DT).astype(int)
         idx = np.minimum(idx, roll.x.shape[1] - 1)
         modes = to_ego_frame(np.stack([roll.x[:, idx], roll.y[:, idx]], -1), ego.x, ego.y, ego.yaw)
+        ids, fx, fy = futures
+        agent_futures = to_ego_frame(np.stack([fx[:, idx], fy[:, idx]], -1), ego.x, ego.y, ego.yaw)
         path = to_ego_frame(paths.points[path_of[best]], ego.x, ego.y, ego.yaw)
         path = path[path[:, 0] >= 0.0]
         path = np.vstack([np.zeros((1, 2)), path]) if len(path) else np.array([[0.0, 0.0], [1.0, 0.0]])
@@ -392,4 +396,5 @@ class ExpertPolicy:
         if len(spatial) < 10:
             spatial = np.vstack([spatial, np.repeat(spatial[-1:], 10 - len(spatial), axis=0)])
         return Plan(temporal=modes[best], spatial=spatial,
-                    extras={"modes": modes, "mode_scores": np.asarray(scores, dtype=float), "selected_mode": best})
+                    extras={"modes": modes, "mode_scores": np.asarray(scores, dtype=float), "selected_mode": best,
+                            "agent_ids": np.asarray(ids), "agent_futures": agent_futures})

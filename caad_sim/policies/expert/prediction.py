@@ -19,6 +19,19 @@ class LanePredictor:
         self.map = map_data
         self.horizon_m = horizon_m
         self._chains: dict[str, Polyline] = {}
+        self._last = None  # (time, {id: (x, y)})
+        self._velocity: dict = {}
+
+    def observe(self, agents, time: float) -> None:
+        """Remember where everyone is: an agent that leaves its lane (a cut-in) is forecast with the
+        velocity it shows, which a scripted sideways move does not match with speed and heading."""
+        self._velocity = {}
+        if self._last is not None and time > self._last[0]:
+            dt, before = time - self._last[0], self._last[1]
+            for aid, x, y in zip(agents.ids, agents.x, agents.y):
+                if aid in before:
+                    self._velocity[aid] = ((x - before[aid][0]) / dt, (y - before[aid][1]) / dt)
+        self._last = (time, {aid: (x, y) for aid, x, y in zip(agents.ids, agents.x, agents.y)})
 
     def _chain(self, lane_id: str) -> Polyline:
         """The lane continued through its least-turning successors for horizon_m."""
@@ -54,8 +67,12 @@ class LanePredictor:
         expected to stand: foes we expect to give way to us at a junction."""
         hold = hold or {}
         A, T = len(agents), len(times)
-        x = agents.x[:, None] + agents.speed[:, None] * times[None] * np.cos(agents.yaw)[:, None]
-        y = agents.y[:, None] + agents.speed[:, None] * times[None] * np.sin(agents.yaw)[:, None]
+        vx, vy = agents.speed * np.cos(agents.yaw), agents.speed * np.sin(agents.yaw)
+        for i, aid in enumerate(agents.ids):
+            if aid in self._velocity:
+                vx[i], vy[i] = self._velocity[aid]
+        x = agents.x[:, None] + vx[:, None] * times[None]
+        y = agents.y[:, None] + vy[:, None] * times[None]
         yaw = np.repeat(agents.yaw[:, None], T, axis=1)
         for i in range(A):
             if agents.kind[i] == "pedestrian" or agents.speed[i] < 0.2:

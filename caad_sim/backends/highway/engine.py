@@ -1,0 +1,52 @@
+"""HighwayBackend: the scenario library on highway-env's kinematic traffic (IDM + MOBIL).
+
+It shares everything above the traffic model with the SUMO backend: the road templates, the
+netconvert-built lane geometry (so MapData and the Route are the same on both engines), the
+scenario actors and the Scene read-out. Only the engine under the TraCI calls differs."""
+
+from __future__ import annotations
+
+from caad_sim.backends.base import EngineError
+from caad_sim.backends.sumo.engine import VTYPES, SumoBackend, background_flows
+from caad_sim.scenario.errors import SpecError
+
+# Scenario types on highways and straight or curved roads, with no junction, light, pedestrian or
+# emergency vehicle: what a kinematic IDM/MOBIL traffic model can play faithfully.
+SUPPORTED_TYPES = (
+    "Accident", "ConstructionObstacle", "ControlLoss", "HardBreakRoute", "HazardAtSideLane", "HighwayCutIn",
+    "HighwayExit", "MergerIntoSlowTraffic", "MergerIntoSlowTrafficV2", "ParkedObstacle", "ParkingCutIn",
+    "SequentialLaneChange", "StaticCutIn",
+)
+WHY_NOT = ("highway-env has no traffic lights, stop signs, junction right of way, pedestrians or "
+           "opposite-lane overtaking; run it with --backend sumo")
+
+_GRAPHS: dict[int, object] = {}  # id(MapData) -> RoadGraph, reused across a worker's routes
+
+
+def refuse(scenario_type: str) -> str | None:
+    """None if highway-env plays this type, else the reason (which engine can)."""
+    return None if scenario_type in SUPPORTED_TYPES else f"{scenario_type}: {WHY_NOT}"
+
+
+class HighwayBackend(SumoBackend):
+    name = "highway"
+
+    def reset(self, entry, seed, ego_size=(4.89, 1.84)):
+        why = refuse(entry.scenario_type)
+        if why:
+            raise SpecError(entry.source or "route entry", "scenario_type", "a type the highway engine plays", why)
+        return super().reset(entry, seed, ego_size)
+
+    def _start_engine(self, net_path, layout, spec, seed):
+        from caad_sim.backends.highway.network import build_road_graph
+        from caad_sim.backends.highway.traci import HighwayTraci, vtype_table
+
+        try:
+            graph = _GRAPHS.get(id(self.map))
+            if graph is None:
+                graph = _GRAPHS[id(self.map)] = build_road_graph(self.map)
+            vtypes = vtype_table(VTYPES)
+            vtypes["ego"].update(length=self.ego_length, width=self.ego_width)
+            self.ls = HighwayTraci(self.map, graph, vtypes, background_flows(layout, spec), seed % (2**31))
+        except Exception as e:
+            raise EngineError(f"highway-env failed to start: {e}") from e

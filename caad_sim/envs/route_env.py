@@ -1,0 +1,164 @@
+"""`caad_sim/Route-v0`: one Bench2Drive-protocol route as a gymnasium environment, on SUMO or
+highway-env.
+
+Observation: the Observation contract ("caad-obs-1") as a Dict space, one key per field.
+Action: `action_type="control"` (default) a Box [accel m/s², steer rad]; `action_type="plan"` a
+Dict {temporal (6, 2), spatial (10, 2)} ego-frame plan, tracked by the harness's controller.
+Reward: the change of the running driving score, (RC·P)_t − (RC·P)_{t−1}, over 100, where RC is
+the route completion in percent and P the product of the infraction penalties so far; an
+episode's rewards sum to its Driving Score / 100. The final step adds the terminal criteria
+(route deviation, timeouts), so the sum equals the route's score_composed / 100 exactly.
+Terminated: the route is completed, or a terminal infraction (route deviation, blocked, timeout)
+ended it; truncated: the 2000-step tick cap. `info` carries the step's events and, at the end,
+the route's leaderboard record."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from caad_sim.metrics import events as ev
+from caad_sim.metrics.record import build_record, score_penalty
+from caad_sim.policies import observation as ob
+from caad_sim.policies.base import SPATIAL_POINTS, TEMPORAL_STEPS, Control, Plan
+from caad_sim.runner.episode import Episode
+from caad_sim.scenario.spec import load_route_set
+from caad_sim.world.types import AGENT_KINDS, COMMANDS, LANE_KINDS
+
+MAX_ACCEL, MAX_DECEL, MAX_STEER = 4.0, 9.0, 0.7
+BIG = 1e4
+
+
+def observation_space() -> spaces.Dict:
+    f = np.float64
+    box = lambda shape, lo=-BIG, hi=BIG: spaces.Box(lo, hi, shape=shape, dtype=f)  # noqa: E731
+    return spaces.Dict({
+        "ego_status": box((6,)),
+        "command": spaces.Discrete(len(COMMANDS)),
+        "target_point": box((2,)),
+        "route": box((ob.ROUTE_POINTS, 2)),
+        "route_mask": spaces.MultiBinary(ob.ROUTE_POINTS),
+        "agents": box((ob.MAX_AGENTS, ob.HISTORY_STEPS, len(ob.AGENT_FEATURES))),
+        "agents_mask": spaces.MultiBinary((ob.MAX_AGENTS, ob.HISTORY_STEPS)),
+        "agents_kind": spaces.Box(-1, len(AGENT_KINDS) - 1, shape=(ob.MAX_AGENTS,), dtype=np.int64),
+        "map_polylines": box((ob.MAX_POLYLINES, ob.POLYLINE_POINTS, 2)),
+        "map_mask": spaces.MultiBinary((ob.MAX_POLYLINES, ob.POLYLINE_POINTS)),
+        "map_kind": spaces.Box(-1, len(LANE_KINDS) - 1, shape=(ob.MAX_POLYLINES,), dtype=np.int64),
+        "traffic_light": spaces.Discrete(len(ob.LIGHT_STATES)),
+        "stop_kind": spaces.Discrete(len(ob.STOP_KINDS)),
+        "stop_distance": box((1,), -1.0, BIG),
+    })
+
+
+def to_space(obs: ob.Observation) -> dict:
+    i8 = np.int8
+    return {
+        "ego_status": np.asarray(obs.ego_status, dtype=np.float64), "command": int(obs.command),
+        "target_point": np.asarray(obs.target_point, dtype=np.float64), "route": np.asarray(obs.route, dtype=np.float64),
+        "route_mask": np.asarray(obs.route_mask, dtype=i8), "agents": np.asarray(obs.agents, dtype=np.float64),
+        "agents_mask": np.asarray(obs.agents_mask, dtype=i8), "agents_kind": np.asarray(obs.agents_kind, dtype=np.int64),
+        "map_polylines": np.asarray(obs.map_polylines, dtype=np.float64),
+        "map_mask": np.asarray(obs.map_mask, dtype=i8), "map_kind": np.asarray(obs.map_kind, dtype=np.int64),
+        "traffic_light": int(obs.traffic_light), "stop_kind": int(obs.stop_kind),
+        "stop_distance": np.array([obs.stop_distance], dtype=np.float64),
+    }
+
+
+class RouteEnv(gym.Env):
+    """See the module docstring. `routes`: a route-set name or file; `route_id`: one route of it,
+    or None to draw one per reset from the env's seeded generator."""
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, routes: str = "smoke", route_id: str | None = None, backend: str = "sumo",
+                 action_type: str = "control", run_seed: int = 0):
+        from caad_sim.runner.executor import make_backend
+
+        self.route_set = load_route_set(routes)
+        self.entries = [e for e in self.route_set.routes if route_id is None or e.id == str(route_id)]
+        if backend == "highway":
+            from caad_sim.backends.highway import refuse
+
+            self.entries = [e for e in self.entries if not refuse(e.scenario_type)]
+        if not self.entries:
+            from caad_sim.scenario.errors import SpecError
+
+            raise SpecError(self.route_set.path, "route_id", f"a route of this set that --backend {backend} plays", route_id)
+        if action_type not in ("control", "plan"):
+            raise ValueError(f"action_type: expected 'control' or 'plan', got {action_type!r}")
+        self.backend_name, self.action_type, self.run_seed = backend, action_type, run_seed
+        self.backend = make_backend(backend)
+        self.observation_space = observation_space()
+        if action_type == "control":
+            self.action_space = spaces.Box(np.array([-MAX_DECEL, -MAX_STEER]), np.array([MAX_ACCEL, MAX_STEER]),
+                                           dtype=np.float64)
+        else:
+            self.action_space = spaces.Dict({
+                "temporal": spaces.Box(-BIG, BIG, shape=(TEMPORAL_STEPS, 2), dtype=np.float64),
+                "spatial": spaces.Box(-BIG, BIG, shape=(SPATIAL_POINTS, 2), dtype=np.float64),
+            })
+        self.episode = None
+        self._observation = self._last_obs = None
+
+    # the privileged view, for an expert driving the env (never part of the observation)
+    def world(self):
+        return self.episode.world()
+
+    def observation(self) -> ob.Observation:
+        """The present Observation as the dataclass a caad-sim Policy takes."""
+        return self._observation
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        options = options or {}
+        if "route_id" in options:
+            entry = next(e for e in self.entries if e.id == str(options["route_id"]))
+        else:
+            entry = self.entries[int(self.np_random.integers(len(self.entries)))]
+        run_seed = int(self.np_random.integers(2**31)) if seed is not None else self.run_seed
+        self.episode = Episode(entry, self.backend, run_seed)
+        obs = self.episode.start()
+        if obs is None:
+            raise RuntimeError(f"route {entry.id}: the engine failed to start: {self.episode.error}")
+        self._score = 0.0
+        self._observation, self._last_obs = obs, to_space(obs)
+        return self._last_obs, {"route_id": entry.id, "scenario_type": entry.scenario_type, "events": []}
+
+    def _running_score(self) -> float:
+        ep = self.episode
+        return ep.criteria.completion.value * score_penalty(ep.events)
+
+    def step(self, action):
+        ep = self.episode
+        if ep is None or ep.done:
+            raise RuntimeError("step() on a finished episode: call reset()")
+        if isinstance(action, (Plan, Control)):
+            out = action
+        elif self.action_type == "control":
+            a = np.asarray(action, dtype=np.float64).reshape(2)
+            out = Control(accel=float(a[0]), steer=float(a[1]))
+        else:
+            out = Plan(np.asarray(action["temporal"], dtype=float), np.asarray(action["spatial"], dtype=float))
+        obs = ep.advance(out)
+        info = {"events": [e.to_dict() for e in ep.new_events], "step": ep.step}
+        if obs is not None:
+            self._observation, self._last_obs = obs, to_space(obs)
+            score = self._running_score()
+            reward, self._score = (score - self._score) / 100.0, score
+            return self._last_obs, reward, False, False, info
+        res = ep.result()
+        record = build_record(
+            index=0, route_id=ep.entry.id, scenario_name=ep.entry.scenario_name, weather_id=str(ep.entry.weather_id),
+            save_name="", town=ep.entry.town, route_completion=res.route_completion, events=res.events,
+            failure=res.failure, route_length=res.route_length, duration_game=res.duration_game,
+            duration_system=res.duration_system)
+        final = float(record["scores"]["score_composed"])
+        reward, self._score = (final - self._score) / 100.0, final
+        info.update(record=record, failure=res.failure, route_info=res.route_info)
+        truncated = res.failure == ev.TICK_RUNTIME
+        return self._last_obs, reward, not truncated, truncated, info
+
+    def close(self):
+        if self.backend is not None:
+            self.backend.close()

@@ -1,0 +1,76 @@
+"""Two results folders side by side, route by route: the cross-engine report (the same policy on
+SUMO and on highway-env) or a before/after of two checkpoints on one engine."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from caad_sim.runner.results import CHECKPOINT, RUN, _read_json
+from caad_sim.scenario.errors import SpecError
+
+
+def _load(folder: str | Path) -> tuple[dict, dict]:
+    folder = Path(folder)
+    if not (folder / CHECKPOINT).exists():
+        raise SpecError(folder, CHECKPOINT, "a results folder written by `caad-sim run`")
+    run = _read_json(folder / RUN, "run") if (folder / RUN).exists() else {}
+    records = _read_json(folder / CHECKPOINT, "checkpoint")["_checkpoint"]["records"]
+    return run, {r["route_id"].split("_")[1]: r for r in records}
+
+
+def _label(run: dict, folder) -> str:
+    return f"{run.get('policy', '?')} on {run.get('backend', '?')}" if run else str(folder)
+
+
+def compare(a: str | Path, b: str | Path) -> dict:
+    run_a, rec_a = _load(a)
+    run_b, rec_b = _load(b)
+    common = [rid for rid in rec_a if rid in rec_b]
+    rows = []
+    for rid in sorted(common, key=lambda r: rec_a[r]["index"]):
+        ra, rb = rec_a[rid], rec_b[rid]
+        rows.append({
+            "route_id": rid, "scenario_type": ra["scenario_name"].rsplit("_", 1)[0],
+            "ds_a": ra["scores"]["score_composed"], "ds_b": rb["scores"]["score_composed"],
+            "status_a": ra["status"], "status_b": rb["status"],
+            "delta": round(rb["scores"]["score_composed"] - ra["scores"]["score_composed"], 3),
+        })
+    mean = lambda xs: round(sum(xs) / len(xs), 3) if xs else None  # noqa: E731
+    left = sorted(set(rec_a) ^ set(rec_b))
+    return {
+        "a": {"folder": str(a), "label": _label(run_a, a), "left_out": run_a.get("left_out", {})},
+        "b": {"folder": str(b), "label": _label(run_b, b), "left_out": run_b.get("left_out", {})},
+        "routes": rows, "only_in_one": left,
+        "ds_a": mean([r["ds_a"] for r in rows]), "ds_b": mean([r["ds_b"] for r in rows]),
+        "sr_a": mean([100.0 * (r["status_a"] in ("Completed", "Perfect")) for r in rows]),
+        "sr_b": mean([100.0 * (r["status_b"] in ("Completed", "Perfect")) for r in rows]),
+        "max_abs_delta": max((abs(r["delta"]) for r in rows), default=0.0),
+    }
+
+
+def compare_markdown(c: dict) -> str:
+    a, b = c["a"]["label"], c["b"]["label"]
+    lines = [f"# {a} vs {b}", "",
+             f"{len(c['routes'])} routes in both folders (`{c['a']['folder']}`, `{c['b']['folder']}`).", "",
+             f"| | {a} | {b} |", "|---|---:|---:|",
+             f"| Driving Score (these routes) | {c['ds_a']:.2f} | {c['ds_b']:.2f} |",
+             f"| Success Rate (%) | {c['sr_a']:.2f} | {c['sr_b']:.2f} |", "",
+             f"| route | type | DS {a} | DS {b} | Δ | status {a} | status {b} |", "|---|---|---:|---:|---:|---|---|"]
+    for r in c["routes"]:
+        lines.append(f"| {r['route_id']} | {r['scenario_type']} | {r['ds_a']:.2f} | {r['ds_b']:.2f} | {r['delta']:+.2f} "
+                     f"| {r['status_a']} | {r['status_b']} |")
+    for side in ("a", "b"):
+        if c[side]["left_out"]:
+            lines += ["", f"{c[side]['label']} left out {len(c[side]['left_out'])} routes: "
+                      + ", ".join(sorted(c[side]["left_out"]))]
+    return "\n".join(lines) + "\n"
+
+
+def write_report(c: dict, out: str | Path) -> None:
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    if out.suffix == ".json":
+        out.write_text(json.dumps(c, indent=2) + "\n")
+    else:
+        out.write_text(compare_markdown(c))

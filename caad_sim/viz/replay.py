@@ -1,0 +1,142 @@
+"""`caad-sim replay`: open a results folder's recordings in the Rerun viewer (native or web, bound to
+127.0.0.1), or render one frame headless to a PNG."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+from caad_sim.scenario.errors import SpecError
+from caad_sim.viz.recorder import APP_ID, blueprint, rrd_name
+
+WEB_PORT, GRPC_PORT = 9090, 9876
+
+
+def find_recordings(result_dir: str | Path, route: str | None = None) -> list[Path]:
+    folder = Path(result_dir)
+    if not folder.is_dir():
+        raise SpecError(folder, "RESULT_DIR", "a results folder written by `caad-sim run ... --rerun`")
+    if route is not None:
+        path = folder / rrd_name(route)
+        if not path.exists():
+            have = ", ".join(p.name.split("_")[1] for p in sorted(folder.glob("RouteScenario_*.rrd"))) or "none"
+            raise SpecError(folder, "--route", f"a route with a recording (have: {have})", route)
+        return [path]
+    paths = sorted(folder.glob("RouteScenario_*_rep0.rrd"))
+    if not paths:
+        raise SpecError(folder, "RESULT_DIR", "a folder holding RouteScenario_<id>_rep0.rrd files "
+                        "(run with --rerun to write them)")
+    return paths
+
+
+def viewer_binary() -> str:
+    """The viewer shipped inside the rerun-sdk wheel (called directly: killing the `rerun` Python
+    wrapper would orphan it)."""
+    import rerun_cli
+
+    exe = Path(rerun_cli.__file__).parent / ("rerun.exe" if sys.platform.startswith("win") else "rerun")
+    if not exe.exists():
+        raise SpecError(exe, "rerun-sdk", "the rerun-sdk wheel with its bundled viewer (pip install rerun-sdk==0.41.0)")
+    return str(exe)
+
+
+def open_viewer(paths: list[Path], web: bool = False) -> int:
+    exe = viewer_binary()
+    if web:
+        print(f"caad-sim: web viewer on http://127.0.0.1:{WEB_PORT} (Ctrl-C to stop)", file=sys.stderr)
+        args = [exe, "--web-viewer", "--bind", "127.0.0.1", "--web-viewer-port", str(WEB_PORT),
+                "--port", str(GRPC_PORT), *map(str, paths)]
+    else:
+        if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+            raise SpecError("replay", "display", "a graphical session (DISPLAY or WAYLAND_DISPLAY); "
+                            "use --web for the browser viewer or --screenshot FILE.png")
+        args = [exe, "--bind", "127.0.0.1", *map(str, paths)]
+    proc = subprocess.Popen(args)
+    previous = signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
+    try:
+        return proc.wait()
+    except KeyboardInterrupt:
+        return 130
+    finally:  # never leave the viewer (and its ports) behind us
+        signal.signal(signal.SIGTERM, previous)
+        if proc.poll() is None:
+            proc.terminate()
+            try:
+                proc.wait(timeout=5)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+
+
+def event_steps(path: Path, level: str = "WARN") -> list[int]:
+    """Steps of the recording's event-log rows at `level` (WARN: infractions)."""
+    import rerun as rr
+
+    steps = []
+    for chunk in rr.chunk.RrdReader(path).stream().filter(content="/events").to_chunks():
+        if chunk.is_static:
+            continue
+        batch = chunk.to_record_batch()
+        for s, lv in zip(batch.column("step").to_pylist(), batch.column("TextLog:level").to_pylist()):
+            if lv == level or (isinstance(lv, list) and level in lv):
+                steps.append(int(s))
+    return sorted(steps)
+
+
+def last_step(path: Path) -> int:
+    import rerun as rr
+
+    last = 0
+    for chunk in rr.chunk.RrdReader(path).stream().filter(content="/world/ego").to_chunks():
+        if not chunk.is_static:
+            last = max(last, max(chunk.to_record_batch().column("step").to_pylist()))
+    return int(last)
+
+
+def _cut_at(path: Path, step: int, out: Path) -> None:
+    """A copy of the recording up to `step`, with a blueprint whose time cursor follows the end:
+    the viewer then shows that very step."""
+    import pyarrow.compute as pc
+    import rerun as rr
+
+    def cut(chunk):
+        if chunk.is_static or "step" not in chunk.timeline_names:
+            return [chunk]
+        batch = chunk.to_record_batch()
+        batch = batch.filter(pc.less_equal(batch.column("step"), step))
+        if not batch.num_rows:
+            return []
+        got = rr.chunk.Chunk.from_record_batch(batch)
+        return got if isinstance(got, list) else [got]
+
+    rec = rr.RecordingStream(APP_ID, recording_id=f"screenshot_{path.stem}", send_properties=False)
+    rec.set_log_time_enabled(False)
+    rec.save(str(out), default_blueprint=blueprint(play_state="following"))
+    rec.send_chunks(c for chunk in rr.chunk.RrdReader(path).stream().to_chunks() for c in cut(chunk))
+    rec.disconnect()
+
+
+def screenshot(path: Path, png: str | Path, step: int | None = None, size: str = "1600x900") -> int:
+    """Render the recording at `step` (default: the first infraction, else the last step) to `png`."""
+    if step is None:
+        warn = event_steps(path)
+        step = warn[0] if warn else last_step(path)
+    png = Path(png).resolve()
+    png.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix="caad-sim-shot-") as tmp:
+        cut = Path(tmp) / "frame.rrd"
+        _cut_at(path, step, cut)
+        # fed on stdin: a file argument is loaded lazily and the frame would be taken before the data
+        with open(cut, "rb") as f:
+            proc = subprocess.run([viewer_binary(), "--headless", "--screenshot-to", str(png), "--window-size", size, "-"],
+                                  stdin=f, capture_output=True, text=True, timeout=120)
+    if proc.returncode != 0 or not png.exists():
+        tail = (proc.stderr or proc.stdout).strip().splitlines()[-1:] or [""]
+        hint = " (headless rendering needs a Vulkan driver: apt-get install mesa-vulkan-drivers libvulkan1)" \
+            if "render context" in (proc.stderr + proc.stdout) or proc.returncode == 102 else ""
+        raise SpecError(png, "--screenshot", f"a frame rendered by the Rerun viewer{hint}", tail[0][-200:])
+    print(f"caad-sim: {png} ({path.name}, step {step})", file=sys.stderr)
+    return 0

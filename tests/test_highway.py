@@ -1,0 +1,149 @@
+"""The highway-env engine: supported routes complete, refusals name the engine that can, the
+results do not depend on what else ran in the process, and the gymnasium environment works on
+both engines."""
+
+import json
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+from caad_sim.backends.highway import SUPPORTED_TYPES, HighwayBackend
+from caad_sim.cli.main import main
+from caad_sim.metrics.record import is_success
+from caad_sim.policies.base import EpisodeInfo
+from caad_sim.policies.registry import make_policy
+from caad_sim.runner.episode import run_episode
+from caad_sim.runner.executor import run_routes
+from caad_sim.scenario.errors import SpecError
+from caad_sim.scenario.spec import load_route_set
+
+MINI = load_route_set("mini54")
+ENV = "caad_sim.envs:caad_sim/Route-v0"
+
+
+def test_every_supported_type_is_in_mini54_or_bench220():
+    types = {e.scenario_type for e in load_route_set("bench220").routes}
+    assert set(SUPPORTED_TYPES) <= types and len(SUPPORTED_TYPES) >= 13
+
+
+@pytest.fixture(scope="module")
+def highway_mini(tmp_path_factory):
+    out = tmp_path_factory.mktemp("hw") / "res"
+    summary = run_routes(MINI, "expert", str(out), jobs=2, backend="highway", progress=False, log=lambda *_: None)
+    return out, summary
+
+
+def test_expert_completes_every_supported_mini54_route_on_highway_env(highway_mini):
+    out, summary = highway_mini
+    recs = json.loads((out / "checkpoint.json").read_text())["_checkpoint"]["records"]
+    supported = [e for e in MINI.routes if e.scenario_type in SUPPORTED_TYPES]
+    assert len(recs) == len(supported) >= 13
+    failed = [(r["route_id"], r["status"]) for r in recs if not is_success(r)]
+    assert not failed
+    run = json.loads((out / "run.json").read_text())
+    assert len(run["left_out"]) == len(MINI.routes) - len(supported)
+    assert all("--backend sumo" in why for why in run["left_out"].values())
+
+
+def test_cli_names_what_highway_leaves_out(tmp_path, capsys):
+    rc = main(["run", "--routes", "mini54", "--backend", "highway", "--route-ids", "1773", "2373", "--out",
+               str(tmp_path / "o"), "--quiet"])
+    assert rc == 0
+    out = capsys.readouterr().out
+    assert "leaves out 1 route(s)" in out and "VanillaSignalizedTurnEncounterRedLight" in out
+
+
+def test_cross_engine_report_pairs_each_route(highway_mini, tmp_path, capsys):
+    out, _ = highway_mini
+    ids = [e.id for e in MINI.routes if e.scenario_type in SUPPORTED_TYPES][:3]
+    sumo = tmp_path / "sumo"
+    run_routes(MINI, "expert", str(sumo), jobs=2, route_ids=ids, progress=False)
+    assert main(["compare", str(sumo), str(out), "--out", str(tmp_path / "report.json")]) == 0
+    report = json.loads((tmp_path / "report.json").read_text())
+    assert [r["route_id"] for r in report["routes"]] == ids
+    assert report["a"]["label"] == "expert on sumo" and report["b"]["label"] == "expert on highway"
+    assert f"| {ids[0]} | " in capsys.readouterr().out
+
+
+def test_a_junction_type_is_refused_with_the_engine_that_plays_it():
+    entry = next(e for e in MINI.routes if e.scenario_type == "SignalizedJunctionLeftTurn")
+    with pytest.raises(SpecError, match="--backend sumo"):
+        HighwayBackend().reset(entry, 0)
+
+
+def test_global_idm_mutation_does_not_change_our_traffic():
+    """highway-env's intersection env writes IDMVehicle class attributes; our vehicles re-declare them."""
+    from highway_env.vehicle.behavior import IDMVehicle
+
+    entry = next(e for e in MINI.routes if e.id == "3540")
+    before = run_episode(entry, make_policy("idm"), HighwayBackend()).metric_info
+    saved = IDMVehicle.DISTANCE_WANTED, IDMVehicle.COMFORT_ACC_MAX, IDMVehicle.COMFORT_ACC_MIN
+    try:
+        IDMVehicle.DISTANCE_WANTED, IDMVehicle.COMFORT_ACC_MAX, IDMVehicle.COMFORT_ACC_MIN = 7, 6, -3
+        after = run_episode(entry, make_policy("idm"), HighwayBackend()).metric_info
+    finally:
+        IDMVehicle.DISTANCE_WANTED, IDMVehicle.COMFORT_ACC_MAX, IDMVehicle.COMFORT_ACC_MIN = saved
+    assert before == after
+
+
+def test_same_seed_same_episode_on_highway_env():
+    entry = next(e for e in MINI.routes if e.id == "2273")
+    a = run_episode(entry, make_policy("expert"), HighwayBackend(), run_seed=3)
+    b = run_episode(entry, make_policy("expert"), HighwayBackend(), run_seed=3)
+    c = run_episode(entry, make_policy("expert"), HighwayBackend(), run_seed=4)
+    assert a.metric_info == b.metric_info and a.route_info == b.route_info
+    assert a.metric_info != c.metric_info
+
+
+@pytest.mark.parametrize("backend", ["sumo", "highway"])
+def test_gymnasium_check_env_and_random_rollout(backend):
+    env = gym.make(ENV, routes="mini54", route_id="1773", backend=backend)
+    check_env(env.unwrapped, skip_render_check=True)
+    obs, info = env.reset(seed=1)
+    assert env.observation_space.contains(obs) and info["route_id"] == "1773"
+    for _ in range(20):
+        obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+        assert env.observation_space.contains(obs) and np.isfinite(reward)
+        if terminated or truncated:
+            break
+    env.close()
+
+
+@pytest.mark.parametrize("backend", ["sumo", "highway"])
+def test_expert_episode_through_gymnasium_make(backend):
+    env = gym.make(ENV, routes="mini54", route_id="1711", backend=backend)
+    obs, info = env.reset(seed=0)
+    expert = make_policy("expert")
+    expert.reset(EpisodeInfo(info["route_id"], info["scenario_type"], 0))
+    total, terminated, truncated, steps = 0.0, False, False, 0
+    while not (terminated or truncated):
+        out = expert.act(env.unwrapped.observation(), env.unwrapped.world())
+        obs, reward, terminated, truncated, info = env.step(out)
+        total += reward
+        steps += 1
+    record = info["record"]
+    assert terminated and not truncated and record["status"] in ("Completed", "Perfect")
+    assert total == pytest.approx(record["scores"]["score_composed"] / 100.0, abs=1e-9)
+    assert len(info["route_info"]["events"]) >= 1 and steps > 50
+    env.close()
+
+
+def test_plan_actions_through_gymnasium():
+    env = gym.make(ENV, routes="mini54", route_id="1773", backend="sumo", action_type="plan")
+    env.reset(seed=0)
+    plan = {"temporal": np.outer(np.arange(1, 7), [2.0, 0.0]), "spatial": np.outer(np.arange(1, 11), [2.0, 0.0])}
+    for _ in range(30):
+        obs, reward, terminated, truncated, info = env.step(plan)
+    assert obs["ego_status"][0] > 1.0  # the controller tracked the plan forward
+    env.close()
+
+
+def test_importing_caad_sim_registers_nothing():
+    import subprocess
+    import sys
+
+    code = "import gymnasium as gym, caad_sim, caad_sim.runner.executor; print('caad_sim/Route-v0' in gym.registry)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
+    assert out == "False"

@@ -1,0 +1,156 @@
+"""Rerun recordings read back: one per route, every step, every event at its step, the very speeds
+of metric_info.json; complete after a policy crash and after a killed run; replay's screenshot."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import rerun as rr
+
+from caad_sim.backends.sumo import SumoBackend
+from caad_sim.cli.main import main
+from caad_sim.metrics import events as ev
+from caad_sim.runner.episode import run_episode
+from caad_sim.runner.executor import run_routes
+from caad_sim.scenario.spec import load_route_set
+from caad_sim.viz.recorder import RerunRecorder, rrd_name
+
+SMOKE = load_route_set("smoke")
+ROUTES = ["1773", "2084", "2416"]  # cruise collides, runs a red light, ...
+
+
+def rows(path, entity):
+    """(step, record batch) of every temporal chunk of `entity`, read with the footer (store())."""
+    out = []
+    for chunk in rr.chunk.RrdReader(path).store().stream():
+        if chunk.entity_path == entity and not chunk.is_static:
+            out.append(chunk.to_record_batch())
+    return out
+
+
+def column(batches, name):
+    """One value per row: a cell is a list of one instance (Scalars, TextLog) or a scalar (index)."""
+    return [v[0] if isinstance(v, list) and len(v) == 1 else v for b in batches for v in b.column(name).to_pylist()]
+
+
+@pytest.fixture(scope="module")
+def recorded(tmp_path_factory):
+    out = tmp_path_factory.mktemp("rerun") / "res"
+    run_routes(SMOKE, "cruise", str(out), jobs=2, progress=False, rerun=True, route_ids=ROUTES)
+    ckpt = json.loads((out / "checkpoint.json").read_text())["_checkpoint"]["records"]
+    return out, {r["route_id"].split("_")[1]: r for r in ckpt}
+
+
+def test_one_complete_recording_per_route(recorded):
+    out, recs = recorded
+    assert sorted(p.name for p in out.glob("*.rrd")) == sorted(rrd_name(r) for r in ROUTES)
+    assert not list(out.glob("*.part"))
+    for r in ROUTES:
+        (entry,) = rr.chunk.RrdReader(out / rrd_name(r)).recordings()
+        assert entry.recording_id == f"route_{r}"
+
+
+@pytest.mark.parametrize("route", ROUTES)
+def test_ego_rows_and_speeds_match_metric_info(recorded, route):
+    out, recs = recorded
+    metric = json.loads((out / recs[route]["save_name"] / "metric_info.json").read_text())
+    path = out / rrd_name(route)
+    ego = rows(path, "/world/ego")
+    steps = sorted(column(ego, "step"))
+    assert steps == list(range(len(metric)))
+    speed = rows(path, "/metrics/speed")
+    by_step = dict(zip(column(speed, "step"), column(speed, "Scalars:scalars")))
+    assert [by_step[s] for s in range(len(metric))] == [metric[str(s)]["speed"] for s in range(len(metric))]
+    assert len(rows(path, "/world/plan/temporal")) and len(rows(path, "/world/agents"))
+
+
+@pytest.mark.parametrize("route", ROUTES)
+def test_every_event_is_logged_at_its_step(recorded, route):
+    out, recs = recorded
+    info = json.loads((out / recs[route]["save_name"] / "route_info.json").read_text())
+    logged = rows(out / rrd_name(route), "/events")
+    got = sorted(zip(column(logged, "step"), column(logged, "TextLog:text")))
+    want = sorted((e["step"], f"[{e['key']}] {e['message']}") for e in info["events"])
+    assert got == want
+    # the checkpoint's infractions are those WARN lines
+    infractions = sorted(m for k, msgs in recs[route]["infractions"].items() for m in msgs)
+    warned = sorted(t.split("] ", 1)[1] for t, lv in zip(column(logged, "TextLog:text"), column(logged, "TextLog:level"))
+                    if lv == "WARN")
+    assert warned == infractions
+    assert any(infractions for r in recs.values() for infractions in r["infractions"].values())
+
+
+class CrashingPolicy:
+    name, privileged = "crashing", False
+
+    def reset(self, episode):
+        self.n = 0
+
+    def act(self, obs, world=None):
+        from caad_sim.policies.base import Plan
+
+        self.n += 1
+        if self.n > 30:
+            raise RuntimeError("checkpoint exploded")
+        return Plan(np.outer(np.arange(1, 7), [2.0, 0.0]), np.outer(np.arange(1, 11), [2.0, 0.0]))
+
+
+def test_recording_is_complete_when_the_policy_crashes(tmp_path):
+    path = tmp_path / "crash.rrd"
+    res = run_episode(SMOKE.routes[0], CrashingPolicy(), SumoBackend(), observer=RerunRecorder(path))
+    assert res.failure == ev.AGENT_CRASHED
+    assert sorted(column(rows(path, "/world/ego"), "step")) == list(range(31))  # store() needs the footer
+    texts = column(rows(path, "/events"), "TextLog:text")
+    assert any(t.startswith(f"[failure] {ev.AGENT_CRASHED}") and "checkpoint exploded" in t for t in texts)
+
+
+def test_killed_run_keeps_finished_recordings_and_resumes(tmp_path):
+    out = tmp_path / "killed"
+    cmd = [sys.executable, "-m", "caad_sim.cli.main", "run", "--routes", "smoke", "--policy", "cruise", "--route-ids",
+           *ROUTES, "--out", str(out), "--jobs", "1", "--quiet", "--rerun"]
+    proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 300
+    try:
+        while time.time() < deadline and len(list(out.glob("*.rrd"))) < 1:
+            time.sleep(0.05)
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    done = list(out.glob("*.rrd"))
+    assert len(done) >= 1
+    for p in done:  # a finished route's file has its footer
+        assert len(rows(p, "/world/ego")) > 0
+    rc = subprocess.run(cmd + ["--resume"], capture_output=True, text=True)
+    assert rc.returncode == 0, rc.stderr
+    assert sorted(p.name for p in out.glob("*.rrd")) == sorted(rrd_name(r) for r in ROUTES)
+    assert not list(out.glob("*.part"))
+
+
+def test_replay_screenshot_renders_the_first_infraction(recorded, tmp_path, capsys):
+    out, recs = recorded
+    route = next(r for r in ROUTES if any(recs[r]["infractions"].values()))
+    png = tmp_path / "shot.png"
+    assert main(["replay", str(out), "--route", route, "--screenshot", str(png), "--step", "12"]) == 0
+    from PIL import Image
+
+    img = Image.open(png)
+    assert img.size[0] >= 1600 and img.size[1] >= 900
+    assert "step 12" in capsys.readouterr().err
+    assert np.asarray(img.convert("L")).std() > 5  # a drawn frame, not a blank one
+
+
+def test_replay_errors_name_the_folder_and_field(recorded, tmp_path, capsys):
+    out, _ = recorded
+    assert main(["replay", str(out), "--route", "424242"]) == 2
+    assert "'--route'" in capsys.readouterr().err
+    assert main(["replay", str(tmp_path)]) == 2
+    assert "RouteScenario_<id>_rep0.rrd" in capsys.readouterr().err
+    assert main(["replay", str(out), "--screenshot", str(tmp_path / "x.png")]) == 2  # three recordings, no --route
+    assert "one route id" in capsys.readouterr().err
+    assert not Path(tmp_path / "x.png").exists()

@@ -1,11 +1,13 @@
-"""Cost of one harness step against one raw libsumo step of the same scene, measured in one run.
+"""Cost of one harness step against one raw engine step of the same scene, measured in one run.
 
 Pass 1 runs the route closed-loop and times each stage of every step (observation, policy,
 controller + bicycle, criteria, backend step). Pass 2 resets the same route and seed and replays the
-recorded ego poses, timing only libsumo.simulationStep(). The ratio is per-step harness time over
-per-step raw SUMO time; medians over the steps, so a noisy neighbour moves both passes alike.
+recorded ego poses, timing only the engine: libsumo.simulationStep() for SUMO, highway-env's own
+`road.act(); road.step(0.1)` loop for highway-env. The ratio is per-step harness time over
+per-step raw engine time; medians over the steps, so a noisy neighbour moves both passes alike.
 
     python benchmarks/step_cost.py --route 2084 --policies cruise idm expert
+    python benchmarks/step_cost.py --backend highway --routes mini54 --route 2273
 """
 
 from __future__ import annotations
@@ -16,12 +18,12 @@ import time
 
 import numpy as np
 
-from caad_sim.backends.sumo import SumoBackend
 from caad_sim.metrics.criteria import CriteriaSet
 from caad_sim.policies.base import EpisodeInfo, Plan, WorldView
 from caad_sim.policies.observation import ObservationBuilder
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.episode import episode_seed
+from caad_sim.runner.executor import make_backend
 from caad_sim.scenario.spec import load_route_set
 from caad_sim.vehicle import BicycleModel, BicycleParams, BicycleState, PlanController
 from caad_sim.world.types import EgoState
@@ -29,8 +31,8 @@ from caad_sim.world.types import EgoState
 STAGES = ("observation", "policy", "controller", "criteria", "backend")
 
 
-def harness_pass(entry, policy_name, steps, seed):
-    backend = SumoBackend()
+def harness_pass(entry, policy_name, steps, seed, engine):
+    backend = make_backend(engine)
     p = BicycleParams()
     map_data, route, scene = backend.reset(entry, seed)
     crit, obs_b = CriteriaSet(map_data, route), ObservationBuilder(map_data, route)
@@ -64,16 +66,22 @@ def harness_pass(entry, policy_name, steps, seed):
     return times, poses
 
 
-def raw_pass(entry, poses, seed):
-    """The same scene with the same ego motion; only simulationStep() is timed."""
-    backend = SumoBackend()
+def raw_pass(entry, poses, seed, engine):
+    """The same scene with the same ego motion; only the engine's own step is timed."""
+    backend = make_backend(engine)
     backend.reset(entry, seed)
     ls = backend.ls
+    if engine == "highway":
+        def engine_step():
+            ls.road.act()
+            ls.road.step(0.1)
+    else:
+        engine_step = ls.simulationStep
     raw = []
     for ego in poses:
         backend._place_ego(ego)
         t0 = time.perf_counter()
-        ls.simulationStep()
+        engine_step()
         raw.append(time.perf_counter() - t0)
     n_vehicles = len(ls.vehicle.getIDList())
     backend.close()
@@ -83,6 +91,7 @@ def raw_pass(entry, poses, seed):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--routes", default="smoke")
+    ap.add_argument("--backend", default="sumo", choices=["sumo", "highway"])
     ap.add_argument("--route", default="2084", help="route id (default: 2084, a junction with an actor flow)")
     ap.add_argument("--policies", nargs="+", default=["cruise", "idm", "expert"])
     ap.add_argument("--steps", type=int, default=200)
@@ -93,19 +102,22 @@ def main():
     seed = episode_seed(entry.seed, args.seed)
     rows = []
     for name in args.policies:
-        times, poses = harness_pass(entry, name, args.steps, seed)
-        raw, n_veh = raw_pass(entry, poses, seed)
+        times, poses = harness_pass(entry, name, args.steps, seed, args.backend)
+        raw, n_veh = raw_pass(entry, poses, seed, args.backend)
         med = {k: float(np.median(v)) * 1e3 for k, v in times.items()}
         harness = float(np.median(np.sum([times[k] for k in STAGES], axis=0))) * 1e3
         raw_ms = float(np.median(raw)) * 1e3
-        rows.append({"policy": name, "route": entry.id, "steps": args.steps, "vehicles_at_end": n_veh,
-                     "harness_step_ms": round(harness, 4), "raw_sumo_step_ms": round(raw_ms, 4),
+        rows.append({"policy": name, "backend": args.backend, "route": entry.id, "steps": args.steps,
+                     "vehicles_at_end": n_veh, "harness_step_ms": round(harness, 4), "raw_engine_step_ms": round(raw_ms, 4),
+                     "harness_steps_per_s": round(1e3 / harness, 1), "raw_engine_steps_per_s": round(1e3 / raw_ms, 1),
                      "ratio": round(harness / raw_ms, 2), **{f"{k}_ms": round(v, 4) for k, v in med.items()}})
-    hdr = f"{'policy':<8} {'harness ms':>10} {'raw SUMO ms':>11} {'ratio':>7}  " + "  ".join(f"{k:>11}" for k in STAGES)
-    print(f"route {entry.id} ({entry.scenario_type}), {args.steps} steps, medians per step")
+    hdr = (f"{'policy':<8} {'harness ms':>10} {'raw engine ms':>13} {'steps/s':>8} {'raw steps/s':>11} {'ratio':>7}  "
+           + "  ".join(f"{k:>11}" for k in STAGES))
+    print(f"route {entry.id} ({entry.scenario_type}) on {args.backend}, {args.steps} steps, medians per step")
     print(hdr)
     for r in rows:
-        print(f"{r['policy']:<8} {r['harness_step_ms']:>10.3f} {r['raw_sumo_step_ms']:>11.3f} {r['ratio']:>7.1f}  "
+        print(f"{r['policy']:<8} {r['harness_step_ms']:>10.3f} {r['raw_engine_step_ms']:>13.3f} "
+              f"{r['harness_steps_per_s']:>8.0f} {r['raw_engine_steps_per_s']:>11.0f} {r['ratio']:>7.1f}  "
               + "  ".join(f"{r[k + '_ms']:>11.3f}" for k in STAGES))
     if args.json:
         with open(args.json, "w") as f:

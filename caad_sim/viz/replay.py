@@ -71,19 +71,21 @@ def open_viewer(paths: list[Path], web: bool = False) -> int:
                 proc.kill()
 
 
-def event_steps(path: Path, level: str = "WARN") -> list[int]:
-    """Steps of the recording's event-log rows at `level` (WARN: infractions)."""
+def event_steps(path: Path, level: str = "WARN") -> list[tuple[int, str]]:
+    """(step, text) of the recording's event-log rows at `level` (WARN: infractions), in order."""
     import rerun as rr
 
-    steps = []
+    rows = []
     for chunk in rr.chunk.RrdReader(path).stream().filter(content="/events").to_chunks():
         if chunk.is_static:
             continue
         batch = chunk.to_record_batch()
-        for s, lv in zip(batch.column("step").to_pylist(), batch.column("TextLog:level").to_pylist()):
-            if lv == level or (isinstance(lv, list) and level in lv):
-                steps.append(int(s))
-    return sorted(steps)
+        one = lambda v: v[0] if isinstance(v, list) and v else v  # noqa: E731
+        for s, lv, text in zip(batch.column("step").to_pylist(), batch.column("TextLog:level").to_pylist(),
+                               batch.column("TextLog:text").to_pylist()):
+            if one(lv) == level:
+                rows.append((int(s), str(one(text))))
+    return sorted(rows)
 
 
 def last_step(path: Path) -> int:
@@ -119,11 +121,13 @@ def _cut_at(path: Path, step: int, out: Path) -> None:
     rec.disconnect()
 
 
-def screenshot(path: Path, png: str | Path, step: int | None = None, size: str = "1600x900") -> int:
-    """Render the recording at `step` (default: the first infraction, else the last step) to `png`."""
+def screenshot(path: Path, png: str | Path, step: int | None = None, size: str = "1280x720") -> int:
+    """Render the recording at `step` (default: the first infraction other than a min-speed one,
+    else the first min-speed one, else the last step) to `png`."""
     if step is None:
         warn = event_steps(path)
-        step = warn[0] if warn else last_step(path)
+        serious = [s for s, text in warn if not text.startswith("[min_speed_infractions]")]
+        step = (serious or [s for s, _ in warn] or [last_step(path)])[0]
     png = Path(png).resolve()
     png.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix="caad-sim-shot-") as tmp:

@@ -98,10 +98,23 @@ def _polyline_lane_class():
     return PolylineLane
 
 
+def _straight_lane_class():
+    from highway_env.road.lane import StraightLane
+
+    class StrictStraightLane(StraightLane):
+        """highway-env's analytic straight lane (three times faster to project onto than a
+        polyline), with the same centre-on-lane rule as PolylineLane."""
+
+        def on_lane(self, position, longitudinal=None, lateral=None, margin=0.0):
+            return super().on_lane(position, longitudinal, lateral, 0.0)
+
+    return StrictStraightLane
+
+
 def build_road_graph(map_data: MapData) -> RoadGraph:
     from highway_env.road.road import RoadNetwork
 
-    PolylineLane = _polyline_lane_class()  # noqa: N806
+    PolylineLane, StraightLane = _polyline_lane_class(), _straight_lane_class()  # noqa: N806
 
     by_edge: dict[str, list] = defaultdict(list)
     for lane in map_data.lanes.values():
@@ -142,7 +155,11 @@ def build_road_graph(map_data: MapData) -> RoadGraph:
             keep = np.r_[True, np.linalg.norm(np.diff(pts, axis=0), axis=1) > 1e-6]
             pts = pts[keep]
             forbidden = lane.kind != "driving"
-            net.add_lane(a, b, PolylineLane(pts, lane.width, lane.speed_limit, forbidden))
+            if len(pts) == 2:
+                hw = StraightLane(pts[0], pts[1], width=lane.width, forbidden=forbidden, speed_limit=lane.speed_limit)
+            else:
+                hw = PolylineLane(pts, lane.width, lane.speed_limit, forbidden)
+            net.add_lane(a, b, hw)
             idx = (a, b, len(net.graph[a][b]) - 1)
             index_of[lane.id], lane_of[idx] = idx, lane.id
     return RoadGraph(net, index_of, lane_of, start, end)

@@ -1,0 +1,89 @@
+"""Draws docs/img/scenarios/<Type>.png: one real expert episode per scenario type (its first
+mini54 route, else its first bench220 route), top-down, with the scenario's events marked.
+
+    python tools/draw_scenarios.py [--jobs 2] [--types ParkingCutIn ...]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing as mp
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "docs" / "img" / "scenarios"
+DOC = ROOT / "docs" / "scenarios.md"
+GALLERY = "## Gallery"
+
+
+def route_for(scenario_type: str):
+    from caad_sim.scenario.spec import load_route_set
+
+    for name in ("mini54", "bench220"):
+        for e in load_route_set(name).routes:
+            if e.scenario_type == scenario_type:
+                return name, e
+    raise KeyError(scenario_type)
+
+
+def draw_type(scenario_type: str) -> dict:
+    from caad_sim.backends.sumo import SumoBackend
+    from caad_sim.policies.registry import make_policy
+    from caad_sim.runner.episode import run_episode
+    from caad_sim.viz.topdown import TrackRecorder, draw
+
+    set_name, entry = route_for(scenario_type)
+    rec = TrackRecorder()
+    res = run_episode(entry, make_policy("expert"), SumoBackend(), observer=rec)
+    draw(rec, OUT / f"{scenario_type}.png", title=f"{scenario_type}: route {entry.id} ({set_name}), expert, "
+                                                  f"RC {res.route_completion:.0f} %")
+    return {"type": scenario_type, "route": entry.id, "set": set_name, "completion": res.route_completion,
+            "failure": res.failure, "infractions": sorted({e.key for e in res.events if e.key != "min_speed_infractions"})}
+
+
+def main():
+    from caad_sim.metrics.abilities import SCENARIO_TYPES
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--types", nargs="*", default=list(SCENARIO_TYPES))
+    args = ap.parse_args()
+    OUT.mkdir(parents=True, exist_ok=True)
+    with mp.get_context("spawn").Pool(args.jobs) as pool:
+        rows = pool.map(draw_type, args.types, chunksize=1)
+    for r in rows:
+        print(json.dumps(r))
+    if set(args.types) == set(SCENARIO_TYPES):
+        write_gallery(rows)
+
+
+def write_gallery(rows: list[dict]) -> None:
+    """docs/scenarios.md from the `## Gallery` heading on: a paragraph and the picture per type."""
+    from caad_sim.backends.highway import SUPPORTED_TYPES
+    from caad_sim.metrics.abilities import abilities_of
+    from caad_sim.scenario.spec import load_scenario
+
+    lines = [GALLERY, "",
+             "Each picture is one real expert episode on SUMO, drawn by `tools/draw_scenarios.py` with",
+             "`caad_sim.viz.topdown`: the drivable area and lanes (grey), the route (pale green), the ego's",
+             "path (blue, from the dot), the scenario actors (red, boxes where they started), the background",
+             "traffic (pale blue), and numbered stars where the scenario's events happened (listed under the",
+             "picture).", ""]
+    for r in rows:
+        spec = load_scenario(r["type"])
+        engines = "SUMO and highway-env" if r["type"] in SUPPORTED_TYPES else "SUMO"
+        outcome = "the expert completes it without infraction" if not r["failure"] and not r["infractions"] \
+            and r["completion"] >= 100 else (f"the expert does not pass it here ({r['failure'] or ', '.join(r['infractions'])}, "
+                                             f"route completion {r['completion']:.0f} %)")
+        lines += [f"### {r['type']}", "",
+                  f"{' '.join(spec.summary.split())} Abilities: {', '.join(abilities_of(r['type']))}. "
+                  f"Engines: {engines}. Drawn from route {r['route']} ({r['set']}); {outcome}.", "",
+                  f"![{r['type']}](img/scenarios/{r['type']}.png)", ""]
+    text = DOC.read_text()
+    head = text.split(GALLERY)[0].rstrip() + "\n\n"
+    DOC.write_text(head + "\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()

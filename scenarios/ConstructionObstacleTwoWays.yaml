@@ -2,7 +2,7 @@ type: ConstructionObstacleTwoWays
 summary: >
   A warning sign and construction cones close the ego's lane; the ego changes to the
   oncoming lane, between oncoming vehicles spaced by the route's frequency.
-road: {template: road, lanes: 1, opposite_lanes: 1, speed_limit: 13.9, curve: route}
+road: {template: road, front_margin: 160, lanes: 1, opposite_lanes: 1, speed_limit: 13.9, curve: route}
 background: {vehicles_per_hour: 0}
 actors:
   - behaviour: obstacle

@@ -8,6 +8,7 @@ background: {vehicles_per_hour: 250}
 actors:
   - behaviour: obstacle
     from: start
+    along: start_lane
     distance: 0
     direction: right
     items:

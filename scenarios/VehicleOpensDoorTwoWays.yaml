@@ -2,7 +2,7 @@ type: VehicleOpensDoorTwoWays
 summary: >
   A car parked at the right edge of the ego's lane opens its door into the lane as the ego comes
   near; the ego must pass through the oncoming lane, between oncoming vehicles.
-road: {template: road, lanes: 1, opposite_lanes: 1, speed_limit: 13.9, curve: route}
+road: {template: road, front_margin: 160, lanes: 1, opposite_lanes: 1, speed_limit: 13.9, curve: route}
 background: {vehicles_per_hour: 0}
 actors:
   - behaviour: obstacle

@@ -115,7 +115,9 @@ def road_template(block: dict, entry) -> RoadLayout:
     curve = block.get("curve", "route")
     turn = float(entry.turn_deg if curve == "route" else curve)
     length = float(entry.length_m)
-    total = BACK_MARGIN + length + FRONT_MARGIN
+    # `front_margin`: road beyond the route's end, where oncoming flows start; the TwoWays types
+    # need it long, so that an oncoming car is seen as far ahead as the gap the ego has to judge
+    total = BACK_MARGIN + length + float(block.get("front_margin", FRONT_MARGIN))
     radius = float(block.get("curve_radius", 40.0))
     if abs(np.deg2rad(turn)) * radius > 0.6 * length:
         radius = max(0.6 * length / max(abs(np.deg2rad(turn)), 1e-6), 12.0)

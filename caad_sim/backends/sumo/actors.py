@@ -318,6 +318,18 @@ def _route_pose(ctx: SumoContext, s: float, lateral: float):
     return xy + lateral * np.array([-np.sin(heading), np.cos(heading)]), heading
 
 
+def _start_lane_pose(ctx: SumoContext, s: float, lateral: float):
+    """Like _route_pose, along the lane the route starts on (a parking spot's row of cars stays in
+    the parking lane while the route pulls out of it)."""
+    line = Polyline(ctx.map.lanes[ctx.route.lane_ids[0]].centreline)
+    s0, _ = line.project(ctx.route.points[0])
+    at = float(s0) + s
+    xy, heading = line.interpolate(min(max(at, 0.0), line.length))
+    heading = float(heading)
+    xy = np.asarray(xy) + (at - min(max(at, 0.0), line.length)) * np.array([np.cos(heading), np.sin(heading)])
+    return xy + lateral * np.array([-np.sin(heading), np.cos(heading)]), heading
+
+
 def _ego_state(ls):
     if "ego" not in ls.vehicle.getIDList():
         return None
@@ -351,7 +363,8 @@ class Obstacle(Actor):
             s = base + float(item.get("sign", 1.0)) * float(param(ctx.entry, item.get("ahead", 0.0), 0.0)) \
                 + float(item.get("ahead_offset", 0.0))
             lateral = side * float(param(ctx.entry, item.get("lateral", 0.3), 0.3))
-            xy, heading = _route_pose(ctx, s, lateral)
+            xy, heading = _start_lane_pose(ctx, s, lateral) if self.spec.get("along") == "start_lane" \
+                else _route_pose(ctx, s, lateral)
             heading += np.deg2rad(float(item.get("yaw_deg", 0.0))) * side
             vid = f"{'st' if kind in STATIC_KINDS else 'pk'}.{self.index}.{j}"
             lane_id, pos, _, _ = route_lane_position(ctx, max(s, 0.0))
@@ -391,7 +404,7 @@ class Obstacle(Actor):
             events.append("a parked car opens its door into the lane")
         if self.release_after is not None and not first["released"]:
             v = _ego_state(ls) or 0.0
-            if gap < 20.0 and v < 0.5:
+            if gap < 35.0 and v < 0.5:  # waiting for it (or queued behind a car that waits for it)
                 self.waited += self.ctx.step_s
             if self.waited >= float(self.release_after):
                 for it in self.items:

@@ -26,6 +26,7 @@ LOOK_BEHIND = 4.0  # m of reference path behind the ego
 LOOK_AHEAD = 90.0
 MAX_LAT_ACCEL = 2.0  # m/s^2 used to cap speed in curves
 AGENT_RANGE = 70.0
+GAP_HOLD_S = 3.0  # s an oncoming gap, once judged long enough, stays ours
 YIELD_HORIZON = 7.0  # s of constant-velocity prediction for right-of-way checks
 YIELD_MARGIN = 1.5  # s
 YIELDING_LINKS = ("minor", "stop", "allway_stop", "right_before_left")
@@ -48,6 +49,7 @@ class ExpertPolicy:
         self.stopped_signs: set[str] = set()
         self.committed: set[int] = set()
         self.hold: dict = {}
+        self.gap_open_until = -1.0
 
     # -- static route analysis (once per episode) ------------------------------------------------
     def _prepare(self, world: WorldView):
@@ -126,11 +128,21 @@ class ExpertPolicy:
             else:
                 opp = self._opposite_offset(lane)
                 blocked_until = self._blocked_ahead(scene, s_ego)
-                committed = opp is not None and d_ego > 0.4 * opp
-                if opp is not None and (committed or (blocked_until and self._opposite_clear(scene, s_ego, blocked_until))):
+                # over in the oncoming lane after taking a gap (not after creeping there with a nudge)
+                committed = opp is not None and d_ego > 0.4 * opp and scene.time <= self.gap_open_until + 10.0
+                if opp is not None and blocked_until and self._opposite_clear(scene, s_ego, blocked_until):
+                    # a gap found is kept for a while: pulling out from a standstill behind the
+                    # obstacle takes seconds before we count as committed
+                    self.gap_open_until = scene.time + GAP_HOLD_S
+                gap_open = blocked_until is not None and scene.time <= self.gap_open_until
+                if opp is not None and (committed or gap_open):
                     targets.append(opp)
                     self.opposite_target = opp
                     self.opposite_committed = committed and blocked_until is not None
+                elif opp is not None and blocked_until:
+                    # waiting for a gap: stay in our lane, well behind the obstacle, rather than nudge
+                    # up beside it, half in the oncoming lane, where no swerve is left to get round it
+                    targets = [t for t in targets if t <= 0.0]
             if lane.right_neighbour:
                 targets.append(-(self.map.lanes[lane.right_neighbour].width * 0.5 + lane.width * 0.5))
         if abs(d_ego) > 1.5 and len(targets) == 5 and not any(abs(t - d_ego) < 0.75 for t in targets):
@@ -179,11 +191,16 @@ class ExpertPolicy:
         their lane, so the whole manoeuvre must fit in the gap."""
         a, r = scene.agents, self.route
         zone_end = s_end + 10.0
-        t_need = self._time_to_cover(zone_end - s_ego, scene.ego.speed, accel=2.0, v_max=8.0) + 1.0
+        t_need = self._time_to_cover(zone_end - s_ego, scene.ego.speed, accel=2.0, v_max=8.0) + 3.0  # and 3 s to spare
         for k in range(len(a)):
             if a.kind[k] == "pedestrian" or a.role[k] == "parked":
                 continue
             s_k, lat = r.polyline.project(np.array([a.x[k], a.y[k]]))
+            if float(s_k) >= r.length - 0.5:  # beyond the route's end the projection clamps: measure on along its last heading
+                h = r.heading[-1]
+                d = np.array([a.x[k], a.y[k]]) - r.points[-1]
+                s_k = r.length + float(d[0] * np.cos(h) + d[1] * np.sin(h))
+                lat = float(-d[0] * np.sin(h) + d[1] * np.cos(h))
             j = min(int(s_k), len(r.heading) - 1)
             if not (1.5 < float(lat) < 6.0) or abs(float(wrap_angle(a.yaw[k] - r.heading[j]))) < 2.0:
                 continue  # not on the oncoming lane, or not oncoming

@@ -97,6 +97,7 @@ def test_same_seed_same_episode_on_highway_env():
     assert a.metric_info != c.metric_info
 
 
+@pytest.mark.filterwarnings("ignore:.*symmetric and normalized")  # physical units, documented in docs/gym.md
 @pytest.mark.parametrize("backend", ["sumo", "highway"])
 def test_gymnasium_check_env_and_random_rollout(backend):
     env = gym.make(ENV, routes="mini54", route_id="1773", backend=backend)

@@ -231,3 +231,136 @@ def test_merge_into_slow_traffic_v2(engine):
     speeds = [sc.agents.speed[k] for sc in rec.scenes for k in np.flatnonzero(sc.agents.role == "scenario")]
     assert speeds and np.median(speeds) < 12.0
     assert_expert_passes(record)
+
+
+def ego_lateral(rec):
+    """(step, lateral offset of the ego from the route, left positive) for every scene."""
+    return [(sc.step, float(route_coords(rec.route, sc.ego.x, sc.ego.y)[1][0])) for sc in rec.scenes]
+
+
+@pytest.mark.parametrize("route_id", ["1852", "1825", "3436", "2664"])
+def test_two_ways_pass_through_the_oncoming_lane_between_oncoming_cars(route_id):
+    # AccidentTwoWays, ConstructionObstacleTwoWays, HazardAtSideLaneTwoWays, ParkedObstacleTwoWays
+    rec, _, record = play(route_id)
+    lane_w = 3.5
+    if route_id == "3436":  # cyclists at the lane edge: the ego gets past them, in or out of its lane
+        last = rec.scenes[-1]
+        bikes = last.agents.select((last.agents.kind == "bicycle") & (last.agents.role == "scenario"))
+        s_b = route_coords(rec.route, bikes.x, bikes.y)[0] if len(bikes) else np.array([-1.0])
+        assert route_coords(rec.route, last.ego.x, last.ego.y)[0][0] > s_b.max()
+    else:  # the ego's centre crossed into the oncoming lane
+        assert max(lat for _, lat in ego_lateral(rec)) > 0.5 * lane_w
+    oncoming = 0
+    for sc in rec.scenes:
+        a = sc.agents
+        for k in np.flatnonzero((a.role == "scenario") & (a.speed > 3.0)):
+            _, lat = route_coords(rec.route, a.x[k], a.y[k])
+            if 0.5 * lane_w < lat[0] < 1.5 * lane_w and np.hypot(a.x[k] - sc.ego.x, a.y[k] - sc.ego.y) < 40.0:
+                oncoming += 1
+    assert oncoming > 10  # oncoming vehicles came by while the ego was there
+    assert_expert_passes(record)
+
+
+def test_a_door_opens_into_the_ego_lane():
+    rec, _, record = play("3464")
+    doors = [(sc.step, sc.agents.select(sc.agents.door_open)) for sc in rec.scenes if np.any(sc.agents.door_open)]
+    assert doors
+    step, d = doors[0]
+    _, lat = route_coords(rec.route, d.x, d.y)
+    assert np.min(np.abs(lat)) - 0.5 * float(d.width[0]) < 1.75  # the door reaches into the ego's lane
+
+
+@pytest.mark.parametrize("route_id", ["17752", "3248", "14194", "2144", "2164"])
+def test_crossing_path_crosses_the_ego_path_ahead(route_id):
+    # DynamicObjectCrossing, ParkingCrossingPedestrian, PedestrianCrossing, VehicleTurningRoute(+Pedestrian)
+    rec, _, record = play(route_id)
+    crossed = False
+    for sc in rec.scenes:
+        a = sc.agents
+        movers = np.flatnonzero((a.role == "scenario") & np.isin(a.kind, ["pedestrian", "bicycle"]) & (a.speed > 0.3))
+        s_e, _ = route_coords(rec.route, sc.ego.x, sc.ego.y)
+        for k in movers:
+            s_k, lat = route_coords(rec.route, a.x[k], a.y[k])
+            if abs(lat[0]) < 1.0 and 0.0 < s_k[0] - s_e[0] < 60.0:
+                crossed = True  # on the ego's path, ahead of it, while it drives there
+    assert crossed
+    assert_expert_passes(record)
+
+
+@pytest.mark.parametrize("route_id", ["3086", "2201", "23901", "23695", "28087", "2115", "3936", "28099", "2050"])
+def test_junction_flow_runs_while_the_ego_waits_to_enter(route_id):
+    test_left_turn_meets_the_oncoming_flow(route_id)
+
+
+@pytest.mark.parametrize("route_id", ["2082", "2127"])  # OppositeVehicleRunningRedLight, OppositeVehicleTakingPriority
+def test_a_vehicle_crosses_the_junction_ahead_of_the_ego(route_id):
+    rec, _, record = play(route_id)
+    centre = np.array(rec.map.junctions["C"].centroid.coords[0])
+    crossing_near = False
+    for sc in rec.scenes:
+        a = sc.agents
+        ego_d = np.hypot(sc.ego.x - centre[0], sc.ego.y - centre[1])
+        runner = (a.role == "scenario") & (np.hypot(a.x - centre[0], a.y - centre[1]) < 10.0) & (a.speed > 3.0)
+        if np.any(runner) and ego_d < 40.0:
+            crossing_near = True
+    assert crossing_near
+    if route_id == "2082":  # the ego had green: the runner ran a red light
+        sl = next(sl for sl in rec.map.stop_lines if sl.lane_id in rec.route.lane_ids)
+        assert "green" in {sc.signals[sl.id] for sc in rec.scenes}
+    assert_expert_passes(record)
+
+
+def test_blocked_exit_makes_the_ego_stop_until_the_blocker_leaves():
+    rec, res, record = play("2204")
+    msgs = [m["message"] for m in res.route_info["events"] if m["key"] == "scenario"]
+    assert any("drives off" in m for m in msgs)
+    stop_steps = [sc.step for sc in rec.scenes if sc.ego.speed < 0.1 and sc.step > 20]
+    assert stop_steps  # it stood still behind the blocker
+    assert_expert_passes(record)
+
+
+@pytest.mark.parametrize("route_id", ["26458", "2390", "14842"])  # T_Junction, VanillaNonSignalizedTurn, ...GreenLight
+def test_the_route_turns_through_a_junction(route_id):
+    rec, _, record = play(route_id)
+    assert rec.route.first_junction_index is not None
+    turn = np.degrees(np.unwrap(rec.route.heading)[-1] - np.unwrap(rec.route.heading)[0])
+    entry = MINI[route_id]
+    assert np.sign(turn) == np.sign(entry.turn_deg) and abs(turn) > 30.0  # the way Bench2Drive's route turns
+    if route_id == "14842":  # green for the ego when it crossed the line
+        sl = next(sl for sl in rec.map.stop_lines if sl.lane_id in rec.route.lane_ids)
+        s_line, _ = route_coords(rec.route, *sl.position)
+        at_line = [sc.signals[sl.id] for sc in rec.scenes
+                   if abs(route_coords(rec.route, sc.ego.x, sc.ego.y)[0][0] + 0.5 * sc.ego.length - s_line[0]) < 1.0]
+        assert at_line and set(at_line) == {"green"}
+    assert_expert_passes(record)
+
+
+def test_emergency_vehicle_comes_close_behind_and_passes():
+    rec, res, record = play("3364")
+    closest = np.inf
+    for sc in rec.scenes:
+        a = sc.agents
+        for k in np.flatnonzero(a.emergency_lights):
+            s_a, _ = route_coords(rec.route, a.x[k], a.y[k])
+            s_e, _ = route_coords(rec.route, sc.ego.x, sc.ego.y)
+            if s_a[0] < s_e[0]:
+                closest = min(closest, s_e[0] - s_a[0])
+    assert closest < 30.0
+    assert any("passed the ego" in m["message"] for m in res.route_info["events"] if m["key"] == "scenario")
+    assert_expert_passes(record)
+
+
+def test_parking_exit_starts_between_two_parked_cars():
+    rec, _, record = play("1956")
+    first = rec.scenes[0]
+    start_lane = rec.map.lanes[rec.route.lane_ids[0]]
+    assert start_lane.kind == "parking"
+    parked = first.agents.select(first.agents.role == "parked")
+    ego = first.ego
+    ahead = (parked.x - ego.x) * np.cos(ego.yaw) + (parked.y - ego.y) * np.sin(ego.yaw)
+    beside = -(parked.x - ego.x) * np.sin(ego.yaw) + (parked.y - ego.y) * np.cos(ego.yaw)
+    in_row = np.abs(beside) < 1.0  # the same parking lane
+    assert np.any(in_row & (ahead > 0) & (ahead < 15.0)) and np.any(in_row & (ahead < 0) & (ahead > -15.0))
+    end = rec.scenes[-1].ego
+    assert rec.map.nearest_lane((end.x, end.y), kinds=("driving",))[1] < 1.0  # out on the driving lane
+    assert_expert_passes(record)

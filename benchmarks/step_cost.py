@@ -43,7 +43,7 @@ def harness_pass(entry, policy_name, steps, seed, engine):
     poses = []
     for _ in range(steps):
         t0 = time.perf_counter()
-        obs = obs_b.build(scene)
+        obs = obs_b.build(scene) if getattr(policy, "uses_observation", True) else None
         t1 = time.perf_counter()
         out = policy.act(obs, WorldView(scene, map_data, route) if policy.privileged else None)
         t2 = time.perf_counter()

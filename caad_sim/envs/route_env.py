@@ -119,7 +119,7 @@ class RouteEnv(gym.Env):
         run_seed = int(self.np_random.integers(2**31)) if seed is not None else self.run_seed
         self.episode = Episode(entry, self.backend, run_seed)
         obs = self.episode.start()
-        if obs is None:
+        if self.episode.done:
             raise RuntimeError(f"route {entry.id}: the engine failed to start: {self.episode.error}")
         self._score = 0.0
         self._observation, self._last_obs = obs, to_space(obs)
@@ -142,7 +142,7 @@ class RouteEnv(gym.Env):
             out = Plan(np.asarray(action["temporal"], dtype=float), np.asarray(action["spatial"], dtype=float))
         obs = ep.advance(out)
         info = {"events": [e.to_dict() for e in ep.new_events], "step": ep.step}
-        if obs is not None:
+        if not ep.done:
             self._observation, self._last_obs = obs, to_space(obs)
             score = self._running_score()
             reward, self._score = (score - self._score) / 100.0, score

@@ -74,6 +74,8 @@ class WorldView:
 class Policy(Protocol):
     name: str
     privileged: bool  # True: act() also receives a WorldView
+    # Optional `uses_observation = False`: act() gets obs=None, for a privileged policy that plans
+    # from the WorldView alone (building the Observation costs about 1 ms a step).
 
     def reset(self, episode: EpisodeInfo) -> None: ...
 

@@ -21,4 +21,4 @@ def idm_accel(v, v0, gap, dv, p: IDMParams = IDMParams()):
     gap = np.maximum(np.asarray(gap, dtype=float), p.min_gap)
     free = 1.0 - (v / np.maximum(v0, 0.1)) ** p.exponent
     a = p.accel * (free - (np.maximum(s_star, 0.0) / gap) ** 2)
-    return np.clip(a, -p.decel * 3.0, p.accel)
+    return np.minimum(np.maximum(a, -p.decel * 3.0), p.accel)

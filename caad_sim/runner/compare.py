@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from caad_sim.metrics.record import is_success
 from caad_sim.runner.results import CHECKPOINT, RUN, _read_json
 from caad_sim.scenario.errors import SpecError
 
@@ -34,6 +35,7 @@ def compare(a: str | Path, b: str | Path) -> dict:
             "route_id": rid, "scenario_type": ra["scenario_name"].rsplit("_", 1)[0],
             "ds_a": ra["scores"]["score_composed"], "ds_b": rb["scores"]["score_composed"],
             "status_a": ra["status"], "status_b": rb["status"],
+            "success_a": is_success(ra), "success_b": is_success(rb),
             "delta": round(rb["scores"]["score_composed"] - ra["scores"]["score_composed"], 3),
         })
     mean = lambda xs: round(sum(xs) / len(xs), 3) if xs else None  # noqa: E731
@@ -43,8 +45,8 @@ def compare(a: str | Path, b: str | Path) -> dict:
         "b": {"folder": str(b), "label": _label(run_b, b), "left_out": run_b.get("left_out", {})},
         "routes": rows, "only_in_one": left,
         "ds_a": mean([r["ds_a"] for r in rows]), "ds_b": mean([r["ds_b"] for r in rows]),
-        "sr_a": mean([100.0 * (r["status_a"] in ("Completed", "Perfect")) for r in rows]),
-        "sr_b": mean([100.0 * (r["status_b"] in ("Completed", "Perfect")) for r in rows]),
+        "sr_a": mean([100.0 * r["success_a"] for r in rows]),  # Bench2Drive's success, as in the summary
+        "sr_b": mean([100.0 * r["success_b"] for r in rows]),
         "max_abs_delta": max((abs(r["delta"]) for r in rows), default=0.0),
     }
 

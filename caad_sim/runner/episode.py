@@ -101,10 +101,12 @@ class Episode:
         self.plan = None
         self.step = 0
         self.done = False
+        self.build_observations = True  # False for a policy that plans from the WorldView alone
         self._result = None
 
     def start(self):
-        """Reset the engine; the first Observation (None when the engine failed: done is then True)."""
+        """Reset the engine; the first Observation (None when the engine failed: done is then True,
+        or when build_observations is off)."""
         try:
             self.map, self.route, self.scene = self.backend.reset(self.entry, self.seed,
                                                                   ego_size=(self.params.length, self.params.width))
@@ -141,13 +143,14 @@ class Episode:
             self.done = True
         elif self.step >= self.max_steps:
             self.failure, self.done = ev.TICK_RUNTIME, True
-        return None if self.done else self.obs_builder.build(scene)
+        return None if self.done or not self.build_observations else self.obs_builder.build(scene)
 
     def fail_agent(self, error: str) -> None:
         self.failure, self.error, self.done = ev.AGENT_CRASHED, error, True
 
     def advance(self, out):
-        """Apply the policy's output to the present Scene; the next Observation, or None when done."""
+        """Apply the policy's output to the present Scene; the next Observation (None when done or
+        when build_observations is off)."""
         try:
             if isinstance(out, Plan):
                 if not out.is_finite():
@@ -203,11 +206,12 @@ class Episode:
 def run_episode(entry: RouteEntry, policy, backend, run_seed: int = 0, observer: EpisodeObserver | None = None,
                 max_steps: int = MAX_STEPS) -> EpisodeResult:
     episode = Episode(entry, backend, run_seed, observer, max_steps)
+    episode.build_observations = getattr(policy, "uses_observation", True)
     obs = episode.start()
     if episode.done:
         return episode.result()
     policy.reset(EpisodeInfo(entry.id, entry.scenario_type, episode.seed))
-    while obs is not None:
+    while not episode.done:
         try:
             out = policy.act(obs, episode.world() if policy.privileged else None)
         except Exception:

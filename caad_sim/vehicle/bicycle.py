@@ -46,11 +46,13 @@ class BicycleModel:
 
     def step(self, state: BicycleState, accel_cmd, steer_cmd, dt: float) -> BicycleState:
         p = self.params
-        accel_cmd = np.clip(accel_cmd, -p.max_decel, p.max_accel)
-        steer_cmd = np.clip(steer_cmd, -p.max_steer, p.max_steer)
+        # np.minimum(np.maximum()) is np.clip without its dispatch cost (this runs 40 times a rollout)
+        accel_cmd = np.minimum(np.maximum(accel_cmd, -p.max_decel), p.max_accel)
+        steer_cmd = np.minimum(np.maximum(steer_cmd, -p.max_steer), p.max_steer)
         alpha = 1.0 - np.exp(-dt / p.accel_tau)
         accel = state.accel + alpha * (accel_cmd - state.accel)
-        steer = state.steer + np.clip(steer_cmd - state.steer, -p.max_steer_rate * dt, p.max_steer_rate * dt)
+        rate = p.max_steer_rate * dt
+        steer = state.steer + np.minimum(np.maximum(steer_cmd - state.steer, -rate), rate)
         speed = np.maximum(state.speed + accel * dt, 0.0)
         # A car that has stopped does not roll backwards under a braking command.
         accel = np.where((speed <= 0.0) & (accel < 0.0), 0.0, accel)

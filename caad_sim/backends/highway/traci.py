@@ -286,21 +286,17 @@ class HighwayTraci:
             lane_id = f"{edge}_{k}"
         index = self.graph.index_of[lane_id]
         lane = self.graph.network.get_lane(index)
-        front = 0.0 if depart_pos in ("base", None) else float(depart_pos)
-        s = max(front - 0.5 * spec["length"], 0.0) if depart_pos not in ("base", None) else 0.0
+        # SUMO's departPos is the front bumper's position along the lane; "base" puts the car at its start
+        s = 0.0 if depart_pos in ("base", None) else max(float(depart_pos) - 0.5 * spec["length"], 0.0)
         xy, heading = lane.position(s, 0.0), lane.heading_at(s)
         lane_speed = lane.speed_limit * spec["speed_factor"]
-        if depart_speed == "max":
-            speed = min(lane_speed, spec["max_speed"])
-        else:
-            speed = float(depart_speed)
-        driven = vid == "ego" or spec["vclass"] == "custom1"
-        cls = Puppet if driven else CaadIDM
-        v = cls(self.road, xy, heading, speed) if cls is Puppet else CaadIDM(self.road, xy, heading, speed,
-                                                                            target_lane_index=index)
+        speed = min(lane_speed, spec["max_speed"]) if depart_speed == "max" else float(depart_speed)
+        placed_only = vid == "ego" or spec["vclass"] == "custom1"  # the ego and parked props: moveToXY only
+        v = Puppet(self.road, xy, heading, speed) if placed_only else \
+            CaadIDM(self.road, xy, heading, speed, target_lane_index=index)
         v._init_caad(vid, type_id, spec)
         v.lane_index, v.lane = index, lane
-        if cls is CaadIDM:
+        if not placed_only:
             v.target_speed = min(lane_speed * float(np.clip(self.rng.normal(1.0, 0.1), 0.8, 1.2)), spec["max_speed"]) \
                 if vid.startswith("bg.") else min(lane_speed, spec["max_speed"])
             v.route = self.graph.edge_route(edges)

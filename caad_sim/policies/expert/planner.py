@@ -38,6 +38,7 @@ FOE_STOP_BUFFER = 5.0  # m it keeps from our path when it does
 class ExpertPolicy:
     name = "expert"
     privileged = True
+    uses_observation = False  # it plans from the WorldView
 
     def __init__(self, idm: IDMParams | None = None):
         self.idm = idm or IDMParams(min_gap=2.0, headway=1.2, accel=2.0, decel=3.5)

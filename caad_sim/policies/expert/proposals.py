@@ -45,8 +45,8 @@ def build_paths(ref_xy, ref_heading, s_grid, s_ego, d_ego, targets, speed) -> Pa
 def _interp_path(paths: PathSet, k: np.ndarray, u: np.ndarray) -> np.ndarray:
     """Points of path k[i] at route coordinate u[i]."""
     s = paths.s
-    j = np.clip(np.searchsorted(s, u) - 1, 0, len(s) - 2)
-    t = np.clip((u - s[j]) / (s[j + 1] - s[j]), 0.0, 1.0)[:, None]
+    j = np.minimum(np.maximum(np.searchsorted(s, u) - 1, 0), len(s) - 2)
+    t = np.minimum(np.maximum((u - s[j]) / (s[j + 1] - s[j]), 0.0), 1.0)[:, None]
     return paths.points[k, j] * (1 - t) + paths.points[k, j + 1] * t
 
 
@@ -124,12 +124,12 @@ def rollout(model: BicycleModel, state0: BicycleState, paths: PathSet, path_of: 
             lead_v = np.where(take, 0.0, lead_v)
         a_cmd = idm_accel(st.speed, v0, gap, st.speed - lead_v, idm)
         # pure pursuit on the path
-        ld = np.clip(0.8 * st.speed + 4.0, 4.0, 25.0)
+        ld = np.minimum(np.maximum(0.8 * st.speed + 4.0, 4.0), 25.0)
         aim = _interp_path(paths, path_of, u + ld)
         dx, dy = aim[:, 0] - st.x, aim[:, 1] - st.y
         alpha = np.arctan2(dy, dx) - st.yaw
         alpha = (alpha + np.pi) % (2 * np.pi) - np.pi
-        steer = np.arctan(2.0 * L * np.sin(alpha) / np.hypot(dx, dy).clip(1.0))
+        steer = np.arctan(2.0 * L * np.sin(alpha) / np.maximum(np.hypot(dx, dy), 1.0))
         if t == 0:
             first_a, first_s = a_cmd.copy(), steer.copy()
         st = model.step(st, a_cmd, steer, DT)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -111,7 +112,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--policy", default="expert", help="policy name (see `caad-sim list policies`; default: expert)")
     run.add_argument("--backend", default="sumo", choices=["sumo", "highway"],
                      help="traffic engine: sumo (every type) or highway (highway-env; the highway and road types)")
-    run.add_argument("--jobs", type=int, default=1, help="worker processes, one simulation each (default: 1)")
+    run.add_argument("--jobs", type=int, default=max(1, os.cpu_count() or 1),
+                     help="worker processes, one simulation each (default: one per CPU core); results do not depend on it")
     run.add_argument("--out", help="results folder (default: results/<routes>_<policy>_seed<seed>)")
     run.add_argument("--resume", action="store_true", help="continue a results folder, skipping routes already scored")
     run.add_argument("--seed", type=int, default=0, help="run seed, combined with each route's own seed (default: 0)")

@@ -148,3 +148,10 @@ def test_importing_caad_sim_registers_nothing():
     code = "import gymnasium as gym, caad_sim, caad_sim.runner.executor; print('caad_sim/Route-v0' in gym.registry)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
     assert out == "False"
+
+
+def test_list_scenarios_names_the_engines(capsys):
+    assert main(["list", "scenarios"]) == 0
+    lines = {ln.split()[0]: ln.split()[1] for ln in capsys.readouterr().out.splitlines() if ln.strip()}
+    assert {t for t, engines in lines.items() if engines == "sumo+highway"} == set(SUPPORTED_TYPES)
+    assert len(lines) == 44 and set(lines.values()) == {"sumo", "sumo+highway"}

@@ -58,11 +58,13 @@ def cmd_list(args) -> int:
         from caad_sim.metrics.abilities import SCENARIO_TYPES, abilities_of
         from caad_sim.scenario.spec import available_scenarios, load_scenario
 
+        from caad_sim.backends.highway.engine import SUPPORTED_TYPES
+
         have = set(available_scenarios())
         for t in SCENARIO_TYPES:
-            mark = "sumo" if t in have else "-   "
+            mark = ("sumo+highway" if t in SUPPORTED_TYPES else "sumo") if t in have else "-"
             summary = load_scenario(t).summary.strip().split(".")[0] if t in have else "(not yet recreated)"
-            print(f"{t:<44} {mark}  {', '.join(abilities_of(t)):<30} {summary}")
+            print(f"{t:<44} {mark:<12}  {', '.join(abilities_of(t)):<30} {summary}")
     else:
         from caad_sim.policies.registry import available_policies
 
@@ -161,6 +163,9 @@ def main(argv=None) -> int:
         print("\ncaad-sim: interrupted; the routes already finished are saved, rerun with --resume to continue",
               file=sys.stderr)
         return 130
+    except BrokenPipeError:  # `caad-sim list scenarios | head`
+        sys.stderr.close()
+        return 0
 
 
 if __name__ == "__main__":

@@ -55,10 +55,9 @@ def cmd_list(args) -> int:
             rs = load_route_set(name)
             print(f"{name:<12} {len(rs.routes):>4} routes  {rs.description.strip().splitlines()[0] if rs.description else ''}")
     elif args.what == "scenarios":
+        from caad_sim.backends.highway.engine import SUPPORTED_TYPES
         from caad_sim.metrics.abilities import SCENARIO_TYPES, abilities_of
         from caad_sim.scenario.spec import available_scenarios, load_scenario
-
-        from caad_sim.backends.highway.engine import SUPPORTED_TYPES
 
         have = set(available_scenarios())
         for t in SCENARIO_TYPES:

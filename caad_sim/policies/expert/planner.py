@@ -240,6 +240,25 @@ class ExpertPolicy:
                     self.stopped_signs.add(sl.id)
                 else:
                     out.append(s_line)
+        out += self._blocked_exits(scene, front, ego)
+        return out
+
+    def _blocked_exits(self, scene, front, ego) -> list[float]:
+        """Don't block the box: wait before a junction whose exit has no room for us, rather than
+        stop inside it across the paths of the cross traffic."""
+        r, a = self.route, scene.agents
+        out = []
+        for i, j, _ in self.junctions:
+            entry, exit_ = float(r.s[i]), float(r.s[j])
+            if front > entry - 0.5 or entry - front > 40.0:
+                continue  # already in it, or far
+            standing = (a.speed < 0.5) & (a.kind != "pedestrian")
+            if not np.any(standing):
+                continue
+            s_a, lat = r.polyline.project(np.stack([a.x[standing], a.y[standing]], -1))
+            room = s_a - 0.5 * a.length[standing] - exit_
+            if np.any((np.abs(lat) < 1.5) & (room > -2.0) & (room < ego.length + 2.0)):
+                out.append(entry - 0.5)
         return out
 
     def _must_yield(self, scene, s_ego, v, ego) -> list[float]:

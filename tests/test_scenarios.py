@@ -39,6 +39,15 @@ def route_coords(route, x, y):
     return s, lat
 
 
+def scenario_agents(rec, select=lambda a: a.role == "scenario"):
+    """(scene, agent index, route s, lateral offset) of every selected agent in every scene."""
+    for sc in rec.scenes:
+        a = sc.agents
+        for k in np.flatnonzero(select(a)):
+            s_k, lat = route_coords(rec.route, a.x[k], a.y[k])
+            yield sc, k, float(s_k[0]), float(lat[0])
+
+
 def assert_expert_passes(record):
     assert is_success(record), (record["status"], {k: v for k, v in record["infractions"].items() if v})
 
@@ -47,14 +56,10 @@ def assert_expert_passes(record):
 def test_hard_brake_leader_stops_just_ahead_of_the_ego(engine):
     rec, _, record = play("3540", engine=engine)
     gaps = []
-    for sc in rec.scenes:
-        a = sc.agents
-        for k in np.flatnonzero(a.role == "scenario"):
-            if a.speed[k] < 0.1:
-                s_a, lat = route_coords(rec.route, a.x[k], a.y[k])
-                s_e, _ = route_coords(rec.route, sc.ego.x, sc.ego.y)
-                if abs(lat[0]) < 1.0 and s_a[0] > s_e[0]:
-                    gaps.append(s_a[0] - s_e[0])
+    for sc, k, s_a, lat in scenario_agents(rec, lambda a: (a.role == "scenario") & (a.speed < 0.1)):
+        s_e = route_coords(rec.route, sc.ego.x, sc.ego.y)[0][0]
+        if abs(lat) < 1.0 and s_a > s_e:
+            gaps.append(s_a - s_e)
     assert gaps and min(gaps) < 30.0  # the leader stood still in our lane, close ahead
     assert_expert_passes(record)
 
@@ -96,8 +101,12 @@ def test_stop_sign_means_a_full_stop_at_the_line():
     assert_expert_passes(record)
 
 
-@pytest.mark.parametrize("route_id", ["2084", "2086"])  # NonSignalizedJunctionLeftTurn
-def test_left_turn_meets_the_oncoming_flow(route_id):
+# NonSignalizedJunctionLeftTurn, then CrossingBicycleFlow, EnterActorFlow, InterurbanActorFlow,
+# InterurbanAdvancedActorFlow, NonSignalizedJunctionLeftTurnEnterFlow, NonSignalizedJunctionRightTurn,
+# SignalizedJunctionLeftTurn, SignalizedJunctionLeftTurnEnterFlow, SignalizedJunctionRightTurn
+@pytest.mark.parametrize("route_id", ["2084", "2086", "3086", "2201", "23901", "23695", "28087", "2115", "3936",
+                                      "28099", "2050"])
+def test_junction_flow_runs_while_the_ego_waits_to_enter(route_id):
     rec, _, record = play(route_id)
     i0 = rec.route.first_junction_index
     entry = rec.route.points[i0]
@@ -116,12 +125,9 @@ def test_left_turn_meets_the_oncoming_flow(route_id):
 def test_invading_vehicles_cut_into_the_ego_lane():
     rec, _, record = play("2790")
     intrusion = 0.0
-    for sc in rec.scenes:
-        a = sc.agents
-        for k in np.flatnonzero(a.role == "scenario"):
-            _, lat = route_coords(rec.route, a.x[k], a.y[k])
-            # body edge relative to the ego lane's left boundary (half a lane, 1.75 m, from the route)
-            intrusion = max(intrusion, 1.75 - (abs(lat[0]) - 0.5 * a.width[k]))
+    for sc, k, _, lat in scenario_agents(rec):
+        # body edge relative to the ego lane's left boundary (half a lane, 1.75 m, from the route)
+        intrusion = max(intrusion, 1.75 - (abs(lat) - 0.5 * sc.agents.width[k]))
     assert intrusion > 0.3
     assert_expert_passes(record)
 
@@ -178,13 +184,9 @@ def test_cruise_hits_the_parked_car_that_cuts_in(engine):
 @BOTH
 def test_cyclists_ride_in_the_ego_lane_and_are_passed(engine):
     rec, _, record = play("1790", engine=engine)
-    bikes_in_lane = []
-    for sc in rec.scenes:
-        a = sc.agents
-        for k in np.flatnonzero((a.kind == "bicycle") & (a.role == "scenario")):
-            _, lat = route_coords(rec.route, a.x[k], a.y[k])
-            if abs(lat[0]) < 1.75 and a.speed[k] > 0.5:
-                bikes_in_lane.append(a.speed[k])
+    bikes_in_lane = [sc.agents.speed[k] for sc, k, _, lat in
+                     scenario_agents(rec, lambda a: (a.kind == "bicycle") & (a.role == "scenario"))
+                     if abs(lat) < 1.75 and sc.agents.speed[k] > 0.5]
     assert bikes_in_lane and max(bikes_in_lane) < 4.0  # slow riders inside the ego's lane
     last = rec.scenes[-1]
     bikes = last.agents.select(last.agents.kind == "bicycle")
@@ -250,13 +252,9 @@ def test_two_ways_pass_through_the_oncoming_lane_between_oncoming_cars(route_id)
         assert route_coords(rec.route, last.ego.x, last.ego.y)[0][0] > s_b.max()
     else:  # the ego's centre crossed into the oncoming lane
         assert max(lat for _, lat in ego_lateral(rec)) > 0.5 * lane_w
-    oncoming = 0
-    for sc in rec.scenes:
-        a = sc.agents
-        for k in np.flatnonzero((a.role == "scenario") & (a.speed > 3.0)):
-            _, lat = route_coords(rec.route, a.x[k], a.y[k])
-            if 0.5 * lane_w < lat[0] < 1.5 * lane_w and np.hypot(a.x[k] - sc.ego.x, a.y[k] - sc.ego.y) < 40.0:
-                oncoming += 1
+    oncoming = sum(1 for sc, k, _, lat in scenario_agents(rec, lambda a: (a.role == "scenario") & (a.speed > 3.0))
+                   if 0.5 * lane_w < lat < 1.5 * lane_w
+                   and np.hypot(sc.agents.x[k] - sc.ego.x, sc.agents.y[k] - sc.ego.y) < 40.0)
     assert oncoming > 10  # oncoming vehicles came by while the ego was there
     assert_expert_passes(record)
 
@@ -274,22 +272,12 @@ def test_a_door_opens_into_the_ego_lane():
 def test_crossing_path_crosses_the_ego_path_ahead(route_id):
     # DynamicObjectCrossing, ParkingCrossingPedestrian, PedestrianCrossing, VehicleTurningRoute(+Pedestrian)
     rec, _, record = play(route_id)
-    crossed = False
-    for sc in rec.scenes:
-        a = sc.agents
-        movers = np.flatnonzero((a.role == "scenario") & np.isin(a.kind, ["pedestrian", "bicycle"]) & (a.speed > 0.3))
-        s_e, _ = route_coords(rec.route, sc.ego.x, sc.ego.y)
-        for k in movers:
-            s_k, lat = route_coords(rec.route, a.x[k], a.y[k])
-            if abs(lat[0]) < 1.0 and 0.0 < s_k[0] - s_e[0] < 60.0:
-                crossed = True  # on the ego's path, ahead of it, while it drives there
+    walkers = lambda a: (a.role == "scenario") & np.isin(a.kind, ["pedestrian", "bicycle"]) & (a.speed > 0.3)  # noqa: E731
+    # on the ego's path, ahead of it, while it drives there
+    crossed = any(abs(lat) < 1.0 and 0.0 < s_k - route_coords(rec.route, sc.ego.x, sc.ego.y)[0][0] < 60.0
+                  for sc, k, s_k, lat in scenario_agents(rec, walkers))
     assert crossed
     assert_expert_passes(record)
-
-
-@pytest.mark.parametrize("route_id", ["3086", "2201", "23901", "23695", "28087", "2115", "3936", "28099", "2050"])
-def test_junction_flow_runs_while_the_ego_waits_to_enter(route_id):
-    test_left_turn_meets_the_oncoming_flow(route_id)
 
 
 @pytest.mark.parametrize("route_id", ["2082", "2127"])  # OppositeVehicleRunningRedLight, OppositeVehicleTakingPriority

@@ -73,14 +73,10 @@ class RouteEnv(gym.Env):
 
     def __init__(self, routes: str = "smoke", route_id: str | None = None, backend: str = "sumo",
                  action_type: str = "control", run_seed: int = 0):
-        from caad_sim.runner.executor import make_backend
+        from caad_sim.runner.executor import make_backend, playable
 
         self.route_set = load_route_set(routes)
-        self.entries = [e for e in self.route_set.routes if route_id is None or e.id == str(route_id)]
-        if backend == "highway":
-            from caad_sim.backends.highway import refuse
-
-            self.entries = [e for e in self.entries if not refuse(e.scenario_type)]
+        self.entries, _ = playable(backend, [e for e in self.route_set.routes if route_id is None or e.id == str(route_id)])
         if not self.entries:
             from caad_sim.scenario.errors import SpecError
 

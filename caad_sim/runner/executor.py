@@ -44,6 +44,21 @@ def make_backend(name: str):
     raise SpecError("--backend", "backend", "one of sumo, highway", name)
 
 
+def refusal(backend: str, scenario_type: str) -> str | None:
+    """Why `backend` does not play this scenario type, or None when it does (SUMO plays all 44)."""
+    if backend == "highway":
+        from caad_sim.backends.highway import refuse
+
+        return refuse(scenario_type)
+    return None
+
+
+def playable(backend: str, entries: list[RouteEntry]) -> tuple[list[RouteEntry], dict[str, str]]:
+    """The entries `backend` plays, and {route id: why not} for the others."""
+    why = {e.id: refusal(backend, e.scenario_type) for e in entries}
+    return [e for e in entries if not why[e.id]], {rid: w for rid, w in why.items() if w}
+
+
 def run_route(entry: RouteEntry, policy_name: str, backend_name: str, seed: int, options: dict | None = None) -> dict:
     """Worker entry point: one route, returned as plain data."""
     global _BACKEND
@@ -97,19 +112,13 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
             raise SpecError(route_set.path, "--route-ids", "ids of routes in this set", ", ".join(missing))
         entries = [e for e in entries if e.id in set(route_ids)]
     validate(route_set, policy_name)
-    left_out = {}
-    if backend == "highway":  # an engine plays only what it can; the rest is named, not silently dropped
-        from caad_sim.backends.highway import refuse
-
-        left_out = {e.id: refuse(e.scenario_type) for e in entries if refuse(e.scenario_type)}
-        entries = [e for e in entries if e.id not in left_out]
-        if left_out:
-            types = sorted({e.scenario_type for e in route_set.routes if e.id in left_out})
-            log(f"--backend highway leaves out {len(left_out)} route(s) of {len(types)} type(s) it cannot play "
-                f"(junctions, lights, pedestrians, emergency vehicles, opposite-lane passing; run them with "
-                f"--backend sumo): {', '.join(types)}")
-        if not entries:
-            raise SpecError(route_set.path, "scenario_type", "at least one route of a type the highway engine plays")
+    entries, left_out = playable(backend, entries)  # an engine plays what it can; the rest is named
+    if left_out:
+        types = sorted({e.scenario_type for e in route_set.routes if e.id in left_out})
+        log(f"--backend {backend} leaves out {len(left_out)} route(s) of {len(types)} type(s) it cannot play "
+            f"({', '.join(types)}): {next(iter(left_out.values()))}")
+    if not entries:
+        raise SpecError(route_set.path, "scenario_type", f"at least one route of a type --backend {backend} plays")
     folder = ResultsFolder(out)
     run = {"caad_sim": __version__, "route_set": route_set.name, "route_set_file": route_set.path,
            "route_ids": [e.id for e in entries], "policy": policy_name, "seed": seed, "backend": backend,

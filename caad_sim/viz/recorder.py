@@ -214,7 +214,7 @@ class RerunRecorder(EpisodeObserver):
         rings = [np.asarray(r.coords) for p in polys for r in (p.exterior, *p.interiors)]
         rec.log("/world/map/drivable", rr.LineStrips3D([_xyz(r, 0.0) for r in rings], colors=[(90, 90, 90)],
                                                        radii=[0.08]), static=True)
-        lanes = [ln for ln in map_data.lanes.values()]
+        lanes = list(map_data.lanes.values())
         rec.log("/world/map/lanes", rr.LineStrips3D([_xyz(ln.centreline, 0.01) for ln in lanes],
                                                     colors=[LANE_COLOURS.get(ln.kind, (200, 200, 200)) for ln in lanes],
                                                     radii=[0.04]), static=True)
@@ -228,8 +228,6 @@ class RerunRecorder(EpisodeObserver):
         rec.log("/world/map/route", rr.LineStrips3D([_xyz(route.points, 0.02)], colors=[(60, 160, 90)], radii=[0.25]),
                 static=True)
         rec.log("/route", rr.TextDocument(f"route {entry.id}: {entry.scenario_type}, {route.length:.0f} m"), static=True)
-        for k in METRICS:
-            rec.log(f"/metrics/{k}", rr.SeriesLines(names=[k]), static=True)
 
     def _log_styles(self) -> None:
         """What does not change from step to step, logged once as static."""

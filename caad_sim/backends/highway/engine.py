@@ -25,7 +25,7 @@ _GRAPHS: dict[int, object] = {}  # id(MapData) -> RoadGraph, reused across a wor
 
 def refuse(scenario_type: str) -> str | None:
     """None if highway-env plays this type, else the reason (which engine can)."""
-    return None if scenario_type in SUPPORTED_TYPES else f"{scenario_type}: {WHY_NOT}"
+    return None if scenario_type in SUPPORTED_TYPES else WHY_NOT
 
 
 class HighwayBackend(SumoBackend):
@@ -34,7 +34,8 @@ class HighwayBackend(SumoBackend):
     def reset(self, entry, seed, ego_size=(4.89, 1.84)):
         why = refuse(entry.scenario_type)
         if why:
-            raise SpecError(entry.source or "route entry", "scenario_type", "a type the highway engine plays", why)
+            raise SpecError(entry.source or "route entry", "scenario_type", f"a type the highway engine plays ({why})",
+                            entry.scenario_type)
         return super().reset(entry, seed, ego_size)
 
     def _start_engine(self, net_path, layout, spec, seed):

@@ -59,13 +59,15 @@ class _Driven:
         if self.pose_cmd is None:
             return False
         x, y, yaw = self.pose_cmd
+        moved = self.lane_index is None or x != self.position[0] or y != self.position[1] or yaw != self.heading
         self.position = np.array([x, y], dtype=float)
         self.heading = yaw
         if self.forced_speed is not None:
             self.speed = max(self.forced_speed, 0.0)
         self.odometer += self.speed * dt
         self.pose_cmd = None
-        self.on_state_update()
+        if moved:  # props are held at the same pose every step: their lane does not change
+            self.on_state_update()
         return True
 
 

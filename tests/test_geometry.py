@@ -33,3 +33,14 @@ def test_resample_and_frames_round_trip():
     back = from_ego_frame(to_ego_frame(xy, 1.0, 2.0, 0.7), 1.0, 2.0, 0.7)
     assert np.allclose(back, xy)
     assert np.allclose(to_ego_frame([[1.0, 3.0]], 1.0, 2.0, np.pi / 2), [[1.0, 0.0]])
+
+
+def test_projection_extends_past_either_end_only_when_asked():
+    line = Polyline(np.array([[0.0, 0.0], [10.0, 0.0], [20.0, 5.0]]))
+    pts = np.array([[25.0, 9.0], [-3.0, 1.0], [5.0, -2.0]])
+    s, lat = line.project(pts, extend=True)
+    # past the end, along the last segment (10, 5) from (10, 0): (15*10 + 9*5) / sqrt(125) on, (10*9 - 5*15) / sqrt(125) left
+    np.testing.assert_allclose(s, [10.0 + 195.0 / np.sqrt(125.0), -3.0, 5.0])
+    np.testing.assert_allclose(lat, [15.0 / np.sqrt(125.0), 1.0, -2.0])
+    s_clamped, _ = line.project(pts)
+    np.testing.assert_allclose(s_clamped, [line.length, 0.0, 5.0])

@@ -59,7 +59,7 @@ def _polyline_lane_class():
             self.line_types, self.priority = None, 0
             d0 = self.line.points[1] - self.line.points[0]
             d1 = self.line.points[-1] - self.line.points[-2]
-            self._ends = (d0 / np.linalg.norm(d0), d1 / np.linalg.norm(d1))
+            self._ends = (d0 / np.linalg.norm(d0), d1 / np.linalg.norm(d1))  # to extend position() straight on
 
         def position(self, longitudinal, lateral):
             s = float(longitudinal)
@@ -77,16 +77,8 @@ def _polyline_lane_class():
             return self.width
 
         def local_coordinates(self, position):
-            s, lat = self.line.project(np.asarray(position, dtype=float))
-            s, lat = float(s), float(lat)
-            for end, origin, sign in ((0.0, self.line.points[0], -1.0), (self.length, self.line.points[-1], 1.0)):
-                if s == end:  # beyond an end: measure along the extended end segment
-                    rel = np.asarray(position, dtype=float) - origin
-                    t = self._ends[0 if sign < 0 else 1]
-                    along = float(rel @ t)
-                    if along * sign > 0:
-                        return end + along, float(t[0] * rel[1] - t[1] * rel[0])
-            return s, lat
+            s, lat = self.line.project(np.asarray(position, dtype=float), extend=True)
+            return float(s), float(lat)
 
         def on_lane(self, position, longitudinal=None, lateral=None, margin=0.0):
             return super().on_lane(position, longitudinal, lateral, 0.0)

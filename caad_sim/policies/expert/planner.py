@@ -196,12 +196,8 @@ class ExpertPolicy:
         for k in range(len(a)):
             if a.kind[k] == "pedestrian" or a.role[k] == "parked":
                 continue
-            s_k, lat = r.polyline.project(np.array([a.x[k], a.y[k]]))
-            if float(s_k) >= r.length - 0.5:  # beyond the route's end the projection clamps: measure on along its last heading
-                h = r.heading[-1]
-                d = np.array([a.x[k], a.y[k]]) - r.points[-1]
-                s_k = r.length + float(d[0] * np.cos(h) + d[1] * np.sin(h))
-                lat = float(-d[0] * np.sin(h) + d[1] * np.cos(h))
+            # extended: an oncoming car still beyond the route's end is measured there, not clamped to it
+            s_k, lat = r.polyline.project(np.array([a.x[k], a.y[k]]), extend=True)
             j = min(int(s_k), len(r.heading) - 1)
             if not (1.5 < float(lat) < 6.0) or abs(float(wrap_angle(a.yaw[k] - r.heading[j]))) < 2.0:
                 continue  # not on the oncoming lane, or not oncoming

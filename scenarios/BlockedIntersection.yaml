@@ -2,7 +2,7 @@ type: BlockedIntersection
 summary: >
   Just after the ego turns at a junction, a stopped vehicle blocks its exit; the ego must stop and
   wait until it drives off.
-road: {template: junction, control: priority, lanes: 1, ego_turn: route, speed_limit: 13.9}
+road: {template: junction, control: traffic_light, lanes: 1, ego_turn: route, speed_limit: 13.9}
 background: {vehicles_per_hour: 60}
 actors:
   - behaviour: obstacle

@@ -4,6 +4,5 @@ summary: >
 road: {template: junction, control: traffic_light, lanes: 1, ego_turn: route, speed_limit: 13.9, sidewalk: true}
 background: {vehicles_per_hour: 60}
 actors:
-  - {behaviour: traffic_light, state: green, initial: green, hold_s: 60}
   - {behaviour: crossing, kind: pedestrian, after_junction: 4, direction: right, count: 3, speed: 1.5, start_gap: 45, start_lateral: 5.5, end_lateral: 6.5}
 flags: {timeout_scenario: true}

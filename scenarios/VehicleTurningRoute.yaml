@@ -1,7 +1,7 @@
 type: VehicleTurningRoute
 summary: >
   Right after the ego turns at a junction, a cyclist crosses the road in front of it.
-road: {template: junction, control: priority, lanes: 1, ego_major: true, ego_turn: route, speed_limit: 13.9}
+road: {template: junction, control: traffic_light, lanes: 1, ego_major: true, ego_turn: route, speed_limit: 13.9}
 background: {vehicles_per_hour: 60}
 actors:
   - {behaviour: crossing, kind: bicycle, after_junction: 7, direction: right, speed: 4.0, start_gap: 22, start_lateral: 6.0, end_lateral: 7.0}

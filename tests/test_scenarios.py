@@ -9,7 +9,7 @@ from caad_sim.backends.sumo import SumoBackend
 from caad_sim.metrics.record import build_record, is_success
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.episode import EpisodeObserver, run_episode
-from caad_sim.scenario.spec import load_route_set
+from caad_sim.scenario.spec import load_route_set, load_scenario
 
 MINI = {e.id: e for e in load_route_set("mini54").routes}
 BENCH = {e.id: e for e in load_route_set("bench220").routes}
@@ -143,6 +143,50 @@ def test_merge_into_a_slow_flow(engine):
 def test_cruise_runs_the_red_light():
     _, _, record = play("2373", policy="cruise")
     assert record["infractions"]["red_light"]
+
+
+def ego_trigger_step(rec, entry):
+    return next(sc.step for sc in rec.scenes if route_coords(rec.route, sc.ego.x, sc.ego.y)[0][0] >= entry.trigger_at_m)
+
+
+# SignalizedJunctionLeftTurn, SignalizedJunctionRightTurn, SignalizedJunctionLeftTurnEnterFlow, CrossingBicycleFlow
+@pytest.mark.parametrize("route_id", ["3936", "2050", "28099", "3086"])
+def test_signalised_turn_holds_the_ego_red_then_gives_green_with_the_flow(route_id):
+    """CARLA's freeze: from the trigger, the ego's light red for 5 s while the flow's is green,
+    then both green; a blind cruise policy arrives inside those 5 s and runs the red."""
+    entry = MINI[route_id]
+    light = next(a for a in load_scenario(entry.scenario_type).actors if a["behaviour"] == "traffic_light")
+    rec, _, record = play(route_id)
+    ego_line = next(sl for sl in rec.map.stop_lines if sl.lane_id in rec.route.lane_ids)
+    flow_lines = [sl for sl in rec.map.stop_lines if rec.map.lanes[sl.lane_id].road_id in light["green_with"]]
+    t0 = ego_trigger_step(rec, entry)
+    by_step = {sc.step: sc for sc in rec.scenes}
+    for step in range(t0 + 2, t0 + 49):  # the switch lands within a step of the trigger
+        assert by_step[step].signals[ego_line.id] == "red"
+        assert all(by_step[step].signals[sl.id] == "green" for sl in flow_lines)
+    assert by_step[t0 + 52].signals[ego_line.id] == "green"
+    assert_expert_passes(record)
+    _, _, blind = play(route_id, policy="cruise")
+    assert blind["infractions"]["red_light"]
+
+
+def test_each_approach_gets_its_own_green_and_the_cycle_start_follows_the_seed():
+    """CARLA's light groups: one approach green at a time; the phase the route starts in is drawn
+    from the seed."""
+    entry = MINI["26458"]  # T_Junction: only the town's light, no scenario control
+    starts = {}
+    for seed in (1, 2, 3, 1):
+        backend = SumoBackend()
+        map_data, _, scene = backend.reset(entry, seed)
+        tl = backend.ls.trafficlight
+        (tls,) = tl.getIDList()
+        edge_of = {lk.link_index: map_data.lanes[lk.from_lane].road_id for lk in map_data.links if lk.tls_id == tls}
+        for phase in tl.getAllProgramLogics(tls)[0].phases:
+            assert len({edge_of[j] for j, c in enumerate(phase.state) if c in "Gg" and j in edge_of}) <= 1
+        starts.setdefault(seed, []).append((tl.getPhase(tls), round(tl.getNextSwitch(tls) - backend.ls.simulation.getTime(), 1)))
+        backend.close()
+    assert starts[1][0] == starts[1][1]  # same seed, same start
+    assert len({starts[s][0] for s in (1, 2, 3)}) > 1
 
 
 def lane_entries(rec, role="scenario"):

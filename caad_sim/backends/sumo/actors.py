@@ -220,7 +220,13 @@ class ActorFlow(Actor):
 
 class TrafficLightEvent(Actor):
     """At the trigger, switches the light governing the ego's turn to `state` (red or green) and
-    holds it for `hold_s`; the signal program then runs on as usual."""
+    holds it for `hold_s`; the signal program then runs on as usual.
+
+    CARLA's signalised junction scenarios freeze the lights instead, which `green_with` (edges)
+    and `red_s` reproduce: at the trigger the ego's light is red and those edges' green for
+    `red_s` seconds (the scenario's `green_light_delay`), then the ego's light turns green too, by
+    default as a permissive green ('g': it yields to them where their paths cross; `ego_green: G`
+    where it merges behind them instead), and every other light stays red."""
 
     def setup(self):
         ctx = self.ctx
@@ -238,19 +244,39 @@ class TrafficLightEvent(Actor):
             cand = [k for k, st in enumerate(states) if st[i] in "Gg"]
         self.phase = cand[0]
         self.hold_s = float(self.get("hold_s", 12.0))
+        self.green_with = set(self.spec.get("green_with", []) or [])
+        self.red_s = float(self.get("red_s", 0.0))
+        self.switch_at = None
+        if self.green_with:
+            edge_of = {lk.link_index: ctx.map.lanes[lk.from_lane].road_id for lk in ctx.map.links
+                       if lk.tls_id == self.link.tls_id and lk.from_lane in ctx.map.lanes}
+            ego_edge = ctx.map.lanes[self.link.from_lane].road_id
+
+            def frozen(ego_char):
+                return "".join("G" if edge_of.get(j) in self.green_with else ego_char if edge_of.get(j) == ego_edge
+                               else "r" for j in range(len(states[0])))
+            self.frozen_red, self.frozen_green = frozen("r"), frozen(str(self.spec.get("ego_green", "g")))
         start = self.spec.get("initial", "green" if self.state == "red" else "red")
         init = [k for k, st in enumerate(states) if (st[i] in "Gg") == (start == "green")]
         ctx.ls.trafficlight.setPhase(self.link.tls_id, init[0])
         return []
 
     def update(self, progress, time):
+        tl, tls = self.ctx.ls.trafficlight, self.link.tls_id
+        if self.switch_at is not None and time >= self.switch_at - 1e-6:
+            self.switch_at = None
+            tl.setRedYellowGreenState(tls, self.frozen_green)
+            return [f"light {tls} turns green for the ego, with {', '.join(sorted(self.green_with))}"]
         if self.triggered or progress < self.ctx.entry.trigger_at_m:
             return []
         self.triggered = True
-        ls = self.ctx.ls
-        ls.trafficlight.setPhase(self.link.tls_id, self.phase)
-        ls.trafficlight.setPhaseDuration(self.link.tls_id, self.hold_s)
-        return [f"light {self.link.tls_id} turns {self.state} for the ego for {self.hold_s:.0f} s"]
+        if self.green_with:
+            tl.setRedYellowGreenState(tls, self.frozen_red)
+            self.switch_at = time + self.red_s
+            return [f"light {tls} frozen: red for the ego for {self.red_s:.0f} s, green for {', '.join(sorted(self.green_with))}"]
+        tl.setPhase(tls, self.phase)
+        tl.setPhaseDuration(tls, self.hold_s)
+        return [f"light {tls} turns {self.state} for the ego for {self.hold_s:.0f} s"]
 
 
 class InvadingFlow(Actor):

@@ -136,6 +136,22 @@ class SumoBackend:
             self.ls.start(["sumo", "-n", net_path, "-r", str(rou), "--seed", str(seed % (2**31)), *SUMO_OPTIONS])
         except Exception as e:  # libsumo raises its own exception types
             raise EngineError(f"SUMO failed to start: {e}") from e
+        self._shift_signal_cycles(seed)
+
+    def _shift_signal_cycles(self, seed: int) -> None:
+        """Start every light at a seeded point of its cycle: a CARLA town's lights are wherever their
+        cycle has got to when the route begins. A scenario that sets a light overrides it."""
+        rng = np.random.default_rng([seed % (2**32), 0x715])  # own stream: the scenario's draws stay as they were
+        tl = self.ls.trafficlight
+        for tls in tl.getIDList():
+            durations = [p.duration for p in tl.getAllProgramLogics(tls)[0].phases]
+            at = float(rng.uniform(0.0, sum(durations)))
+            k = 0
+            while at >= durations[k]:
+                at -= durations[k]
+                k += 1
+            tl.setPhase(tls, k)
+            tl.setPhaseDuration(tls, durations[k] - at)
 
     def _demand(self, layout, spec) -> str:
         lines = ["<routes>", VTYPES.format(length=self.ego_length, width=self.ego_width)]

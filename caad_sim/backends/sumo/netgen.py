@@ -16,8 +16,11 @@ NETCONVERT_OPTIONS = (
     "--offset.disable-normalization", "true",  # keep our coordinates: the ego's frame math relies on them
     "--junctions.corner-detail", "5",
     "--default.junctions.radius", "8",  # town-like kerb radii: SUMO's 4 m corners are too tight for a car
-    "--tls.green.time", "20",
+    # CARLA's light groups: one approach green at a time, 10 s green, 3 s yellow, 2 s all red
+    "--tls.layout", "incoming",
+    "--tls.green.time", "10",
     "--tls.yellow.time", "3",
+    "--tls.allred.time", "2",
     "--no-warnings", "true",
 )
 

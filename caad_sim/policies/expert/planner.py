@@ -351,7 +351,7 @@ class ExpertPolicy:
         if self.tracker is None:
             self._prepare(world)
         scene = world.scene
-        self.predictor.observe(scene.agents, scene.time)
+        self.predictor.observe(scene.agents, scene.time, scene.signals)
         ego = scene.ego
         s_ego = self.tracker.update(ego.xy)
         v = float(ego.speed)

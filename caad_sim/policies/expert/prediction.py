@@ -1,6 +1,7 @@
 """Agent forecasts for the expert: vehicles follow their lane at constant speed, keeping their
 lateral offset (privileged: it reads the map, never the scenario script); the rest move at
-constant velocity. At a junction a vehicle is assumed to go straight on (the least-turning link)."""
+constant velocity. At a junction a vehicle is assumed to go straight on (the least-turning link).
+A vehicle already braking for its red (or yellow) light is forecast to stop at the line."""
 
 from __future__ import annotations
 
@@ -12,6 +13,9 @@ from caad_sim.world.types import MapData
 
 MAX_LANE_DIST = 2.5  # m from a lane centre to count as on it
 MAX_HEADING_DIFF = 0.2  # rad: a car turned further from its lane (a cut-in) is forecast straight on
+BRAKING = -1.0  # m/s^2 of measured acceleration: the driver is stopping for its light, not running it
+SLOW = 3.0  # m/s: below this, a car before a red line is taken to stop at it
+MAX_STOP_DECEL = 6.0  # m/s^2: a car that would need more than this cannot stop at the line any more
 
 
 class LanePredictor:
@@ -21,17 +25,25 @@ class LanePredictor:
         self._chains: dict[str, Polyline] = {}
         self._last = None  # (time, {id: (x, y)})
         self._velocity: dict = {}
+        self._accel: dict = {}
+        self._red_lanes: dict[str, np.ndarray] = {}  # lane id -> stop line position, light red or yellow
+        self._line_s: dict[tuple, float] = {}
 
-    def observe(self, agents, time: float) -> None:
+    def observe(self, agents, time: float, signals: dict | None = None) -> None:
         """Remember where everyone is: an agent that leaves its lane (a cut-in) is forecast with the
-        velocity it shows, which a scripted sideways move does not match with speed and heading."""
-        self._velocity = {}
+        velocity it shows, which a scripted sideways move does not match with speed and heading.
+        `signals` (stop line id -> state) tells which lanes face a red or yellow light."""
+        self._velocity, self._accel = {}, {}
         if self._last is not None and time > self._last[0]:
             dt, before = time - self._last[0], self._last[1]
-            for aid, x, y in zip(agents.ids, agents.x, agents.y):
+            for aid, x, y, v in zip(agents.ids, agents.x, agents.y, agents.speed):
                 if aid in before:
                     self._velocity[aid] = ((x - before[aid][0]) / dt, (y - before[aid][1]) / dt)
-        self._last = (time, {aid: (x, y) for aid, x, y in zip(agents.ids, agents.x, agents.y)})
+                    self._accel[aid] = (v - before[aid][2]) / dt
+        self._last = (time, {aid: (x, y, v) for aid, x, y, v in zip(agents.ids, agents.x, agents.y, agents.speed)})
+        signals = signals or {}
+        self._red_lanes = {sl.lane_id: sl.position for sl in self.map.stop_lines
+                           if sl.kind == "traffic_light" and signals.get(sl.id) in ("red", "yellow")}
 
     def _chain(self, lane_id: str) -> Polyline:
         """The lane continued through its least-turning successors for horizon_m."""
@@ -87,6 +99,15 @@ class LanePredictor:
             travel = agents.speed[i] * times
             if agents.ids[i] in hold:
                 travel = np.minimum(travel, max(hold[agents.ids[i]], 0.0))
+            if ids[k] in self._red_lanes:
+                key = (ids[k], "line")
+                if key not in self._line_s:
+                    self._line_s[key] = float(chain.project(self._red_lanes[ids[k]])[0])
+                room = self._line_s[key] - float(s0) - 0.5 * float(agents.length[i]) - 0.5
+                v = float(agents.speed[i])
+                stopping = v < SLOW or self._accel.get(agents.ids[i], 0.0) < BRAKING
+                if room > 0.0 and stopping and v * v < 2.0 * MAX_STOP_DECEL * room:
+                    travel = np.minimum(travel, room)
             s = float(s0) + travel
             pts, hd = chain.interpolate(s)
             normal = np.stack([-np.sin(hd), np.cos(hd)], -1)

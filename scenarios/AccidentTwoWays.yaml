@@ -17,4 +17,5 @@ actors:
     lane: 0
     speed: 10.0
     gap: $frequency
+    brake_for_ego: true
 flags: {timeout_scenario: true, opposite_lane_allowed: true, end_after_trigger_m: 80}

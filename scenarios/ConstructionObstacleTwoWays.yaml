@@ -17,5 +17,5 @@ actors:
       - {kind: cone, ahead: 6, lateral: -0.9}
       - {kind: cone, ahead: 10, lateral: 0.9}
       - {kind: cone, ahead: 10, lateral: -0.9}
-  - {behaviour: actor_flow, edges: [road_back], lane: 0, speed: 10.0, gap: $frequency}
+  - {behaviour: actor_flow, edges: [road_back], lane: 0, speed: 10.0, gap: $frequency, brake_for_ego: true}
 flags: {timeout_scenario: true, opposite_lane_allowed: true, end_after_trigger_m: 80}

@@ -10,5 +10,5 @@ actors:
     speed_kmh: $bicycle_speed
     drive_distance: $bicycle_drive_distance
     count: 2
-  - {behaviour: actor_flow, edges: [road_back], lane: 0, speed: 10.0, gap: $frequency}
+  - {behaviour: actor_flow, edges: [road_back], lane: 0, speed: 10.0, gap: $frequency, brake_for_ego: true}
 flags: {timeout_scenario: true, opposite_lane_allowed: true, end_after_trigger_m: 90}

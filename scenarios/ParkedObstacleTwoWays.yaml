@@ -9,5 +9,5 @@ actors:
     distance: $distance
     direction: right
     items: [{kind: car, ahead: 0, lateral: 0.3}]
-  - {behaviour: actor_flow, edges: [road_back], lane: 0, speed: 10.0, gap: $frequency}
+  - {behaviour: actor_flow, edges: [road_back], lane: 0, speed: 10.0, gap: $frequency, brake_for_ego: true}
 flags: {timeout_scenario: true, opposite_lane_allowed: true, end_after_trigger_m: 70}

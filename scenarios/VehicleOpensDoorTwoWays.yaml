@@ -10,5 +10,5 @@ actors:
     direction: right
     door_gap: 25
     items: [{kind: car, ahead: 0, lateral: 1.1, door: true}]
-  - {behaviour: actor_flow, edges: [road_back], lane: 0, speed: 10.0, gap: $frequency}
+  - {behaviour: actor_flow, edges: [road_back], lane: 0, speed: 10.0, gap: $frequency, brake_for_ego: true}
 flags: {timeout_scenario: true, opposite_lane_allowed: true, end_after_trigger_m: 70}

@@ -1,7 +1,9 @@
 import numpy as np
 import shapely
 
-from caad_sim.geometry import Polyline, box_corners, box_polygons, from_ego_frame, resample_polyline, to_ego_frame
+from caad_sim.geometry import (
+    Polyline, box_corners, box_polygons, boxes_overlap, from_ego_frame, resample_polyline, to_ego_frame,
+)
 
 
 def test_box_corners_follow_heading():
@@ -44,3 +46,14 @@ def test_projection_extends_past_either_end_only_when_asked():
     np.testing.assert_allclose(lat, [15.0 / np.sqrt(125.0), 1.0, -2.0])
     s_clamped, _ = line.project(pts)
     np.testing.assert_allclose(s_clamped, [line.length, 0.0, 5.0])
+
+
+def test_boxes_overlap_agrees_with_shapely_on_random_boxes():
+    rng = np.random.default_rng(7)
+    n = 4000
+    a = [rng.uniform(-3, 3, n), rng.uniform(-3, 3, n), rng.uniform(-np.pi, np.pi, n), rng.uniform(0.3, 6, n), rng.uniform(0.3, 2.5, n)]
+    b = [rng.uniform(-3, 3, n), rng.uniform(-3, 3, n), rng.uniform(-np.pi, np.pi, n), rng.uniform(0.3, 6, n), rng.uniform(0.3, 2.5, n)]
+    expected = shapely.intersects(box_polygons(*a), box_polygons(*b))
+    got = boxes_overlap(*a, *b)
+    assert 0.2 < expected.mean() < 0.8  # both outcomes well represented
+    assert np.array_equal(got, expected)

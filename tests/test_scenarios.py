@@ -303,13 +303,27 @@ def test_two_ways_pass_through_the_oncoming_lane_between_oncoming_cars(route_id)
     assert_expert_passes(record)
 
 
-def test_a_door_opens_into_the_ego_lane():
+def test_a_door_opens_into_the_ego_lane_and_the_ego_passes_it_between_oncoming_cars():
     rec, _, record = play("3464")
-    doors = [(sc.step, sc.agents.select(sc.agents.door_open)) for sc in rec.scenes if np.any(sc.agents.door_open)]
+    doors = [sc.agents.select(sc.agents.door_open) for sc in rec.scenes if np.any(sc.agents.door_open)]
     assert doors
-    step, d = doors[0]
+    d = doors[0]
     _, lat = route_coords(rec.route, d.x, d.y)
     assert np.min(np.abs(lat)) - 0.5 * float(d.width[0]) < 1.75  # the door reaches into the ego's lane
+    assert max(lat for _, lat in ego_lateral(rec)) > 0.5 * 3.5  # round it through the oncoming lane
+    assert_expert_passes(record)
+
+
+def test_oncoming_drivers_brake_for_the_ego_in_their_lane():
+    """TwoWays flows react to a car in their lane, as CARLA's traffic manager does: while the ego
+    passes the obstacle, some oncoming car slows down for it, and none touches it."""
+    rec, _, record = play("3464")
+    slowed = set()
+    for sc, k, _, lat in scenario_agents(rec, lambda a: (a.role == "scenario") & (a.kind == "car")):
+        if 0.5 * 3.5 < lat < 1.5 * 3.5 and sc.agents.speed[k] < 5.0:  # the flow runs at 10 m/s
+            slowed.add(sc.agents.ids[k])
+    assert slowed
+    assert not record["infractions"]["collisions_vehicle"]
 
 
 @pytest.mark.parametrize("route_id", ["17752", "3248", "14194", "2144", "2164"])

@@ -29,3 +29,18 @@ def boxes_intersect(ego_box, x, y, yaw, length, width) -> np.ndarray:
     if np.size(x) == 0:
         return np.zeros(0, dtype=bool)
     return shapely.intersects(ego_box, box_polygons(x, y, yaw, length, width))
+
+
+def boxes_overlap(x1, y1, yaw1, len1, wid1, x2, y2, yaw2, len2, wid2) -> np.ndarray:
+    """Whether oriented boxes overlap, elementwise over broadcast arrays: the separating axis test
+    on the four box axes (exact for rectangles, and no shapely objects on the hot path)."""
+    c1, s1, c2, s2 = np.cos(yaw1), np.sin(yaw1), np.cos(yaw2), np.sin(yaw2)
+    dx, dy = x2 - x1, y2 - y1
+    h1l, h1w, h2l, h2w = 0.5 * len1, 0.5 * wid1, 0.5 * len2, 0.5 * wid2
+    # |cos| and |sin| of the angle between the two boxes' axes
+    ac, as_ = np.abs(c1 * c2 + s1 * s2), np.abs(s1 * c2 - c1 * s2)
+    sep = np.abs(dx * c1 + dy * s1) > h1l + h2l * ac + h2w * as_  # box 1's long axis
+    sep |= np.abs(-dx * s1 + dy * c1) > h1w + h2l * as_ + h2w * ac  # box 1's short axis
+    sep |= np.abs(dx * c2 + dy * s2) > h2l + h1l * ac + h1w * as_  # box 2's long axis
+    sep |= np.abs(-dx * s2 + dy * c2) > h2w + h1l * as_ + h1w * ac  # box 2's short axis
+    return ~sep

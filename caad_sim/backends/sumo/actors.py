@@ -142,14 +142,25 @@ class HardBrakeLeader(Actor):
         return [self.xy]
 
 
+EGO_LOOKAHEAD = 70.0  # m ahead within which a flow driver reacts to the ego in its lane
+EGO_STANDOFF = 30.0  # m it stops short of the ego's front: room to finish a pass round an obstacle
+EGO_INTRUSION = 0.3  # m the ego's body must reach into the lane before it counts
+FLOW_DECEL = 4.0  # m/s^2 it brakes at, within SUMO's default 4.5
+
+
 class ActorFlow(Actor):
     """A stream of vehicles on one lane of an edge route at `speed`, spaced by gaps drawn from
     `gap` (metres, {from, to}), as Bench2Drive's ActorFlow behaviour. `prefill` fills the lane
-    from source to sink when the episode starts, so the ego meets the flow whatever its speed."""
+    from source to sink when the episode starts, so the ego meets the flow whatever its speed.
+    With `brake_for_ego`, its drivers brake for an ego that reaches into their lane ahead of them,
+    head-on included, as CARLA's traffic manager does for anything on its path; SUMO's own
+    drivers only see vehicles going their way."""
 
     def setup(self):
         ls, ctx = self.ctx.ls, self.ctx
         self.edges = list(self.spec["edges"])
+        self.braking: set[str] = set()
+        self._lane_lines: dict[str, Polyline] = {}
         self.lane = int(self.spec.get("lane", 0))
         self.speed = float(self.get("speed", 10.0))
         self.gap_spec = self.get("gap", {"from": 15, "to": 25})
@@ -208,6 +219,8 @@ class ActorFlow(Actor):
                         self.last = None
             self.prefilled = []
         ids = set(ls.vehicle.getIDList())
+        if self.spec.get("brake_for_ego"):
+            self._brake_for_ego(sorted(ids))
         if self.last is not None and self.last in ids and ls.vehicle.getRoadID(self.last) == self.edges[0]:
             if ls.vehicle.getLanePosition(self.last) < self.next_gap:
                 return []
@@ -216,6 +229,34 @@ class ActorFlow(Actor):
         self._spawn(0, 0.0, self.speed)
         self.next_gap = _gap(self.gap_spec, self.ctx.rng)
         return []
+
+    def _brake_for_ego(self, ids):
+        """Each driver whose lane the ego's body reaches into ahead of it (measured along the lane,
+        so on curves too) slows to stop EGO_STANDOFF m short of the ego, at most at FLOW_DECEL;
+        the others drive on freely."""
+        ls, lanes = self.ctx.ls, self.ctx.map.lanes
+        fx, fy = ls.vehicle.getPosition("ego")
+        yaw = np.radians(90.0 - ls.vehicle.getAngle("ego"))
+        half_l, half_w = 0.5 * ls.vehicle.getLength("ego"), 0.5 * ls.vehicle.getWidth("ego")
+        centre = np.array([fx - half_l * np.cos(yaw), fy - half_l * np.sin(yaw)])
+        prefix = f"sc.flow{self.index}."
+        for vid in ids:
+            if not vid.startswith(prefix):
+                continue
+            lane_id = ls.vehicle.getLaneID(vid)
+            if lane_id not in lanes:
+                continue  # on a junction's internal lane
+            if lane_id not in self._lane_lines:
+                self._lane_lines[lane_id] = Polyline(lanes[lane_id].centreline)
+            s_ego, side = self._lane_lines[lane_id].project(centre)
+            ahead = float(s_ego) - ls.vehicle.getLanePosition(vid)
+            if 0.0 < ahead < EGO_LOOKAHEAD and abs(float(side)) < 0.5 * lanes[lane_id].width + half_w - EGO_INTRUSION:
+                room = max(ahead - half_l - EGO_STANDOFF, 0.0)
+                ls.vehicle.setSpeed(vid, min(float(np.sqrt(2.0 * FLOW_DECEL * room)), self.speed))
+                self.braking.add(vid)
+            elif vid in self.braking:
+                ls.vehicle.setSpeed(vid, -1)  # back to its own car-following
+                self.braking.discard(vid)
 
 
 class TrafficLightEvent(Actor):

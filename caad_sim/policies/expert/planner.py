@@ -26,6 +26,11 @@ LOOK_BEHIND = 4.0  # m of reference path behind the ego
 LOOK_AHEAD = 90.0
 MAX_LAT_ACCEL = 2.0  # m/s^2 used to cap speed in curves
 AGENT_RANGE = 70.0
+PASS_RETURN = 10.0  # m past the last obstacle where we are back in our lane
+PASS_ACCEL = 2.0  # m/s^2 we pull out with
+PASS_SPARE_S = 3.0  # s to spare before the next oncoming car reaches the end of the pass
+ONCOMING_STANDOFF = 5.0  # m short of the end of our pass where an oncoming driver braking for us stops
+ONCOMING_REACTION_S = 1.0  # s before it brakes
 GAP_HOLD_S = 3.0  # s an oncoming gap, once judged long enough, stays ours
 YIELD_HORIZON = 7.0  # s of constant-velocity prediction for right-of-way checks
 YIELD_MARGIN = 1.5  # s
@@ -50,6 +55,7 @@ class ExpertPolicy:
         self.stopped_signs: set[str] = set()
         self.committed: set[int] = set()
         self.hold: dict = {}
+        self.pass_hold: dict = {}
         self.gap_open_until = -1.0
 
     # -- static route analysis (once per episode) ------------------------------------------------
@@ -123,6 +129,7 @@ class ExpertPolicy:
         targets = [0.0, -0.5 * pr.NUDGE, 0.5 * pr.NUDGE, -pr.NUDGE, pr.NUDGE]
         self.opposite_target = None
         self.opposite_committed = False
+        self.pass_hold = {}
         if lane is not None and not lane.in_junction:
             if lane.left_neighbour:
                 targets.append(self.map.lanes[lane.left_neighbour].width * 0.5 + lane.width * 0.5)
@@ -187,12 +194,14 @@ class ExpertPolicy:
         return end
 
     def _opposite_clear(self, scene, s_ego, s_end) -> bool:
-        """True when no oncoming vehicle reaches the overtaking zone (up to 10 m past the last
-        obstacle) before we have driven through it. Oncoming SUMO drivers do not react to a car in
-        their lane, so the whole manoeuvre must fit in the gap."""
+        """True when every oncoming vehicle either stays out of the overtaking zone (up to
+        PASS_RETURN past the last obstacle) until we have driven through it, or is far enough to
+        stop for us comfortably short of it, as an oncoming driver does for a car in its lane.
+        Those are put in `pass_hold`, so that the forecasts let them stop there."""
         a, r = scene.agents, self.route
-        zone_end = s_end + 10.0
-        t_need = self._time_to_cover(zone_end - s_ego, scene.ego.speed, accel=2.0, v_max=8.0) + 3.0  # and 3 s to spare
+        self.pass_hold = {}
+        zone_end = s_end + PASS_RETURN
+        t_need = self._time_to_cover(zone_end - s_ego, scene.ego.speed, accel=PASS_ACCEL, v_max=8.0) + PASS_SPARE_S
         for k in range(len(a)):
             if a.kind[k] == "pedestrian" or a.role[k] == "parked":
                 continue
@@ -205,8 +214,13 @@ class ExpertPolicy:
                 continue  # already past us
             if float(s_k) <= zone_end:
                 return False  # in the zone now
-            if (float(s_k) - zone_end) / max(float(a.speed[k]), 0.1) < t_need:
-                return False
+            v_k = max(float(a.speed[k]), 0.1)
+            if (float(s_k) - zone_end) / v_k >= t_need:
+                continue
+            room = float(s_k) - zone_end - ONCOMING_STANDOFF
+            if room < v_k * ONCOMING_REACTION_S + v_k**2 / (2 * FOE_COMFORT_DECEL):
+                return False  # it would reach the end of the pass before we are out, and could not stop for us
+            self.pass_hold[str(a.ids[k])] = room
         return True
 
     def _emergency_behind(self, scene) -> bool:
@@ -373,7 +387,7 @@ class ExpertPolicy:
         a = a.select(near)
         t = np.arange(pr.HORIZON_STEPS + 1) * pr.DT
         stops = self._stops(scene, s_ego, v, ego) + self._must_yield(scene, s_ego, v, ego)
-        ax, ay, ayaw = self.predictor.predict(a, t, self.hold)
+        ax, ay, ayaw = self.predictor.predict(a, t, {**self.hold, **self.pass_hold})
         futures = (a.ids, ax, ay)
         if len(a):
             au, alat = pr.project_on_grid(ref_xy, s_grid, np.stack([ax.ravel(), ay.ravel()], -1))
@@ -405,7 +419,7 @@ class ExpertPolicy:
         scores, valid, coll = score(roll, (ax[reach], ay[reach], ayaw[reach], a.length[reach], a.width[reach]),
                                     ego.length, ego.width, self.drivable, paths.targets[path_of],
                                     self.preferred, ignore[reach], self.opposite_target, make_way,
-                                    self.opposite_committed)
+                                    self.opposite_committed, static[reach])
         if np.any(valid):
             best = int(np.argmax(scores))
             accel, steer = float(roll.first_accel_cmd[best]), float(roll.first_steer_cmd[best])

@@ -6,20 +6,11 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from caad_sim.geometry.boxes import box_corners
+from caad_sim.geometry.boxes import box_corners, boxes_overlap
 
-CIRCLES = 3  # circles per box along its length
+EGO_MARGIN = (0.4, 0.2)  # m added to the ego's length and width: room for tracking error
 WEIGHTS = {"progress": 5.0, "ttc": 5.0, "lane": 2.0, "comfort": 2.0}
 TTC_HORIZONS = (5, 10)  # steps: 0.5 s and 1.0 s
-
-
-def _circles(x, y, yaw, length, width):
-    """Centres (..., C, 2) and radius (...) of circles covering boxes."""
-    offs = (np.arange(CIRCLES) - (CIRCLES - 1) / 2.0) * (length[..., None] / CIRCLES)
-    cx = x[..., None] + offs * np.cos(yaw)[..., None]
-    cy = y[..., None] + offs * np.sin(yaw)[..., None]
-    r = np.sqrt((length / (2 * CIRCLES)) ** 2 + (width / 2.0) ** 2)
-    return np.stack([cx, cy], -1), r
 
 
 def first_collision(ex, ey, eyaw, ev, ego_len, ego_wid, ax, ay, ayaw, alen, awid, ignore):
@@ -30,10 +21,8 @@ def first_collision(ex, ey, eyaw, ev, ego_len, ego_wid, ax, ay, ayaw, alen, awid
     P, T1 = ex.shape
     if ax.shape[0] == 0:
         return np.full(P, T1)
-    ec, er = _circles(ex, ey, eyaw, np.full_like(ex, ego_len), np.full_like(ex, ego_wid))  # (P,T,C,2), (P,T)
-    ac, ar = _circles(ax, ay, ayaw, np.broadcast_to(alen[:, None], ax.shape), np.broadcast_to(awid[:, None], ax.shape))
-    d = np.linalg.norm(ec[:, None, :, :, None, :] - ac[None, :, :, None, :, :], axis=-1)  # (P,A,T,C,C)
-    hit = (d < (er[:, None, :, None, None] + ar[None, :, :, None, None])).any(axis=(-1, -2))  # (P,A,T)
+    hit = boxes_overlap(ex[:, None], ey[:, None], eyaw[:, None], ego_len + EGO_MARGIN[0], ego_wid + EGO_MARGIN[1],
+                        ax[None], ay[None], ayaw[None], alen[None, :, None], awid[None, :, None])  # (P, A, T)
     # An agent straight behind us (same lane) that runs into us is its fault; one beside or behind
     # in the lane we move into is ours (we cut in).
     c, s = np.cos(eyaw)[:, None], np.sin(eyaw)[:, None]
@@ -52,8 +41,11 @@ def drivable(ex, ey, eyaw, ego_len, ego_wid, area, every: int = 5) -> np.ndarray
 
 
 def score(roll, agents, ego_len, ego_wid, area, path_targets, preferred_target, ignore, opposite_target=None, make_way=False,
-          opposite_committed=False):
-    """Scores (P,), the multiplicative mask (P,) and the first collision step (P,)."""
+          opposite_committed=False, static=None):
+    """Scores (P,), the multiplicative mask (P,) and the first collision step (P,). `static` marks
+    the parked cars and props: once we are committed to passing them through the oncoming lane,
+    they are left out of the time-to-collision term, whose straight-ahead projection would
+    otherwise freeze us beside them (the rollouts' own collision check still covers them)."""
     ax, ay, ayaw, alen, awid = agents
     T1 = roll.x.shape[1]
     coll = first_collision(roll.x, roll.y, roll.yaw, roll.v, ego_len, ego_wid, ax, ay, ayaw, alen, awid, ignore)
@@ -66,12 +58,13 @@ def score(roll, agents, ego_len, ego_wid, area, path_targets, preferred_target, 
     best = progress[multi].max() if np.any(multi) else progress.max()
     ep = np.clip(progress / best, 0.0, 1.0) if best > 5.0 else np.ones_like(progress)
     ttc = np.ones(len(progress))
+    ttc_ignore = ignore | static if (opposite_committed and static is not None) else ignore
     for h in TTC_HORIZONS:
         fx = roll.x[:, :-h] + roll.v[:, :-h] * h * 0.1 * np.cos(roll.yaw[:, :-h])
         fy = roll.y[:, :-h] + roll.v[:, :-h] * h * 0.1 * np.sin(roll.yaw[:, :-h])
         if ax.shape[0]:
             c = first_collision(fx[:, ::2], fy[:, ::2], roll.yaw[:, :-h:2], roll.v[:, :-h:2], ego_len, ego_wid,
-                                ax[:, h::2], ay[:, h::2], ayaw[:, h::2], alen, awid, ignore)
+                                ax[:, h::2], ay[:, h::2], ayaw[:, h::2], alen, awid, ttc_ignore)
             ttc = np.where(c < fx[:, ::2].shape[1], 0.0, ttc)
     off = np.abs(path_targets)
     lane = np.select([off < 0.25, off < 0.75, off < 1.5], [1.0, 0.8, 0.6], 0.4)

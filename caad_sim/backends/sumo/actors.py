@@ -302,6 +302,17 @@ class TrafficLightEvent(Actor):
         ctx.ls.trafficlight.setPhase(self.link.tls_id, init[0])
         return []
 
+    def _clear_entry_and_junction(self):
+        """Upstream's HandleJunctionScenario(clear_junction, clear_ego_entry): background vehicles
+        on the ego's entry road and inside the junction are removed, so that none waits there for
+        ever on the frozen lights."""
+        ls = self.ctx.ls
+        entry = self.ctx.map.lanes[self.link.from_lane].road_id
+        for vid in ls.vehicle.getIDList():
+            road = ls.vehicle.getRoadID(vid)
+            if vid.startswith("bg.") and (road == entry or road.startswith(":")):
+                ls.vehicle.remove(vid)
+
     def update(self, progress, time):
         tl, tls = self.ctx.ls.trafficlight, self.link.tls_id
         if self.switch_at is not None and time >= self.switch_at - 1e-6:
@@ -312,6 +323,7 @@ class TrafficLightEvent(Actor):
             return []
         self.triggered = True
         if self.green_with:
+            self._clear_entry_and_junction()
             tl.setRedYellowGreenState(tls, self.frozen_red)
             self.switch_at = time + self.red_s
             return [f"light {tls} frozen: red for the ego for {self.red_s:.0f} s, green for {', '.join(sorted(self.green_with))}"]

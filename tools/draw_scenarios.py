@@ -15,6 +15,7 @@ ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "img" / "scenarios"
 DOC = ROOT / "docs" / "scenarios.md"
 GALLERY = "## Gallery"
+TABLE_HEAD = "| type | abilities | road | actors | what happens |"
 
 
 def route_for(scenario_type: str):
@@ -49,6 +50,7 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--types", nargs="*", default=list(SCENARIO_TYPES))
     args = ap.parse_args()
+    write_table()
     OUT.mkdir(parents=True, exist_ok=True)
     with mp.get_context("spawn").Pool(args.jobs) as pool:
         rows = pool.map(draw_type, args.types, chunksize=1)
@@ -56,6 +58,34 @@ def main():
         print(json.dumps(r))
     if set(args.types) == set(SCENARIO_TYPES):
         write_gallery(rows)
+
+
+def road_label(road: dict) -> str:
+    if road["template"] == "junction":
+        return f"junction {road.get('control', 'priority')}"
+    if road["template"] == "road":
+        return f"road {road.get('lanes', 1)}+{road.get('opposite_lanes', 1)} lanes"
+    return road["template"]
+
+
+def type_table() -> list[str]:
+    """The overview table of docs/scenarios.md, from the scenario files."""
+    from caad_sim.metrics.abilities import SCENARIO_TYPES, abilities_of
+    from caad_sim.scenario.spec import load_scenario
+
+    lines = [TABLE_HEAD, "|---|---|---|---|---|"]
+    for t in SCENARIO_TYPES:
+        spec = load_scenario(t)
+        actors = ", ".join(a["behaviour"] for a in spec.actors) or "-"
+        lines.append(f"| {t} | {', '.join(abilities_of(t))} | {road_label(spec.road)} | {actors} | {' '.join(spec.summary.split())} |")
+    return lines
+
+
+def write_table() -> None:
+    text = DOC.read_text()
+    head, rest = text.split(TABLE_HEAD, 1)
+    tail = rest.split("\n\n", 1)[1]
+    DOC.write_text(head + "\n".join(type_table()) + "\n\n" + tail)
 
 
 def write_gallery(rows: list[dict]) -> None:

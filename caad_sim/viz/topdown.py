@@ -23,7 +23,6 @@ class TrackRecorder(EpisodeObserver):
         self.roles: dict[str, str] = {}
         self.kinds: dict[str, str] = {}
         self.marks: list[tuple[int, float, float, str]] = []
-        self.on_step(scene, None, [], 0.0, 1.0)
 
     def on_step(self, scene, plan, events, completion, penalty):
         ego = scene.ego

@@ -1,0 +1,25 @@
+"""The blind baselines on mini54, in the real engine: a harness on which they score well measures
+nothing. Each runs only the routes of the abilities it is checked on."""
+
+import pytest
+
+from caad_sim.metrics.abilities import ABILITIES
+from caad_sim.runner.executor import run_routes
+from caad_sim.scenario.spec import load_route_set
+
+MINI = load_route_set("mini54")
+
+
+def routes_of(*abilities):
+    types = {t for a in abilities for t in ABILITIES[a]}
+    return [e.id for e in MINI.routes if e.scenario_type in types]
+
+
+@pytest.mark.parametrize("policy, abilities", [
+    ("cruise", ("Traffic_Signs", "Emergency_Brake")),  # runs red lights, hits what crosses or cuts in
+    ("idm", ("Overtaking",)),  # never leaves its lane
+])
+def test_a_blind_baseline_loses_most_of_the_abilities_it_lacks(tmp_path, policy, abilities):
+    summary = run_routes(MINI, policy, str(tmp_path / "res"), jobs=2, progress=False, route_ids=routes_of(*abilities))
+    for a in abilities:
+        assert summary["abilities"][a] < 50.0, (a, summary["abilities"][a])

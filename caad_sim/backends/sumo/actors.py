@@ -289,6 +289,10 @@ class TrafficLightEvent(Actor):
         self.red_s = float(self.get("red_s", 0.0))
         self.switch_at = None
         if self.green_with:
+            roads = {lane.road_id for lane in ctx.map.lanes.values() if not lane.road_id.startswith(":")}
+            if not self.green_with <= roads:
+                raise RuntimeError(f"traffic_light green_with: expected edges of this road ({', '.join(sorted(roads))}), "
+                                   f"got {sorted(self.green_with - roads)}")
             edge_of = {lk.link_index: ctx.map.lanes[lk.from_lane].road_id for lk in ctx.map.links
                        if lk.tls_id == self.link.tls_id and lk.from_lane in ctx.map.lanes}
             ego_edge = ctx.map.lanes[self.link.from_lane].road_id

@@ -410,3 +410,25 @@ def test_parking_exit_starts_between_two_parked_cars():
     end = rec.scenes[-1].ego
     assert rec.map.nearest_lane((end.x, end.y), kinds=("driving",))[1] < 1.0  # out on the driving lane
     assert_expert_passes(record)
+
+
+def test_a_green_with_edge_not_on_the_road_is_a_clear_setup_error(monkeypatch):
+    import copy
+
+    import caad_sim.backends.sumo.engine as engine
+    from caad_sim.backends.base import EngineError
+
+    real = engine.load_scenario
+
+    def with_bad_edge(scenario_type, source=""):
+        spec = copy.deepcopy(real(scenario_type, source))
+        next(a for a in spec.actors if a["behaviour"] == "traffic_light")["green_with"] = ["X_in"]
+        return spec
+
+    monkeypatch.setattr(engine, "load_scenario", with_bad_edge)
+    backend = SumoBackend()
+    try:
+        with pytest.raises(EngineError, match=r"green_with: expected edges of this road \(E_in, .*got \['X_in'\]"):
+            backend.reset(MINI["3936"], 1)
+    finally:
+        backend.close()

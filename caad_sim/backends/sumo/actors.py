@@ -202,8 +202,6 @@ class ActorFlow(Actor):
                        departPos=f"{max(pos, 0.0):.2f}", departSpeed=f"{speed:.2f}")
         ls.vehicle.setMaxSpeed(vid, speed)
         ls.vehicle.setLaneChangeMode(vid, 0)
-        if self.spec.get("ignore_lights"):
-            ls.vehicle.setSpeedMode(vid, 7)  # keeps safe speeds, disregards lights and right of way
         if k == 0:
             self.last = vid
         return vid

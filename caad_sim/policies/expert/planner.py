@@ -199,7 +199,6 @@ class ExpertPolicy:
         stop for us comfortably short of it, as an oncoming driver does for a car in its lane.
         Those are put in `pass_hold`, so that the forecasts let them stop there."""
         a, r = scene.agents, self.route
-        self.pass_hold = {}
         zone_end = s_end + PASS_RETURN
         t_need = self._time_to_cover(zone_end - s_ego, scene.ego.speed, accel=PASS_ACCEL, v_max=8.0) + PASS_SPARE_S
         for k in range(len(a)):

@@ -26,8 +26,9 @@ class LanePredictor:
         self._last = None  # (time, {id: (x, y)})
         self._velocity: dict = {}
         self._accel: dict = {}
+        self._light_lines = [sl for sl in map_data.stop_lines if sl.kind == "traffic_light"]
         self._red_lanes: dict[str, np.ndarray] = {}  # lane id -> stop line position, light red or yellow
-        self._line_s: dict[tuple, float] = {}
+        self._line_s: dict[str, float] = {}  # lane id -> the stop line's arc length on the lane's chain
 
     def observe(self, agents, time: float, signals: dict | None = None) -> None:
         """Remember where everyone is: an agent that leaves its lane (a cut-in) is forecast with the
@@ -42,8 +43,7 @@ class LanePredictor:
                     self._accel[aid] = (v - before[aid][2]) / dt
         self._last = (time, {aid: (x, y, v) for aid, x, y, v in zip(agents.ids, agents.x, agents.y, agents.speed)})
         signals = signals or {}
-        self._red_lanes = {sl.lane_id: sl.position for sl in self.map.stop_lines
-                           if sl.kind == "traffic_light" and signals.get(sl.id) in ("red", "yellow")}
+        self._red_lanes = {sl.lane_id: sl.position for sl in self._light_lines if signals.get(sl.id) in ("red", "yellow")}
 
     def _chain(self, lane_id: str) -> Polyline:
         """The lane continued through its least-turning successors for horizon_m."""
@@ -100,10 +100,9 @@ class LanePredictor:
             if agents.ids[i] in hold:
                 travel = np.minimum(travel, max(hold[agents.ids[i]], 0.0))
             if ids[k] in self._red_lanes:
-                key = (ids[k], "line")
-                if key not in self._line_s:
-                    self._line_s[key] = float(chain.project(self._red_lanes[ids[k]])[0])
-                room = self._line_s[key] - float(s0) - 0.5 * float(agents.length[i]) - 0.5
+                if ids[k] not in self._line_s:
+                    self._line_s[ids[k]] = float(chain.project(self._red_lanes[ids[k]])[0])
+                room = self._line_s[ids[k]] - float(s0) - 0.5 * float(agents.length[i]) - 0.5
                 v = float(agents.speed[i])
                 stopping = v < SLOW or self._accel.get(agents.ids[i], 0.0) < BRAKING
                 if room > 0.0 and stopping and v * v < 2.0 * MAX_STOP_DECEL * room:

@@ -4,3 +4,6 @@ __version__ = "0.1.0"
 
 STEP_S = 0.1  # fixed simulation, policy and metric step (10 Hz)
 MAX_STEPS = 2000  # Bench2Drive's tick cap: 4000 ticks at 20 Hz = 200 s of simulated time
+# Default wall-clock limit of one route (`--route-timeout`): the slowest expert route takes ~30 s here,
+# so a learned policy 20x slower still fits; only a hang reaches it.
+ROUTE_TIMEOUT_S = 1200.0

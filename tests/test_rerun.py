@@ -132,16 +132,26 @@ def test_killed_run_keeps_finished_recordings_and_resumes(tmp_path):
     assert not list(out.glob("*.part"))
 
 
-def test_replay_screenshot_renders_the_first_infraction(recorded, tmp_path, capsys):
+def test_replay_screenshot_renders_the_first_infraction_or_names_the_missing_driver(recorded, tmp_path, capsys):
+    """With a Vulkan driver (CI installs lavapipe) the frame is drawn; without one (a fresh machine)
+    the command says which packages it needs, exits 2 and writes nothing."""
+    from caad_sim.viz.replay import vulkan_driver
+
     out, recs = recorded
     route = next(r for r in ROUTES if any(recs[r]["infractions"].values()))
     png = tmp_path / "shot.png"
-    assert main(["replay", str(out), "--route", route, "--screenshot", str(png), "--step", "12"]) == 0
+    rc = main(["replay", str(out), "--route", route, "--screenshot", str(png), "--step", "12"])
+    err = capsys.readouterr().err
+    if vulkan_driver() is None:
+        assert rc == 2 and not png.exists()
+        assert "--screenshot" in err and "mesa-vulkan-drivers" in err and len(err.strip().splitlines()) == 1
+        return
+    assert rc == 0
     from PIL import Image
 
     img = Image.open(png)
     assert img.size[0] >= 1600 and img.size[1] >= 900
-    assert "step 12" in capsys.readouterr().err
+    assert "step 12" in err
     assert np.asarray(img.convert("L")).std() > 5  # a drawn frame, not a blank one
 
 

@@ -7,9 +7,23 @@ import os
 import sys
 from pathlib import Path
 
-from caad_sim import __version__
+from caad_sim import ROUTE_TIMEOUT_S, __version__
 
 EXIT_BAD_INPUT = 2
+EXIT_INTERRUPTED = 130  # Ctrl-C
+EXIT_TERMINATED = 143  # SIGTERM
+
+
+def _seconds(text: str) -> float:
+    import math
+
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text!r}") from None
+    if not math.isfinite(v) or v < 0:
+        raise argparse.ArgumentTypeError(f"expected a number of seconds >= 0, got {text!r}")
+    return v
 
 
 def _error(msg: str) -> int:
@@ -25,7 +39,7 @@ def cmd_run(args) -> int:
     out = args.out or str(Path("results") / f"{route_set.name}_{args.policy}_seed{args.seed}")
     summary = run_routes(route_set, args.policy, out, jobs=args.jobs, seed=args.seed, backend=args.backend,
                          resume=args.resume, route_ids=args.route_ids, progress=not args.quiet,
-                         rerun=args.rerun)
+                         rerun=args.rerun, route_timeout=args.route_timeout or None)
     print(format_summary(summary, out))
     return 0
 
@@ -89,6 +103,10 @@ def cmd_replay(args) -> int:
 def cmd_compare(args) -> int:
     from caad_sim.runner.compare import compare, compare_markdown, write_report
 
+    from caad_sim.runner.compare import check_report_path
+
+    if args.out:
+        check_report_path(args.out)
     c = compare(args.a, args.b)
     if args.out:
         write_report(c, args.out)
@@ -119,6 +137,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--resume", action="store_true", help="continue a results folder, skipping routes already scored")
     run.add_argument("--seed", type=int, default=0, help="run seed, combined with each route's own seed (default: 0)")
     run.add_argument("--route-ids", nargs="+", metavar="ID", help="run only these route ids of the set")
+    run.add_argument("--route-timeout", type=_seconds, default=ROUTE_TIMEOUT_S, metavar="SECONDS",
+                     help="wall-clock limit of one route; a route past it ends 'Failed - Agent timed out' and the run "
+                          f"goes on (default: {ROUTE_TIMEOUT_S:g}; 0: no limit)")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
     run.add_argument("--rerun", action="store_true",
                      help="write a Rerun recording per route (RouteScenario_<id>_rep0.rrd); see `caad-sim replay`")
@@ -147,21 +168,24 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
+    from caad_sim.runner.signals import Terminated, terminate_like_interrupt
     from caad_sim.scenario.errors import SpecError
 
     args = build_parser().parse_args(argv)
     if getattr(args, "jobs", 1) is not None and getattr(args, "jobs", 1) < 1:
         return _error("--jobs: expected a positive number of worker processes")
     try:
-        return args.func(args)
+        with terminate_like_interrupt():
+            return args.func(args)
     except SpecError as e:
         return _error(str(e))
     except FileNotFoundError as e:
         return _error(str(e))
-    except KeyboardInterrupt:
-        print("\ncaad-sim: interrupted; the routes already finished are saved, rerun with --resume to continue",
-              file=sys.stderr)
-        return 130
+    except (KeyboardInterrupt, Terminated) as e:
+        what = "terminated" if isinstance(e, Terminated) else "interrupted"
+        resume = " (rerun with --resume to continue)" if args.command == "run" else ""
+        print(f"\ncaad-sim: {what}; the routes already finished are saved{resume}", file=sys.stderr)
+        return EXIT_TERMINATED if isinstance(e, Terminated) else EXIT_INTERRUPTED
     except BrokenPipeError:  # `caad-sim list scenarios | head`
         sys.stderr.close()
         return 0

@@ -30,6 +30,8 @@ FAILURE_MESSAGE = {
 TICK_RUNTIME = "TickRuntime"
 AGENT_CRASHED = "Agent crashed"
 SIMULATION_CRASHED = "Simulation crashed"
+AGENT_SETUP_FAILED = "Agent couldn't be set up"  # the policy's constructor raised
+AGENT_TIMED_OUT = "Agent timed out"  # the route ran past --route-timeout (wall clock)
 
 
 def _loc(x: float, y: float) -> str:

@@ -7,7 +7,7 @@ import json
 from pathlib import Path
 
 from caad_sim.metrics.record import is_success
-from caad_sim.runner.results import CHECKPOINT, RUN, _read_json
+from caad_sim.runner.results import CHECKPOINT, RUN, checkpoint_records, read_json
 from caad_sim.scenario.errors import SpecError
 
 
@@ -15,8 +15,12 @@ def _load(folder: str | Path) -> tuple[dict, dict]:
     folder = Path(folder)
     if not (folder / CHECKPOINT).exists():
         raise SpecError(folder, CHECKPOINT, "a results folder written by `caad-sim run`")
-    run = _read_json(folder / RUN, "run") if (folder / RUN).exists() else {}
-    records = _read_json(folder / CHECKPOINT, "checkpoint")["_checkpoint"]["records"]
+    run = read_json(folder / RUN, "run") if (folder / RUN).exists() else {}
+    if not isinstance(run, dict):
+        raise SpecError(folder / RUN, "<root>", "the JSON object of run settings `caad-sim run` writes", type(run).__name__)
+    records = checkpoint_records(read_json(folder / CHECKPOINT, "checkpoint"), folder / CHECKPOINT)
+    if not records:
+        raise SpecError(folder / CHECKPOINT, "_checkpoint.records", "at least one scored route")
     return run, {r["route_id"].split("_")[1]: r for r in records}
 
 
@@ -28,6 +32,9 @@ def compare(a: str | Path, b: str | Path) -> dict:
     run_a, rec_a = _load(a)
     run_b, rec_b = _load(b)
     common = [rid for rid in rec_a if rid in rec_b]
+    if not common:
+        raise SpecError(b, "routes", f"at least one route also in {a} (A has {', '.join(sorted(rec_a)[:5])}; "
+                        f"B has {', '.join(sorted(rec_b)[:5])})")
     rows = []
     for rid in sorted(common, key=lambda r: rec_a[r]["index"]):
         ra, rb = rec_a[rid], rec_b[rid]
@@ -69,8 +76,16 @@ def compare_markdown(c: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_report(c: dict, out: str | Path) -> None:
+def check_report_path(out: str | Path) -> Path:
+    """Refuse a report path that names a folder, before anything is compared."""
     out = Path(out)
+    if out.is_dir() or str(out).endswith(("/", "\\")) or not out.name:
+        raise SpecError(out, "--out", "a report file path (.md, or .json for the numbers), not a folder")
+    return out
+
+
+def write_report(c: dict, out: str | Path) -> None:
+    out = check_report_path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     if out.suffix == ".json":
         out.write_text(json.dumps(c, indent=2) + "\n")

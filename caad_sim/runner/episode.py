@@ -17,6 +17,7 @@ from caad_sim.metrics.criteria import CriteriaSet
 from caad_sim.metrics.record import score_penalty
 from caad_sim.policies.base import Control, EpisodeInfo, Plan, WorldView
 from caad_sim.policies.observation import ObservationBuilder
+from caad_sim.runner.pool import WorkerStop
 from caad_sim.scenario.spec import RouteEntry
 from caad_sim.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
 from caad_sim.vehicle.controller import PlanController
@@ -210,11 +211,20 @@ def run_episode(entry: RouteEntry, policy, backend, run_seed: int = 0, observer:
     obs = episode.start()
     if episode.done:
         return episode.result()
-    policy.reset(EpisodeInfo(entry.id, entry.scenario_type, episode.seed))
+    # Policy code may raise anything, SystemExit and KeyboardInterrupt included: that route's agent
+    # crash, never the run's end. Only the pool's own stop request goes through.
+    try:
+        policy.reset(EpisodeInfo(entry.id, entry.scenario_type, episode.seed))
+    except WorkerStop:
+        raise
+    except BaseException:
+        episode.fail_agent(traceback.format_exc(limit=4))
     while not episode.done:
         try:
             out = policy.act(obs, episode.world() if policy.privileged else None)
-        except Exception:
+        except WorkerStop:
+            raise
+        except BaseException:
             episode.fail_agent(traceback.format_exc(limit=4))
             break
         obs = episode.advance(out)

@@ -2,22 +2,19 @@
 
 from __future__ import annotations
 
-import multiprocessing as mp
-import signal
-import sys
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
-from concurrent.futures.process import BrokenProcessPool
 from dataclasses import asdict
 from pathlib import Path
 
-from caad_sim import __version__
+from caad_sim import ROUTE_TIMEOUT_S, __version__
 from caad_sim.metrics import events as ev
 from caad_sim.metrics.abilities import abilities_of
 from caad_sim.metrics.record import build_record
 from caad_sim.metrics.summary import summarize
 from caad_sim.policies.registry import make_policy
+from caad_sim.runner.pool import Outcome, WorkerPool
 from caad_sim.runner.results import ResultsFolder, summary_markdown
+from caad_sim.runner.signals import deferred_signals
 from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.spec import RouteEntry, RouteSet, load_scenario
 
@@ -25,11 +22,6 @@ _BACKEND = None  # one simulation per worker process, reused across its routes
 # Each Rerun RecordingStream leaves two threads and a few MB behind when closed (rerun-io/rerun#2116),
 # so with --rerun a worker process is replaced after this many routes: memory and threads stay flat.
 ROUTES_PER_RECORDING_WORKER = 6
-
-
-def _worker_init() -> None:
-    # SIGTERM as an exception, so that finally-blocks (the recording's footer) still run
-    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
 
 
 def make_backend(name: str):
@@ -66,7 +58,12 @@ def run_route(entry: RouteEntry, policy_name: str, backend_name: str, seed: int,
 
     if _BACKEND is None or _BACKEND.name != backend_name:
         _BACKEND = make_backend(backend_name)
-    policy = make_policy(policy_name)
+    try:
+        policy = make_policy(policy_name)
+    except SpecError:
+        raise
+    except Exception as e:  # the constructor is policy code: its failure is the agent's
+        return _failure_payload(entry, ev.AGENT_SETUP_FAILED, f"{type(e).__name__}: {e}")
     recorder = None
     if options and options.get("rerun_dir"):
         from caad_sim.viz.recorder import RerunRecorder, rrd_name
@@ -82,8 +79,9 @@ def run_route(entry: RouteEntry, policy_name: str, backend_name: str, seed: int,
     return out
 
 
-def _crash_payload(entry: RouteEntry, message: str) -> dict:
-    return {"route_completion": 0.0, "events": [], "failure": ev.SIMULATION_CRASHED, "route_length": entry.length_m,
+def _failure_payload(entry: RouteEntry, failure: str, message: str) -> dict:
+    """A route that ended without an episode result: the worker died, hung, or raised outside it."""
+    return {"route_completion": 0.0, "events": [], "failure": failure, "route_length": entry.length_m,
             "duration_game": 0.0, "duration_system": 0.0, "metric_info": {}, "error": message,
             "route_info": {"route_id": entry.id, "scenario_type": entry.scenario_type,
                            "abilities": abilities_of(entry.scenario_type), "route_points": max(int(entry.length_m), 1),
@@ -103,7 +101,8 @@ def validate(route_set: RouteSet, policy_name: str) -> None:
 
 def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1, seed: int = 0,
                backend: str = "sumo", resume: bool = False, route_ids: list[str] | None = None,
-               progress: bool = True, rerun: bool = False, log=print) -> dict:
+               progress: bool = True, rerun: bool = False, route_timeout: float | None = ROUTE_TIMEOUT_S,
+               log=print) -> dict:
     entries = list(route_set.routes)
     if route_ids:
         known = {e.id for e in entries}
@@ -123,7 +122,7 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
     run = {"caad_sim": __version__, "route_set": route_set.name, "route_set_file": route_set.path,
            "route_ids": [e.id for e in entries], "policy": policy_name, "seed": seed, "backend": backend,
            "started": time.strftime("%m_%d_%H_%M_%S"), "left_out": left_out}
-    run, records = folder.open(run, resume)
+    run, records = folder.open(run, resume)  # takes the folder's lock; released by folder.close()
     index_of = {e.id: i for i, e in enumerate(entries)}
     done = {r["route_id"] for r in records}
     todo = [e for e in entries if f"RouteScenario_{e.id}_rep0" not in done]
@@ -154,40 +153,39 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
 
         bar = tqdm(total=total, initial=total - len(todo), unit="route", desc=f"{route_set.name}/{policy_name}",
                    dynamic_ncols=True)
-    ctx = mp.get_context("spawn")
-    pending = list(todo)
     options = {"rerun_dir": str(folder.out)} if rerun else {}
-    try:
-        while pending:
-            # with --rerun, a pool (and its workers) lives for a batch of routes; max_tasks_per_child
-            # would do it, but on Python 3.11 the executor hung once the first workers retired (measured)
-            batch = pending[:max(1, jobs) * ROUTES_PER_RECORDING_WORKER] if rerun else list(pending)
-            with ProcessPoolExecutor(max_workers=max(1, min(jobs, len(batch))), mp_context=ctx,
-                                     initializer=_worker_init) as pool:
-                futures = {pool.submit(run_route, e, policy_name, backend, seed, options): e for e in batch}
-                broken = False
-                for fut in as_completed(futures):
-                    entry = futures[fut]
-                    try:
-                        payload = fut.result()
-                    except BrokenProcessPool:
-                        broken = True
-                        payload = _crash_payload(entry, "the worker process died")
-                    except Exception as e:  # a bug outside the episode loop must not stop the run
-                        payload = _crash_payload(entry, f"{type(e).__name__}: {e}")
-                    rec = finish(entry, payload)
-                    pending.remove(entry)
-                    if bar:
-                        bar.set_postfix_str(f"{entry.id} {rec['status']} DS {rec['scores']['score_composed']:.1f}")
-                        bar.update(1)
-                    if broken:
-                        break
-    finally:
+
+    def on_outcome(o: Outcome) -> None:
+        if o.payload is not None:
+            payload = o.payload
+        elif o.timed_out:
+            payload = _failure_payload(o.entry, ev.AGENT_TIMED_OUT, f"the route ran past its wall-clock limit of "
+                                       f"{o.timed_out:g} s (--route-timeout); its worker was stopped")
+        elif o.died:
+            payload = _failure_payload(o.entry, ev.SIMULATION_CRASHED, f"the worker process died twice ({o.died})")
+        else:
+            payload = _failure_payload(o.entry, ev.SIMULATION_CRASHED, o.error)
+        with deferred_signals():  # a SIGTERM or Ctrl-C now waits until the route's files are complete
+            rec = finish(o.entry, payload)
         if bar:
-            bar.close()
-    if not records:
-        folder.write_checkpoint(records, total, finished=True)
-    infos, metrics = folder.load_route_files(records)
-    summary = summarize(sorted(records, key=lambda r: r["index"]), infos, metrics, total)
-    folder.write_summary(summary, summary_markdown(summary, run))
+            bar.set_postfix_str(f"{o.entry.id} {rec['status']} DS {rec['scores']['score_composed']:.1f}")
+            bar.update(1)
+
+    # with --rerun, a worker is replaced after a few routes (see ROUTES_PER_RECORDING_WORKER)
+    pool = WorkerPool(run_route, jobs=min(jobs, max(1, len(todo))), route_timeout=route_timeout,
+                      routes_per_worker=ROUTES_PER_RECORDING_WORKER if rerun else None,
+                      log=(bar.write if bar else log))
+    try:
+        try:
+            pool.run(todo, (policy_name, backend, seed, options), on_outcome)
+        finally:
+            if bar:
+                bar.close()
+        if not records:
+            folder.write_checkpoint(records, total, finished=True)
+        infos, metrics = folder.load_route_files(records)
+        summary = summarize(sorted(records, key=lambda r: r["index"]), infos, metrics, total)
+        folder.write_summary(summary, summary_markdown(summary, run))
+    finally:
+        folder.close()  # the lock goes last: another run may take the folder from here on
     return summary

@@ -14,6 +14,7 @@ from caad_sim.scenario.errors import SpecError
 
 CHECKPOINT = "checkpoint.json"
 RUN = "run.json"
+LOCK = ".lock"  # held (flock) by the one run writing the folder; the OS drops it when that run dies
 # Run settings that must match for --resume to continue a folder.
 RUN_KEYS = ("route_set", "route_ids", "policy", "seed", "backend")
 
@@ -32,20 +33,72 @@ def write_json_atomic(path: Path, obj) -> None:
         raise
 
 
-def _read_json(path: Path, what: str):
+def read_json(path: Path, what: str):
     try:
-        return json.loads(Path(path).read_text())
+        return json.loads(Path(path).read_bytes().decode("utf-8"))
     except json.JSONDecodeError as e:
         raise SpecError(path, "<file>", f"a valid {what} JSON file (line {e.lineno}: {e.msg})") from None
+    except UnicodeDecodeError:
+        raise SpecError(path, "<file>", f"a UTF-8 {what} JSON file") from None
+    except OSError as e:
+        raise SpecError(path, "<file>", f"a readable {what} JSON file ({e.strerror})") from None
+
+
+def checkpoint_records(doc, path: Path) -> list[dict]:
+    """The records of a checkpoint.json, each checked for the fields a resumed run relies on."""
+    records = doc.get("_checkpoint", {}).get("records") if isinstance(doc, dict) else None
+    if not isinstance(doc, dict) or not isinstance(doc.get("_checkpoint"), dict) or not isinstance(records, list):
+        raise SpecError(path, "_checkpoint.records", "the leaderboard's checkpoint layout written by `caad-sim run`")
+    for i, r in enumerate(records):
+        for key, kind in (("route_id", str), ("index", int), ("save_name", str), ("status", str), ("scores", dict),
+                          ("scenario_name", str), ("infractions", dict)):
+            if not isinstance(r, dict) or not isinstance(r.get(key), kind) or isinstance(r.get(key), bool):
+                raise SpecError(path, f"_checkpoint.records[{i}].{key}", f"a {kind.__name__} as `caad-sim run` writes it",
+                                r.get(key) if isinstance(r, dict) else r)
+        if not r["route_id"].startswith("RouteScenario_") or Path(r["save_name"]).name != r["save_name"]:
+            raise SpecError(path, f"_checkpoint.records[{i}]", "a RouteScenario_<id>_rep<k> record with a plain save_name",
+                            r["route_id"])
+    return records
 
 
 class ResultsFolder:
     def __init__(self, out: str | Path):
+        if not str(out).strip():
+            raise SpecError("--out", "--out", "a folder path", str(out))
         self.out = Path(out)
+        self._lock = None
+
+    def inside(self, *parts: str) -> Path:
+        """A path under the folder; refuses one that would leave it (a hostile id or town)."""
+        path = self.out.joinpath(*parts)
+        if not path.resolve().is_relative_to(self.out.resolve()):
+            raise SpecError(self.out, "save_name", "a path inside the results folder", str(path))
+        return path
+
+    def lock(self) -> None:
+        """Take the folder for this run, or refuse: two writers would mix their results."""
+        import fcntl
+
+        fd = os.open(self.out / LOCK, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            holder = os.pread(fd, 64, 0).decode(errors="replace").strip() or "?"
+            os.close(fd)
+            raise SpecError(self.out, "--out", f"a results folder no other run is writing (run {holder} holds it; "
+                            "wait for it to end or choose another --out)") from None
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, f"pid {os.getpid()}\n".encode(), 0)
+        self._lock = fd
+
+    def close(self) -> None:
+        if self._lock is not None:
+            os.close(self._lock)  # releases the flock
+            self._lock = None
 
     def open(self, run: dict, resume: bool) -> tuple[dict, list[dict]]:
-        """Prepare the folder for `run`; returns the run settings in force and the records already
-        written (on --resume)."""
+        """Lock the folder and prepare it for `run`; returns the run settings in force and the
+        records already written (on --resume)."""
         try:
             self.out.mkdir(parents=True, exist_ok=True)
             probe = self.out / ".write-test"
@@ -53,6 +106,14 @@ class ResultsFolder:
             probe.unlink()
         except OSError as e:
             raise SpecError(self.out, "--out", f"a writable folder ({e.strerror})") from None
+        self.lock()
+        try:
+            return self._prepare(run, resume)
+        except BaseException:
+            self.close()
+            raise
+
+    def _prepare(self, run: dict, resume: bool) -> tuple[dict, list[dict]]:
         ckpt = self.out / CHECKPOINT
         if ckpt.exists() and not resume:
             raise SpecError(self.out, "--out", "an empty results folder, or --resume to continue this one "
@@ -60,15 +121,22 @@ class ResultsFolder:
         if not resume or not ckpt.exists():
             write_json_atomic(self.out / RUN, run)
             return run, []
-        old = _read_json(self.out / RUN, "run") if (self.out / RUN).exists() else {}
+        old = read_json(self.out / RUN, "run") if (self.out / RUN).exists() else {}
+        if not isinstance(old, dict):
+            raise SpecError(self.out / RUN, "<root>", "the JSON object of run settings `caad-sim run` writes",
+                            type(old).__name__)
         for k in RUN_KEYS:
             if old.get(k) != run.get(k):
                 raise SpecError(self.out / RUN, k, f"the same value as this run to --resume ({run.get(k)!r})", old.get(k))
-        records = _read_json(ckpt, "checkpoint")["_checkpoint"]["records"]
+        records = checkpoint_records(read_json(ckpt, "checkpoint"), ckpt)
+        wanted = {f"RouteScenario_{rid}_rep0" for rid in run["route_ids"]}
+        stray = [r["route_id"] for r in records if r["route_id"] not in wanted]
+        if stray:
+            raise SpecError(ckpt, "_checkpoint.records", "records of this run's routes only", stray[0])
         return {**run, "started": old.get("started", run["started"])}, records
 
     def write_route(self, save_name: str, metric_info: dict, route_info: dict) -> None:
-        folder = self.out / save_name
+        folder = self.inside(save_name)
         folder.mkdir(parents=True, exist_ok=True)
         write_json_atomic(folder / "metric_info.json", metric_info)
         write_json_atomic(folder / "route_info.json", route_info)
@@ -90,9 +158,9 @@ class ResultsFolder:
     def load_route_files(self, records: list[dict]) -> tuple[dict, dict]:
         infos, metrics = {}, {}
         for r in records:
-            folder = self.out / r["save_name"]
-            infos[r["route_id"]] = _read_json(folder / "route_info.json", "route_info")
-            metrics[r["route_id"]] = _read_json(folder / "metric_info.json", "metric_info")
+            folder = self.inside(r["save_name"])
+            infos[r["route_id"]] = read_json(folder / "route_info.json", "route_info")
+            metrics[r["route_id"]] = read_json(folder / "metric_info.json", "metric_info")
         return infos, metrics
 
     def write_summary(self, summary: dict, markdown: str) -> None:

@@ -33,6 +33,26 @@ def find_recordings(result_dir: str | Path, route: str | None = None) -> list[Pa
     return paths
 
 
+VULKAN_HINT = "headless rendering needs a Vulkan driver: apt-get install mesa-vulkan-drivers libvulkan1"
+
+
+def vulkan_driver() -> str | None:
+    """The first Vulkan driver manifest (ICD) the loader would find, or None. Linux only: macOS and
+    Windows render through Metal and DirectX."""
+    if not sys.platform.startswith("linux"):
+        return "native"
+    import ctypes.util
+
+    if not ctypes.util.find_library("vulkan"):
+        return None
+    listed = [f for var in ("VK_DRIVER_FILES", "VK_ICD_FILENAMES") for f in os.environ.get(var, "").split(os.pathsep) if f]
+    data_dirs = [os.environ.get("XDG_DATA_HOME", str(Path.home() / ".local/share")),
+                 *os.environ.get("XDG_DATA_DIRS", "/usr/local/share:/usr/share").split(os.pathsep), "/etc"]
+    found = [f for f in listed if Path(f).is_file()]
+    found += [str(p) for d in data_dirs if d for p in sorted(Path(d, "vulkan", "icd.d").glob("*.json"))]
+    return found[0] if found else None
+
+
 def viewer_binary() -> str:
     """The viewer shipped inside the rerun-sdk wheel (called directly: killing the `rerun` Python
     wrapper would orphan it)."""
@@ -129,6 +149,8 @@ def screenshot(path: Path, png: str | Path, step: int | None = None, size: str =
         serious = [s for s, text in warn if not text.startswith("[min_speed_infractions]")]
         step = (serious or [s for s, _ in warn] or [last_step(path)])[0]
     png = Path(png).resolve()
+    if vulkan_driver() is None:  # the viewer would fail after seconds with a wgpu trace
+        raise SpecError(png, "--screenshot", f"a machine that can render ({VULKAN_HINT})")
     png.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix="caad-sim-shot-") as tmp:
         cut = Path(tmp) / "frame.rrd"
@@ -139,7 +161,7 @@ def screenshot(path: Path, png: str | Path, step: int | None = None, size: str =
                                   stdin=f, capture_output=True, text=True, timeout=120)
     if proc.returncode != 0 or not png.exists():
         tail = (proc.stderr or proc.stdout).strip().splitlines()[-1:] or [""]
-        hint = " (headless rendering needs a Vulkan driver: apt-get install mesa-vulkan-drivers libvulkan1)" \
+        hint = f" ({VULKAN_HINT})" \
             if "render context" in (proc.stderr + proc.stdout) or proc.returncode == 102 else ""
         raise SpecError(png, "--screenshot", f"a frame rendered by the Rerun viewer{hint}", tail[0][-200:])
     print(f"caad-sim: {png} ({path.name}, step {step})", file=sys.stderr)

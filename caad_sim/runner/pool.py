@@ -1,0 +1,197 @@
+"""A supervised pool of worker processes, one route at a time each.
+
+Unlike `concurrent.futures.ProcessPoolExecutor`, the pool knows which route each worker is running,
+so a worker that dies (OOM, a libsumo crash, a policy calling `os._exit`) is charged to its own
+route, which is retried once in a fresh worker; a route that runs past its wall-clock limit has its
+worker killed; and no worker outlives the main process, however that process ends."""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import os
+import signal
+import sys
+import threading
+import time
+from collections import deque
+from dataclasses import dataclass, field
+from multiprocessing.connection import wait
+from typing import Callable
+
+from caad_sim.scenario.errors import SpecError
+from caad_sim.scenario.spec import RouteEntry
+
+STOP_GRACE_S = 2.0  # a stopped worker gets this long to close its recording before SIGKILL
+PR_SET_PDEATHSIG = 1
+
+
+class WorkerStop(BaseException):
+    """Raised in a worker by SIGTERM: the main process is stopping it. Policy code must not swallow it."""
+
+
+def die_with_parent(parent_pid: int, sig: int = signal.SIGKILL) -> None:
+    """Make the calling process receive `sig` when its parent dies, SIGKILL of the parent included.
+    Linux: prctl(PR_SET_PDEATHSIG). Elsewhere: a thread that watches the parent's pid."""
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, int(sig))
+    else:
+        def watch():
+            while os.getppid() == parent_pid:
+                time.sleep(0.5)
+            os.kill(os.getpid(), sig)
+
+        threading.Thread(target=watch, daemon=True, name="caad-sim-parent-watch").start()
+    if os.getppid() != parent_pid:  # the parent died before the prctl took effect
+        os.kill(os.getpid(), sig)
+
+
+def _stop(*_):
+    raise WorkerStop()
+
+
+def _worker_main(conn, parent_pid: int, work: Callable) -> None:
+    die_with_parent(parent_pid)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the main process's to handle, not ours
+    signal.signal(signal.SIGTERM, _stop)
+    try:
+        while True:
+            task = conn.recv()
+            if task is None:
+                return
+            try:
+                reply = ("done", work(*task))
+            except SpecError as e:
+                reply = ("bad_input", e)
+            except Exception as e:  # a bug outside the episode loop: that route's crash, not the run's
+                reply = ("error", f"{type(e).__name__}: {e}")
+            conn.send(reply)
+    except (WorkerStop, EOFError, BrokenPipeError, KeyboardInterrupt):
+        return  # stopped, or the main process is gone: quietly
+
+
+@dataclass
+class _Worker:
+    proc: mp.process.BaseProcess
+    conn: object
+    routes_done: int = 0
+    task: tuple | None = None  # (entry, attempt) it runs
+    started: float = 0.0
+
+
+@dataclass
+class Outcome:
+    """What became of one route: a payload from the worker, or why there is none."""
+    entry: RouteEntry
+    payload: dict | None = None
+    died: str = ""  # how the worker died, twice (the route was retried once)
+    timed_out: float = 0.0  # the wall-clock limit it ran past
+    error: str = ""  # an exception outside the episode loop
+    notes: list[str] = field(default_factory=list)
+
+
+class WorkerPool:
+    def __init__(self, work: Callable, jobs: int, route_timeout: float | None = None,
+                 routes_per_worker: int | None = None, log=None):
+        self.work, self.jobs, self.route_timeout = work, max(1, jobs), route_timeout
+        self.routes_per_worker, self.log = routes_per_worker, log or (lambda msg: None)
+        self.ctx = mp.get_context("spawn")
+        self.workers: list[_Worker] = []
+
+    def _start(self) -> _Worker:
+        here, there = self.ctx.Pipe()
+        proc = self.ctx.Process(target=_worker_main, args=(there, os.getpid(), self.work), daemon=True,
+                                name="caad-sim-worker")
+        proc.start()
+        there.close()
+        w = _Worker(proc, here)
+        self.workers.append(w)
+        return w
+
+    def _retire(self, w: _Worker, kill: bool = False) -> None:
+        if w in self.workers:
+            self.workers.remove(w)
+        if w.proc.is_alive():
+            if kill:
+                w.proc.terminate()  # SIGTERM: WorkerStop, the recording's footer is written
+            else:
+                try:
+                    w.conn.send(None)
+                except OSError:
+                    pass
+            w.proc.join(STOP_GRACE_S)
+            if w.proc.is_alive():
+                w.proc.kill()
+                w.proc.join(STOP_GRACE_S)
+        w.conn.close()
+
+    def close(self) -> None:
+        """Stop every worker: asked with SIGTERM, killed after a grace period."""
+        for w in list(self.workers):
+            if w.proc.is_alive():
+                w.proc.terminate()
+        deadline = time.monotonic() + STOP_GRACE_S
+        for w in list(self.workers):
+            w.proc.join(max(0.0, deadline - time.monotonic()))
+            if w.proc.is_alive():
+                w.proc.kill()
+                w.proc.join(STOP_GRACE_S)
+            w.conn.close()
+        self.workers.clear()
+
+    def run(self, entries: list[RouteEntry], args: tuple, on_outcome: Callable[[Outcome], None]) -> None:
+        """Run `work(entry, *args)` for every entry; call `on_outcome` in the main process as each
+        ends, in the order they end. A SpecError raised in a worker stops the run and is re-raised."""
+        queue = deque((e, 0) for e in entries)
+        try:
+            while queue or any(w.task for w in self.workers):
+                while queue and (idle := next((w for w in self.workers if not w.task), None)
+                                 or (self._start() if len(self.workers) < self.jobs else None)):
+                    idle.task, idle.started = queue.popleft(), time.monotonic()
+                    idle.conn.send((idle.task[0], *args))
+                busy = [w for w in self.workers if w.task]
+                timeout = None
+                if self.route_timeout:
+                    timeout = max(0.0, min(w.started + self.route_timeout for w in busy) - time.monotonic())
+                ready = set(wait([w.conn for w in busy] + [w.proc.sentinel for w in busy], timeout))
+                for w in busy:
+                    entry, attempt = w.task
+                    if w.conn in ready:
+                        try:
+                            kind, value = w.conn.recv()
+                        except (EOFError, OSError):
+                            kind = None  # it died while answering
+                        if kind is not None:
+                            w.task, w.routes_done = None, w.routes_done + 1
+                            if kind == "bad_input":
+                                raise value
+                            on_outcome(Outcome(entry, payload=value) if kind == "done" else Outcome(entry, error=value))
+                            if self.routes_per_worker and w.routes_done >= self.routes_per_worker:
+                                self._retire(w)
+                            continue
+                    if w.conn in ready or w.proc.sentinel in ready:
+                        w.proc.join(STOP_GRACE_S)
+                        how = _death(w.proc.exitcode)
+                        self._retire(w, kill=True)
+                        if attempt == 0:
+                            self.log(f"route {entry.id}: the worker process died ({how}); retrying it once in a fresh worker")
+                            queue.appendleft((entry, 1))
+                        else:
+                            on_outcome(Outcome(entry, died=how))
+                    elif self.route_timeout and time.monotonic() - w.started >= self.route_timeout:
+                        self._retire(w, kill=True)
+                        on_outcome(Outcome(entry, timed_out=self.route_timeout))
+        finally:
+            self.close()
+
+
+def _death(exitcode: int | None) -> str:
+    if exitcode is None:
+        return "no exit status"
+    if exitcode < 0:
+        try:
+            return f"killed by {signal.Signals(-exitcode).name}"
+        except ValueError:
+            return f"killed by signal {-exitcode}"
+    return f"exit status {exitcode}"

@@ -16,7 +16,7 @@ from caad_sim.runner.pool import Outcome, WorkerPool
 from caad_sim.runner.results import ResultsFolder, summary_markdown
 from caad_sim.runner.signals import deferred_signals
 from caad_sim.scenario.errors import SpecError
-from caad_sim.scenario.spec import RouteEntry, RouteSet, load_scenario
+from caad_sim.scenario.spec import RouteEntry, RouteSet, check_entry, load_scenario
 
 _BACKEND = None  # one simulation per worker process, reused across its routes
 # Each Rerun RecordingStream leaves two threads and a few MB behind when closed (rerun-io/rerun#2116),
@@ -93,10 +93,14 @@ def save_name(entry: RouteEntry, stamp: str) -> str:
 
 
 def validate(route_set: RouteSet, policy_name: str) -> None:
-    """Fail before anything runs: every scenario type has a valid spec, the policy exists."""
-    for entry in route_set.routes:
-        load_scenario(entry.scenario_type, entry.source)
-    make_policy(policy_name)
+    """Fail before anything runs: every scenario file is valid, every route entry gives what its
+    scenario reads, the policy can be built."""
+    specs = {}
+    for i, entry in enumerate(route_set.routes):
+        if entry.scenario_type not in specs:
+            specs[entry.scenario_type] = load_scenario(entry.scenario_type, entry.source)
+        check_entry(entry, specs[entry.scenario_type], f"routes[{i}]")
+    make_policy(policy_name, checked=True)
 
 
 def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1, seed: int = 0,

@@ -55,30 +55,82 @@ class ScenarioSpec:
     path: str = ""
 
 
-def _load_yaml(path: Path) -> Any:
+MAX_FILE_BYTES = 16 * 2**20  # bench220.yaml is 120 kB
+MAX_NODES = 2_000_000  # YAML nodes once aliases are expanded: a billion-laughs file stops here
+
+
+class _StrictLoader(yaml.SafeLoader):
+    """SafeLoader that refuses duplicate keys (YAML would keep the last one silently)."""
+
+    def construct_mapping(self, node, deep=False):
+        if isinstance(node, yaml.MappingNode):
+            seen = set()
+            for key_node, _ in node.value:
+                key = self.construct_object(key_node, deep=True)
+                try:
+                    dup = key in seen
+                except TypeError:  # an unhashable key: SafeLoader's own error follows
+                    dup = False
+                if dup:
+                    raise yaml.constructor.ConstructorError(
+                        None, None, f"duplicate key {key!r}", key_node.start_mark)
+                seen.add(key)
+        return super().construct_mapping(node, deep)
+
+
+def _expanded_size(node, budget: int) -> int:
+    """Nodes in the document with every alias expanded, counted up to `budget` (aliases share the
+    anchored node, so a small file can stand for an exponential tree)."""
+    count, stack = 0, [node]
+    while stack:
+        n = stack.pop()
+        count += 1
+        if count > budget:
+            return count
+        if isinstance(n, yaml.SequenceNode):
+            stack.extend(n.value)
+        elif isinstance(n, yaml.MappingNode):
+            for k, v in n.value:
+                stack.extend((k, v))
+    return count
+
+
+def load_yaml(path: Path) -> Any:
     try:
-        text = path.read_text()
+        size = path.stat().st_size
+        if size > MAX_FILE_BYTES:
+            raise SpecError(path, "<file>", f"a YAML file of at most {MAX_FILE_BYTES // 2**20} MiB", f"{size} bytes")
+        raw = path.read_bytes()
     except FileNotFoundError:
         raise SpecError(path, "<file>", "an existing YAML file") from None
+    except IsADirectoryError:
+        raise SpecError(path, "<file>", "a YAML file, not a folder") from None
     except OSError as e:
         raise SpecError(path, "<file>", f"a readable file ({e.strerror})") from None
     try:
-        return yaml.safe_load(text)
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise SpecError(path, "<file>", f"a UTF-8 text file (byte {e.start} is not UTF-8)") from None
+    if "\x00" in text:
+        raise SpecError(path, "<file>", "a text file (it holds NUL bytes)")
+    try:
+        loader = _StrictLoader(text)
+        try:
+            node = loader.get_single_node()
+            if node is None:
+                return None
+            if _expanded_size(node, MAX_NODES) > MAX_NODES:
+                raise SpecError(path, "<file>", f"a YAML document of at most {MAX_NODES} nodes once its aliases "
+                                "are expanded")
+            return loader.construct_document(node)
+        finally:
+            loader.dispose()
     except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
+        mark = getattr(e, "problem_mark", None) or getattr(e, "context_mark", None)
         where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
-        raise SpecError(path, "<file>", f"valid YAML{where}: {getattr(e, 'problem', e)}") from None
-
-
-def _need(d: dict, key: str, types, path, prefix: str, expected: str):
-    if key not in d:
-        raise SpecError(path, prefix + key, expected + " (missing)")
-    v = d[key]
-    if isinstance(v, bool) and bool not in (types if isinstance(types, tuple) else (types,)):
-        raise SpecError(path, prefix + key, expected, v)
-    if not isinstance(v, types):
-        raise SpecError(path, prefix + key, expected, v)
-    return v
+        raise SpecError(path, "<file>", f"valid YAML{where}: {getattr(e, 'problem', None) or e}") from None
+    except RecursionError:
+        raise SpecError(path, "<file>", "YAML nested at most a few hundred levels deep") from None
 
 
 def available_route_sets() -> list[str]:
@@ -98,44 +150,27 @@ def resolve_route_set(name_or_file: str) -> Path:
 
 
 def load_route_set(name_or_file: str) -> RouteSet:
+    from caad_sim.scenario.models import RouteEntryModel, RouteSetModel, validated
+
     path = resolve_route_set(name_or_file)
-    doc = _load_yaml(path)
+    doc = load_yaml(path)
     if not isinstance(doc, dict):
         raise SpecError(path, "<root>", "a mapping with 'name' and 'routes'", type(doc).__name__)
-    name = str(doc.get("name", path.stem))
-    routes_raw = _need(doc, "routes", list, path, "", "a list of route entries")
-    if not routes_raw:
-        raise SpecError(path, "routes", "at least one route entry", [])
+    top = validated(RouteSetModel, doc, path)
     entries, seen = [], set()
-    for i, r in enumerate(routes_raw):
-        pre = f"routes[{i}]."
-        if not isinstance(r, dict):
-            raise SpecError(path, f"routes[{i}]", "a mapping", r)
-        rid = str(_need(r, "id", (str, int), path, pre, "a route id"))
-        if rid in seen:
-            raise SpecError(path, pre + "id", "a route id that appears once", rid)
-        seen.add(rid)
-        stype = _need(r, "scenario_type", str, path, pre, "a Bench2Drive scenario type")
-        if stype not in SCENARIO_TYPES:
-            raise SpecError(path, pre + "scenario_type", "one of the 44 Bench2Drive scenario types "
-                            "(see `caad-sim list scenarios`)", stype)
-        length = float(_need(r, "length_m", (int, float), path, pre, "a route length in metres"))
-        if not 20.0 <= length <= 1000.0:
-            raise SpecError(path, pre + "length_m", "a length between 20 and 1000 m", length)
-        params = r.get("params", {}) or {}
-        if not isinstance(params, dict):
-            raise SpecError(path, pre + "params", "a mapping of scenario parameters", params)
+    for i, r in enumerate(top.routes):
+        m = validated(RouteEntryModel, r, path, f"routes[{i}]")
+        if m.id in seen:
+            raise SpecError(path, f"routes[{i}].id", "a route id that appears once", m.id)
+        seen.add(m.id)
         entries.append(RouteEntry(
-            id=rid, scenario_type=stype, town=str(r.get("town", "Town12")),
-            weather_id=int(_need(r, "weather_id", int, path, pre, "an integer weather id")) if "weather_id" in r else 0,
-            length_m=length,
-            turn_deg=float(_need(r, "turn_deg", (int, float), path, pre, "a net turn angle in degrees")) if "turn_deg" in r else 0.0,
-            trigger_at_m=float(_need(r, "trigger_at_m", (int, float), path, pre, "a trigger distance in metres")) if "trigger_at_m" in r else 10.0,
-            params=params,
-            seed=int(_need(r, "seed", int, path, pre, "an integer seed")) if "seed" in r else int(rid) if rid.isdigit() else 0,
+            id=m.id, scenario_type=m.scenario_type, town=m.town, weather_id=m.weather_id, length_m=m.length_m,
+            turn_deg=m.turn_deg, trigger_at_m=m.trigger_at_m,
+            params=dict(r.get("params") or {}),  # as written: the builders read Bench2Drive's own strings
+            seed=m.seed if m.seed is not None else int(m.id) if m.id.isdigit() and int(m.id) < 2**31 else 0,
             source=str(path),
         ))
-    return RouteSet(name, str(doc.get("description", "")), tuple(entries), str(path))
+    return RouteSet(top.name or path.stem, top.description, tuple(entries), str(path))
 
 
 def scenario_path(scenario_type: str) -> Path:
@@ -147,36 +182,46 @@ def available_scenarios() -> list[str]:
 
 
 def load_scenario(scenario_type: str, source: str = "") -> ScenarioSpec:
+    from caad_sim.scenario.models import ScenarioFile, validated
+
     path = scenario_path(scenario_type)
     if not path.exists():
         where = source or "route set"
         raise SpecError(where, "scenario_type", f"a scenario type with a file in scenarios/ "
                         f"(have: {', '.join(available_scenarios())})", scenario_type)
-    doc = _load_yaml(path)
+    doc = load_yaml(path)
     if not isinstance(doc, dict):
         raise SpecError(path, "<root>", "a mapping", type(doc).__name__)
-    stype = _need(doc, "type", str, path, "", "the scenario type name")
-    if stype != scenario_type:
-        raise SpecError(path, "type", f"'{scenario_type}' (the file's name)", stype)
-    road = _need(doc, "road", dict, path, "", "a road block with a template")
-    template = _need(road, "template", str, path, "road.", f"one of {TEMPLATES}")
-    if template not in TEMPLATES:
-        raise SpecError(path, "road.template", f"one of {TEMPLATES}", template)
-    actors = doc.get("actors", []) or []
-    if not isinstance(actors, list):
-        raise SpecError(path, "actors", "a list of actors", actors)
-    for i, a in enumerate(actors):
-        if not isinstance(a, dict) or "behaviour" not in a:
-            raise SpecError(path, f"actors[{i}]", "a mapping with a 'behaviour'", a)
-    for key in ("ego", "background", "signal", "flags"):
-        if not isinstance(doc.get(key, {}) or {}, dict):
-            raise SpecError(path, key, "a mapping", doc.get(key))
+    model = validated(ScenarioFile, doc, path)
+    if model.type != scenario_type:
+        raise SpecError(path, "type", f"'{scenario_type}' (the file's name)", model.type)
     return ScenarioSpec(
-        type=stype, summary=str(doc.get("summary", "")), road={**road, "_file": str(path)},
-        ego=doc.get("ego", {}) or {}, background=doc.get("background", {}) or {}, actors=tuple(actors),
-        signal=doc.get("signal", {}) or {}, flags=doc.get("flags", {}) or {},
-        engines=tuple(doc.get("engines", ["sumo"])), path=str(path),
+        type=model.type, summary=model.summary, road={**doc["road"], "_file": str(path)},
+        ego=doc.get("ego", {}) or {}, background=doc.get("background", {}) or {}, actors=tuple(doc.get("actors") or ()),
+        signal=doc.get("signal", {}) or {}, flags=doc.get("flags", {}) or {}, engines=tuple(model.engines),
+        path=str(path),
     )
+
+
+def check_entry(entry: RouteEntry, spec: ScenarioSpec, where: str) -> None:
+    """What only the pair (route entry, scenario file) can show, before the route runs: every
+    '$param' the scenario reads is in the entry, and every edge it names is on its road."""
+    from caad_sim.scenario.models import param_refs
+    from caad_sim.scenario.roads import TEMPLATES
+
+    for name, field_path in param_refs({"road": spec.road, "actors": list(spec.actors)}):
+        if name not in entry.params:
+            raise SpecError(entry.source, f"{where}.params.{name}",
+                            f"a value: {Path(spec.path).name} reads ${name} at {field_path}")
+    layout = TEMPLATES[spec.road["template"]](spec.road, entry)
+    for i, a in enumerate(spec.actors):
+        named = [("edges", e) for e in a.get("edges") or []] + [("green_with", e) for e in a.get("green_with") or []]
+        if a.get("behaviour") == "invading_flow":
+            named.append(("lane", str(a.get("lane", "road_back_0")).rsplit("_", 1)[0]))
+        for key, edge in named:
+            if edge not in layout.edges:
+                raise SpecError(spec.path, f"actors[{i}].{key}", f"edges of the {spec.road['template']} road "
+                                f"({', '.join(sorted(layout.edges))})", edge)
 
 
 def param(entry: RouteEntry, value, default=None):

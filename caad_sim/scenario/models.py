@@ -1,0 +1,435 @@
+"""Typed, strict models of the files users write: route sets and scenario files (pydantic v2).
+
+Every key is known (a misspelt one is refused, not defaulted), every number is finite and in a
+range, and a mistake becomes one SpecError naming the file, the field and what was expected. The
+loaders in `spec.py` keep handing the original mappings to the builders, so validation never
+changes what a valid file does."""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Any, Literal, Union
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from caad_sim.metrics.abilities import SCENARIO_TYPES
+from caad_sim.scenario.errors import SpecError
+
+# Route ids and towns become parts of file names (RouteScenario_<id>_rep0_<town>_...): a safe
+# character set, no path separators, no leading dot.
+ID_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_.-]{0,63}$"
+TOWN_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9.-]{0,31}$"
+NAME_PATTERN = ID_PATTERN  # a route set's name: part of the default results folder
+PARAM_REF = r"^\$[a-z_][a-z0-9_]*$"
+
+
+def _num(lo: float, hi: float):
+    """A finite float in [lo, hi]; numeric strings as Bench2Drive's XML writes them are accepted."""
+    return Annotated[float, Field(ge=lo, le=hi, allow_inf_nan=False)]
+
+
+class Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", populate_by_name=True)
+
+
+# ----------------------------------------------------------------------------- route sets
+
+class Interval(Strict):
+    """A gap drawn uniformly from [from, to] metres (Bench2Drive's source_dist_interval)."""
+    lo: _num(3.0, 1000.0) = Field(alias="from")
+    hi: _num(3.0, 1000.0) = Field(alias="to")
+
+    @model_validator(mode="after")
+    def _ordered(self):
+        if self.lo > self.hi:
+            raise ValueError(f"'from' ({self.lo:g}) must not exceed 'to' ({self.hi:g})")
+        return self
+
+
+class Location(Strict):
+    """A CARLA world location (carried for reference; caad-sim builds its own roads)."""
+    x: _num(-1e5, 1e5)
+    y: _num(-1e5, 1e5)
+    z: _num(-1e4, 1e4)
+
+
+class RouteParams(Strict):
+    """Bench2Drive's scenario parameters, as its route XML names them."""
+    distance: _num(0.0, 500.0) | None = None
+    speed: _num(0.0, 200.0) | None = None  # km/h
+    flow_speed: _num(0.0, 60.0) | None = None  # m/s
+    frequency: _num(3.0, 1000.0) | Interval | None = None
+    source_dist_interval: Interval | None = None
+    direction: Literal["left", "right", "opposite"] | None = None
+    offset: _num(-5.0, 5.0) | None = None
+    crossing_angle: _num(-90.0, 90.0) | None = None
+    bicycle_speed: _num(0.0, 60.0) | None = None  # km/h
+    bicycle_drive_distance: _num(0.0, 1000.0) | None = None
+    behind_vehicle_distance: _num(0.0, 100.0) | None = None
+    front_vehicle_distance: _num(0.0, 100.0) | None = None
+    blocker_model: Annotated[str, Field(pattern=r"^[a-z0-9_.]{1,64}$")] | None = None
+    start_actor_flow: Location | None = None
+    end_actor_flow: Location | None = None
+    other_actor_location: Location | None = None
+    end_location: Location | None = None
+
+
+class RouteEntryModel(Strict):
+    id: Annotated[str, Field(pattern=ID_PATTERN)]
+    scenario_type: Literal[tuple(SCENARIO_TYPES)]
+    town: Annotated[str, Field(pattern=TOWN_PATTERN)] = "Town12"
+    weather_id: Annotated[int, Field(strict=True, ge=0, le=1000)] = 0
+    length_m: _num(20.0, 1000.0)
+    turn_deg: _num(-180.0, 180.0) = 0.0
+    trigger_at_m: _num(0.0, 1000.0) = 10.0
+    params: RouteParams = Field(default_factory=RouteParams)
+    seed: Annotated[int, Field(strict=True, ge=0, le=2**31 - 1)] | None = None
+
+    @field_validator("id", mode="before")
+    @classmethod
+    def _id_text(cls, v):
+        return str(v) if isinstance(v, int) and not isinstance(v, bool) else v
+
+    @field_validator("length_m", "turn_deg", "trigger_at_m", mode="before")
+    @classmethod
+    def _a_number(cls, v):  # route geometry is numbers, not text
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            raise ValueError("a number")
+        return v
+
+    @model_validator(mode="after")
+    def _trigger_on_route(self):
+        if self.trigger_at_m > self.length_m:
+            raise ValueError(f"trigger_at_m ({self.trigger_at_m:g}) must lie on the route (length_m {self.length_m:g})")
+        return self
+
+
+class RouteSetModel(Strict):
+    name: Annotated[str, Field(pattern=NAME_PATTERN)] | None = None
+    description: str = ""
+    routes: Annotated[list[dict], Field(min_length=1, max_length=100_000)]
+
+
+# ------------------------------------------------------------------------------ scenarios
+
+Ref = Annotated[str, Field(pattern=PARAM_REF)]  # '$name': the route entry's parameter `name`
+
+
+def _numref(lo: float, hi: float):
+    return Union[_num(lo, hi), Ref]
+
+
+Side = Union[Literal["left", "right"], Ref]
+Gap = Union[_num(3.0, 1000.0), Interval, Ref]
+EdgeList = Annotated[list[Annotated[str, Field(pattern=r"^[A-Za-z0-9_]{1,32}$")]], Field(min_length=1, max_length=16)]
+
+
+class LaneChange(Strict):
+    after_m: _num(0.0, 1000.0)
+    to: Annotated[int, Field(ge=0, le=5)]
+    length: _num(1.0, 500.0) = 30.0
+
+
+class LaneChoice(Strict):
+    """The ego's start lane chosen by a route parameter: {param: direction, left: 0, right: 1, default: 0}."""
+    param: Literal[tuple(RouteParams.model_fields)]
+    left: Annotated[int, Field(ge=0, le=5)] | None = None
+    right: Annotated[int, Field(ge=0, le=5)] | None = None
+    opposite: Annotated[int, Field(ge=0, le=5)] | None = None
+    default: Annotated[int, Field(ge=0, le=5)] = 0
+
+
+class RoadBlock(Strict):
+    template: Literal["road", "junction", "highway", "highway_exit"]
+    lanes: Annotated[int, Field(strict=True, ge=1, le=6)] | None = None
+    opposite_lanes: Annotated[int, Field(strict=True, ge=0, le=6)] | None = None
+    lane_width: _num(2.5, 5.0) | None = None
+    speed_limit: _num(1.0, 45.0) | None = None
+    ramp_speed_limit: _num(1.0, 45.0) | None = None
+    exit_speed_limit: _num(1.0, 45.0) | None = None
+    curve: Union[Literal["route"], _num(-180.0, 180.0)] | None = None
+    curve_radius: _num(5.0, 2000.0) | None = None
+    front_margin: _num(0.0, 1000.0) | None = None
+    approach: _num(0.0, 1000.0) | None = None
+    arm_length: _num(0.0, 2000.0) | None = None
+    weave_length: _num(10.0, 2000.0) | None = None
+    ramp_length: _num(10.0, 2000.0) | None = None
+    ramp_angle_deg: _num(0.0, 60.0) | None = None
+    exit_angle_deg: _num(0.0, 90.0) | None = None
+    merge_at: _num(0.0, 2000.0) | None = None
+    ego_lane: Union[Literal["parking"], Annotated[int, Field(strict=True, ge=0, le=5)], LaneChoice] | None = None
+    ego_turn: Literal["left", "right", "straight", "route"] | None = None
+    ego_approach: Literal["N", "S", "E", "W"] | None = None
+    ego_major: bool | None = None
+    ego_on: Literal["main", "ramp"] | None = None
+    control: Literal["priority", "priority_stop", "traffic_light", "allway_stop", "right_before_left"] | None = None
+    arms: Annotated[list[Literal["N", "S", "E", "W"]], Field(min_length=2, max_length=4)] | None = None
+    lane_changes: Annotated[list[LaneChange], Field(max_length=8)] | None = None
+    sidewalk: bool | None = None
+    parking_lane: bool | None = None
+    opposite_parking_lane: bool | None = None
+    bike_lane: bool | None = None
+
+
+class Background(Strict):
+    vehicles_per_hour: _num(0.0, 5000.0) | None = None
+
+
+class Flags(Strict):
+    timeout_scenario: bool = False
+    opposite_lane_allowed: bool = False
+    end_after_trigger_m: _num(0.0, 1000.0) | None = None
+
+
+class ObstacleItem(Strict):
+    kind: Literal["car", "truck", "police", "bicycle", "cone", "sign", "barrier", "advertisement", "debris"] = "car"
+    ahead: _numref(-200.0, 500.0) = 0.0
+    sign: _num(-1.0, 1.0) = 1.0
+    ahead_offset: _num(-200.0, 500.0) = 0.0
+    lateral: _numref(-10.0, 10.0) = 0.3
+    yaw_deg: _num(-180.0, 180.0) = 0.0
+    door: bool = False
+
+
+class ObstacleSpec(Strict):
+    behaviour: Literal["obstacle"]
+    distance: _numref(0.0, 500.0) = 40.0
+    direction: Side = "right"
+    items: Annotated[list[ObstacleItem], Field(min_length=1, max_length=32)] = [ObstacleItem()]
+    along: Literal["route", "start_lane"] = "route"
+    release_after_s: _num(0.0, 200.0) | None = None
+    door_gap: _numref(0.0, 200.0) = 20.0
+    from_: Literal["trigger", "start", "junction_exit"] = Field("trigger", alias="from")
+
+
+class CrossingSpec(Strict):
+    behaviour: Literal["crossing"]
+    kind: Literal["pedestrian", "bicycle"] = "pedestrian"
+    after_junction: _num(-100.0, 200.0) | None = None
+    distance: _numref(0.0, 500.0) = 40.0
+    direction: Side = "right"
+    crossing_angle: _numref(-90.0, 90.0) = 0.0
+    speed: _numref(0.1, 15.0) | None = None
+    start_gap: _numref(0.0, 200.0) = 22.0
+    start_lateral: _num(0.0, 30.0) = 5.0
+    end_lateral: _num(0.0, 30.0) = 6.0
+    count: Annotated[int, Field(ge=1, le=20)] = 1
+
+
+class CutInSpec(Strict):
+    behaviour: Literal["cut_in"]
+    direction: Side = "right"
+    lateral: _num(0.0, 10.0) = 3.5
+    mode: Literal["static", "sync"] = "static"  # sync: paced beside the ego until it cuts in
+    distance: _numref(0.0, 500.0) = 30.0
+    lead: _num(0.0, 200.0) = 8.0
+    speed: _numref(0.0, 45.0) = 6.0
+    duration: _num(0.5, 20.0) = 2.5
+    start_gap: _numref(0.0, 200.0) = 16.0
+
+
+class SideRidersSpec(Strict):
+    behaviour: Literal["side_riders"]
+    distance: _numref(0.0, 500.0) = 40.0
+    speed_kmh: _numref(0.0, 60.0) = 11.0
+    drive_distance: _numref(0.0, 1000.0) = 80.0
+    count: Annotated[int, Field(ge=1, le=10)] = 2
+
+
+class EmergencyVehicleSpec(Strict):
+    behaviour: Literal["emergency_vehicle"]
+    distance: _numref(0.0, 500.0) = 27.0
+    speed: _numref(1.0, 45.0) = 16.0
+
+
+class ControlLossSpec(Strict):
+    behaviour: Literal["control_loss"]
+    duration: _numref(0.0, 60.0) = 6.0
+    accel: _numref(0.0, 5.0) = 0.6
+    steer: _numref(0.0, 0.5) = 0.05
+    period: _numref(0.05, 10.0) = 0.5
+
+
+class PriorityRunnerSpec(Strict):
+    behaviour: Literal["priority_runner"]
+    kind: Literal["car", "emergency"] = "car"
+    direction: Union[Literal["left", "right", "opposite"], Ref] = "right"
+    speed: _numref(1.0, 45.0) = 12.0
+    spawn_within_s: _num(0.1, 30.0) = 4.0
+    lead_s: _num(0.0, 10.0) = 0.3
+
+
+class HardBrakeSpec(Strict):
+    behaviour: Literal["hard_brake"]
+    ahead: _numref(0.0, 500.0) = 25.0
+    speed: _numref(0.0, 45.0) = 10.0
+    decel: _numref(0.1, 12.0) = 6.0
+    hold_s: _numref(0.0, 200.0) = 10.0
+    brake_after_m: _numref(0.0, 1000.0) = 30.0
+    gap: _numref(0.0, 200.0) = 12.0
+
+
+class ActorFlowSpec(Strict):
+    behaviour: Literal["actor_flow"]
+    edges: EdgeList
+    lane: Annotated[int, Field(ge=0, le=5)] = 0
+    lanes: Annotated[list[Annotated[int, Field(ge=0, le=5)]], Field(min_length=1, max_length=16)] | None = None
+    speed: _numref(0.0, 45.0) = 10.0
+    gap: Gap = Interval(lo=15.0, hi=25.0)
+    vtype: Literal["sc_car", "sc_bicycle", "emergency", "bg_car", "bg_truck", "bg_bicycle"] = "sc_car"
+    prefill: bool = True
+    brake_for_ego: bool = False
+
+    @model_validator(mode="after")
+    def _lane_per_edge(self):
+        if self.lanes is not None and len(self.lanes) != len(self.edges):
+            raise ValueError(f"'lanes' gives one lane per edge ({len(self.edges)} edges, {len(self.lanes)} lanes)")
+        return self
+
+
+class TrafficLightSpec(Strict):
+    behaviour: Literal["traffic_light"]
+    state: Literal["red", "green"] = "red"
+    initial: Literal["red", "green"] | None = None
+    hold_s: _numref(0.0, 200.0) = 12.0
+    green_with: EdgeList | None = None
+    red_s: _numref(0.0, 200.0) = 0.0
+    ego_green: Literal["g", "G"] = "g"
+
+
+class InvadingFlowSpec(Strict):
+    behaviour: Literal["invading_flow"]
+    lane: Annotated[str, Field(pattern=r"^[A-Za-z0-9_]{1,40}$")] = "road_back_0"
+    offset: _numref(-5.0, 5.0) = 0.3
+    speed: _numref(0.0, 45.0) = 8.0
+    count: Annotated[int, Field(ge=0, le=50)] = 4
+    distance: _numref(0.0, 500.0) = 60.0
+    ego_speed_estimate: _num(0.5, 45.0) = 7.0
+    gap: Gap = Interval(lo=18.0, hi=26.0)
+
+
+ActorSpec = Annotated[Union[ObstacleSpec, CrossingSpec, CutInSpec, SideRidersSpec, EmergencyVehicleSpec,
+                            ControlLossSpec, PriorityRunnerSpec, HardBrakeSpec, ActorFlowSpec, TrafficLightSpec,
+                            InvadingFlowSpec], Field(discriminator="behaviour")]
+BEHAVIOUR_NAMES = ("obstacle", "crossing", "cut_in", "side_riders", "emergency_vehicle", "control_loss",
+                   "priority_runner", "hard_brake", "actor_flow", "traffic_light", "invading_flow")
+
+
+class ScenarioFile(Strict):
+    type: Literal[tuple(SCENARIO_TYPES)]
+    summary: str = ""
+    road: RoadBlock
+    ego: Annotated[dict, Field(max_length=0)] = {}  # reserved
+    background: Background = Field(default_factory=Background)
+    actors: Annotated[list[ActorSpec], Field(max_length=32)] = []
+    signal: Annotated[dict, Field(max_length=0)] = {}  # reserved
+    flags: Flags = Field(default_factory=Flags)
+    engines: Annotated[list[Literal["sumo", "highway"]], Field(min_length=1)] = ["sumo"]
+
+    @field_validator("actors", mode="before")
+    @classmethod
+    def _known_behaviour(cls, v):  # one clear line instead of the union's eleven
+        for i, a in enumerate(v if isinstance(v, list) else []):
+            if isinstance(a, dict) and a.get("behaviour") not in BEHAVIOUR_NAMES:
+                raise ValueError(f"actors[{i}].behaviour must be one of {', '.join(BEHAVIOUR_NAMES)}, "
+                                 f"got {a.get('behaviour')!r}")
+        return v
+
+
+def param_refs(doc: Any, where: str = "") -> list[tuple[str, str]]:
+    """Every ('$name' parameter, field path) a scenario mapping reads."""
+    out = []
+    if isinstance(doc, dict):
+        for k, v in doc.items():
+            out += param_refs(v, f"{where}.{k}" if where else str(k))
+    elif isinstance(doc, list):
+        for i, v in enumerate(doc):
+            out += param_refs(v, f"{where}[{i}]")
+    elif isinstance(doc, str) and doc.startswith("$"):
+        out.append((doc[1:], where))
+    return out
+
+
+# ---------------------------------------------------------------------------- the errors
+
+def _field_path(loc: tuple, prefix: str = "") -> str:
+    out = prefix
+    for part in loc:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        elif part in BEHAVIOUR_NAMES or str(part).startswith(("function-", "union[", "tagged-union[")):
+            continue  # pydantic's name for the union branch, not a field
+        else:
+            out += f".{part}" if out else str(part)
+    return out or "<root>"
+
+
+PATTERN_WORDS = {
+    ID_PATTERN: "1 to 64 letters, digits, '_', '.' or '-', starting with a letter or digit",
+    TOWN_PATTERN: "1 to 32 letters, digits, '.' or '-', starting with a letter or digit",
+    PARAM_REF: "'$name', a route parameter",
+}
+
+
+def _short(value: Any):
+    """The offending value as the error line shows it: short, one line."""
+    if isinstance(value, str):
+        return value if len(value) <= 80 and "\n" not in value else repr(value)[:77] + "..."
+    text = repr(value)
+    return value if len(text) <= 80 else text[:77] + "..."
+
+
+def validated(model: type[BaseModel], doc: Any, path, prefix: str = "") -> BaseModel:
+    """`model` from `doc`, or the first mistake as a SpecError(path, field, expected, got)."""
+    try:
+        return model.model_validate(doc)
+    except ValidationError as e:
+        err = e.errors(include_url=False)[0]
+        loc = _field_path(tuple(err["loc"]), prefix)
+        msg = err["msg"]
+        if err["type"] == "extra_forbidden":
+            known = _known_fields(model, tuple(err["loc"])[:-1])
+            msg = f"a known key ({', '.join(known)})" if known else "no such key"
+            raise SpecError(path, loc, msg) from None
+        if err["type"] == "missing":
+            raise SpecError(path, loc, "a value (missing)") from None
+        got = err.get("input")
+        if isinstance(got, float) and not math.isfinite(got):
+            msg = "a finite number"
+        elif err["type"] == "literal_error" and loc.rsplit(".", 1)[-1] in ("scenario_type", "type"):
+            msg = "one of the 44 Bench2Drive scenario types (see `caad-sim list scenarios`)"
+        elif err["type"] == "string_pattern_mismatch":
+            msg = PATTERN_WORDS.get(err.get("ctx", {}).get("pattern"), msg)
+        raise SpecError(path, loc, msg[0].lower() + msg[1:] if msg else "a valid value",
+                        None if isinstance(got, (dict, list)) else _short(got)) from None
+
+
+def _known_fields(model: type[BaseModel], loc: tuple) -> list[str]:
+    """The keys the model accepts at `loc` (for the unknown-key message)."""
+    current = model
+    for part in loc:
+        if isinstance(part, int) or current is None:
+            continue
+        if part in BEHAVIOUR_NAMES:
+            current = next((m for m in (ObstacleSpec, CrossingSpec, CutInSpec, SideRidersSpec, EmergencyVehicleSpec,
+                                        ControlLossSpec, PriorityRunnerSpec, HardBrakeSpec, ActorFlowSpec,
+                                        TrafficLightSpec, InvadingFlowSpec)
+                            if m.model_fields["behaviour"].annotation.__args__[0] == part), None)
+            continue
+        field = current.model_fields.get(part) if hasattr(current, "model_fields") else None
+        if field is None:
+            return []
+        current = _model_in(field.annotation)
+    if current is None or not hasattr(current, "model_fields"):
+        return []
+    return [f.alias or name for name, f in current.model_fields.items()]
+
+
+def _model_in(annotation) -> type[BaseModel] | None:
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return annotation
+    for arg in getattr(annotation, "__args__", ()) or ():
+        found = _model_in(arg)
+        if found is not None:
+            return found
+    return None

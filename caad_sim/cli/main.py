@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import sys
 from pathlib import Path
 
@@ -36,7 +37,10 @@ def cmd_run(args) -> int:
     from caad_sim.scenario.spec import load_route_set
 
     route_set = load_route_set(args.routes)
-    out = args.out or str(Path("results") / f"{route_set.name}_{args.policy}_seed{args.seed}")
+    if args.out is not None and not args.out.strip():
+        return _error("--out: expected a folder path, got ''")
+    policy_slug = re.sub(r"[^A-Za-z0-9_.-]+", "-", args.policy).strip("-.") or "policy"
+    out = args.out or str(Path("results") / f"{route_set.name}_{policy_slug}_seed{args.seed}")
     summary = run_routes(route_set, args.policy, out, jobs=args.jobs, seed=args.seed, backend=args.backend,
                          resume=args.resume, route_ids=args.route_ids, progress=not args.quiet,
                          rerun=args.rerun, route_timeout=args.route_timeout or None)
@@ -128,7 +132,9 @@ def build_parser() -> argparse.ArgumentParser:
                                      "summary.json and summary.md to the results folder.")
     run.add_argument("--routes", required=True, metavar="NAME|FILE",
                      help="a shipped route set (see `caad-sim list routes`) or a route-set YAML file")
-    run.add_argument("--policy", default="expert", help="policy name (see `caad-sim list policies`; default: expert)")
+    run.add_argument("--policy", default="expert", metavar="REF",
+                     help="a policy: a name (see `caad-sim list policies`), module:factory (any importable callable "
+                          "returning a Policy), or an entry point of the group caad_sim.policies (default: expert)")
     run.add_argument("--backend", default="sumo", choices=["sumo", "highway"],
                      help="traffic engine: sumo (every type) or highway (highway-env; the highway and road types)")
     run.add_argument("--jobs", type=int, default=max(1, os.cpu_count() or 1),

@@ -1,7 +1,12 @@
-"""Policies by name: the built-in ones and the configs shipped in policies/*.yaml."""
+"""Policies by reference: a built-in name, a config shipped in policies/*.yaml, `module:factory`
+(any importable callable that returns a Policy), or a name an installed package registers in the
+entry-point group `caad_sim.policies`. References travel to the worker processes; each builds its
+own policy from the reference."""
 
 from __future__ import annotations
 
+import importlib
+import re
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -60,8 +65,48 @@ def available_policies() -> dict[str, str]:
     return out
 
 
+ENTRY_POINT_GROUP = "caad_sim.policies"
+FACTORY_REF = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*:[A-Za-z_][A-Za-z0-9_]*$")
+
+
+def _entry_points() -> dict:
+    from importlib.metadata import entry_points
+
+    return {ep.name: ep for ep in entry_points(group=ENTRY_POINT_GROUP)}
+
+
+def _factory(ref: str):
+    """The callable a reference names: `module:factory`, or an entry point's target."""
+    if FACTORY_REF.match(ref):
+        module_name, attr = ref.split(":")
+        try:
+            module = importlib.import_module(module_name)
+        except ImportError as e:
+            raise SpecError("--policy", "policy", f"an importable module:factory ({e})", ref) from None
+        factory = getattr(module, attr, None)
+        if not callable(factory):
+            raise SpecError("--policy", "policy", f"a callable '{attr}' in module {module_name}", ref)
+        return factory
+    ep = _entry_points().get(ref)
+    if ep is not None:
+        try:
+            return ep.load()
+        except Exception as e:
+            raise SpecError("--policy", "policy", f"an entry point of {ENTRY_POINT_GROUP} that loads "
+                            f"({type(e).__name__}: {e})", ref) from None
+    return None
+
+
+def _check_policy(policy, ref: str):
+    missing = [m for m in ("reset", "act") if not callable(getattr(policy, m, None))]
+    if missing:
+        raise SpecError("--policy", "policy", f"a factory that returns a Policy (no {', '.join(missing)}())", ref)
+    return policy
+
+
 def make_policy(name: str, checked: bool = False):
-    """The policy `name`: a config in policies/ (only that file is read) or a built-in class.
+    """The policy `name`: a config in policies/ (only that file is read), a built-in class, a
+    `module:factory` or an entry point.
     `checked=True` (the main process, before any route) turns a constructor that raises into bad
     input; in a worker its exception is that route's "Agent couldn't be set up"."""
     path = _config_paths().get(name)
@@ -70,13 +115,23 @@ def make_policy(name: str, checked: bool = False):
         cls, where = BUILTIN[cfg.kind], str(path)
     elif name in BUILTIN:
         cls, params, where = BUILTIN[name], {}, "--policy"
+    elif (factory := _factory(name)) is not None:
+        cls, params, where = factory, {}, "--policy"
     else:
-        raise SpecError("--policy", "policy", f"one of {', '.join(sorted(set(BUILTIN) | set(_config_paths())))}", name)
+        known = sorted(set(BUILTIN) | set(_config_paths()) | set(_entry_points()))
+        raise SpecError("--policy", "policy", f"one of {', '.join(known)}, or module:factory", name)
     try:
         policy = cls(**params)
     except Exception as e:
         if not checked:
             raise
         raise SpecError(where, "policy", f"a policy whose constructor succeeds ({type(e).__name__}: {e})", name) from None
-    policy.name = name
+    _check_policy(policy, name)
+    if not getattr(policy, "name", None):
+        try:
+            policy.name = name
+        except AttributeError:
+            pass
+    if not hasattr(policy, "privileged"):  # a plain factory's policy reads the Observation only
+        policy.privileged = False
     return policy

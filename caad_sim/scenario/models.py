@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from typing import Annotated, Any, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from caad_sim.metrics.abilities import SCENARIO_TYPES
 from caad_sim.scenario.errors import SpecError
@@ -112,7 +112,13 @@ class RouteSetModel(Strict):
 
 # ------------------------------------------------------------------------------ scenarios
 
-Ref = Annotated[str, Field(pattern=PARAM_REF)]  # '$name': the route entry's parameter `name`
+def _known_param(v: str) -> str:
+    if v[1:] not in RouteParams.model_fields:
+        raise ValueError(f"'$name' of a Bench2Drive route parameter ({', '.join(RouteParams.model_fields)})")
+    return v
+
+
+Ref = Annotated[str, Field(pattern=PARAM_REF), AfterValidator(_known_param)]  # '$name': the route's parameter
 
 
 def _numref(lo: float, hi: float):
@@ -308,11 +314,11 @@ class InvadingFlowSpec(Strict):
     gap: Gap = Interval(lo=18.0, hi=26.0)
 
 
-ActorSpec = Annotated[Union[ObstacleSpec, CrossingSpec, CutInSpec, SideRidersSpec, EmergencyVehicleSpec,
-                            ControlLossSpec, PriorityRunnerSpec, HardBrakeSpec, ActorFlowSpec, TrafficLightSpec,
-                            InvadingFlowSpec], Field(discriminator="behaviour")]
-BEHAVIOUR_NAMES = ("obstacle", "crossing", "cut_in", "side_riders", "emergency_vehicle", "control_loss",
-                   "priority_runner", "hard_brake", "actor_flow", "traffic_light", "invading_flow")
+ACTOR_MODELS = {m.model_fields["behaviour"].annotation.__args__[0]: m for m in (
+    ObstacleSpec, CrossingSpec, CutInSpec, SideRidersSpec, EmergencyVehicleSpec, ControlLossSpec, PriorityRunnerSpec,
+    HardBrakeSpec, ActorFlowSpec, TrafficLightSpec, InvadingFlowSpec)}
+BEHAVIOUR_NAMES = tuple(ACTOR_MODELS)
+ActorSpec = Annotated[Union[tuple(ACTOR_MODELS.values())], Field(discriminator="behaviour")]
 
 
 class ScenarioFile(Strict):
@@ -352,13 +358,24 @@ def param_refs(doc: Any, where: str = "") -> list[tuple[str, str]]:
 
 # ---------------------------------------------------------------------------- the errors
 
-def _field_path(loc: tuple, prefix: str = "") -> str:
+TYPE_TAGS = {"float", "int", "str", "bool", "dict", "list", "none", "constrained-str", "constrained-float",
+             "constrained-int"}
+
+
+def _is_tag(part) -> bool:
+    """pydantic's name for a union branch or validator in an error's location, not a key."""
+    text = str(part)
+    return (text in BEHAVIOUR_NAMES or text in TYPE_TAGS or "[" in text or text.startswith("function-")
+            or (text[:1].isupper() and text in globals() and isinstance(globals()[text], type)))
+
+
+def _field_path(loc: tuple, prefix: str = "", keep_last: bool = False) -> str:
     out = prefix
-    for part in loc:
+    for i, part in enumerate(loc):
         if isinstance(part, int):
             out += f"[{part}]"
-        elif part in BEHAVIOUR_NAMES or str(part).startswith(("function-", "union[", "tagged-union[")):
-            continue  # pydantic's name for the union branch, not a field
+        elif _is_tag(part) and not (keep_last and i == len(loc) - 1):
+            continue
         else:
             out += f".{part}" if out else str(part)
     return out or "<root>"
@@ -384,11 +401,17 @@ def validated(model: type[BaseModel], doc: Any, path, prefix: str = "") -> BaseM
     try:
         return model.model_validate(doc)
     except ValidationError as e:
-        err = e.errors(include_url=False)[0]
-        loc = _field_path(tuple(err["loc"]), prefix)
-        msg = err["msg"]
+        errors = e.errors(include_url=False)
+        # a misspelt key explains the 'missing' one next to it: name it first
+        err = next((x for x in errors if x["type"] == "extra_forbidden"), errors[0])
+        got = err.get("input")
+        if isinstance(got, str) and got.startswith("$"):  # number-or-'$param': the '$param' branch speaks
+            err = next((x for x in errors if x["loc"][:-1] == err["loc"][:-1] and x["type"] not in
+                        ("float_parsing", "int_parsing", "literal_error")), err)
+        loc = _field_path(tuple(err["loc"]), prefix, keep_last=err["type"] == "extra_forbidden")
+        msg = err["msg"].removeprefix("Value error, ").removeprefix("Input should be ")
         if err["type"] == "extra_forbidden":
-            known = _known_fields(model, tuple(err["loc"])[:-1])
+            known = _known_fields(model, tuple(p for p in err["loc"][:-1] if not _is_tag(p) or p in BEHAVIOUR_NAMES))
             msg = f"a known key ({', '.join(known)})" if known else "no such key"
             raise SpecError(path, loc, msg) from None
         if err["type"] == "missing":
@@ -410,11 +433,8 @@ def _known_fields(model: type[BaseModel], loc: tuple) -> list[str]:
     for part in loc:
         if isinstance(part, int) or current is None:
             continue
-        if part in BEHAVIOUR_NAMES:
-            current = next((m for m in (ObstacleSpec, CrossingSpec, CutInSpec, SideRidersSpec, EmergencyVehicleSpec,
-                                        ControlLossSpec, PriorityRunnerSpec, HardBrakeSpec, ActorFlowSpec,
-                                        TrafficLightSpec, InvadingFlowSpec)
-                            if m.model_fields["behaviour"].annotation.__args__[0] == part), None)
+        if part in ACTOR_MODELS:
+            current = ACTOR_MODELS[part]
             continue
         field = current.model_fields.get(part) if hasattr(current, "model_fields") else None
         if field is None:

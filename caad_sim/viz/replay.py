@@ -25,12 +25,12 @@ def find_recordings(result_dir: str | Path, route: str | None = None) -> list[Pa
         if not path.exists():
             have = ", ".join(p.name.split("_")[1] for p in sorted(folder.glob("RouteScenario_*.rrd"))) or "none"
             raise SpecError(folder, "--route", f"a route with a recording (have: {have})", route)
-        return [path]
+        return [check_recording(path)]
     paths = sorted(folder.glob("RouteScenario_*_rep0.rrd"))
     if not paths:
         raise SpecError(folder, "RESULT_DIR", "a folder holding RouteScenario_<id>_rep0.rrd files "
                         "(run with --rerun to write them)")
-    return paths
+    return [check_recording(p) for p in paths]
 
 
 VULKAN_HINT = "headless rendering needs a Vulkan driver: apt-get install mesa-vulkan-drivers libvulkan1"
@@ -51,6 +51,30 @@ def vulkan_driver() -> str | None:
     found = [f for f in listed if Path(f).is_file()]
     found += [str(p) for d in data_dirs if d for p in sorted(Path(d, "vulkan", "icd.d").glob("*.json"))]
     return found[0] if found else None
+
+
+RRD_MAGIC = b"RRF2"
+
+
+def check_recording(path: Path, full: bool = False) -> Path:
+    """Refuse an empty, foreign or (with `full`, read to the end) damaged .rrd file in one line."""
+    expected = "a complete Rerun recording written by `caad-sim run --rerun`"
+    try:
+        with open(path, "rb") as f:
+            head = f.read(4)
+    except OSError as e:
+        raise SpecError(path, "<file>", f"{expected} ({e.strerror})") from None
+    if head != RRD_MAGIC:
+        raise SpecError(path, "<file>", f"{expected} (it is {'empty' if not head else 'not an .rrd file'})")
+    if full:
+        import rerun as rr
+
+        try:
+            for _ in rr.chunk.RrdReader(path).stream().to_chunks():
+                pass
+        except Exception as e:
+            raise SpecError(path, "<file>", f"{expected} (it is damaged or cut short: {str(e)[:120]})") from None
+    return path
 
 
 def viewer_binary() -> str:
@@ -75,7 +99,10 @@ def open_viewer(paths: list[Path], web: bool = False) -> int:
             raise SpecError("replay", "display", "a graphical session (DISPLAY or WAYLAND_DISPLAY); "
                             "use --web for the browser viewer or --screenshot FILE.png")
         args = [exe, "--bind", "127.0.0.1", *map(str, paths)]
-    proc = subprocess.Popen(args)
+    from caad_sim.runner.pool import die_with_parent
+
+    parent = os.getpid()  # the viewer goes when we go, SIGKILL included: it never serves on alone
+    proc = subprocess.Popen(args, preexec_fn=(lambda: die_with_parent(parent, signal.SIGTERM)) if os.name == "posix" else None)
     previous = signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
     try:
         return proc.wait()
@@ -144,6 +171,7 @@ def _cut_at(path: Path, step: int, out: Path) -> None:
 def screenshot(path: Path, png: str | Path, step: int | None = None, size: str = "1280x720") -> int:
     """Render the recording at `step` (default: the first infraction other than a min-speed one,
     else the first min-speed one, else the last step) to `png`."""
+    check_recording(path, full=True)
     if step is None:
         warn = event_steps(path)
         serious = [s for s, text in warn if not text.startswith("[min_speed_infractions]")]

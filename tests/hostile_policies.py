@@ -1,0 +1,93 @@
+"""Policies that misbehave on purpose, loaded by worker processes as `hostile_policies:<factory>`
+(the tests put this folder on PYTHONPATH). Each drives like `idm` until it meets its trigger: the
+route id in CAAD_SIM_HOSTILE_ROUTE (any route when unset) and CAAD_SIM_HOSTILE_STEP steps in."""
+
+from __future__ import annotations
+
+import os
+import signal
+import sys
+import time
+
+from caad_sim.policies.baselines import IDMPolicy
+
+
+class _Hostile(IDMPolicy):
+    def reset(self, episode):
+        super().reset(episode)
+        self.route, self.steps = episode.route_id, 0
+
+    def armed(self) -> bool:
+        target = os.environ.get("CAAD_SIM_HOSTILE_ROUTE")
+        return (not target or target == self.route) and self.steps >= int(os.environ.get("CAAD_SIM_HOSTILE_STEP", "5"))
+
+    def act(self, obs, world=None):
+        self.steps += 1
+        if self.armed():
+            self.misbehave()
+        return super().act(obs, world)
+
+    def misbehave(self):
+        raise NotImplementedError
+
+
+class Sleeper(_Hostile):
+    def misbehave(self):
+        time.sleep(3600)
+
+
+class Exiter(_Hostile):
+    def misbehave(self):
+        sys.exit(1)
+
+
+class HardExiter(_Hostile):
+    def misbehave(self):
+        os._exit(3)  # no cleanup, no exception: the process is just gone
+
+
+class SelfKiller(_Hostile):
+    def misbehave(self):
+        os.kill(os.getpid(), signal.SIGKILL)
+
+
+class Interrupter(_Hostile):
+    def misbehave(self):
+        raise KeyboardInterrupt
+
+
+class ResetRaiser(IDMPolicy):
+    def reset(self, episode):
+        raise RuntimeError("reset failed on purpose")
+
+
+def sleeper():
+    return Sleeper()
+
+
+def exiter():
+    return Exiter()
+
+
+def hard_exiter():
+    return HardExiter()
+
+
+def self_killer():
+    return SelfKiller()
+
+
+def interrupter():
+    return Interrupter()
+
+
+def reset_raiser():
+    return ResetRaiser()
+
+
+def bad_constructor():
+    raise ValueError("constructor failed on purpose")
+
+
+def not_a_policy():
+    return object()

@@ -1,0 +1,93 @@
+"""Helpers for tests that run `caad-sim` as a real process and look at the processes it leaves."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).parent
+
+
+def env(**extra) -> dict:
+    """The environment of a CLI run that can load `hostile_policies:<factory>`."""
+    e = dict(os.environ)
+    e["PYTHONPATH"] = os.pathsep.join([str(HERE), *filter(None, [e.get("PYTHONPATH")])])
+    e.update({k: str(v) for k, v in extra.items()})
+    return e
+
+
+def cli(*args, timeout=600, **extra) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "caad_sim", *map(str, args)], capture_output=True, text=True,
+                          env=env(**extra), timeout=timeout)
+
+
+def start(*args, **extra) -> subprocess.Popen:
+    """A CLI run in its own session (so a test can signal its whole process group, as a terminal does)."""
+    return subprocess.Popen([sys.executable, "-m", "caad_sim", *map(str, args)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=env(**extra), start_new_session=True)
+
+
+def children(pid: int) -> list[int]:
+    """Every live descendant of `pid` (Linux /proc)."""
+    parent_of = {}
+    for d in Path("/proc").iterdir():
+        if d.name.isdigit():
+            try:
+                stat = (d / "stat").read_text()
+                parent_of[int(d.name)] = int(stat.rsplit(")", 1)[1].split()[1])
+            except (OSError, IndexError, ValueError):
+                continue
+    out, frontier = [], [pid]
+    while frontier:
+        p = frontier.pop()
+        kids = [c for c, pp in parent_of.items() if pp == p]
+        out += kids
+        frontier += kids
+    return out
+
+
+def alive(pid: int) -> bool:
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return False
+    return stat.rsplit(")", 1)[1].split()[0] != "Z"  # a zombie is gone, only not yet reaped
+
+
+def wait_for(predicate, timeout: float, step: float = 0.1) -> bool:
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if predicate():
+            return True
+        time.sleep(step)
+    return predicate()
+
+
+def workers_started(pid: int, n: int, timeout: float = 60.0) -> list[int]:
+    """Wait until `pid` has `n` worker processes with a route in hand; their pids."""
+    def found():
+        return [c for c in children(pid) if "spawn_main" in _cmdline(c)]
+    assert wait_for(lambda: len(found()) >= n, timeout), f"no {n} workers under {pid}"
+    return found()
+
+
+def _cmdline(pid: int) -> str:
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
+    except OSError:
+        return ""
+
+
+def records(out: Path) -> dict[str, dict]:
+    doc = json.loads((Path(out) / "checkpoint.json").read_text())
+    return {r["route_id"].split("_")[1]: r for r in doc["_checkpoint"]["records"]}
+
+
+def one_error_line(stderr: str) -> str:
+    lines = [ln for ln in stderr.splitlines() if ln.strip()]
+    assert len(lines) == 1, stderr
+    return lines[0]

@@ -1,0 +1,196 @@
+"""Runs that survive anything: a killed worker, a policy that hangs, exits, kills its process or
+raises BaseException, SIGTERM, SIGKILL and Ctrl-C of the run, two runs on one folder. Every case
+runs the real CLI on real smoke routes in SUMO."""
+
+import json
+import os
+import pickle
+import signal
+import sys
+import time
+
+import pytest
+
+from caad_sim.scenario.errors import SpecError
+from procs import alive, children, cli, one_error_line, records, start, wait_for, workers_started
+
+pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc for the process tree")
+
+ROUTES = ["2273", "3540", "2373", "2416", "2084", "2790"]  # idm drives each in about a second
+VICTIM = "2373"  # the route a hostile policy misbehaves on
+
+
+def run(out, policy, *extra, **env):
+    return cli("run", "--routes", "smoke", "--route-ids", *ROUTES, "--policy", policy, "--jobs", "2",
+               "--out", out, "--quiet", *extra, **env)
+
+
+@pytest.fixture(scope="module")
+def clean(tmp_path_factory):
+    """The same routes with the plain idm policy: what every other route must still score."""
+    out = tmp_path_factory.mktemp("clean") / "res"
+    p = run(out, "idm")
+    assert p.returncode == 0, p.stderr
+    return records(out)
+
+
+def same_scores(got: dict, want: dict, but=()):
+    for rid in ROUTES:
+        if rid not in but:
+            assert got[rid]["scores"] == want[rid]["scores"] and got[rid]["status"] == want[rid]["status"], rid
+
+
+def test_a_worker_that_kills_itself_is_charged_to_its_own_route_after_one_retry(tmp_path, clean):
+    p = run(tmp_path / "res", "hostile_policies:self_killer", CAAD_SIM_HOSTILE_ROUTE=VICTIM)
+    assert p.returncode == 0, p.stderr
+    assert f"route {VICTIM}: the worker process died (killed by SIGKILL); retrying" in p.stdout
+    got = records(tmp_path / "res")
+    assert sorted(got) == sorted(ROUTES)
+    assert got[VICTIM]["status"] == "Failed - Simulation crashed"
+    info = json.loads((tmp_path / "res" / got[VICTIM]["save_name"] / "route_info.json").read_text())
+    assert "died twice" in info["error"]
+    same_scores(got, clean, but=[VICTIM])
+
+
+def test_a_worker_killed_from_outside_is_retried_and_the_results_do_not_change(tmp_path, clean):
+    proc = start("run", "--routes", "smoke", "--route-ids", *ROUTES, "--policy", "hostile_policies:sleeper",
+                 "--jobs", "2", "--out", tmp_path / "res", "--quiet", "--route-timeout", "0",
+                 CAAD_SIM_HOSTILE_ROUTE="none")  # a sleeper that never sleeps: plain idm, loaded by reference
+    try:
+        victim = workers_started(proc.pid, 2)[0]
+        time.sleep(1.5)
+        os.kill(victim, signal.SIGKILL)
+        out, err = proc.communicate(timeout=120)
+    finally:
+        proc.kill()
+    assert proc.returncode == 0, err
+    assert "retrying it once in a fresh worker" in out
+    same_scores(records(tmp_path / "res"), clean)
+
+
+def test_a_hanging_policy_times_out_its_route_and_the_run_goes_on(tmp_path, clean):
+    t0 = time.monotonic()
+    p = run(tmp_path / "res", "hostile_policies:sleeper", "--route-timeout", "10", CAAD_SIM_HOSTILE_ROUTE=VICTIM)
+    assert p.returncode == 0, p.stderr
+    assert time.monotonic() - t0 < 120
+    got = records(tmp_path / "res")
+    assert got[VICTIM]["status"] == "Failed - Agent timed out"
+    info = json.loads((tmp_path / "res" / got[VICTIM]["save_name"] / "route_info.json").read_text())
+    assert "--route-timeout" in info["error"]
+    same_scores(got, clean, but=[VICTIM])
+
+
+@pytest.mark.parametrize("factory", ["exiter", "interrupter", "reset_raiser"])
+def test_sys_exit_keyboard_interrupt_or_a_failing_reset_is_that_routes_agent_crash(tmp_path, clean, factory):
+    p = run(tmp_path / "res", f"hostile_policies:{factory}", CAAD_SIM_HOSTILE_ROUTE=VICTIM)
+    assert p.returncode == 0, p.stderr
+    got = records(tmp_path / "res")
+    victims = ROUTES if factory == "reset_raiser" else [VICTIM]
+    for rid in victims:
+        assert got[rid]["status"] == "Failed - Agent crashed", rid
+    info = json.loads((tmp_path / "res" / got[VICTIM]["save_name"] / "route_info.json").read_text())
+    assert {"exiter": "SystemExit", "interrupter": "KeyboardInterrupt", "reset_raiser": "reset failed"}[factory] \
+        in info["error"]
+    same_scores(got, clean, but=victims)
+
+
+def test_os_exit_in_a_policy_is_retried_then_recorded(tmp_path, clean):
+    p = run(tmp_path / "res", "hostile_policies:hard_exiter", CAAD_SIM_HOSTILE_ROUTE=VICTIM)
+    assert p.returncode == 0, p.stderr
+    assert "died (exit status 3); retrying" in p.stdout
+    got = records(tmp_path / "res")
+    assert got[VICTIM]["status"] == "Failed - Simulation crashed"
+    same_scores(got, clean, but=[VICTIM])
+
+
+@pytest.mark.parametrize("factory, words", [("bad_constructor", "constructor failed on purpose"),
+                                             ("not_a_policy", "returns a Policy"),
+                                             ("no_such_factory", "callable"),
+                                             ("no_such_module_x:f", "importable")])
+def test_a_policy_that_cannot_be_built_is_refused_before_any_route(tmp_path, factory, words):
+    ref = factory if ":" in factory else f"hostile_policies:{factory}"
+    p = run(tmp_path / "res", ref)
+    assert p.returncode == 2
+    assert words in one_error_line(p.stderr)
+    assert not (tmp_path / "res" / "checkpoint.json").exists()
+
+
+def test_spec_error_survives_pickling():
+    e = SpecError("routes/x.yaml", "routes[3].id", "a route id", "a/b")
+    back = pickle.loads(pickle.dumps(e))
+    assert type(back) is SpecError and str(back) == str(e) and back.field == "routes[3].id"
+
+
+def _hung_run(tmp_path, **env):
+    """A run whose route VICTIM hangs: it is certainly in flight when the test signals it."""
+    proc = start("run", "--routes", "smoke", "--route-ids", *ROUTES, "--policy", "hostile_policies:sleeper",
+                 "--jobs", "2", "--out", tmp_path / "res", "--route-timeout", "0", "--quiet",
+                 CAAD_SIM_HOSTILE_ROUTE=VICTIM, **env)
+    workers_started(proc.pid, 1)
+    assert wait_for(lambda: (tmp_path / "res" / "checkpoint.json").exists(), 60)  # a route is already saved
+    return proc, children(proc.pid)
+
+
+@pytest.mark.parametrize("how, code, word", [(signal.SIGTERM, 143, "terminated"), (signal.SIGINT, 130, "interrupted")])
+def test_sigterm_and_ctrl_c_end_the_run_with_one_line_and_no_process_left(tmp_path, how, code, word):
+    proc, kids = _hung_run(tmp_path)
+    try:
+        if how == signal.SIGINT:
+            os.killpg(proc.pid, signal.SIGINT)  # a terminal's Ctrl-C reaches the whole group, workers too
+        else:
+            os.kill(proc.pid, signal.SIGTERM)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        proc.kill()
+    assert proc.returncode == code
+    line = one_error_line(err)
+    assert word in line and "--resume" in line and "Traceback" not in err
+    assert wait_for(lambda: not any(alive(k) for k in kids), 10), [k for k in kids if alive(k)]
+    done = records(tmp_path / "res")
+    assert done and VICTIM not in done
+    p = cli("run", "--routes", "smoke", "--route-ids", *ROUTES, "--policy", "hostile_policies:sleeper", "--jobs", "2",
+            "--out", tmp_path / "res", "--route-timeout", "0", "--resume", "--quiet", CAAD_SIM_HOSTILE_ROUTE="none")
+    assert p.returncode == 0, p.stderr
+    assert sorted(records(tmp_path / "res")) == sorted(ROUTES)
+
+
+def test_sigkill_of_the_run_takes_its_workers_with_it(tmp_path):
+    proc, kids = _hung_run(tmp_path)
+    assert kids
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.communicate(timeout=30)
+    assert wait_for(lambda: not any(alive(k) for k in kids), 10), [k for k in kids if alive(k)]
+
+
+def test_a_second_run_on_the_same_folder_is_refused(tmp_path):
+    proc, _ = _hung_run(tmp_path)
+    try:
+        p = cli("run", "--routes", "smoke", "--route-ids", *ROUTES, "--policy", "idm", "--seed", "1",
+                "--out", tmp_path / "res", "--resume", "--quiet")
+        assert p.returncode == 2
+        assert "no other run is writing" in one_error_line(p.stderr)
+        run_json = json.loads((tmp_path / "res" / "run.json").read_text())
+        assert run_json["seed"] == 0 and run_json["policy"] == "hostile_policies:sleeper"
+    finally:
+        os.kill(proc.pid, signal.SIGTERM)
+        proc.communicate(timeout=60)
+    names = [d.name for d in (tmp_path / "res").iterdir() if d.is_dir()]
+    assert len(names) == len(records(tmp_path / "res"))  # one folder per recorded route, nothing mixed in
+
+
+def test_a_killed_web_replay_takes_its_viewer_with_it(tmp_path):
+    import rerun as rr
+
+    rec = rr.RecordingStream("caad-sim-test", recording_id="t")
+    rec.save(str(tmp_path / "RouteScenario_1_rep0.rrd"))
+    rec.log("x", rr.Points2D([[0, 0]]))
+    rec.disconnect()
+    proc = start("replay", str(tmp_path), "--web")
+    try:
+        assert wait_for(lambda: children(proc.pid), 30)
+        viewers = children(proc.pid)
+        os.kill(proc.pid, signal.SIGKILL)
+        proc.communicate(timeout=30)
+        assert wait_for(lambda: not any(alive(v) for v in viewers), 10)
+    finally:
+        proc.kill()

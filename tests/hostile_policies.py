@@ -61,28 +61,9 @@ class ResetRaiser(IDMPolicy):
         raise RuntimeError("reset failed on purpose")
 
 
-def sleeper():
-    return Sleeper()
-
-
-def exiter():
-    return Exiter()
-
-
-def hard_exiter():
-    return HardExiter()
-
-
-def self_killer():
-    return SelfKiller()
-
-
-def interrupter():
-    return Interrupter()
-
-
-def reset_raiser():
-    return ResetRaiser()
+# a class is a factory too: `hostile_policies:Sleeper` builds one per worker
+sleeper, exiter, hard_exiter, self_killer, interrupter, reset_raiser = (
+    Sleeper, Exiter, HardExiter, SelfKiller, Interrupter, ResetRaiser)
 
 
 def bad_constructor():

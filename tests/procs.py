@@ -31,31 +31,8 @@ def start(*args, **extra) -> subprocess.Popen:
                             stderr=subprocess.PIPE, text=True, env=env(**extra), start_new_session=True)
 
 
-def children(pid: int) -> list[int]:
-    """Every live descendant of `pid` (Linux /proc)."""
-    parent_of = {}
-    for d in Path("/proc").iterdir():
-        if d.name.isdigit():
-            try:
-                stat = (d / "stat").read_text()
-                parent_of[int(d.name)] = int(stat.rsplit(")", 1)[1].split()[1])
-            except (OSError, IndexError, ValueError):
-                continue
-    out, frontier = [], [pid]
-    while frontier:
-        p = frontier.pop()
-        kids = [c for c, pp in parent_of.items() if pp == p]
-        out += kids
-        frontier += kids
-    return out
-
-
-def alive(pid: int) -> bool:
-    try:
-        stat = Path(f"/proc/{pid}/stat").read_text()
-    except OSError:
-        return False
-    return stat.rsplit(")", 1)[1].split()[0] != "Z"  # a zombie is gone, only not yet reaped
+sys.path.insert(0, str(HERE.parent / "tools"))
+from kill_campaign import alive, descendants as children, is_worker  # noqa: E402
 
 
 def wait_for(predicate, timeout: float, step: float = 0.1) -> bool:
@@ -70,16 +47,9 @@ def wait_for(predicate, timeout: float, step: float = 0.1) -> bool:
 def workers_started(pid: int, n: int, timeout: float = 60.0) -> list[int]:
     """Wait until `pid` has `n` worker processes with a route in hand; their pids."""
     def found():
-        return [c for c in children(pid) if "spawn_main" in _cmdline(c)]
+        return [c for c in children(pid) if is_worker(c)]
     assert wait_for(lambda: len(found()) >= n, timeout), f"no {n} workers under {pid}"
     return found()
-
-
-def _cmdline(pid: int) -> str:
-    try:
-        return Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
-    except OSError:
-        return ""
 
 
 def records(out: Path) -> dict[str, dict]:

@@ -124,15 +124,19 @@ def test_results_never_leave_the_results_folder(tmp_path):
 
 # ---------------------------------------------------------------------------- scenario files
 
+def data_copy(tmp_path, monkeypatch, kind: str, module) -> Path:
+    """A copy of a shipped data folder that a test may break; `module` reads it from then on."""
+    copy = tmp_path / kind
+    shutil.copytree(data_dir(kind), copy)
+    monkeypatch.setattr(module, "data_dir", lambda k: copy if k == kind else data_dir(k))
+    return copy
+
+
 @pytest.fixture
 def scenarios(tmp_path, monkeypatch):
-    """A copy of the shipped scenario files that a test may break; the run reads it."""
     import caad_sim.scenario.spec as spec
 
-    copy = tmp_path / "scenarios"
-    shutil.copytree(data_dir("scenarios"), copy)
-    monkeypatch.setattr(spec, "data_dir", lambda kind: copy if kind == "scenarios" else data_dir(kind))
-    return copy
+    return data_copy(tmp_path, monkeypatch, "scenarios", spec)
 
 
 def edit(path: Path, fn) -> None:
@@ -181,10 +185,7 @@ def test_an_edge_not_on_the_road_is_refused_before_any_route(tmp_path, capsys, s
 def policies(tmp_path, monkeypatch):
     import caad_sim.policies.registry as registry
 
-    copy = tmp_path / "policies"
-    shutil.copytree(data_dir("policies"), copy)
-    monkeypatch.setattr(registry, "data_dir", lambda kind: copy if kind == "policies" else data_dir(kind))
-    return copy
+    return data_copy(tmp_path, monkeypatch, "policies", registry)
 
 
 @pytest.mark.parametrize("text, field, words", [

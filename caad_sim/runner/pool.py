@@ -103,7 +103,14 @@ class WorkerPool:
         here, there = self.ctx.Pipe()
         proc = self.ctx.Process(target=_worker_main, args=(there, os.getpid(), self.work), daemon=True,
                                 name="caad-sim-worker")
-        proc.start()
+        # born ignoring Ctrl-C (SIG_IGN survives exec), so that one during its imports prints nothing
+        main = threading.current_thread() is threading.main_thread()
+        previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+        try:
+            proc.start()
+        finally:
+            if main:
+                signal.signal(signal.SIGINT, previous)
         there.close()
         w = _Worker(proc, here)
         self.workers.append(w)

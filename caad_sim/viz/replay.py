@@ -67,11 +67,15 @@ def check_recording(path: Path, full: bool = False) -> Path:
     if head != RRD_MAGIC:
         raise SpecError(path, "<file>", f"{expected} (it is {'empty' if not head else 'not an .rrd file'})")
     if full:
+        import warnings
+
         import rerun as rr
 
         try:
-            for _ in rr.chunk.RrdReader(path).stream().to_chunks():
-                pass
+            with warnings.catch_warnings():  # a cut file also warns of a missing footer: one line is ours to say
+                warnings.simplefilter("ignore")
+                for _ in rr.chunk.RrdReader(path).stream().to_chunks():
+                    pass
         except Exception as e:
             raise SpecError(path, "<file>", f"{expected} (it is damaged or cut short: {str(e)[:120]})") from None
     return path

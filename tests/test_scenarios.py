@@ -338,30 +338,67 @@ def test_crossing_path_crosses_the_ego_path_ahead(route_id):
     assert_expert_passes(record)
 
 
-@pytest.mark.parametrize("route_id", ["2082", "2127"])  # OppositeVehicleRunningRedLight, OppositeVehicleTakingPriority
-def test_a_vehicle_crosses_the_junction_ahead_of_the_ego(route_id):
-    rec, _, record = play(route_id)
-    centre = np.array(rec.map.junctions["C"].centroid.coords[0])
-    crossing_near = False
+RUNNER_ROUTES = ["2082", "2127", "2844", "26944"]  # RunningRedLight opposite/left/right, TakingPriority right
+
+
+def runner_track(rec):
+    """(step, x, y, speed) of the priority runner in each Scene where it exists."""
+    out = []
     for sc in rec.scenes:
-        a = sc.agents
-        ego_d = np.hypot(sc.ego.x - centre[0], sc.ego.y - centre[1])
-        runner = (a.role == "scenario") & (np.hypot(a.x - centre[0], a.y - centre[1]) < 10.0) & (a.speed > 3.0)
-        if np.any(runner) and ego_d < 40.0:
-            crossing_near = True
-    assert crossing_near
+        k = np.flatnonzero(np.char.startswith(sc.agents.ids.astype(str), "sc.run"))
+        if len(k):
+            out.append((sc.step, sc.agents.x[k[0]], sc.agents.y[k[0]], sc.agents.speed[k[0]]))
+    return np.array(out)
+
+
+@pytest.mark.parametrize("route_id", RUNNER_ROUTES)
+def test_the_priority_runner_goes_straight_across_the_egos_path_and_cruise_hits_it(route_id):
+    """Upstream's runner enters from the approach `direction` names and goes straight across, at
+    60 km/h: its path crosses the ego's route inside the junction, and a blind driver meets it."""
+    from shapely.geometry import LineString, Point
+
+    rec, res, _ = play(route_id, policy="cruise")
+    track = runner_track(rec)
+    assert len(track) > 10
+    step = np.hypot(np.diff(track[:, 1]), np.diff(track[:, 2]))
+    heading = np.unwrap(np.arctan2(np.diff(track[:, 2]), np.diff(track[:, 1]))[step > 0.1])
+    assert np.ptp(heading) < np.radians(10)  # straight across, no turn
+    assert np.max(track[:, 3]) == pytest.approx(16.7, abs=0.1)
+    route = LineString(rec.route.points)
+    on_route = [Point(x, y) for _, x, y, _ in track if route.distance(Point(x, y)) < 1.0]
+    assert on_route and rec.map.junctions["C"].buffer(1.0).contains(on_route[0])  # where the paths meet
+    hits = [e for e in res.events if e.key == "collisions_vehicle" and e.other_id.startswith("sc.run")]
+    assert hits, [e.message for e in res.events]
+
+
+@pytest.mark.parametrize("route_id", ["2082", "2127"])
+def test_the_expert_brakes_for_the_priority_runner(route_id):
+    rec, _, record = play(route_id)
+    assert len(runner_track(rec)) > 10
     if route_id == "2082":  # the ego had green: the runner ran a red light
         sl = next(sl for sl in rec.map.stop_lines if sl.lane_id in rec.route.lane_ids)
         assert "green" in {sc.signals[sl.id] for sc in rec.scenes}
     assert_expert_passes(record)
 
 
-def test_blocked_exit_makes_the_ego_stop_until_the_blocker_leaves():
-    rec, res, record = play("2204")
-    msgs = [m["message"] for m in res.route_info["events"] if m["key"] == "scenario"]
-    assert any("drives off" in m for m in msgs)
-    stop_steps = [sc.step for sc in rec.scenes if sc.ego.speed < 0.1 and sc.step > 20]
-    assert stop_steps  # it stood still behind the blocker
+@pytest.mark.parametrize("route_id", ["2204", "27494", "27532"])
+def test_the_blocker_waits_for_the_ego_and_leaves_10_s_after_it_came_within_13_m(route_id):
+    """Upstream's BlockedIntersection: the blocker is still there when the ego reaches it (within
+    13 m), stands 10 s more, then drives off; the expert waits behind it and passes."""
+    rec, _, record = play(route_id)
+    xy0 = near = moved = None
+    for sc in rec.scenes:
+        k = np.flatnonzero(np.char.startswith(sc.agents.ids.astype(str), "pk."))
+        if not len(k):
+            continue
+        bx, by = sc.agents.x[k[0]], sc.agents.y[k[0]]
+        xy0 = (bx, by) if xy0 is None else xy0
+        if near is None and np.hypot(sc.ego.x - bx, sc.ego.y - by) < 13.0:
+            near = sc.time
+        if moved is None and np.hypot(bx - xy0[0], by - xy0[1]) > 0.5:
+            moved = sc.time
+    assert near is not None and moved is not None  # the ego met it, and it left
+    assert 10.0 <= moved - near <= 13.0  # released 10 s after; a second or two to roll half a metre
     assert_expert_passes(record)
 
 
@@ -432,3 +469,34 @@ def test_a_green_with_edge_not_on_the_road_is_a_clear_setup_error(monkeypatch):
             backend.reset(MINI["3936"], 1)
     finally:
         backend.close()
+
+
+def test_a_blind_flow_keeps_its_speed_through_the_ego_until_it_hits_it(tmp_path, monkeypatch):
+    """`blind: true` plays Bench2Drive's ActorFlow (constant speed, no yielding, no car-following)
+    until a car's first collision with the ego. No shipped scenario sets it yet (docs/scenarios.md
+    says why); this checks the mechanism on a copy of NonSignalizedJunctionRightTurn."""
+    import shutil
+
+    import yaml
+
+    import caad_sim.scenario.spec as spec
+    from caad_sim.paths import data_dir
+
+    copy = tmp_path / "scenarios"
+    shutil.copytree(data_dir("scenarios"), copy)
+    monkeypatch.setattr(spec, "data_dir", lambda kind: copy if kind == "scenarios" else data_dir(kind))
+    f = copy / "NonSignalizedJunctionRightTurn.yaml"
+    doc = yaml.safe_load(f.read_text())
+    doc["actors"][0]["blind"] = True
+    f.write_text(yaml.safe_dump(doc))
+    rec, res, _ = play("2115", policy="cruise")
+    hits = [e for e in res.events if e.key == "collisions_vehicle" and e.other_id.startswith("fl.")]
+    assert hits
+    hit_step, hitter = hits[0].step, hits[0].other_id
+    flow_speed = float(MINI["2115"].params["flow_speed"])
+    speeds = [float(sc.agents.speed[k]) for sc in rec.scenes if sc.step < hit_step
+              for k in np.flatnonzero(sc.agents.role == "flow")]
+    assert speeds and min(speeds) == pytest.approx(flow_speed, abs=0.05)  # never slowed, even for the ego
+    after = [float(sc.agents.speed[k]) for sc in rec.scenes if sc.step > hit_step + 20
+             for k in np.flatnonzero(sc.agents.ids == hitter)]
+    assert after and min(after) < flow_speed - 1.0  # the one that hit us drives by SUMO's rules since

@@ -203,7 +203,8 @@ class ObstacleSpec(Strict):
     direction: Side = "right"
     items: Annotated[list[ObstacleItem], Field(min_length=1, max_length=32)] = [ObstacleItem()]
     along: Literal["route", "start_lane"] = "route"
-    release_after_s: _num(0.0, 200.0) | None = None
+    release_after_s: _num(0.0, 200.0) | None = None  # a blocker drives off this long after...
+    release_within_m: _num(0.0, 200.0) = 13.0  # ...the ego first comes this close
     door_gap: _numref(0.0, 200.0) = 20.0
     from_: Literal["trigger", "start", "junction_exit"] = Field("trigger", alias="from")
 
@@ -262,7 +263,7 @@ class PriorityRunnerSpec(Strict):
     direction: Union[Literal["left", "right", "opposite"], Ref] = "right"
     speed: _numref(1.0, 45.0) = 12.0
     spawn_within_s: _num(0.1, 30.0) = 4.0
-    lead_s: _num(0.0, 10.0) = 0.3
+    lead_s: _num(-10.0, 10.0) = 0.0  # s it reaches the meeting point after the ego's centre
 
 
 class HardBrakeSpec(Strict):
@@ -285,9 +286,12 @@ class ActorFlowSpec(Strict):
     vtype: Literal["sc_car", "sc_bicycle", "emergency", "bg_car", "bg_truck", "bg_bicycle"] = "sc_car"
     prefill: bool = True
     brake_for_ego: bool = False
+    blind: bool = False  # Bench2Drive's ActorFlow: constant speed, ignores the ego until it hits it
 
     @model_validator(mode="after")
     def _lane_per_edge(self):
+        if self.blind and self.brake_for_ego:
+            raise ValueError("a flow is either 'blind' or brakes for the ego ('brake_for_ego'), not both")
         if self.lanes is not None and len(self.lanes) != len(self.edges):
             raise ValueError(f"'lanes' gives one lane per edge ({len(self.edges)} edges, {len(self.lanes)} lanes)")
         return self

@@ -201,7 +201,7 @@ class Agents:
     ids: np.ndarray  # (n,) str
     kind: np.ndarray  # (n,) str, one of AGENT_KINDS
     type_id: np.ndarray  # (n,) str, CARLA-style type name used in infraction messages
-    role: np.ndarray  # (n,) str: background | scenario | parked
+    role: np.ndarray  # (n,) str: background | scenario | parked | flow (a blind actor flow: ignores the ego)
     x: np.ndarray
     y: np.ndarray
     yaw: np.ndarray

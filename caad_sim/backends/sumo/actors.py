@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from caad_sim.geometry import boxes_overlap
 from caad_sim.geometry.polyline import Polyline, offset_polyline
 from caad_sim.scenario.spec import RouteEntry, param
 from caad_sim.world.types import MapData, Route
@@ -142,6 +143,19 @@ class HardBrakeLeader(Actor):
         return [self.xy]
 
 
+# SUMO speed mode with every check off; bit 5 set, because 0 still yields to foes already on the junction
+IGNORE_EVERYONE = 32
+BLIND_PREFIX = "fl."  # vehicles of a blind flow: the Scene gives them the role "flow"
+
+
+def _box_of(ls, vid: str) -> np.ndarray:
+    """(x, y, yaw, length, width) of a SUMO vehicle, centred."""
+    fx, fy = ls.vehicle.getPosition(vid)
+    yaw = np.radians(90.0 - ls.vehicle.getAngle(vid))
+    length, width = ls.vehicle.getLength(vid), ls.vehicle.getWidth(vid)
+    return np.array([fx - 0.5 * length * np.cos(yaw), fy - 0.5 * length * np.sin(yaw), yaw, length, width])
+
+
 EGO_LOOKAHEAD = 70.0  # m ahead within which a flow driver reacts to the ego in its lane
 EGO_STANDOFF = 30.0  # m it stops short of the ego's front: room to finish a pass round an obstacle
 EGO_INTRUSION = 0.3  # m the ego's body must reach into the lane before it counts
@@ -150,15 +164,23 @@ FLOW_DECEL = 4.0  # m/s^2 it brakes at, within SUMO's default 4.5
 
 class ActorFlow(Actor):
     """A stream of vehicles on one lane of an edge route at `speed`, spaced by gaps drawn from
-    `gap` (metres, {from, to}), as Bench2Drive's ActorFlow behaviour. `prefill` fills the lane
-    from source to sink when the episode starts, so the ego meets the flow whatever its speed.
-    With `brake_for_ego`, its drivers brake for an ego that reaches into their lane ahead of them,
-    head-on included, as CARLA's traffic manager does for anything on its path; SUMO's own
-    drivers only see vehicles going their way."""
+    `gap` (metres, {from, to}). `prefill` fills the lane from source to sink when the episode
+    starts, so the ego meets the flow whatever its speed.
+
+    Its drivers follow SUMO's car-following and right-of-way rules. With `blind` they drive as
+    Bench2Drive's ActorFlow and BicycleFlow do instead: constant speed, no car-following, no
+    right of way, no lights (SUMO speed mode 0), until a vehicle's first collision with the ego;
+    from then on that one drives as SUMO's drivers do (docs/scenarios.md says why no shipped
+    scenario sets it yet). With `brake_for_ego` (OppositeActorFlow, the TwoWays types) its
+    drivers brake for an ego that reaches into their lane ahead of them, head-on included, as
+    CARLA's traffic manager does for anything on its path; SUMO's own drivers only see vehicles
+    going their way."""
 
     def setup(self):
         ls, ctx = self.ctx.ls, self.ctx
         self.edges = list(self.spec["edges"])
+        self.blind = bool(self.spec.get("blind", False))
+        self.crashed: set[str] = set()  # blind vehicles that hit the ego: they drive normally since
         self.braking: set[str] = set()
         self._lane_lines: dict[str, Polyline] = {}
         self.lane = int(self.spec.get("lane", 0))
@@ -195,13 +217,16 @@ class ActorFlow(Actor):
 
     def _spawn(self, k: int, pos: float, speed: float):
         ls = self.ctx.ls
-        vid = f"sc.flow{self.index}.{self.count}"
+        vid = f"{BLIND_PREFIX if self.blind else 'sc.'}flow{self.index}.{self.count}"
         self.count += 1
         speed = min(speed, ls.vehicletype.getMaxSpeed(self.spec.get("vtype", "sc_car")))
         ls.vehicle.add(vid, self.route_ids[k], typeID=self.spec.get("vtype", "sc_car"), departLane=str(self._lane_on(k)),
                        departPos=f"{max(pos, 0.0):.2f}", departSpeed=f"{speed:.2f}")
         ls.vehicle.setMaxSpeed(vid, speed)
         ls.vehicle.setLaneChangeMode(vid, 0)
+        if self.blind:
+            ls.vehicle.setSpeedMode(vid, IGNORE_EVERYONE)  # no safe speed, no right of way, no red lights
+            ls.vehicle.setSpeed(vid, speed)
         if k == 0:
             self.last = vid
         return vid
@@ -219,6 +244,8 @@ class ActorFlow(Actor):
         ids = set(ls.vehicle.getIDList())
         if self.spec.get("brake_for_ego"):
             self._brake_for_ego(sorted(ids))
+        elif self.blind:
+            self._wake_on_collision(sorted(ids))
         if self.last is not None and self.last in ids and ls.vehicle.getRoadID(self.last) == self.edges[0]:
             if ls.vehicle.getLanePosition(self.last) < self.next_gap:
                 return []
@@ -227,6 +254,23 @@ class ActorFlow(Actor):
         self._spawn(0, 0.0, self.speed)
         self.next_gap = _gap(self.gap_spec, self.ctx.rng)
         return []
+
+    def _wake_on_collision(self, ids):
+        """A blind vehicle whose box touches the ego's stops being blind (upstream: its collision
+        sensor fires and the traffic manager takes over): it drives by SUMO's rules from then on."""
+        ls = self.ctx.ls
+        if "ego" not in ids:
+            return
+        ego = _box_of(ls, "ego")
+        prefix = f"{BLIND_PREFIX}flow{self.index}."
+        for vid in ids:
+            if not vid.startswith(prefix) or vid in self.crashed:
+                continue
+            box = _box_of(ls, vid)
+            if np.hypot(*(box[:2] - ego[:2])) < 8.0 and bool(boxes_overlap(*box, *ego)):
+                self.crashed.add(vid)
+                ls.vehicle.setSpeedMode(vid, 31)
+                ls.vehicle.setSpeed(vid, -1)  # SUMO's car-following from here on
 
     def _brake_for_ego(self, ids):
         """Each driver whose lane the ego's body reaches into ahead of it (measured along the lane,
@@ -457,12 +501,12 @@ class Obstacle(Actor):
             ls.vehicle.setLaneChangeMode(vid, 0)
             length = ls.vehicletype.getLength(VTYPE_OF.get(kind, "parked_car"))
             width = ls.vehicletype.getWidth(VTYPE_OF.get(kind, "parked_car"))
-            self.items.append({"id": vid, "xy": xy, "heading": heading, "length": length, "width": width,
+            self.items.append({"id": vid, "edge": edge, "xy": xy, "heading": heading, "length": length, "width": width,
                                "door": bool(item.get("door", False)), "side": side, "released": False})
         self.s_first = float(ctx.route.polyline.project(self.items[0]["xy"])[0])  # fixed: project once
         self.door_open = False
         self.release_after = self.spec.get("release_after_s")
-        self.waited = 0.0
+        self.release_clock = None  # when the ego first came within release_within_m
         self._hold()
         return [f"{len(self.items)} obstacle(s) {base:.0f} m along the route"]
 
@@ -484,10 +528,13 @@ class Obstacle(Actor):
             self.door_open = True
             events.append("a parked car opens its door into the lane")
         if self.release_after is not None and not first["released"]:
-            v = _ego_state(ls) or 0.0
-            if gap < 35.0 and v < 0.5:  # waiting for it (or queued behind a car that waits for it)
-                self.waited += self.ctx.step_s
-            if self.waited >= float(self.release_after):
+            self._clear_before_blocker(progress)
+            # upstream's BlockedIntersection: the blocker drives off `release_after_s` after the ego
+            # first comes within `release_within_m` of it, whatever the ego does meanwhile
+            if self.release_clock is None and gap < float(self.get("release_within_m", 13.0)):
+                self.release_clock = time
+                events.append(f"the ego is within {float(self.get('release_within_m', 13.0)):g} m of the blocker")
+            if self.release_clock is not None and time - self.release_clock >= float(self.release_after):
                 for it in self.items:
                     it["released"] = True
                     ls.vehicle.setSpeedMode(it["id"], 31)
@@ -495,6 +542,23 @@ class Obstacle(Actor):
                 events.append("the blocking vehicle drives off")
         self._hold()
         return events
+
+    def _clear_before_blocker(self, progress):
+        """Background cars that would queue between the ego and the blocker (in its lane, or on the
+        junction heading for it) are removed, as upstream's HandleJunctionScenario clears the
+        junction and its exit: the ego itself must meet the blocker, not a gridlock."""
+        ls, route = self.ctx.ls, self.ctx.route
+        edge = self.items[0]["edge"]
+        for vid in ls.vehicle.getIDList():
+            if not vid.startswith("bg."):
+                continue
+            road = ls.vehicle.getRoadID(vid)
+            if road == edge:
+                s, _ = route.polyline.project(np.array(ls.vehicle.getPosition(vid)))
+                if progress + 2.0 < float(s) < self.s_first + 2.0:
+                    ls.vehicle.remove(vid)
+            elif road.startswith(":") and edge in ls.vehicle.getRoute(vid)[ls.vehicle.getRouteIndex(vid):]:
+                ls.vehicle.remove(vid)
 
     def protected_points(self):
         return [it["xy"] for it in self.items]
@@ -783,8 +847,9 @@ class ControlLoss(Actor):
 
 
 class PriorityRunner(Actor):
-    """A vehicle that crosses the junction ahead of the ego ignoring the light and the right of
-    way, timed to arrive with the ego (OppositeVehicleRunningRedLight / TakingPriority)."""
+    """A vehicle that goes straight across the junction ignoring the light and the right of way,
+    timed to reach the point where its path crosses the ego's route together with the ego, at
+    the ego's present speed (OppositeVehicleRunningRedLight / TakingPriority)."""
 
     def setup(self):
         from caad_sim.scenario.roads import LEFT_OF, OPPOSITE, RIGHT_OF
@@ -793,14 +858,27 @@ class PriorityRunner(Actor):
         meta = self.spec.get("_meta", {})
         ego_from = meta.get("ego_from", "S")
         direction = self.get("direction", "right")
+        # upstream: it enters from the approach `direction` names and goes straight across
         src = {"right": RIGHT_OF[ego_from], "left": LEFT_OF[ego_from], "opposite": OPPOSITE[ego_from]}[direction]
-        dst = OPPOSITE[src] if direction != "opposite" else LEFT_OF[src]
+        dst = OPPOSITE[src]
         self.edges = [f"{src}_in", f"{dst}_out"]
         self.id = f"sc.run{self.index}"
         self.speed = float(self.get("speed", 12.0))
-        self.vtype = "emergency" if self.spec.get("kind") == "emergency" else "sc_car"
+        # no bluelight device: with one, SUMO slows an emergency vehicle to a crawl at a red light
+        self.vtype = "emergency_runner" if self.spec.get("kind") == "emergency" else "sc_car"
         j = np.flatnonzero(ctx.route.in_junction)
-        self.s_junction = float(ctx.route.s[j[0]]) if len(j) else ctx.route.s[-1] / 2
+        self.s_meet = float(ctx.route.s[j[0]]) if len(j) else ctx.route.s[-1] / 2
+        self.beyond_lane = 0.0  # m from the end of its approach lane to where it meets the ego's route
+        lanes = ctx.map.lanes
+        src_lane, dst_lane = lanes.get(f"{src}_in_0"), lanes.get(f"{dst}_out_0")
+        if src_lane is not None and dst_lane is not None:
+            from shapely.geometry import LineString, Point
+
+            a, b = src_lane.centreline[-1], dst_lane.centreline[0]
+            cross = LineString([a, b]).intersection(LineString(ctx.route.points))
+            if isinstance(cross, Point):
+                self.s_meet = float(ctx.route.polyline.project(np.array([cross.x, cross.y]))[0])
+                self.beyond_lane = float(np.hypot(cross.x - a[0], cross.y - a[1]))
         self.added = False
         return []
 
@@ -809,17 +887,21 @@ class PriorityRunner(Actor):
         if self.added or progress < ctx.entry.trigger_at_m:
             return []
         v = max(_ego_state(ls) or 0.0, 5.0)
-        t_ego = (self.s_junction - progress) / v
+        t_ego = (self.s_meet - progress) / v
         if t_ego > float(self.spec.get("spawn_within_s", 4.0)):
             return []
         self.added = True
         lane = f"{self.edges[0]}_{ctx.map.lanes[f'{self.edges[0]}_0'].index if f'{self.edges[0]}_0' in ctx.map.lanes else 0}"
         length = ls.lane.getLength(lane)
-        pos = max(length - self.speed * (t_ego + float(self.spec.get("lead_s", 0.3))), 0.0)
+        pos = max(length + self.beyond_lane - self.speed * (t_ego + float(self.spec.get("lead_s", 0.0))), 0.0)
+        for vid in ls.edge.getLastStepVehicleIDs(self.edges[0]):  # as upstream clears the runner's entry:
+            if vid.startswith("bg."):  # a car queued at its red would keep it from being inserted
+                ls.vehicle.remove(vid)
         ls.route.add(f"{self.id}.route", self.edges)
         ls.vehicle.add(self.id, f"{self.id}.route", typeID=self.vtype, departLane="best", departPos=f"{pos:.2f}",
                        departSpeed=f"{self.speed:.2f}")
-        ls.vehicle.setSpeedMode(self.id, 0)  # ignores lights, right of way and everyone
+        # ignores lights, right of way and everyone (bit 5: not even foes already on the junction)
+        ls.vehicle.setSpeedMode(self.id, IGNORE_EVERYONE)
         ls.vehicle.setSpeed(self.id, self.speed)
         return [f"{self.id} runs through the junction from the {self.get('direction', 'right')}"]
 

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from caad_sim.backends.base import EngineError
-from caad_sim.backends.sumo.actors import BEHAVIOURS, SumoContext, sumo_pose
+from caad_sim.backends.sumo.actors import BEHAVIOURS, BLIND_PREFIX, SumoContext, sumo_pose
 from caad_sim.backends.sumo.mapdata import build_map, build_route
 from caad_sim.backends.sumo.netgen import build_network
 from caad_sim.scenario.roads import TEMPLATES
@@ -28,6 +28,7 @@ SUMO_OPTIONS = [
 KIND_OF_CLASS = {"passenger": "car", "truck": "truck", "trailer": "truck", "bus": "bus", "coach": "bus",
                  "bicycle": "bicycle", "emergency": "emergency", "delivery": "car", "motorcycle": "car"}
 BLUE_LIGHT_BIT = 1 << 11
+ROLE_OF_PREFIX = {"bg.": "background", "pk.": "parked", "st.": "parked", BLIND_PREFIX: "flow"}
 VTYPES = """
   <vType id="ego" vClass="passenger" length="{length}" width="{width}" accel="3.0" decel="8.0" emergencyDecel="9.0" minGap="0.5" maxSpeed="40"/>
   <vType id="bg_car" vClass="passenger" length="4.6" width="1.85" accel="2.6" decel="4.5" emergencyDecel="9.0" sigma="0.5"/>
@@ -46,6 +47,7 @@ VTYPES = """
   <vType id="emergency" vClass="emergency" length="5.5" width="2.1" accel="3.0" decel="6.0" maxSpeed="30" speedFactor="1.6" sigma="0" lcOvertakeRight="1" guiShape="emergency">
     <param key="has.bluelight.device" value="true"/>
   </vType>
+  <vType id="emergency_runner" vClass="emergency" length="5.5" width="2.1" accel="3.0" decel="6.0" maxSpeed="30" sigma="0" guiShape="emergency"/>
 """
 
 def background_flows(layout, spec) -> list[tuple[list[str], float]]:
@@ -236,7 +238,7 @@ class SumoBackend:
             angle = math.radians(ls.vehicle.getAngle(vid))
             length, width = ls.vehicle.getLength(vid), ls.vehicle.getWidth(vid)
             vclass = ls.vehicle.getVehicleClass(vid)
-            role = "background" if vid.startswith("bg.") else "parked" if vid[:3] in ("pk.", "st.") else "scenario"
+            role = ROLE_OF_PREFIX.get(vid[:3], "scenario")
             vtype = ls.vehicle.getTypeID(vid).split("@")[0]
             static = vid.startswith("st.")
             rows.append({

@@ -254,14 +254,15 @@ class ExpertPolicy:
 
     def _blocked_exits(self, scene, front, ego) -> list[float]:
         """Don't block the box: wait before a junction whose exit has no room for us, rather than
-        stop inside it across the paths of the cross traffic."""
+        stop inside it across the paths of the cross traffic. A parked car in the exit is not a
+        queue that will move up: we drive up to it and wait there (BlockedIntersection)."""
         r, a = self.route, scene.agents
         out = []
         for i, j, _ in self.junctions:
             entry, exit_ = float(r.s[i]), float(r.s[j])
             if front > entry - 0.5 or entry - front > 40.0:
                 continue  # already in it, or far
-            standing = (a.speed < 0.5) & (a.kind != "pedestrian")
+            standing = (a.speed < 0.5) & (a.kind != "pedestrian") & (a.role != "parked")
             if not np.any(standing):
                 continue
             s_a, lat = r.polyline.project(np.stack([a.x[standing], a.y[standing]], -1))

@@ -16,5 +16,7 @@ actors:
     crossing_angle: $crossing_angle
     speed: 2.0
     start_lateral: 4.0
-    start_gap: 22
+    start_tta_s: 2.1  # upstream's reaction time
+    start_tta_per_5deg_s: 0.1
+    start_within_m: 6
 flags: {timeout_scenario: true}

@@ -14,7 +14,9 @@ actors:
     distance: $distance
     direction: $direction
     crossing_angle: $crossing_angle
-    speed: 1.8
-    start_lateral: 3.2
-    start_gap: 20
+    speed: 2.0
+    start_lateral: 3.5  # one lane width, as upstream
+    start_tta_s: 2.15  # upstream's reaction time
+    start_tta_per_5deg_s: 0.1
+    start_within_m: 6
 flags: {timeout_scenario: true}

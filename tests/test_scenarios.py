@@ -500,3 +500,29 @@ def test_a_blind_flow_keeps_its_speed_through_the_ego_until_it_hits_it(tmp_path,
     after = [float(sc.agents.speed[k]) for sc in rec.scenes if sc.step > hit_step + 20
              for k in np.flatnonzero(sc.agents.ids == hitter)]
     assert after and min(after) < flow_speed - 1.0  # the one that hit us drives by SUMO's rules since
+
+
+@pytest.mark.parametrize("route_id, tta", [("17752", 2.1), ("3248", 2.15)])  # DynamicObjectCrossing, ParkingCrossingPedestrian
+def test_the_walker_starts_on_time_to_arrival_whatever_the_egos_speed(route_id, tta):
+    """Upstream's InTimeToArrivalToLocation: the walker starts when the ego, at its present speed,
+    is `tta` s from the crossing point, so a slower ego meets it nearer; blind cruise hits it."""
+    angle = float(BENCH[route_id].params.get("crossing_angle", 0) or 0)
+    tta += 0.1 * np.floor(angle / 5.0)
+    walker = lambda a: (a.role == "scenario") & (a.kind == "pedestrian")  # noqa: E731
+    gaps = {}
+    for policy in ("cruise", "expert"):
+        rec, res, record = play(route_id, policy=policy)
+        rows = list(scenario_agents(rec, walker))
+        s_cross = min(rows, key=lambda r: abs(r[3]))[2]
+        moving = next(sc.step for sc, k, _, _ in rows if sc.agents.speed[k] > 0)
+        start = rec.scenes[moving - 1]  # the Scene of the step it started in (it shows moving from the next)
+        s_ego = route_coords(rec.route, start.ego.x, start.ego.y)[0][0]
+        gap = s_cross - s_ego
+        assert gap / max(start.ego.speed, 1e-3) == pytest.approx(tta, abs=0.25) or gap <= 6.5, (policy, gap)
+        gaps[policy] = (gap, start.ego.speed)
+        if policy == "cruise":
+            assert any(e.key == "collisions_pedestrian" for e in res.events)
+        else:
+            assert_expert_passes(record)
+    assert gaps["cruise"][1] != pytest.approx(gaps["expert"][1], abs=0.5)  # two speeds...
+    assert gaps["cruise"][0] / gaps["cruise"][1] == pytest.approx(gaps["expert"][0] / gaps["expert"][1], abs=0.3)  # ...one time

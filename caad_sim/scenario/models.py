@@ -218,6 +218,9 @@ class CrossingSpec(Strict):
     crossing_angle: _numref(-90.0, 90.0) = 0.0
     speed: _numref(0.1, 15.0) | None = None
     start_gap: _numref(0.0, 200.0) = 22.0
+    start_tta_s: _num(0.0, 20.0) | None = None  # time-to-arrival trigger (upstream's reaction time)
+    start_tta_per_5deg_s: _num(0.0, 2.0) = 0.0
+    start_within_m: _num(0.0, 100.0) = 6.0
     start_lateral: _num(0.0, 30.0) = 5.0
     end_lateral: _num(0.0, 30.0) = 6.0
     count: Annotated[int, Field(ge=1, le=20)] = 1

@@ -583,8 +583,11 @@ class Obstacle(Actor):
 class Crossing(Actor):
     """A pedestrian (or a group, or a cyclist) that crosses the ego's path `distance` m past the
     trigger (or `after_junction` m past the end of the route's first junction), from the
-    `direction` side, starting when the ego is `start_gap` m from the crossing point. Played by
-    caad-sim outside SUMO: SUMO's drivers ignore people off the crossings anyway (research, sumo §3)."""
+    `direction` side. It starts when the ego is `start_gap` m from the crossing point or, with
+    `start_tta_s`, as upstream's InTimeToArrivalToLocation: when the ego, at its present speed,
+    would reach the crossing point within that time (plus `start_tta_per_5deg_s` per 5 degrees
+    of crossing angle), or comes within `start_within_m` of it. Played by caad-sim outside SUMO:
+    SUMO's drivers ignore people off the crossings anyway (research, sumo §3)."""
 
     def setup(self):
         ctx = self.ctx
@@ -608,13 +611,24 @@ class Crossing(Actor):
         self.kind = self.spec.get("kind", "pedestrian")
         self.speed = float(self.get("speed", 1.8 if self.kind == "pedestrian" else 4.0))
         self.start_gap = float(self.get("start_gap", 22.0))
+        self.tta = self.spec.get("start_tta_s")
+        if self.tta is not None:
+            steps = np.floor(float(self.get("crossing_angle", 0.0) or 0.0) / 5.0)
+            self.tta = float(self.tta) + float(self.spec.get("start_tta_per_5deg_s", 0.0)) * steps
+        self.start_within = float(self.spec.get("start_within_m", 6.0))
         self.count = int(self.spec.get("count", 1))
         self.t0, self.done, self.now = None, False, 0.0
         self.size = (0.5, 0.5) if self.kind == "pedestrian" else (1.8, 0.7)
         return []
 
+    def _starts(self, progress: float) -> bool:
+        gap = self.s_cross - progress
+        if self.tta is None:
+            return gap <= self.start_gap
+        return gap <= max((_ego_state(self.ctx.ls) or 0.0) * self.tta, self.start_within)
+
     def update(self, progress, time):
-        if self.t0 is None and progress >= self.s_cross - self.start_gap:
+        if self.t0 is None and self._starts(progress):
             self.t0 = time
             return [f"{self.kind} starts crossing {self.s_cross - progress:.0f} m ahead of the ego"]
         if self.t0 is not None and not self.done and (time - self.t0) * self.speed > self.length + 2.0 * self.count:

@@ -28,7 +28,7 @@ class _Hostile(IDMPolicy):
         return super().act(obs, world)
 
     def misbehave(self):
-        raise NotImplementedError
+        """What each subclass does wrong once armed."""
 
 
 class Sleeper(_Hostile):

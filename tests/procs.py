@@ -32,7 +32,7 @@ def start(*args, **extra) -> subprocess.Popen:
 
 
 sys.path.insert(0, str(HERE.parent / "tools"))
-from kill_campaign import alive, descendants as children, is_worker  # noqa: E402
+from kill_campaign import alive, descendants as children, is_worker  # noqa: E402, F401 (re-exported)
 
 
 def wait_for(predicate, timeout: float, step: float = 0.1) -> bool:

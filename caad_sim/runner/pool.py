@@ -14,7 +14,7 @@ import sys
 import threading
 import time
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from multiprocessing.connection import wait
 from typing import Callable
 
@@ -88,7 +88,6 @@ class Outcome:
     died: str = ""  # how the worker died, twice (the route was retried once)
     timed_out: float = 0.0  # the wall-clock limit it ran past
     error: str = ""  # an exception outside the episode loop
-    notes: list[str] = field(default_factory=list)
 
 
 class WorkerPool:

@@ -8,7 +8,6 @@ from typing import Any
 
 import yaml
 
-from caad_sim.metrics.abilities import SCENARIO_TYPES
 from caad_sim.paths import data_dir
 from caad_sim.scenario.errors import SpecError
 

@@ -9,6 +9,8 @@ import sys
 import time
 from pathlib import Path
 
+from caad_sim.runner.results import route_id_of
+
 HERE = Path(__file__).parent
 
 
@@ -54,7 +56,7 @@ def workers_started(pid: int, n: int, timeout: float = 60.0) -> list[int]:
 
 def records(out: Path) -> dict[str, dict]:
     doc = json.loads((Path(out) / "checkpoint.json").read_text())
-    return {r["route_id"].split("_")[1]: r for r in doc["_checkpoint"]["records"]}
+    return {route_id_of(r["route_id"]): r for r in doc["_checkpoint"]["records"]}
 
 
 def one_error_line(stderr: str) -> str:

@@ -18,6 +18,7 @@ from caad_sim.cli.main import main
 from caad_sim.metrics import events as ev
 from caad_sim.runner.episode import run_episode
 from caad_sim.runner.executor import run_routes
+from caad_sim.runner.results import route_id_of
 from caad_sim.scenario.spec import load_route_set
 from caad_sim.viz.recorder import RerunRecorder, rrd_name
 
@@ -44,7 +45,7 @@ def recorded(tmp_path_factory):
     out = tmp_path_factory.mktemp("rerun") / "res"
     run_routes(SMOKE, "cruise", str(out), jobs=2, progress=False, rerun=True, route_ids=ROUTES)
     ckpt = json.loads((out / "checkpoint.json").read_text())["_checkpoint"]["records"]
-    return out, {r["route_id"].split("_")[1]: r for r in ckpt}
+    return out, {route_id_of(r["route_id"]): r for r in ckpt}
 
 
 def test_one_complete_recording_per_route(recorded):

@@ -107,10 +107,6 @@ def cmd_replay(args) -> int:
 def cmd_compare(args) -> int:
     from caad_sim.runner.compare import compare, compare_markdown, write_report
 
-    from caad_sim.runner.compare import check_report_path
-
-    if args.out:
-        check_report_path(args.out)
     c = compare(args.a, args.b)
     if args.out:
         write_report(c, args.out)

@@ -7,7 +7,7 @@ import json
 from pathlib import Path
 
 from caad_sim.metrics.record import is_success
-from caad_sim.runner.results import CHECKPOINT, RUN, checkpoint_records, read_json
+from caad_sim.runner.results import CHECKPOINT, RUN, checkpoint_records, read_json, route_id_of
 from caad_sim.scenario.errors import SpecError
 
 
@@ -21,7 +21,7 @@ def _load(folder: str | Path) -> tuple[dict, dict]:
     records = checkpoint_records(read_json(folder / CHECKPOINT, "checkpoint"), folder / CHECKPOINT)
     if not records:
         raise SpecError(folder / CHECKPOINT, "_checkpoint.records", "at least one scored route")
-    return run, {r["route_id"].split("_")[1]: r for r in records}
+    return run, {route_id_of(r["route_id"]): r for r in records}
 
 
 def _label(run: dict, folder) -> str:

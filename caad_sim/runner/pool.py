@@ -115,36 +115,30 @@ class WorkerPool:
         self.workers.append(w)
         return w
 
-    def _retire(self, w: _Worker, kill: bool = False) -> None:
-        if w in self.workers:
-            self.workers.remove(w)
-        if w.proc.is_alive():
-            if kill:
-                w.proc.terminate()  # SIGTERM: WorkerStop, the recording's footer is written
-            else:
-                try:
-                    w.conn.send(None)
-                except OSError:
-                    pass
-            w.proc.join(STOP_GRACE_S)
+    def _halt(self, workers: list[_Worker], polite: bool) -> None:
+        """Stop `workers` (asked to finish, or SIGTERM: WorkerStop writes a recording's footer),
+        SIGKILL those still alive after the grace period, and forget them."""
+        for w in workers:
+            if w in self.workers:
+                self.workers.remove(w)
             if w.proc.is_alive():
-                w.proc.kill()
-                w.proc.join(STOP_GRACE_S)
-        w.conn.close()
-
-    def close(self) -> None:
-        """Stop every worker: asked with SIGTERM, killed after a grace period."""
-        for w in list(self.workers):
-            if w.proc.is_alive():
-                w.proc.terminate()
+                if not polite:
+                    w.proc.terminate()
+                else:
+                    try:
+                        w.conn.send(None)
+                    except OSError:
+                        pass
         deadline = time.monotonic() + STOP_GRACE_S
-        for w in list(self.workers):
+        for w in workers:
             w.proc.join(max(0.0, deadline - time.monotonic()))
             if w.proc.is_alive():
                 w.proc.kill()
                 w.proc.join(STOP_GRACE_S)
             w.conn.close()
-        self.workers.clear()
+
+    def close(self) -> None:
+        self._halt(list(self.workers), polite=False)
 
     def run(self, entries: list[RouteEntry], args: tuple, on_outcome: Callable[[Outcome], None]) -> None:
         """Run `work(entry, *args)` for every entry; call `on_outcome` in the main process as each
@@ -154,8 +148,14 @@ class WorkerPool:
             while queue or any(w.task for w in self.workers):
                 while queue and (idle := next((w for w in self.workers if not w.task), None)
                                  or (self._start() if len(self.workers) < self.jobs else None)):
-                    idle.task, idle.started = queue.popleft(), time.monotonic()
-                    idle.conn.send((idle.task[0], *args))
+                    task = queue.popleft()
+                    try:
+                        idle.conn.send((task[0], *args))
+                    except OSError:  # it died while idle: nothing to charge, a fresh one takes the route
+                        queue.appendleft(task)
+                        self._halt([idle], polite=False)
+                        continue
+                    idle.task, idle.started = task, time.monotonic()
                 busy = [w for w in self.workers if w.task]
                 timeout = None
                 if self.route_timeout:
@@ -174,19 +174,19 @@ class WorkerPool:
                                 raise value
                             on_outcome(Outcome(entry, payload=value) if kind == "done" else Outcome(entry, error=value))
                             if self.routes_per_worker and w.routes_done >= self.routes_per_worker:
-                                self._retire(w)
+                                self._halt([w], polite=True)
                             continue
                     if w.conn in ready or w.proc.sentinel in ready:
                         w.proc.join(STOP_GRACE_S)
                         how = _death(w.proc.exitcode)
-                        self._retire(w, kill=True)
+                        self._halt([w], polite=False)
                         if attempt == 0:
                             self.log(f"route {entry.id}: the worker process died ({how}); retrying it once in a fresh worker")
                             queue.appendleft((entry, 1))
                         else:
                             on_outcome(Outcome(entry, died=how))
                     elif self.route_timeout and time.monotonic() - w.started >= self.route_timeout:
-                        self._retire(w, kill=True)
+                        self._halt([w], polite=False)
                         on_outcome(Outcome(entry, timed_out=self.route_timeout))
         finally:
             self.close()

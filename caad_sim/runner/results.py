@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import tempfile
 from pathlib import Path
 
@@ -31,6 +32,12 @@ def write_json_atomic(path: Path, obj) -> None:
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
+
+
+def route_id_of(key: str) -> str:
+    """The route id in a leaderboard name `RouteScenario_<id>_rep<k>[...]` (ids may hold '_')."""
+    m = re.match(r"RouteScenario_(.+?)_rep\d+", key)
+    return m.group(1) if m else key
 
 
 def read_json(path: Path, what: str):

@@ -23,7 +23,9 @@ def find_recordings(result_dir: str | Path, route: str | None = None) -> list[Pa
     if route is not None:
         path = folder / rrd_name(route)
         if not path.exists():
-            have = ", ".join(p.name.split("_")[1] for p in sorted(folder.glob("RouteScenario_*.rrd"))) or "none"
+            from caad_sim.runner.results import route_id_of
+
+            have = ", ".join(route_id_of(p.name) for p in sorted(folder.glob("RouteScenario_*.rrd"))) or "none"
             raise SpecError(folder, "--route", f"a route with a recording (have: {have})", route)
         return [check_recording(path)]
     paths = sorted(folder.glob("RouteScenario_*_rep0.rrd"))

@@ -169,7 +169,7 @@ class ActorFlow(Actor):
 
     Its drivers follow SUMO's car-following and right-of-way rules. With `blind` they drive as
     Bench2Drive's ActorFlow and BicycleFlow do instead: constant speed, no car-following, no
-    right of way, no lights (SUMO speed mode 0), until a vehicle's first collision with the ego;
+    right of way, no lights (SUMO speed mode 32), until a vehicle's first collision with the ego;
     from then on that one drives as SUMO's drivers do (docs/scenarios.md says why no shipped
     scenario sets it yet). With `brake_for_ego` (OppositeActorFlow, the TwoWays types) its
     drivers brake for an ego that reaches into their lane ahead of them, head-on included, as
@@ -506,7 +506,17 @@ class Obstacle(Actor):
         self.s_first = float(ctx.route.polyline.project(self.items[0]["xy"])[0])  # fixed: project once
         self.door_open = False
         self.release_after = self.spec.get("release_after_s")
+        self.release_within = float(self.get("release_within_m", 13.0))
         self.release_clock = None  # when the ego first came within release_within_m
+        if self.release_after is not None:  # the junction lanes that lead into the blocker's edge
+            internal = [ln for ln in ls.lane.getIDList() if ln.startswith(":")]
+            into = {f"{self.items[0]['edge']}_{k}" for k in range(ls.edge.getLaneNumber(self.items[0]["edge"]))}
+            grown = True
+            while grown:  # a turn may run over two internal lanes: follow the links back to a fixed point
+                more = {ln for ln in internal if ln not in into and any(link[0] in into for link in ls.lane.getLinks(ln))}
+                into |= more
+                grown = bool(more)
+            self.feeders = sorted(ln for ln in into if ln.startswith(":"))
         self._hold()
         return [f"{len(self.items)} obstacle(s) {base:.0f} m along the route"]
 
@@ -531,9 +541,9 @@ class Obstacle(Actor):
             self._clear_before_blocker(progress)
             # upstream's BlockedIntersection: the blocker drives off `release_after_s` after the ego
             # first comes within `release_within_m` of it, whatever the ego does meanwhile
-            if self.release_clock is None and gap < float(self.get("release_within_m", 13.0)):
+            if self.release_clock is None and gap < self.release_within:
                 self.release_clock = time
-                events.append(f"the ego is within {float(self.get('release_within_m', 13.0)):g} m of the blocker")
+                events.append(f"the ego is within {self.release_within:g} m of the blocker")
             if self.release_clock is not None and time - self.release_clock >= float(self.release_after):
                 for it in self.items:
                     it["released"] = True
@@ -548,17 +558,15 @@ class Obstacle(Actor):
         junction heading for it) are removed, as upstream's HandleJunctionScenario clears the
         junction and its exit: the ego itself must meet the blocker, not a gridlock."""
         ls, route = self.ctx.ls, self.ctx.route
-        edge = self.items[0]["edge"]
-        for vid in ls.vehicle.getIDList():
-            if not vid.startswith("bg."):
-                continue
-            road = ls.vehicle.getRoadID(vid)
-            if road == edge:
+        for vid in ls.edge.getLastStepVehicleIDs(self.items[0]["edge"]):
+            if vid.startswith("bg."):
                 s, _ = route.polyline.project(np.array(ls.vehicle.getPosition(vid)))
                 if progress + 2.0 < float(s) < self.s_first + 2.0:
                     ls.vehicle.remove(vid)
-            elif road.startswith(":") and edge in ls.vehicle.getRoute(vid)[ls.vehicle.getRouteIndex(vid):]:
-                ls.vehicle.remove(vid)
+        for lane in self.feeders:
+            for vid in ls.lane.getLastStepVehicleIDs(lane):
+                if vid.startswith("bg."):
+                    ls.vehicle.remove(vid)
 
     def protected_points(self):
         return [it["xy"] for it in self.items]

@@ -43,8 +43,34 @@ def cmd_run(args) -> int:
     out = args.out or str(Path("results") / f"{route_set.name}_{policy_slug}_seed{args.seed}")
     summary = run_routes(route_set, args.policy, out, jobs=args.jobs, seed=args.seed, backend=args.backend,
                          resume=args.resume, route_ids=args.route_ids, progress=not args.quiet,
-                         rerun=args.rerun, route_timeout=args.route_timeout or None)
+                         rerun=args.rerun, route_timeout=args.route_timeout or None, checkpoint=args.checkpoint)
     print(format_summary(summary, out))
+    return 0
+
+
+def cmd_collect(args) -> int:
+    from caad_sim.scenario.spec import load_route_set
+    from caad_sim.train.collect import CollectSettings, collect
+
+    route_set = load_route_set(args.routes)
+    if args.student is not None:
+        from caad_sim.model.checkpoint import load
+
+        load(args.student)  # a bad checkpoint is bad input before any route runs
+    settings = CollectSettings(stride=args.stride, noise=not args.no_noise, student=args.student, run_seed=args.seed,
+                               max_steps=args.max_steps)
+    m = collect(route_set, args.out, settings, jobs=args.jobs, progress=not args.quiet, resume=args.resume)
+    print(f"\n{m['rows']} samples from {len(m['routes'])} routes in {args.out} ({m['wall_s']:.0f} s)"
+          + (f"; {len(m['failed'])} route(s) gave none: {', '.join(sorted(m['failed']))}" if m["failed"] else ""))
+    return 0
+
+
+def cmd_train(args) -> int:
+    from caad_sim.train.imitation import train
+
+    result = train(args.data, args.config, args.out, progress=not args.quiet, seed=args.seed, epochs=args.epochs,
+                   init=args.init)
+    print(result["report"])
     return 0
 
 
@@ -131,6 +157,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--policy", default="expert", metavar="REF",
                      help="a policy: a name (see `caad-sim list policies`), module:factory (any importable callable "
                           "returning a Policy), or an entry point of the group caad_sim.policies (default: expert)")
+    run.add_argument("--checkpoint", metavar="DIR",
+                     help="a checkpoint folder (config.json + model.safetensors) handed to the policy's factory; "
+                          "`--policy caad` without it runs the shipped CaAD checkpoint")
     run.add_argument("--backend", default="sumo", choices=["sumo", "highway"],
                      help="traffic engine: sumo (every type) or highway (highway-env; the highway and road types)")
     run.add_argument("--jobs", type=int, default=max(1, os.cpu_count() or 1),
@@ -146,6 +175,37 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--rerun", action="store_true",
                      help="write a Rerun recording per route (RouteScenario_<id>_rep0.rrd); see `caad-sim replay`")
     run.set_defaults(func=cmd_run)
+    co = sub.add_parser("collect", help="closed-loop expert runs that write training data",
+                        description="Drive every route of a training set with the privileged expert (or, with "
+                                    "--student, a checkpoint, DAgger-style) and write each sampled step's Observation "
+                                    "with its labels (the expert's 4 s plan and path, the logged futures of the ego "
+                                    "and of every agent) as one Parquet file per route, plus manifest.json.")
+    co.add_argument("--routes", default="train", metavar="NAME|FILE", help="a training route set (default: train)")
+    co.add_argument("--out", required=True, help="the data folder")
+    co.add_argument("--student", metavar="DIR", help="a checkpoint that drives while the expert labels (DAgger)")
+    co.add_argument("--stride", type=int, default=2, help="sample every N-th 0.1 s step (default: 2)")
+    co.add_argument("--no-noise", action="store_true", help="no control-noise bursts while the expert drives")
+    co.add_argument("--max-steps", type=int, default=2000,
+                    help="end a route after this many 0.1 s steps (default: 2000, the tick cap; DAgger: 600)")
+    co.add_argument("--seed", type=int, default=0, help="run seed (default: 0)")
+    co.add_argument("--jobs", type=int, default=max(1, os.cpu_count() or 1), help="worker processes")
+    co.add_argument("--resume", action="store_true", help="continue a data folder")
+    co.add_argument("--quiet", action="store_true", help="no progress bar")
+    co.set_defaults(func=cmd_collect)
+    tr = sub.add_parser("train", help="train the CaAD reference planner by imitation",
+                        description="Train on one or more data folders from `caad-sim collect`, selecting the epoch "
+                                    "on a held-out part of their routes; writes a checkpoint folder (config.json, "
+                                    "model.safetensors), the loss curves (PNG and Rerun) and the held-out errors.")
+    tr.add_argument("--data", required=True, nargs="+", metavar="DIR", help="data folder(s)")
+    tr.add_argument("--config", default="caad-small", metavar="NAME|FILE",
+                    help="a named configuration (caad-small, base, temporal-selection, no-ego-centric, tiny) or a "
+                         "YAML file of TrainConfig fields (default: caad-small)")
+    tr.add_argument("--out", required=True, help="the checkpoint folder to write")
+    tr.add_argument("--seed", type=int, help="training seed (default: the config's)")
+    tr.add_argument("--epochs", type=int, help="epochs (default: the config's)")
+    tr.add_argument("--init", metavar="DIR", help="start from this checkpoint's weights (same model config)")
+    tr.add_argument("--quiet", action="store_true", help="no progress bar")
+    tr.set_defaults(func=cmd_train)
     rp = sub.add_parser("replay", help="open the Rerun recordings of a results folder",
                         description="Open the recordings written by `caad-sim run ... --rerun` in the Rerun viewer: "
                                     "native, in the browser (--web, bound to 127.0.0.1), or as a headless PNG.")

@@ -21,7 +21,7 @@ class Plan:
 
     temporal: np.ndarray  # (6, 2) positions at 0.5 s, 1.0 s, ... 3.0 s
     spatial: np.ndarray  # (K, 2) points every 2 m along the path
-    # Optional, for visualisation: "modes" (M, 6, 2), "mode_scores" (M,), "agent_futures" (A, T, 2) ...
+    # Optional, for visualisation: "modes" (M, T, 2) with T >= 6 at 0.5 s, "mode_scores" (M,), "agent_futures" (A, T, 2) ...
     extras: Mapping[str, Any] = field(default_factory=dict)
 
     def is_finite(self) -> bool:

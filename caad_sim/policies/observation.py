@@ -104,12 +104,14 @@ class ObservationBuilder:
         out = np.zeros((MAX_AGENTS, HISTORY_STEPS, len(AGENT_FEATURES)))
         mask = np.zeros((MAX_AGENTS, HISTORY_STEPS), dtype=bool)
         kinds = np.full(MAX_AGENTS, -1, dtype=int)
+        self.slot_ids = []  # the agent id in each filled slot (for training labels; not part of the Observation)
         if len(now) == 0:
             return out, mask, kinds
         d = np.hypot(now.x - ego.x, now.y - ego.y)
         order = np.argsort(d, kind="stable")
         chosen = [i for i in order if d[i] <= AGENT_RADIUS][:MAX_AGENTS]
         slot = {now.ids[i]: j for j, i in enumerate(chosen)}
+        self.slot_ids = [now.ids[i] for i in chosen]
         for j, i in enumerate(chosen):
             kinds[j] = AGENT_KINDS.index(now.kind[i])
         offset = HISTORY_STEPS - len(self.history)

@@ -6,6 +6,7 @@ own policy from the reference."""
 from __future__ import annotations
 
 import importlib
+import inspect
 import re
 from pathlib import Path
 from typing import Annotated, Literal
@@ -14,12 +15,13 @@ from pydantic import Field
 
 from caad_sim.paths import data_dir
 from caad_sim.policies.baselines import CruisePolicy, IDMPolicy
+from caad_sim.policies.caad import CaADPolicy
 from caad_sim.policies.expert import ExpertPolicy
 from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.models import Strict, validated
 from caad_sim.scenario.spec import load_yaml
 
-BUILTIN = {"expert": ExpertPolicy, "cruise": CruisePolicy, "idm": IDMPolicy}
+BUILTIN = {"expert": ExpertPolicy, "cruise": CruisePolicy, "idm": IDMPolicy, "caad": CaADPolicy}
 
 
 class _CruiseParams(Strict):
@@ -30,7 +32,7 @@ class _NoParams(Strict):
     pass
 
 
-PARAMS = {"cruise": _CruiseParams, "idm": _NoParams, "expert": _NoParams}  # what each kind's constructor takes
+PARAMS = {"cruise": _CruiseParams, "idm": _NoParams, "expert": _NoParams, "caad": _NoParams}  # what each kind's constructor takes
 
 
 class PolicyConfig(Strict):
@@ -104,11 +106,21 @@ def _check_policy(policy, ref: str):
     return policy
 
 
-def make_policy(name: str, checked: bool = False):
+def _takes_checkpoint(factory) -> bool:
+    try:
+        params = inspect.signature(factory).parameters
+    except (TypeError, ValueError):
+        return True  # a builtin or extension callable: let the call itself say
+    return "checkpoint" in params or any(p.kind is p.VAR_KEYWORD for p in params.values())
+
+
+def make_policy(name: str, checked: bool = False, checkpoint: str | None = None):
     """The policy `name`: a config in policies/ (only that file is read), a built-in class, a
-    `module:factory` or an entry point.
+    `module:factory` or an entry point; `checkpoint` (--checkpoint) is handed to it as the
+    keyword argument `checkpoint`.
     `checked=True` (the main process, before any route) turns a constructor that raises into bad
-    input; in a worker its exception is that route's "Agent couldn't be set up"."""
+    input; in a worker its exception is that route's "Agent couldn't be set up". A SpecError (a
+    checkpoint that does not load, say) is bad input in both."""
     path = _config_paths().get(name)
     if path is not None:
         cfg, params = _config(path)
@@ -120,8 +132,15 @@ def make_policy(name: str, checked: bool = False):
     else:
         known = sorted(set(BUILTIN) | set(_config_paths()) | set(_entry_points()))
         raise SpecError("--policy", "policy", f"one of {', '.join(known)}, or module:factory", name)
+    if checkpoint is not None:
+        if not _takes_checkpoint(cls):
+            raise SpecError("--checkpoint", "checkpoint", f"a policy that takes a checkpoint ({name} takes none)",
+                            checkpoint)
+        params = {**params, "checkpoint": str(checkpoint)}
     try:
         policy = cls(**params)
+    except SpecError:
+        raise
     except Exception as e:
         if not checked:
             raise

@@ -59,7 +59,7 @@ def run_route(entry: RouteEntry, policy_name: str, backend_name: str, seed: int,
     if _BACKEND is None or _BACKEND.name != backend_name:
         _BACKEND = make_backend(backend_name)
     try:
-        policy = make_policy(policy_name)
+        policy = make_policy(policy_name, checkpoint=(options or {}).get("checkpoint"))
     except SpecError:
         raise
     except Exception as e:  # the constructor is policy code: its failure is the agent's
@@ -88,11 +88,24 @@ def _failure_payload(entry: RouteEntry, failure: str, message: str) -> dict:
                            "first_junction_index": None, "events": []}}
 
 
+def checkpoint_identity(checkpoint: str | None) -> dict | None:
+    """What --resume compares of a checkpoint: its weights' and config's content, not its path."""
+    if checkpoint is None:
+        return None
+    import hashlib
+
+    digest = hashlib.sha256()
+    for name in ("config.json", "model.safetensors"):
+        path = Path(checkpoint) / name
+        digest.update(path.read_bytes() if path.is_file() else b"")
+    return {"sha256": digest.hexdigest()}
+
+
 def save_name(entry: RouteEntry, stamp: str) -> str:
     return f"RouteScenario_{entry.id}_rep0_{entry.town}_{entry.scenario_name}_{entry.weather_id}_{stamp}"
 
 
-def validate(route_set: RouteSet, policy_name: str) -> None:
+def validate(route_set: RouteSet, policy_name: str, checkpoint: str | None = None) -> None:
     """Fail before anything runs: every scenario file is valid, every route entry gives what its
     scenario reads, the policy can be built."""
     specs = {}
@@ -100,13 +113,13 @@ def validate(route_set: RouteSet, policy_name: str) -> None:
         if entry.scenario_type not in specs:
             specs[entry.scenario_type] = load_scenario(entry.scenario_type, entry.source)
         check_entry(entry, specs[entry.scenario_type], f"routes[{i}]")
-    make_policy(policy_name, checked=True)
+    make_policy(policy_name, checked=True, checkpoint=checkpoint)
 
 
 def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1, seed: int = 0,
                backend: str = "sumo", resume: bool = False, route_ids: list[str] | None = None,
                progress: bool = True, rerun: bool = False, route_timeout: float | None = ROUTE_TIMEOUT_S,
-               log=print) -> dict:
+               checkpoint: str | None = None, log=print) -> dict:
     entries = list(route_set.routes)
     if route_ids:
         known = {e.id for e in entries}
@@ -114,7 +127,7 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
         if missing:
             raise SpecError(route_set.path, "--route-ids", "ids of routes in this set", ", ".join(missing))
         entries = [e for e in entries if e.id in set(route_ids)]
-    validate(route_set, policy_name)
+    validate(route_set, policy_name, checkpoint)
     entries, left_out = playable(backend, entries)  # an engine plays what it can; the rest is named
     if left_out:
         types = sorted({e.scenario_type for e in route_set.routes if e.id in left_out})
@@ -125,6 +138,7 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
     folder = ResultsFolder(out)
     run = {"caad_sim": __version__, "route_set": route_set.name, "route_set_file": route_set.path,
            "route_ids": [e.id for e in entries], "policy": policy_name, "seed": seed, "backend": backend,
+           "checkpoint": checkpoint_identity(checkpoint),
            "started": time.strftime("%m_%d_%H_%M_%S"), "left_out": left_out}
     run, records = folder.open(run, resume)  # takes the folder's lock; released by folder.close()
     index_of = {e.id: i for i, e in enumerate(entries)}
@@ -158,6 +172,8 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
         bar = tqdm(total=total, initial=total - len(todo), unit="route", desc=f"{route_set.name}/{policy_name}",
                    dynamic_ncols=True)
     options = {"rerun_dir": str(folder.out)} if rerun else {}
+    if checkpoint is not None:
+        options["checkpoint"] = str(Path(checkpoint).resolve())
 
     def on_outcome(o: Outcome) -> None:
         if o.payload is not None:

@@ -17,7 +17,7 @@ CHECKPOINT = "checkpoint.json"
 RUN = "run.json"
 LOCK = ".lock"  # held (flock) by the one run writing the folder; the OS drops it when that run dies
 # Run settings that must match for --resume to continue a folder.
-RUN_KEYS = ("route_set", "route_ids", "policy", "seed", "backend")
+RUN_KEYS = ("route_set", "route_ids", "policy", "checkpoint", "seed", "backend")
 
 
 def write_json_atomic(path: Path, obj) -> None:

@@ -32,6 +32,7 @@ PASS_SPARE_S = 3.0  # s to spare before the next oncoming car reaches the end of
 ONCOMING_STANDOFF = 5.0  # m short of the end of our pass where an oncoming driver braking for us stops
 ONCOMING_REACTION_S = 1.0  # s before it brakes
 GAP_HOLD_S = 3.0  # s an oncoming gap, once judged long enough, stays ours
+LABEL_STEPS = 8  # 4 s of modes at 0.5 s
 YIELD_HORIZON = 7.0  # s of constant-velocity prediction for right-of-way checks
 YIELD_MARGIN = 1.5  # s
 YIELDING_LINKS = ("minor", "stop", "allway_stop", "right_before_left")
@@ -431,7 +432,9 @@ class ExpertPolicy:
         return Control(accel=accel, steer=steer, plan=plan)
 
     def _plan(self, roll, best, paths, path_of, ego, scores, futures) -> Plan:
-        idx = (np.arange(1, TEMPORAL_STEPS + 1) * TEMPORAL_DT / pr.DT).astype(int)
+        # the modes run the rollouts' whole 4 s (the labels a learned planner imitates); the
+        # temporal plan the controller follows is their first 3 s
+        idx = (np.arange(1, LABEL_STEPS + 1) * TEMPORAL_DT / pr.DT).astype(int)
         idx = np.minimum(idx, roll.x.shape[1] - 1)
         modes = to_ego_frame(np.stack([roll.x[:, idx], roll.y[:, idx]], -1), ego.x, ego.y, ego.yaw)
         ids, fx, fy = futures
@@ -442,6 +445,6 @@ class ExpertPolicy:
         spatial = resample_polyline(path, 2.0)[1:11]
         if len(spatial) < 10:
             spatial = np.vstack([spatial, np.repeat(spatial[-1:], 10 - len(spatial), axis=0)])
-        return Plan(temporal=modes[best], spatial=spatial,
+        return Plan(temporal=modes[best][:TEMPORAL_STEPS], spatial=spatial,
                     extras={"modes": modes, "mode_scores": np.asarray(scores, dtype=float), "selected_mode": best,
                             "agent_ids": np.asarray(ids), "agent_futures": agent_futures})

@@ -1,0 +1,112 @@
+"""What the CaAD reference planner costs on this CPU, measured in one run on one thread.
+
+For one Observation of a real route (the ego's first steps on it): the network's forward pass
+eager and traced (TorchScript, as `CaADPolicy` runs it), the whole `CaADPolicy.act` (features,
+forward, Plan), and the Observation build that precedes it, each the median of many calls; and
+the training throughput (samples/s, batch 128, 2 threads) of the same config.
+
+    python benchmarks/model_cost.py [--checkpoint DIR] [--route 2084]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+import torch
+
+from caad_sim.model.config import ModelConfig
+from caad_sim.model.losses import caad_loss
+from caad_sim.model.network import CaADPlanner
+from caad_sim.policies.base import Plan
+from caad_sim.policies.caad import CaADPolicy
+from caad_sim.policies.observation import ObservationBuilder
+from caad_sim.runner.episode import episode_seed
+from caad_sim.runner.executor import make_backend
+from caad_sim.scenario.spec import load_route_set
+from caad_sim.vehicle import BicycleModel, BicycleParams, BicycleState, PlanController
+from caad_sim.world.types import EgoState
+
+
+def median_ms(fn, n=300, warm=30) -> float:
+    for _ in range(warm):
+        fn()
+    ts = []
+    for _ in range(n):
+        t = time.perf_counter()
+        fn()
+        ts.append(time.perf_counter() - t)
+    return float(np.median(ts)) * 1e3
+
+
+def observations(entry, policy, steps: int):
+    """Observations of the route as the policy drives it, and the cost of building each."""
+    backend = make_backend("sumo")
+    p = BicycleParams()
+    map_data, route, scene = backend.reset(entry, episode_seed(entry.seed, 0))
+    builder, ctrl, model = ObservationBuilder(map_data, route), PlanController(), BicycleModel(p)
+    st = BicycleState(scene.ego.x, scene.ego.y, scene.ego.yaw, 0.0, 0.0, 0.0)
+    obs_list, build = [], []
+    for _ in range(steps):
+        t = time.perf_counter()
+        obs = builder.build(scene)
+        build.append(time.perf_counter() - t)
+        obs_list.append(obs)
+        plan: Plan = policy.act(obs)
+        st = model.step(st, *ctrl.control(plan.temporal, plan.spatial, float(st.speed)), 0.1)
+        scene = backend.step(EgoState(float(st.x), float(st.y), float(st.yaw), float(st.speed), float(st.accel),
+                                      float(st.lat_accel), float(st.yaw_rate), float(st.steer), p.length, p.width))
+    backend.close()
+    return obs_list, float(np.median(build)) * 1e3
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--checkpoint", help="a checkpoint folder (default: the shipped one)")
+    ap.add_argument("--routes", default="smoke")
+    ap.add_argument("--route", default="2084")
+    ap.add_argument("--steps", type=int, default=150)
+    args = ap.parse_args()
+    entry = next(e for e in load_route_set(args.routes).routes if e.id == args.route)
+    policy = CaADPolicy(args.checkpoint)  # sets one thread
+    obs_list, build_ms = observations(entry, policy, args.steps)
+    obs = obs_list[-1]
+    x = policy._tensors(obs)
+    with torch.inference_mode():
+        eager_ms = median_ms(lambda: policy.model(x))
+    traced_ms = median_ms(lambda: policy._traced(x))
+    act_ms = median_ms(lambda: policy.act(obs))
+    cfg: ModelConfig = policy.config.model
+    n_params = sum(p.numel() for p in policy.model.parameters())
+    # training throughput of the same config on random-but-valid batches of real Observations
+    torch.set_num_threads(2)
+    torch.manual_seed(0)
+    net = CaADPlanner(cfg)
+    opt = torch.optim.AdamW(net.parameters(), lr=2e-4)
+    xs = [policy._tensors(o) for o in obs_list[:128]]
+    batch = {k: torch.cat([b[k] for b in xs]) for k in xs[0]}
+    B = len(xs)
+    A = cfg.max_agents
+    batch.update(gt_temporal=torch.randn(B, 8, 2), gt_spatial=torch.randn(B, 10, 2),
+                 agent_future=torch.randn(B, A, 8, 2), agent_future_mask=torch.ones(B, A, 8, dtype=torch.bool))
+
+    def step():
+        loss, _ = caad_loss(net(batch), batch, cfg)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+
+    train_ms = median_ms(step, n=20, warm=3)
+    print(f"CaAD planner {n_params / 1e6:.2f} M parameters (d {cfg.d_model}, {cfg.encoder_layers} layers, "
+          f"{cfg.max_agents} agents, {cfg.max_polylines} polylines, joint {cfg.joint}), route {entry.id}, one thread")
+    print(f"  Observation build      {build_ms:7.3f} ms / step")
+    print(f"  forward, eager         {eager_ms:7.3f} ms")
+    print(f"  forward, traced        {traced_ms:7.3f} ms   (eager / traced = {eager_ms / traced_ms:.2f})")
+    print(f"  CaADPolicy.act         {act_ms:7.3f} ms   (features + traced forward + Plan)")
+    print(f"  act / Observation build {act_ms / build_ms:6.2f}")
+    print(f"  training, batch {B}, 2 threads: {train_ms:.1f} ms / step = {B / train_ms * 1e3:.0f} samples/s")
+
+
+if __name__ == "__main__":
+    main()

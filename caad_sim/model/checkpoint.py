@@ -1,0 +1,155 @@
+"""The checkpoint format: a folder with model.safetensors (weights only) and config.json (format
+version, model class and hyper-parameters, the Observation version, normalisation, provenance).
+
+Loading never unpickles: safetensors is a JSON header plus raw buffers, and `torch.load` is not
+used on user files. Every mismatch is one SpecError naming the file, before any route runs."""
+
+from __future__ import annotations
+
+import json
+import struct
+from pathlib import Path
+from typing import Any, Literal
+
+from pydantic import BaseModel, Field
+
+from caad_sim.model.config import ModelConfig
+from caad_sim.model.features import NORM
+from caad_sim.policies.observation import OBSERVATION_VERSION
+from caad_sim.scenario.errors import SpecError
+from caad_sim.scenario.models import Strict, validated
+
+FORMAT = "caad-sim-checkpoint"
+FORMAT_VERSION = 1
+CONFIG, WEIGHTS = "config.json", "model.safetensors"
+MODEL_CLASSES = ("CaADPlanner",)
+MAX_HEADER = 16 * 1024 * 1024
+
+
+class CheckpointConfig(Strict):
+    format: Literal[FORMAT]
+    format_version: int = Field(strict=True)
+    model_class: Literal[MODEL_CLASSES]
+    model: ModelConfig
+    observation_version: str
+    normalisation: dict[str, float]
+    provenance: dict[str, Any] = {}
+
+
+def _safetensors_header(path: Path) -> dict:
+    """The header of a safetensors file, read by hand first so that a pickle, a zip (torch.save)
+    or a truncated file is named as such rather than as a parser's message."""
+    try:
+        raw = path.read_bytes()
+    except OSError as e:
+        raise SpecError(path, "<file>", f"a readable safetensors file ({e.strerror})") from None
+    looks_pickled = raw[:2] == b"PK" or (raw[:1] == b"\x80" and raw[1:2] in (b"\x02", b"\x03", b"\x04", b"\x05"))
+    pickled = SpecError(path, "<file>", "a safetensors file (this is a pickle or torch.save archive; caad-sim never "
+                        "unpickles: convert it with safetensors.torch.save_file)")
+    if len(raw) < 8:
+        raise SpecError(path, "<header>", "a safetensors file (8-byte header length missing: truncated?)")
+    (n,) = struct.unpack("<Q", raw[:8])
+    if n > MAX_HEADER or 8 + n > len(raw):
+        if looks_pickled:
+            raise pickled
+        raise SpecError(path, "<header>", f"a safetensors header of at most {len(raw) - 8} bytes "
+                        "(truncated or not a safetensors file)", n)
+    try:
+        header = json.loads(raw[8 : 8 + n])
+    except (UnicodeDecodeError, json.JSONDecodeError):
+        if looks_pickled:
+            raise pickled from None
+        raise SpecError(path, "<header>", "a JSON safetensors header (corrupt file)") from None
+    if not isinstance(header, dict):
+        raise SpecError(path, "<header>", "a JSON object")
+    size = len(raw) - 8 - n
+    for name, t in header.items():
+        if name == "__metadata__":
+            continue
+        off = t.get("data_offsets") if isinstance(t, dict) else None
+        if not (isinstance(off, list) and len(off) == 2 and 0 <= off[0] <= off[1] <= size):
+            raise SpecError(path, name, f"data within the file's {size} bytes of tensor data (truncated?)", off)
+    return header
+
+
+def read_config(folder) -> CheckpointConfig:
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise SpecError(folder, "--checkpoint", f"a checkpoint folder with {CONFIG} and {WEIGHTS}")
+    path = folder / CONFIG
+    if not path.is_file():
+        raise SpecError(path, "<file>", f"the checkpoint's {CONFIG} (missing)")
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise SpecError(path, "<root>", f"a JSON object ({e})") from None
+    if not isinstance(doc, dict):
+        raise SpecError(path, "<root>", "a JSON object", type(doc).__name__)
+    if doc.get("format_version") != FORMAT_VERSION:
+        raise SpecError(path, "format_version", f"{FORMAT_VERSION} (this caad-sim reads format version {FORMAT_VERSION})",
+                        doc.get("format_version"))
+    cfg = validated(CheckpointConfig, doc, path)
+    if cfg.observation_version != OBSERVATION_VERSION:
+        raise SpecError(path, "observation_version", f"{OBSERVATION_VERSION!r}, the Observation this caad-sim builds",
+                        cfg.observation_version)
+    if cfg.normalisation != NORM:
+        raise SpecError(path, "normalisation", f"the constants this model reads, {NORM}", cfg.normalisation)
+    return cfg
+
+
+def load(folder, map_location: str = "cpu"):
+    """(model in eval mode, CheckpointConfig) from a checkpoint folder; every tensor checked by name,
+    shape and dtype against the model the config describes."""
+    import torch
+    from safetensors.torch import load_file
+
+    from caad_sim.model.network import CaADPlanner
+
+    cfg = read_config(folder)
+    path = Path(folder) / WEIGHTS
+    if not path.is_file():
+        raise SpecError(path, "<file>", f"the checkpoint's {WEIGHTS} (missing)")
+    header = _safetensors_header(path)
+    model = CaADPlanner(cfg.model)
+    want = model.state_dict()
+    have = {k: v for k, v in header.items() if k != "__metadata__"}
+    missing, extra = sorted(set(want) - set(have)), sorted(set(have) - set(want))
+    if missing:
+        raise SpecError(path, missing[0], f"the tensors of {cfg.model_class} with this config "
+                        f"({len(missing)} missing)")
+    if extra:
+        raise SpecError(path, extra[0], f"only the tensors of {cfg.model_class} (an unexpected tensor)")
+    for name, t in have.items():
+        if list(t.get("shape", [])) != list(want[name].shape):
+            raise SpecError(path, name, f"shape {list(want[name].shape)}", t.get("shape"))
+        if t.get("dtype") != "F32":
+            raise SpecError(path, name, "dtype F32", t.get("dtype"))
+    try:
+        state = load_file(str(path), device=map_location)
+    except Exception as e:  # the header checks above catch what a user can do by accident
+        raise SpecError(path, "<file>", f"a readable safetensors file ({e})") from None
+    for name, v in state.items():
+        if not torch.isfinite(v).all():
+            raise SpecError(path, name, "finite weights (NaN or inf found)")
+    model.load_state_dict(state)
+    return model.eval(), cfg
+
+
+def save(folder, model, provenance: dict) -> Path:
+    """Write model.safetensors and config.json (nothing else) to `folder`."""
+    from safetensors.torch import save_file
+
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    state = {k: v.detach().contiguous().float() for k, v in model.state_dict().items()}
+    save_file(state, str(folder / WEIGHTS), metadata={"format": FORMAT, "format_version": str(FORMAT_VERSION)})
+    cfg = {"format": FORMAT, "format_version": FORMAT_VERSION, "model_class": type(model).__name__,
+           "model": model.cfg.model_dump(), "observation_version": OBSERVATION_VERSION,
+           "normalisation": NORM, "provenance": provenance}
+    (folder / CONFIG).write_text(json.dumps(cfg, indent=2, sort_keys=True) + "\n")
+    return folder
+
+
+def describe(cfg: BaseModel) -> str:
+    p = cfg.provenance
+    return f"{cfg.model_class} ({p.get('route_set', '?')}, seed {p.get('seed', '?')}, {p.get('samples', '?')} samples)"

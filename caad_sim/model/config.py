@@ -1,0 +1,67 @@
+"""The model's hyper-parameters and the ablation switches of the CaAD paper's table 3, as one
+strict pydantic model that a checkpoint's config.json carries."""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import Field
+
+from caad_sim.scenario.models import Strict
+
+PLAN_STEPS = 8  # temporal waypoints every 0.5 s for 4 s (NAVSIM-style scoring needs 4 s)
+PATH_POINTS = 10  # spatial path points every 2 m
+FUTURE_STEPS = 8  # agent futures every 0.5 s for 4 s
+HISTORY_STRIDE = 5  # the Observation's 2 s history at 10 Hz, read every 0.5 s: 5 frames
+
+
+def _int(lo: int, hi: int):
+    return Annotated[int, Field(ge=lo, le=hi, strict=True)]
+
+
+class ModelConfig(Strict):
+    d_model: _int(16, 512) = 64
+    heads: _int(1, 16) = 4
+    encoder_layers: _int(1, 8) = 2
+    ego_modes: _int(1, 64) = 6  # planning modes of the marginal ego head
+    agent_modes: _int(1, 16) = 3  # K marginal modes per agent
+    joint_modes: _int(1, 16) = 6  # M ego-centric joint scene modes
+    max_agents: _int(1, 32) = 16  # nearest agents the model reads (the Observation holds 32)
+    max_polylines: _int(1, 32) = 24
+    # --- table 3's switches ---
+    joint: bool = True  # the ego-centric joint-causal module (False: the Base model)
+    selection: Literal["spatial", "temporal"] = "spatial"  # the ego cue that selects interacting agents
+    ego_centric: bool = True  # m* by the ego's error alone (False: all-agent winner-takes-all)
+    interaction_radius: Annotated[float, Field(gt=0.0, le=10.0)] = 2.5  # m: "collision" with the ego cue
+    # --- loss weights (HiP-AD: classification 0.5, regression 1.0) ---
+    w_cls: Annotated[float, Field(ge=0.0, le=10.0)] = 0.5
+    w_reg: Annotated[float, Field(ge=0.0, le=10.0)] = 1.0
+    w_agents: Annotated[float, Field(ge=0.0, le=10.0)] = 0.5
+    w_joint: Annotated[float, Field(ge=0.0, le=10.0)] = 1.0
+    focal_gamma: Annotated[float, Field(ge=0.0, le=5.0)] = 2.0
+
+
+class TrainConfig(Strict):
+    model: ModelConfig = ModelConfig()
+    epochs: _int(1, 1000) = 12
+    batch_size: _int(1, 4096) = 128
+    # The CaAD paper trains at 2e-4; this small model on 27 k samples barely moved at 2e-4 (held-out
+    # plan ADE 8.4 m after 3 epochs) and learns at 1e-3 with warm-up (docs/training.md)
+    lr: Annotated[float, Field(gt=0.0, le=1.0)] = 1e-3
+    weight_decay: Annotated[float, Field(ge=0.0, le=1.0)] = 0.01
+    warmup_steps: _int(0, 100000) = 200
+    grad_clip: Annotated[float, Field(gt=0.0, le=100.0)] = 5.0
+    heldout_fraction: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.1  # of train's routes, for selection
+    seed: _int(0, 2**31 - 1) = 0
+    threads: _int(1, 64) = 2
+
+
+# Named configurations (`caad-sim train --config NAME`): the shipped planner and table 3's variants.
+PRESETS: dict[str, dict] = {
+    "caad-small": {},
+    "base": {"model": {"joint": False}},  # Base: no joint module
+    "temporal-selection": {"model": {"selection": "temporal"}},  # Model B: temporal cue
+    "no-ego-centric": {"model": {"ego_centric": False}},  # Model C: all-agent winner-takes-all
+    "tiny": {"epochs": 1, "batch_size": 16, "warmup_steps": 0,
+             "model": {"d_model": 16, "heads": 2, "encoder_layers": 1, "max_agents": 4, "max_polylines": 4}},
+}

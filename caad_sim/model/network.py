@@ -1,0 +1,181 @@
+"""The CaAD reference planner: a small query-based scene encoder/decoder in the style of HiP-AD's
+unified decoder, with perception replaced by the ground-truth Observation (objects as tokens, as
+PlanT does), plus CaAD's ego-centric joint-causal module.
+
+    agents (history) --temporal attention--> agent tokens --\
+    map polylines ------point MLP, max-pool-> map tokens -----+--> scene encoder (agent-agent and
+    route, ego status ------------------------> ego/route ---/     interaction attention)
+    joint module: per entity a (1+M) stack [x; z_1..z_M], Agent-Mode Attention along the stack,
+                  then attention across entities within each scene mode; the first token of each
+                  stack updates the entity's embedding
+    heads: multi-granularity ego plans (temporal + spatial, modes, scores) from planning queries;
+           K marginal modes per agent; the joint refinement head decodes, per scene mode, the ego's
+           Gaussian trajectory (mu, sigma), its path and the agents' trajectories.
+"""
+
+from __future__ import annotations
+
+import torch
+from torch import nn
+
+from caad_sim.model.config import FUTURE_STEPS, PATH_POINTS, PLAN_STEPS, ModelConfig
+from caad_sim.model.features import AGENT_FRAME_FEATURES, EGO_FEATURES, FRAMES, N_AGENT_KINDS, N_LANE_KINDS, NORM
+from caad_sim.policies.observation import ROUTE_POINTS
+
+POS_SCALE = 10.0  # m per unit of a head's output
+LOG_SIGMA = (-3.0, 3.0)  # clamp of the ego head's log sigma (metres)
+
+
+PROGRESS_SCALE = 4.0  # m per unit of softplus: the progress head starts near 5 m/s
+
+
+def along_path(spatial: torch.Tensor, progress: torch.Tensor) -> torch.Tensor:
+    """Points at distances `progress` (..., T) along the path from the ego through `spatial`
+    (..., P, 2); past its end the last segment goes on. Differentiable in both."""
+    path = torch.cat([torch.zeros_like(spatial[..., :1, :]), spatial], -2)
+    seg = path[..., 1:, :] - path[..., :-1, :]
+    length = torch.linalg.vector_norm(seg, dim=-1).clamp(min=1e-3)
+    cum = torch.cumsum(length, -1)
+    idx = torch.searchsorted(cum[..., :-1].contiguous(), progress.contiguous())  # segment of each point
+    start = torch.gather(cum - length, -1, idx)
+    t = (progress - start) / torch.gather(length, -1, idx)
+    i2 = idx[..., None].expand(*idx.shape, 2)
+    return torch.gather(path[..., :-1, :], -2, i2) + t[..., None] * torch.gather(seg, -2, i2)
+
+
+def _ego_plan(raw: torch.Tensor, prior: torch.Tensor):
+    """A plan head's raw output (B, M, 3T*2... ) -> (temporal, spatial): the spatial path is the
+    route ahead plus a residual; the temporal waypoints lie along that path at a non-negative,
+    non-decreasing progress, plus a small residual (HiP-AD's two granularities, made consistent)."""
+    B, M = raw.shape[:2]
+    T2, S2 = PLAN_STEPS * 2, PATH_POINTS * 2
+    spatial = prior[:, None] + raw[..., :S2].reshape(B, M, PATH_POINTS, 2) * POS_SCALE
+    progress = torch.cumsum(nn.functional.softplus(raw[..., S2 : S2 + PLAN_STEPS]), -1) * PROGRESS_SCALE
+    residual = raw[..., S2 + PLAN_STEPS : S2 + PLAN_STEPS + T2].reshape(B, M, PLAN_STEPS, 2)
+    return along_path(spatial, progress) + residual, spatial
+
+
+PLAN_OUT = PATH_POINTS * 2 + PLAN_STEPS * 3  # spatial residual, progress increments, temporal residual
+
+
+def _mlp(n_in: int, n_out: int, hidden: int) -> nn.Sequential:
+    return nn.Sequential(nn.Linear(n_in, hidden), nn.ReLU(), nn.Linear(hidden, n_out))
+
+
+def _layer(d: int, heads: int) -> nn.TransformerEncoderLayer:
+    return nn.TransformerEncoderLayer(d, heads, 2 * d, dropout=0.0, batch_first=True, norm_first=True)
+
+
+class CaADPlanner(nn.Module):
+    def __init__(self, cfg: ModelConfig):
+        super().__init__()
+        self.cfg = cfg
+        d, h = cfg.d_model, cfg.heads
+        self.agent_in = _mlp(AGENT_FRAME_FEATURES, d, d)
+        self.frame_pos = nn.Parameter(torch.zeros(len(FRAMES), d))
+        self.temporal_attn = _layer(d, h)
+        self.agent_kind = nn.Embedding(N_AGENT_KINDS, d)
+        self.map_point = _mlp(3, d, d)
+        self.map_kind = nn.Embedding(N_LANE_KINDS, d)
+        self.route_in = _mlp(ROUTE_POINTS * 3, d, 2 * d)
+        self.ego_in = _mlp(EGO_FEATURES, d, 2 * d)
+        self.token_type = nn.Embedding(4, d)  # ego, route, agent, map
+        self.encoder = nn.TransformerEncoder(_layer(d, h), cfg.encoder_layers, enable_nested_tensor=False)
+        self.plan_queries = nn.Parameter(torch.randn(cfg.ego_modes, d) * 0.02)
+        self.plan_decoder = nn.TransformerDecoderLayer(d, h, 2 * d, dropout=0.0, batch_first=True, norm_first=True)
+        self.plan_head = _mlp(d, PLAN_OUT + 1, 2 * d)
+        self.agent_head = _mlp(d, cfg.agent_modes * (FUTURE_STEPS * 2 + 1), 2 * d)
+        if cfg.joint:
+            self.ego_joint_modes = nn.Parameter(torch.randn(cfg.joint_modes, d) * 0.02)
+            self.agent_joint_modes = nn.Parameter(torch.randn(cfg.joint_modes, d) * 0.02)
+            self.agent_mode_attn = _layer(d, h)
+            self.scene_mode_attn = _layer(d, h)
+            self.joint_ego_head = _mlp(d, PLAN_OUT + PLAN_STEPS * 2 + 1, 2 * d)  # plan, log sigma, score
+            self.joint_agent_head = _mlp(d, FUTURE_STEPS * 2 + 1, 2 * d)
+
+    # ------------------------------------------------------------------ encoding
+    def _encode(self, x: dict[str, torch.Tensor]):
+        B, A, H, _ = x["agents"].shape
+        frames = self.agent_in(x["agents"]) + self.frame_pos
+        frame_valid = x["agents"][..., -1] > 0
+        pad = ~frame_valid.reshape(B * A, H)
+        pad[:, -1] = False  # never a row with every key masked (an empty slot is ignored later anyway)
+        agent_tok = self.temporal_attn(frames.reshape(B * A, H, -1), src_key_padding_mask=pad)[:, -1]
+        agent_tok = agent_tok.reshape(B, A, -1) + self.agent_kind(x["agent_kind"]) + self.token_type.weight[2]
+        pts = self.map_point(x["map"])
+        pts = pts.masked_fill(x["map"][..., -1:] <= 0, -1e4).amax(2)
+        map_tok = torch.where(x["map_valid"][..., None], pts, torch.zeros_like(pts))
+        map_tok = map_tok + self.map_kind(x["map_kind"]) + self.token_type.weight[3]
+        ego_tok = (self.ego_in(x["ego"]) + self.token_type.weight[0])[:, None]
+        route_tok = (self.route_in(x["route"]) + self.token_type.weight[1])[:, None]
+        tokens = torch.cat([ego_tok, route_tok, agent_tok, map_tok], 1)
+        always = torch.ones(B, 2, dtype=torch.bool, device=tokens.device)
+        valid = torch.cat([always, x["agent_valid"], x["map_valid"]], 1)
+        return self.encoder(tokens, src_key_padding_mask=~valid), valid
+
+    def _joint(self, ego: torch.Tensor, agents: torch.Tensor, agent_valid: torch.Tensor):
+        """Agent-Mode Attention along each entity's (1+M) stack, then attention across the entities
+        of each scene mode. Returns the updated embeddings and the mode tokens (B, 1+A, M, d)."""
+        B, A, d = agents.shape
+        M = self.cfg.joint_modes
+        ent = torch.cat([ego[:, None], agents], 1)  # (B, 1+A, d)
+        modes = torch.cat([self.ego_joint_modes[None].expand(1, M, d),
+                           self.agent_joint_modes[None].expand(A, M, d)], 0)  # (1+A, M, d)
+        stack = torch.cat([ent[:, :, None], ent[:, :, None] + modes[None]], 2)  # (B, 1+A, 1+M, d)
+        stack = self.agent_mode_attn(stack.reshape(B * (1 + A), 1 + M, d)).reshape(B, 1 + A, 1 + M, d)
+        updated, mode_tok = stack[:, :, 0], stack[:, :, 1:]
+        ent_valid = torch.cat([torch.ones(B, 1, dtype=torch.bool, device=agents.device), agent_valid], 1)
+        per_mode = mode_tok.permute(0, 2, 1, 3).reshape(B * M, 1 + A, d)
+        pad = (~ent_valid)[:, None].expand(B, M, 1 + A).reshape(B * M, 1 + A)
+        per_mode = self.scene_mode_attn(per_mode, src_key_padding_mask=pad)
+        return updated, per_mode.reshape(B, M, 1 + A, d).permute(0, 2, 1, 3)
+
+    # ------------------------------------------------------------------ forward
+    def forward(self, x: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
+        cfg = self.cfg
+        memory, valid = self._encode(x)
+        B, A = x["agent_valid"].shape
+        ego, agents = memory[:, 0], memory[:, 2 : 2 + A]
+        out: dict[str, torch.Tensor] = {}
+        if cfg.joint:
+            updated, mode_tok = self._joint(ego, agents, x["agent_valid"])
+            ego, agents = updated[:, 0], updated[:, 1:]
+            je = self.joint_ego_head(mode_tok[:, 0])  # (B, M, .)
+            out["joint_ego_mu"], out["joint_ego_spatial"] = _ego_plan(je[..., :PLAN_OUT], x["route_prior"])
+            out["joint_ego_log_sigma"] = je[..., PLAN_OUT:-1].reshape(B, -1, PLAN_STEPS, 2).clamp(*LOG_SIGMA)
+            out["joint_ego_logits"] = je[..., -1]
+            ja = self.joint_agent_head(mode_tok[:, 1:])  # (B, A, M, .)
+            here = x["agents"][:, :, -1, None, None, :2] * NORM["position_m"]  # present position (m)
+            out["joint_agent_traj"] = here + ja[..., :-1].reshape(B, A, -1, FUTURE_STEPS, 2) * POS_SCALE
+            out["joint_agent_logits"] = ja[..., -1]
+        queries = self.plan_queries[None].expand(B, -1, -1) + ego[:, None]
+        q = self.plan_decoder(queries, memory, memory_key_padding_mask=~valid)
+        p = self.plan_head(q)
+        out["plan_temporal"], out["plan_spatial"] = _ego_plan(p[..., :-1], x["route_prior"])
+        out["plan_logits"] = p[..., -1]
+        a = self.agent_head(agents).reshape(B, A, cfg.agent_modes, FUTURE_STEPS * 2 + 1)
+        here = x["agents"][:, :, -1, None, None, :2] * NORM["position_m"]
+        out["agent_traj"] = here + a[..., :-1].reshape(B, A, cfg.agent_modes, FUTURE_STEPS, 2) * POS_SCALE
+        out["agent_logits"] = a[..., -1]
+        return out
+
+
+def _at(x: torch.Tensor, idx: torch.Tensor, dim: int) -> torch.Tensor:
+    """x indexed per batch row by idx (B,) along dim."""
+    shape = [x.shape[0]] + [1] * (x.dim() - 1)
+    return torch.take_along_dim(x, idx.reshape(shape), dim).squeeze(dim)
+
+
+def chosen_plan(out: dict[str, torch.Tensor], joint: bool) -> dict[str, torch.Tensor]:
+    """The plan a policy follows: mu of the most likely joint scene mode (or, for the Base model,
+    the most likely planning mode), with every mode and the agents' futures in that mode."""
+    if joint:
+        m = out["joint_ego_logits"].argmax(-1)
+        return {"temporal": _at(out["joint_ego_mu"], m, 1), "spatial": _at(out["joint_ego_spatial"], m, 1), "mode": m,
+                "modes": out["joint_ego_mu"], "scores": out["joint_ego_logits"].softmax(-1),
+                "agent_futures": _at(out["joint_agent_traj"], m, 2)}
+    m = out["plan_logits"].argmax(-1)
+    k = out["agent_logits"].argmax(-1)  # (B, A): each agent's most likely marginal mode
+    futures = torch.take_along_dim(out["agent_traj"], k[..., None, None, None], 2)[:, :, 0]
+    return {"temporal": _at(out["plan_temporal"], m, 1), "spatial": _at(out["plan_spatial"], m, 1), "mode": m,
+            "modes": out["plan_temporal"], "scores": out["plan_logits"].softmax(-1), "agent_futures": futures}

@@ -1,0 +1,309 @@
+"""The CaAD reference planner: its losses against hand-computed values, the interaction set and
+the ego-centric assignment on hand-built scenes, training that lowers the loss and is the same for a
+seed, checkpoints refused for each thing that can be wrong with them, plans reproduced bit for bit
+after a save and reload, the adapter in worker processes, and a caad run's Rerun recording."""
+
+import dataclasses
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from safetensors.torch import load_file, save_file
+
+from caad_sim.cli.main import main
+from caad_sim.model import checkpoint as ckpt
+from caad_sim.model.config import PRESETS, ModelConfig
+from caad_sim.model.losses import caad_loss, ego_centric_mode, focal_loss, gaussian_nll, interaction_set
+from caad_sim.policies.caad import CaADPolicy, shipped_checkpoint
+from caad_sim.policies.observation import OBSERVATION_VERSION, Observation
+from caad_sim.runner.executor import run_routes
+from caad_sim.scenario.errors import SpecError
+from caad_sim.scenario.spec import load_route_set
+from caad_sim.train.collect import CollectSettings, collect
+from caad_sim.train.data import load_dataset
+from caad_sim.train.imitation import build_tensors, train
+from tests.test_rerun import rows
+from caad_sim.viz.recorder import rrd_name
+
+REPO = Path(__file__).resolve().parents[1]
+SMOKE = load_route_set("smoke")
+TINY = ModelConfig(**PRESETS["tiny"]["model"])
+
+
+@pytest.fixture(scope="module")
+def collected(tmp_path_factory):
+    """Two real training routes driven by the expert, with control noise."""
+    rs = load_route_set("train")
+    few = dataclasses.replace(rs, routes=tuple(r for r in rs.routes if r.id in ("train_Accident_0", "train_ParkingExit_1")))
+    out = tmp_path_factory.mktemp("data") / "d"
+    collect(few, str(out), CollectSettings(), jobs=2, progress=False)
+    return out
+
+
+@pytest.fixture(scope="module")
+def tiny_ckpt(collected, tmp_path_factory):
+    out = tmp_path_factory.mktemp("ckpt") / "tiny"
+    train([str(collected)], "tiny", str(out), progress=False)
+    return out
+
+
+# ------------------------------------------------------------------ losses, by hand
+
+def test_focal_loss_matches_hand_values():
+    logits = torch.tensor([[0.0, math.log(3.0)], [0.0, math.log(3.0)]])  # p = (0.25, 0.75)
+    got = focal_loss(logits, torch.tensor([1, 0]), gamma=2.0)
+    want = torch.tensor([-(0.25**2) * math.log(0.75), -(0.75**2) * math.log(0.25)])
+    assert torch.allclose(got, want, atol=1e-6)
+    assert torch.allclose(focal_loss(logits, torch.tensor([1, 0]), 0.0), torch.tensor([-math.log(0.75), -math.log(0.25)]))
+
+
+def test_gaussian_nll_matches_hand_value():
+    got = gaussian_nll(torch.tensor(1.0), torch.tensor(math.log(2.0)), torch.tensor(3.0))
+    assert float(got) == pytest.approx(0.5 + math.log(2.0) + 0.5 * math.log(2 * math.pi), abs=1e-6)
+
+
+# ------------------------------------------------------------------ selection and assignment
+
+T = 8
+EGO_PATH = torch.tensor([[[2.0 * (k + 1), 0.0] for k in range(10)]])  # straight ahead, 20 m
+EGO_TRAJ = torch.tensor([[[1.0 * (k + 1), 0.0] for k in range(T)]])  # 2 m/s: at x = 1..8 m
+
+
+def _agents():
+    cross = torch.stack([torch.full((T,), 10.0), torch.linspace(6.0, -6.0, T)], -1)  # crosses x = 10 m
+    parallel = torch.stack([torch.linspace(0, 14, T), torch.full((T,), 6.0)], -1)  # next lane over
+    meet = torch.stack([torch.linspace(8.0, 1.5, T), torch.full((T,), 0.5)], -1)  # oncoming, meets the ego
+    traj = torch.stack([cross, parallel, meet, cross])[None, :, None]  # (1, 4, K=1, T, 2)
+    return traj, torch.tensor([[True, True, True, False]])  # the 4th slot is empty
+
+
+def test_interaction_set_by_the_spatial_and_the_temporal_cue():
+    traj, valid = _agents()
+    spatial = interaction_set(traj, valid, EGO_PATH, EGO_TRAJ, "spatial", 2.5)
+    temporal = interaction_set(traj, valid, EGO_PATH, EGO_TRAJ, "temporal", 2.5)
+    # the crossing agent is on the ego's path but never there when the ego is: only the path sees it
+    assert spatial.tolist() == [[True, False, True, False]]
+    assert temporal.tolist() == [[False, False, True, False]]
+
+
+def _joint_out(agent_modes_err):
+    """A hand-built output: 2 scene modes; mode 1 is the ego's; per agent, per mode, an offset."""
+    gt = EGO_TRAJ
+    B, A, M = 1, 2, 2
+    fut = torch.zeros(B, A, T, 2)
+    out = {
+        "plan_temporal": gt[:, None].repeat(1, 2, 1, 1), "plan_spatial": EGO_PATH[:, None].repeat(1, 2, 1, 1),
+        "plan_logits": torch.zeros(B, 2),
+        "agent_traj": torch.stack([torch.stack([EGO_TRAJ[0] * 0 + torch.tensor([4.0, 0.5])]),
+                                   torch.stack([EGO_TRAJ[0] * 0 + torch.tensor([4.0, 30.0])])])[None],
+        "agent_logits": torch.zeros(B, A, 1),
+        "joint_ego_mu": torch.stack([gt[0] + 3.0, gt[0]])[None], "joint_ego_log_sigma": torch.zeros(B, M, T, 2),
+        "joint_ego_spatial": EGO_PATH[:, None].repeat(1, M, 1, 1), "joint_ego_logits": torch.zeros(B, M),
+        "joint_agent_traj": torch.tensor(agent_modes_err, dtype=torch.float32)[None, :, :, None, None].expand(B, A, M, T, 2).clone(),
+        "joint_agent_logits": torch.zeros(B, A, M),
+    }
+    batch = {"gt_temporal": gt, "gt_spatial": EGO_PATH, "agent_future": fut, "agent_future_mask": torch.ones(B, A, T, dtype=torch.bool),
+             "agent_valid": torch.tensor([[True, True]])}
+    return out, batch
+
+
+def test_ego_centric_assignment_supervises_selected_agents_at_the_ego_mode():
+    # agent 0 sits on the ego's path (selected) and is best in mode 0; agent 1 is far (not selected)
+    # and best in mode 1. Offsets are per coordinate, so the L1 error per step is 2 * offset.
+    out, batch = _joint_out([[0.0, 1.0], [2.0, 0.5]])
+    assert ego_centric_mode(out["joint_ego_mu"], batch["gt_temporal"]).tolist() == [1]
+    cfg = ModelConfig(**{**PRESETS["tiny"]["model"], "joint": True, "ego_centric": True})
+    _, parts = caad_loss(out, batch, cfg)
+    assert parts["selected_agents"] == 1.0
+    # agent 0 at m* = 1 (error 2 * 1.0), agent 1 at its own best mode 1 (2 * 0.5): mean 1.5
+    assert parts["joint_agent_reg"] == pytest.approx((2.0 + 1.0) / 2)
+    # without ego-centric assignment the mode is the best for ego + selected agents together:
+    # mode 0 costs 3*sqrt(2) (ego) + 0, mode 1 costs 0 + sqrt(2): still mode 1 here ...
+    _, conv = caad_loss(out, batch, cfg.model_copy(update={"ego_centric": False}))
+    assert conv["joint_agent_reg"] == pytest.approx(1.5)
+    # ... but when the selected agent is far off in mode 1, the conventional rule moves to mode 0
+    out2, batch2 = _joint_out([[0.0, 9.0], [2.0, 0.5]])
+    _, ego_c = caad_loss(out2, batch2, cfg)
+    _, conv2 = caad_loss(out2, batch2, cfg.model_copy(update={"ego_centric": False}))
+    assert ego_c["joint_agent_reg"] == pytest.approx((18.0 + 1.0) / 2)  # agent 0 still at the ego's mode
+    assert conv2["joint_agent_reg"] == pytest.approx((0.0 + 1.0) / 2)  # agent 0 at mode 0, where it is exact
+
+
+# ------------------------------------------------------------------ training
+
+def test_a_tiny_model_lowers_its_loss_on_real_data(collected):
+    cols, _, _ = load_dataset([collected])
+    x = build_tensors(cols, TINY)
+    torch.manual_seed(0)
+    from caad_sim.model.network import CaADPlanner
+
+    net = CaADPlanner(TINY)
+    opt = torch.optim.AdamW(net.parameters(), lr=3e-3)
+    batch = {k: v[:32] for k, v in x.items()}
+    losses = []
+    for _ in range(60):
+        loss, _ = caad_loss(net(batch), batch, TINY)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        losses.append(float(loss))
+    assert losses[-1] < 0.5 * losses[0]
+
+
+def test_training_is_the_same_for_a_seed_and_records_its_provenance(collected, tiny_ckpt, tmp_path):
+    again = tmp_path / "again"
+    train([str(collected)], "tiny", str(again), progress=False)
+    assert (again / "model.safetensors").read_bytes() == (tiny_ckpt / "model.safetensors").read_bytes()
+    cfg = json.loads((tiny_ckpt / "config.json").read_text())
+    prov = cfg["provenance"]
+    assert cfg["observation_version"] == OBSERVATION_VERSION and cfg["format_version"] == ckpt.FORMAT_VERSION
+    assert prov["heldout_routes"] and set(prov["heldout_routes"]) <= {"train_Accident_0", "train_ParkingExit_1"}
+    assert len(prov["data_sha256"]) == 64 and prov["seed"] == 0 and prov["final_losses"]["loss"] > 0
+    assert (tiny_ckpt / "loss_curve.png").stat().st_size > 1000 and (tiny_ckpt / "training.rrd").is_file()
+    other = tmp_path / "seed1"
+    train([str(collected)], "tiny", str(other), progress=False, seed=1)
+    assert (other / "model.safetensors").read_bytes() != (tiny_ckpt / "model.safetensors").read_bytes()
+
+
+def test_collect_refuses_evaluation_routes(tmp_path):
+    with pytest.raises(SpecError, match="training route set"):
+        collect(load_route_set("mini54"), str(tmp_path / "d"), CollectSettings(), progress=False)
+
+
+def test_labels_are_the_experts_plan_and_agree_with_where_the_ego_went(collected):
+    cols, _, _ = load_dataset([collected])
+    clean = (~cols["perturbed"]) & cols["ego_future_mask"][:, 0] & (cols["ego_status"][:, 0] > 2.0)
+    gap = np.linalg.norm(cols["gt_temporal"][clean, 0] - cols["ego_future"][clean, 0], axis=-1)
+    assert clean.sum() > 20 and np.median(gap) < 0.3  # the plan's 0.5 s point is where the ego was 0.5 s later
+    seen = cols["agent_future_mask"].any(-1) & cols["agents_mask"][:, :, -1]
+    assert seen.sum() > 0 and not (cols["agent_future_mask"].any(-1) & ~cols["agents_mask"][:, :, -1]).any()
+
+
+# ------------------------------------------------------------------ checkpoints
+
+def _observations(collected, n=5):
+    cols, _, _ = load_dataset([collected])
+    fields = [f.name for f in dataclasses.fields(Observation) if f.name != "version"]
+    scalar = {"command": int, "traffic_light": int, "stop_kind": int, "stop_distance": float}
+    return [Observation(OBSERVATION_VERSION, **{f: scalar[f](cols[f][i]) if f in scalar else cols[f][i] for f in fields})
+            for i in range(0, len(cols["step"]), max(1, len(cols["step"]) // n))][:n]
+
+
+def test_a_saved_and_reloaded_checkpoint_gives_the_same_plans_bit_for_bit(collected, tiny_ckpt, tmp_path):
+    a = CaADPolicy(str(tiny_ckpt))
+    ckpt.save(tmp_path / "copy", a.model, json.loads((tiny_ckpt / "config.json").read_text())["provenance"])
+    b = CaADPolicy(str(tmp_path / "copy"))
+    for obs in _observations(collected):
+        pa, pb = a.act(obs), b.act(obs)
+        assert np.array_equal(pa.temporal, pb.temporal) and np.array_equal(pa.spatial, pb.spatial)
+        assert np.array_equal(pa.extras["modes"], pb.extras["modes"])
+        assert pa.temporal.shape == (6, 2) and pa.extras["modes"].shape[1:] == (8, 2)
+        # the traced plan is the eager network's own
+        eager = a.raw_outputs(obs)
+        m = int(eager["joint_ego_logits"][0].argmax())
+        assert pa.extras["selected_mode"] == m
+        assert np.allclose(pa.temporal, eager["joint_ego_mu"][0, m, :6].numpy(), atol=1e-5)
+
+
+def _mutations():
+    def cfg_edit(**kw):
+        def f(d):
+            c = json.loads((d / "config.json").read_text())
+            c.update(kw)
+            (d / "config.json").write_text(json.dumps(c))
+        return f
+
+    def tensors(edit):
+        def f(d):
+            state = load_file(str(d / "model.safetensors"))
+            edit(state)
+            save_file(state, str(d / "model.safetensors"))
+        return f
+
+    def raw(edit):
+        def f(d):
+            p = d / "model.safetensors"
+            p.write_bytes(edit(p.read_bytes()))
+        return f
+
+    def pickled(d):
+        torch.save(load_file(str(d / "model.safetensors")), d / "model.safetensors")
+
+    first = lambda s: sorted(s)[0]  # noqa: E731
+    return {
+        "format_version": (cfg_edit(format_version=2), "config.json", "format_version"),
+        "observation_version": (cfg_edit(observation_version="caad-obs-0"), "config.json", "observation_version"),
+        "normalisation": (cfg_edit(normalisation={"position_m": 1.0}), "config.json", "normalisation"),
+        "unknown_key": (cfg_edit(extra_field=1), "config.json", "extra_field"),
+        "missing_tensor": (tensors(lambda s: s.pop(first(s))), "model.safetensors", "missing"),
+        "misshaped_tensor": (tensors(lambda s: s.__setitem__(first(s), torch.zeros(3, 3))), "model.safetensors", "shape"),
+        "corrupt_header": (raw(lambda b: b[:8] + b"\xff" * 16 + b[24:]), "model.safetensors", "header"),
+        "truncated": (raw(lambda b: b[: len(b) // 2]), "model.safetensors", "truncated"),
+        "pickle_renamed": (pickled, "model.safetensors", "never unpickles"),
+        "no_config": (lambda d: (d / "config.json").unlink(), "config.json", "missing"),
+    }
+
+
+@pytest.mark.parametrize("name", sorted(_mutations()))
+def test_a_bad_checkpoint_is_one_line_and_exit_2_before_any_route(name, tiny_ckpt, tmp_path, capsys):
+    mutate, file, words = _mutations()[name]
+    bad = tmp_path / "bad"
+    shutil.copytree(tiny_ckpt, bad)
+    mutate(bad)
+    out = tmp_path / "res"
+    code = main(["run", "--routes", "smoke", "--route-ids", "2084", "--policy", "caad", "--checkpoint", str(bad),
+                 "--out", str(out), "--quiet", "--jobs", "1"])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and len(err.splitlines()) == 1, err
+    assert str(bad / file) in err and words in err
+    assert not (out / "checkpoint.json").exists()
+
+
+def test_a_checkpoint_for_a_policy_that_takes_none_is_refused(tiny_ckpt, tmp_path, capsys):
+    code = main(["run", "--routes", "smoke", "--route-ids", "2084", "--policy", "idm", "--checkpoint", str(tiny_ckpt),
+                 "--out", str(tmp_path / "r"), "--quiet"])
+    assert code == 2 and "takes none" in capsys.readouterr().err
+
+
+def test_the_shipped_checkpoint_loads_and_was_trained_on_train_routes():
+    policy = CaADPolicy()
+    assert policy.checkpoint == shipped_checkpoint()
+    prov = policy.config.provenance
+    assert prov["route_set"] == "train" and all(r.startswith("train_") for r in prov["heldout_routes"])
+
+
+# ------------------------------------------------------------------ the adapter in closed loop
+
+def test_the_example_torch_planner_runs_in_two_worker_processes_with_its_checkpoint(tmp_path):
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(REPO / "examples"), os.environ.get("PYTHONPATH", "")])}
+    stopped = tmp_path / "stopped"
+    stopped.mkdir()
+    save_file({"cruise": torch.tensor(0.0)}, str(stopped / "model.safetensors"))
+    scores = {}
+    for name, extra in (("default", []), ("stopped", ["--checkpoint", str(stopped)])):
+        out = tmp_path / name
+        proc = subprocess.run([sys.executable, "-m", "caad_sim", "run", "--routes", "smoke", "--route-ids", "2084", "2373",
+                               "--policy", "torch_planner:make_policy", "--jobs", "2", "--out", str(out), "--quiet", *extra],
+                              env=env, capture_output=True, text=True, timeout=600)
+        assert proc.returncode == 0, proc.stderr
+        recs = json.loads((out / "checkpoint.json").read_text())["_checkpoint"]["records"]
+        assert len(recs) == 2 and all(r["status"] != "Failed - Agent couldn't be set up" for r in recs)
+        scores[name] = [r["scores"]["score_route"] for r in recs]
+    # the checkpoint reached the factory in every worker: a planner whose cruise speed is 0 goes nowhere
+    assert max(scores["stopped"]) < 5.0 < min(scores["default"])
+
+
+def test_a_caad_run_records_its_modes_and_the_joint_modes_agent_futures(tiny_ckpt, tmp_path):
+    out = tmp_path / "res"
+    run_routes(SMOKE, "caad", str(out), jobs=1, progress=False, rerun=True, route_ids=["2084"], checkpoint=str(tiny_ckpt))
+    path = out / rrd_name("2084")
+    assert rows(path, "/world/plan/modes") and rows(path, "/world/forecasts")
+    run = json.loads((out / "run.json").read_text())
+    assert len(run["checkpoint"]["sha256"]) == 64

@@ -20,7 +20,8 @@ from safetensors.torch import load_file, save_file
 from caad_sim.cli.main import main
 from caad_sim.model import checkpoint as ckpt
 from caad_sim.model.config import PRESETS, ModelConfig
-from caad_sim.model.losses import caad_loss, ego_centric_mode, focal_loss, gaussian_nll, interaction_set
+from caad_sim.model.losses import anchor_mode, caad_loss, ego_centric_mode, focal_loss, gaussian_nll, interaction_set
+from caad_sim.model.network import progress_of
 from caad_sim.policies.caad import CaADPolicy, shipped_checkpoint
 from caad_sim.policies.observation import OBSERVATION_VERSION, Observation
 from caad_sim.runner.executor import run_routes
@@ -100,7 +101,7 @@ def _joint_out(agent_modes_err):
     fut = torch.zeros(B, A, T, 2)
     out = {
         "plan_temporal": gt[:, None].repeat(1, 2, 1, 1), "plan_spatial": EGO_PATH[:, None].repeat(1, 2, 1, 1),
-        "plan_logits": torch.zeros(B, 2),
+        "plan_logits": torch.zeros(B, 2), "plan_anchors": torch.stack([progress_of(gt[0]), 2 * progress_of(gt[0])]),
         "agent_traj": torch.stack([torch.stack([EGO_TRAJ[0] * 0 + torch.tensor([4.0, 0.5])]),
                                    torch.stack([EGO_TRAJ[0] * 0 + torch.tensor([4.0, 30.0])])])[None],
         "agent_logits": torch.zeros(B, A, 1),
@@ -153,7 +154,7 @@ def test_a_tiny_model_lowers_its_loss_on_real_data(collected):
         opt.zero_grad()
         loss.backward()
         opt.step()
-        losses.append(float(loss))
+        losses.append(float(loss.detach()))
     assert losses[-1] < 0.5 * losses[0]
 
 
@@ -212,6 +213,10 @@ def test_a_saved_and_reloaded_checkpoint_gives_the_same_plans_bit_for_bit(collec
         assert np.allclose(pa.temporal, eager["joint_ego_mu"][0, m, :6].numpy(), atol=1e-5)
 
 
+def _in_memory(path):
+    return {k: v.clone() for k, v in load_file(str(path)).items()}
+
+
 def _mutations():
     def cfg_edit(**kw):
         def f(d):
@@ -222,7 +227,7 @@ def _mutations():
 
     def tensors(edit):
         def f(d):
-            state = load_file(str(d / "model.safetensors"))
+            state = _in_memory(d / "model.safetensors")  # load_file maps the file we are about to rewrite
             edit(state)
             save_file(state, str(d / "model.safetensors"))
         return f
@@ -234,7 +239,7 @@ def _mutations():
         return f
 
     def pickled(d):
-        torch.save(load_file(str(d / "model.safetensors")), d / "model.safetensors")
+        torch.save(_in_memory(d / "model.safetensors"), d / "model.safetensors")
 
     first = lambda s: sorted(s)[0]  # noqa: E731
     return {
@@ -307,3 +312,11 @@ def test_a_caad_run_records_its_modes_and_the_joint_modes_agent_futures(tiny_ckp
     assert rows(path, "/world/plan/modes") and rows(path, "/world/forecasts")
     run = json.loads((out / "run.json").read_text())
     assert len(run["checkpoint"]["sha256"]) == 64
+
+
+def test_train_never_overwrites_a_checkpoint_and_names_a_missing_data_folder(tiny_ckpt, tmp_path, capsys):
+    before = (tiny_ckpt / "model.safetensors").read_bytes()
+    assert main(["train", "--data", str(tmp_path), "--config", "tiny", "--out", str(tiny_ckpt), "--quiet"]) == 2
+    assert "holds one" in capsys.readouterr().err and (tiny_ckpt / "model.safetensors").read_bytes() == before
+    assert main(["train", "--data", str(tmp_path / "none"), "--config", "tiny", "--out", str(tmp_path / "c"), "--quiet"]) == 2
+    assert "manifest.json" in capsys.readouterr().err

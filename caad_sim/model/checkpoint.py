@@ -142,7 +142,8 @@ def save(folder, model, provenance: dict) -> Path:
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     state = {k: v.detach().contiguous().float() for k, v in model.state_dict().items()}
-    save_file(state, str(folder / WEIGHTS), metadata={"format": FORMAT, "format_version": str(FORMAT_VERSION)})
+    # one metadata key: safetensors keeps metadata in a hash map, so two keys come out in either order
+    save_file(state, str(folder / WEIGHTS), metadata={"format": f"{FORMAT}/{FORMAT_VERSION}"})
     cfg = {"format": FORMAT, "format_version": FORMAT_VERSION, "model_class": type(model).__name__,
            "model": model.cfg.model_dump(), "observation_version": OBSERVATION_VERSION,
            "normalisation": NORM, "provenance": provenance}

@@ -65,6 +65,13 @@ def _pick(x: torch.Tensor, idx: torch.Tensor, dim: int) -> torch.Tensor:
     return torch.take_along_dim(x, idx.reshape(shape), dim).squeeze(dim)
 
 
+def anchor_mode(anchors: torch.Tensor, gt_temporal: torch.Tensor) -> torch.Tensor:
+    """The index of the speed-profile anchor (M, T) nearest the trajectory's own progress (B,)."""
+    from caad_sim.model.network import progress_of
+
+    return (anchors[None] - progress_of(gt_temporal)[:, None]).abs().mean(-1).argmin(-1)
+
+
 def caad_loss(out: dict, batch: dict, cfg: ModelConfig) -> tuple[torch.Tensor, dict[str, float]]:
     """The total imitation loss and its parts. batch: gt_temporal (B, T, 2), gt_spatial (B, P, 2),
     agent_future (B, A, T, 2), agent_future_mask (B, A, T), agent_valid (B, A)."""
@@ -72,8 +79,9 @@ def caad_loss(out: dict, batch: dict, cfg: ModelConfig) -> tuple[torch.Tensor, d
     fut, fmask = batch["agent_future"], batch["agent_future_mask"].float()
     g = cfg.focal_gamma
     parts: dict[str, torch.Tensor] = {}
-    # planning head: winner-takes-all on the temporal trajectory
-    k = torch.linalg.vector_norm(out["plan_temporal"] - gt_t[:, None], dim=-1).mean(-1).argmin(-1)
+    # planning head: the mode whose speed-profile anchor is nearest the expert's (HiP-AD assigns on
+    # its anchors, so the classification target does not move with the predictions)
+    k = anchor_mode(out["plan_anchors"], gt_t)
     parts["plan_reg"] = ((_pick(out["plan_temporal"], k, 1) - gt_t).abs().mean((1, 2))
                          + (_pick(out["plan_spatial"], k, 1) - gt_s).abs().mean((1, 2))).mean()
     parts["plan_cls"] = focal_loss(out["plan_logits"], k, g).mean()

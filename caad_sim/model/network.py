@@ -26,7 +26,13 @@ POS_SCALE = 10.0  # m per unit of a head's output
 LOG_SIGMA = (-3.0, 3.0)  # clamp of the ego head's log sigma (metres)
 
 
-PROGRESS_SCALE = 4.0  # m per unit of softplus: the progress head starts near 5 m/s
+ANCHOR_RESIDUAL = 2.0  # m per unit of the progress head's output, around its mode's anchor
+
+
+def progress_of(traj: torch.Tensor) -> torch.Tensor:
+    """Distance travelled (..., T) along a trajectory (..., T, 2) that starts at the ego."""
+    pts = torch.cat([torch.zeros_like(traj[..., :1, :]), traj], -2)
+    return torch.cumsum(torch.linalg.vector_norm(pts[..., 1:, :] - pts[..., :-1, :], dim=-1), -1)
 
 
 def along_path(spatial: torch.Tensor, progress: torch.Tensor) -> torch.Tensor:
@@ -43,14 +49,15 @@ def along_path(spatial: torch.Tensor, progress: torch.Tensor) -> torch.Tensor:
     return torch.gather(path[..., :-1, :], -2, i2) + t[..., None] * torch.gather(seg, -2, i2)
 
 
-def _ego_plan(raw: torch.Tensor, prior: torch.Tensor):
-    """A plan head's raw output (B, M, 3T*2... ) -> (temporal, spatial): the spatial path is the
-    route ahead plus a residual; the temporal waypoints lie along that path at a non-negative,
-    non-decreasing progress, plus a small residual (HiP-AD's two granularities, made consistent)."""
+def _ego_plan(raw: torch.Tensor, prior: torch.Tensor, anchors: torch.Tensor):
+    """A plan head's raw output (B, M, PLAN_OUT) -> (temporal, spatial). The spatial path is the
+    route ahead plus a residual. The temporal waypoints lie along that path, at the progress of
+    the mode's speed-profile anchor (k-means of the expert's, as HiP-AD's anchors) plus a residual,
+    and then a small 2-D residual: HiP-AD's two granularities, kept consistent with each other."""
     B, M = raw.shape[:2]
     T2, S2 = PLAN_STEPS * 2, PATH_POINTS * 2
     spatial = prior[:, None] + raw[..., :S2].reshape(B, M, PATH_POINTS, 2) * POS_SCALE
-    progress = torch.cumsum(nn.functional.softplus(raw[..., S2 : S2 + PLAN_STEPS]), -1) * PROGRESS_SCALE
+    progress = (anchors[None] + raw[..., S2 : S2 + PLAN_STEPS] * ANCHOR_RESIDUAL).clamp(min=0.0)
     residual = raw[..., S2 + PLAN_STEPS : S2 + PLAN_STEPS + T2].reshape(B, M, PLAN_STEPS, 2)
     return along_path(spatial, progress) + residual, spatial
 
@@ -81,6 +88,10 @@ class CaADPlanner(nn.Module):
         self.ego_in = _mlp(EGO_FEATURES, d, 2 * d)
         self.token_type = nn.Embedding(4, d)  # ego, route, agent, map
         self.encoder = nn.TransformerEncoder(_layer(d, h), cfg.encoder_layers, enable_nested_tensor=False)
+        # speed-profile anchors (m travelled at each 0.5 s), fitted to the training data and saved with the weights
+        self.register_buffer("plan_anchors", torch.zeros(cfg.ego_modes, PLAN_STEPS))
+        self.register_buffer("joint_anchors", torch.zeros(cfg.joint_modes if cfg.joint else 1, PLAN_STEPS))
+        self.anchor_in = _mlp(PLAN_STEPS, d, d)
         self.plan_queries = nn.Parameter(torch.randn(cfg.ego_modes, d) * 0.02)
         self.plan_decoder = nn.TransformerDecoderLayer(d, h, 2 * d, dropout=0.0, batch_first=True, norm_first=True)
         self.plan_head = _mlp(d, PLAN_OUT + 1, 2 * d)
@@ -119,7 +130,8 @@ class CaADPlanner(nn.Module):
         B, A, d = agents.shape
         M = self.cfg.joint_modes
         ent = torch.cat([ego[:, None], agents], 1)  # (B, 1+A, d)
-        modes = torch.cat([self.ego_joint_modes[None].expand(1, M, d),
+        ego_modes = self.ego_joint_modes + self.anchor_in(self.joint_anchors / 10.0)
+        modes = torch.cat([ego_modes[None],
                            self.agent_joint_modes[None].expand(A, M, d)], 0)  # (1+A, M, d)
         stack = torch.cat([ent[:, :, None], ent[:, :, None] + modes[None]], 2)  # (B, 1+A, 1+M, d)
         stack = self.agent_mode_attn(stack.reshape(B * (1 + A), 1 + M, d)).reshape(B, 1 + A, 1 + M, d)
@@ -141,18 +153,20 @@ class CaADPlanner(nn.Module):
             updated, mode_tok = self._joint(ego, agents, x["agent_valid"])
             ego, agents = updated[:, 0], updated[:, 1:]
             je = self.joint_ego_head(mode_tok[:, 0])  # (B, M, .)
-            out["joint_ego_mu"], out["joint_ego_spatial"] = _ego_plan(je[..., :PLAN_OUT], x["route_prior"])
+            out["joint_ego_mu"], out["joint_ego_spatial"] = _ego_plan(je[..., :PLAN_OUT], x["route_prior"],
+                                                                      self.joint_anchors)
             out["joint_ego_log_sigma"] = je[..., PLAN_OUT:-1].reshape(B, -1, PLAN_STEPS, 2).clamp(*LOG_SIGMA)
             out["joint_ego_logits"] = je[..., -1]
             ja = self.joint_agent_head(mode_tok[:, 1:])  # (B, A, M, .)
             here = x["agents"][:, :, -1, None, None, :2] * NORM["position_m"]  # present position (m)
             out["joint_agent_traj"] = here + ja[..., :-1].reshape(B, A, -1, FUTURE_STEPS, 2) * POS_SCALE
             out["joint_agent_logits"] = ja[..., -1]
-        queries = self.plan_queries[None].expand(B, -1, -1) + ego[:, None]
+        queries = (self.plan_queries + self.anchor_in(self.plan_anchors / 10.0))[None].expand(B, -1, -1) + ego[:, None]
         q = self.plan_decoder(queries, memory, memory_key_padding_mask=~valid)
         p = self.plan_head(q)
-        out["plan_temporal"], out["plan_spatial"] = _ego_plan(p[..., :-1], x["route_prior"])
+        out["plan_temporal"], out["plan_spatial"] = _ego_plan(p[..., :-1], x["route_prior"], self.plan_anchors)
         out["plan_logits"] = p[..., -1]
+        out["plan_anchors"] = self.plan_anchors
         a = self.agent_head(agents).reshape(B, A, cfg.agent_modes, FUTURE_STEPS * 2 + 1)
         here = x["agents"][:, :, -1, None, None, :2] * NORM["position_m"]
         out["agent_traj"] = here + a[..., :-1].reshape(B, A, cfg.agent_modes, FUTURE_STEPS, 2) * POS_SCALE

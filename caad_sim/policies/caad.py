@@ -65,7 +65,11 @@ class CaADPolicy:
         x = self._tensors(obs)
         with torch.no_grad():
             if self._traced is None:  # TorchScript halves the per-step cost of many small ops
-                self._traced = torch.jit.freeze(torch.jit.trace(self._plan, (x,), strict=False, check_trace=False))
+                import warnings
+
+                with warnings.catch_warnings():  # torch 2.13 marks TorchScript deprecated; it is still the fastest here
+                    warnings.simplefilter("ignore")
+                    self._traced = torch.jit.freeze(torch.jit.trace(self._plan, (x,), strict=False, check_trace=False))
             temporal, spatial, modes, scores, mode, futures = self._traced(x)
         valid = np.asarray(obs.agents_mask)[: futures.shape[1], -1]
         return Plan(temporal=temporal[0, :TEMPORAL_STEPS].double().numpy(), spatial=spatial[0].double().numpy(),

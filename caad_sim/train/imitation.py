@@ -19,7 +19,7 @@ from caad_sim.model.config import PRESETS, TrainConfig
 from caad_sim.model.features import model_inputs
 from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.models import validated
-from caad_sim.train.data import load_dataset
+from caad_sim.train.data import load_dataset, read_manifest
 
 CHUNK = 4096  # rows per feature-building chunk (bounds the float64 temporaries)
 
@@ -60,6 +60,23 @@ def build_tensors(cols: dict, cfg) -> dict:
     x["agent_future"] = torch.from_numpy(cols["agent_future"][:, :A].astype(np.float32))
     x["agent_future_mask"] = torch.from_numpy(cols["agent_future_mask"][:, :A])
     return x
+
+
+def fit_anchors(gt_temporal: np.ndarray, k: int, seed: int, iters: int = 30) -> np.ndarray:
+    """k speed-profile anchors (k, T): k-means (k-means++ start, seeded) of the distance the expert
+    travels at each 0.5 s, sorted from the slowest to the fastest."""
+    pts = np.concatenate([np.zeros_like(gt_temporal[:, :1]), gt_temporal], 1)
+    prog = np.cumsum(np.linalg.norm(np.diff(pts, axis=1), axis=-1), -1).astype(np.float64)
+    rng = np.random.default_rng(seed)
+    centres = [prog[rng.integers(len(prog))]]
+    for _ in range(1, k):
+        d = np.min([np.abs(prog - c).sum(-1) ** 2 for c in centres], axis=0)
+        centres.append(prog[rng.choice(len(prog), p=d / d.sum())] if d.sum() > 0 else prog[rng.integers(len(prog))])
+    c = np.array(centres)
+    for _ in range(iters):
+        label = np.abs(prog[:, None] - c[None]).sum(-1).argmin(-1)
+        c = np.array([prog[label == j].mean(0) if np.any(label == j) else c[j] for j in range(k)])
+    return c[np.argsort(c[:, -1])].astype(np.float32)
 
 
 def split_routes(routes: np.ndarray, fraction: float, seed: int) -> np.ndarray:
@@ -160,6 +177,8 @@ def train(data: list[str], config: str, out: str, *, progress: bool = True, seed
     from caad_sim.model.losses import caad_loss
     from caad_sim.model.network import CaADPlanner
 
+    if (Path(out) / ckpt.CONFIG).exists():
+        raise SpecError(out, "--out", "a folder without a checkpoint (this one holds one; nothing is overwritten)")
     cfg = load_train_config(config)
     cfg = cfg.model_copy(update={k: v for k, v in (("seed", seed), ("epochs", epochs)) if v is not None})
     t0 = time.perf_counter()
@@ -171,6 +190,10 @@ def train(data: list[str], config: str, out: str, *, progress: bool = True, seed
     torch.set_num_threads(cfg.threads)
     torch.manual_seed(cfg.seed)
     model = CaADPlanner(cfg.model)
+    gt = x["gt_temporal"][torch.from_numpy(train_idx)].numpy()
+    model.plan_anchors.copy_(torch.from_numpy(fit_anchors(gt, cfg.model.ego_modes, cfg.seed)))
+    if cfg.model.joint:
+        model.joint_anchors.copy_(torch.from_numpy(fit_anchors(gt, cfg.model.joint_modes, cfg.seed)))
     if init:
         start, start_cfg = ckpt.load(init)
         if start_cfg.model != cfg.model:
@@ -234,7 +257,8 @@ def train(data: list[str], config: str, out: str, *, progress: bool = True, seed
     chosen = next(e for e in evals if e["epoch"] == best[2])
     provenance = {
         "caad_sim": __version__, "commit": _commit(), "data": [str(Path(d).name) for d in data],
-        "data_sha256": data_hash, "route_set": "train", "samples": int(len(train_idx)),
+        "data_sha256": data_hash, "route_set": "+".join(sorted({read_manifest(d)["route_set"] for d in data})),
+        "samples": int(len(train_idx)),
         "heldout_samples": int(len(held_idx)), "heldout_routes": sorted(set(routes[held].tolist())),
         "seed": cfg.seed, "threads": cfg.threads, "config": config, "train": cfg.model_dump(exclude={"model"}),
         "epoch_selected": best[2], "heldout": {k: v for k, v in chosen.items() if k not in ("epoch", "step")},

@@ -20,7 +20,7 @@ from safetensors.torch import load_file, save_file
 from caad_sim.cli.main import main
 from caad_sim.model import checkpoint as ckpt
 from caad_sim.model.config import PRESETS, ModelConfig
-from caad_sim.model.losses import anchor_mode, caad_loss, ego_centric_mode, focal_loss, gaussian_nll, interaction_set
+from caad_sim.model.losses import caad_loss, ego_centric_mode, focal_loss, gaussian_nll, interaction_set
 from caad_sim.model.network import progress_of
 from caad_sim.policies.caad import CaADPolicy, shipped_checkpoint
 from caad_sim.policies.observation import OBSERVATION_VERSION, Observation

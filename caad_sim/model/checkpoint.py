@@ -11,7 +11,7 @@ import struct
 from pathlib import Path
 from typing import Any, Literal
 
-from pydantic import BaseModel, Field
+from pydantic import Field
 
 from caad_sim.model.config import ModelConfig
 from caad_sim.model.features import NORM
@@ -150,7 +150,3 @@ def save(folder, model, provenance: dict) -> Path:
     (folder / CONFIG).write_text(json.dumps(cfg, indent=2, sort_keys=True) + "\n")
     return folder
 
-
-def describe(cfg: BaseModel) -> str:
-    p = cfg.provenance
-    return f"{cfg.model_class} ({p.get('route_set', '?')}, seed {p.get('seed', '?')}, {p.get('samples', '?')} samples)"

@@ -10,6 +10,7 @@ import torch
 import torch.nn.functional as F
 
 from caad_sim.model.config import ModelConfig
+from caad_sim.model.network import pick as _pick, progress_of
 
 
 def focal_loss(logits: torch.Tensor, target: torch.Tensor, gamma: float) -> torch.Tensor:
@@ -59,16 +60,8 @@ def ego_centric_mode(ego_mu: torch.Tensor, gt_temporal: torch.Tensor) -> torch.T
     return torch.linalg.vector_norm(ego_mu - gt_temporal[:, None], dim=-1).mean(-1).argmin(-1)
 
 
-def _pick(x: torch.Tensor, idx: torch.Tensor, dim: int) -> torch.Tensor:
-    """x indexed by idx along dim (idx has x's shape up to dim)."""
-    shape = idx.shape + (1,) * (x.dim() - idx.dim())
-    return torch.take_along_dim(x, idx.reshape(shape), dim).squeeze(dim)
-
-
 def anchor_mode(anchors: torch.Tensor, gt_temporal: torch.Tensor) -> torch.Tensor:
     """The index of the speed-profile anchor (M, T) nearest the trajectory's own progress (B,)."""
-    from caad_sim.model.network import progress_of
-
     return (anchors[None] - progress_of(gt_temporal)[:, None]).abs().mean(-1).argmin(-1)
 
 

@@ -149,6 +149,7 @@ class CaADPlanner(nn.Module):
         B, A = x["agent_valid"].shape
         ego, agents = memory[:, 0], memory[:, 2 : 2 + A]
         out: dict[str, torch.Tensor] = {}
+        here = x["agents"][:, :, -1, None, None, :2] * NORM["position_m"]  # each agent's present position (m)
         if cfg.joint:
             updated, mode_tok = self._joint(ego, agents, x["agent_valid"])
             ego, agents = updated[:, 0], updated[:, 1:]
@@ -158,7 +159,6 @@ class CaADPlanner(nn.Module):
             out["joint_ego_log_sigma"] = je[..., PLAN_OUT:-1].reshape(B, -1, PLAN_STEPS, 2).clamp(*LOG_SIGMA)
             out["joint_ego_logits"] = je[..., -1]
             ja = self.joint_agent_head(mode_tok[:, 1:])  # (B, A, M, .)
-            here = x["agents"][:, :, -1, None, None, :2] * NORM["position_m"]  # present position (m)
             out["joint_agent_traj"] = here + ja[..., :-1].reshape(B, A, -1, FUTURE_STEPS, 2) * POS_SCALE
             out["joint_agent_logits"] = ja[..., -1]
         queries = (self.plan_queries + self.anchor_in(self.plan_anchors / 10.0))[None].expand(B, -1, -1) + ego[:, None]
@@ -168,15 +168,14 @@ class CaADPlanner(nn.Module):
         out["plan_logits"] = p[..., -1]
         out["plan_anchors"] = self.plan_anchors
         a = self.agent_head(agents).reshape(B, A, cfg.agent_modes, FUTURE_STEPS * 2 + 1)
-        here = x["agents"][:, :, -1, None, None, :2] * NORM["position_m"]
         out["agent_traj"] = here + a[..., :-1].reshape(B, A, cfg.agent_modes, FUTURE_STEPS, 2) * POS_SCALE
         out["agent_logits"] = a[..., -1]
         return out
 
 
-def _at(x: torch.Tensor, idx: torch.Tensor, dim: int) -> torch.Tensor:
-    """x indexed per batch row by idx (B,) along dim."""
-    shape = [x.shape[0]] + [1] * (x.dim() - 1)
+def pick(x: torch.Tensor, idx: torch.Tensor, dim: int) -> torch.Tensor:
+    """x indexed along `dim` by idx, whose shape is x's up to dim (a (B,) idx picks one mode per row)."""
+    shape = idx.shape + (1,) * (x.dim() - idx.dim())
     return torch.take_along_dim(x, idx.reshape(shape), dim).squeeze(dim)
 
 
@@ -185,11 +184,11 @@ def chosen_plan(out: dict[str, torch.Tensor], joint: bool) -> dict[str, torch.Te
     the most likely planning mode), with every mode and the agents' futures in that mode."""
     if joint:
         m = out["joint_ego_logits"].argmax(-1)
-        return {"temporal": _at(out["joint_ego_mu"], m, 1), "spatial": _at(out["joint_ego_spatial"], m, 1), "mode": m,
+        return {"temporal": pick(out["joint_ego_mu"], m, 1), "spatial": pick(out["joint_ego_spatial"], m, 1), "mode": m,
                 "modes": out["joint_ego_mu"], "scores": out["joint_ego_logits"].softmax(-1),
-                "agent_futures": _at(out["joint_agent_traj"], m, 2)}
+                "agent_futures": pick(out["joint_agent_traj"], m, 2)}
     m = out["plan_logits"].argmax(-1)
     k = out["agent_logits"].argmax(-1)  # (B, A): each agent's most likely marginal mode
     futures = torch.take_along_dim(out["agent_traj"], k[..., None, None, None], 2)[:, :, 0]
-    return {"temporal": _at(out["plan_temporal"], m, 1), "spatial": _at(out["plan_spatial"], m, 1), "mode": m,
+    return {"temporal": pick(out["plan_temporal"], m, 1), "spatial": pick(out["plan_spatial"], m, 1), "mode": m,
             "modes": out["plan_temporal"], "scores": out["plan_logits"].softmax(-1), "agent_futures": futures}

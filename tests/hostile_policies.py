@@ -72,3 +72,20 @@ def bad_constructor():
 
 def not_a_policy():
     return object()
+
+
+class OnceKiller(_Hostile):
+    """Kills its worker the first time it is armed, then drives like idm: a crash that a retry mends.
+    CAAD_SIM_HOSTILE_ONCE names the marker file that remembers the first time."""
+
+    def misbehave(self):
+        marker = os.environ["CAAD_SIM_HOSTILE_ONCE"]
+        try:
+            fd = os.open(marker, os.O_CREAT | os.O_EXCL | os.O_WRONLY)
+        except FileExistsError:
+            return
+        os.close(fd)
+        os.kill(os.getpid(), signal.SIGKILL)
+
+
+once_killer = OnceKiller

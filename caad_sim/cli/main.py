@@ -27,6 +27,16 @@ def _seconds(text: str) -> float:
     return v
 
 
+def _positive(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}") from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}")
+    return v
+
+
 def _error(msg: str) -> int:
     print(f"caad-sim: error: {msg}", file=sys.stderr)
     return EXIT_BAD_INPUT
@@ -39,11 +49,14 @@ def cmd_run(args) -> int:
     route_set = load_route_set(args.routes)
     if args.out is not None and not args.out.strip():
         return _error("--out: expected a folder path, got ''")
+    if args.address and args.executor != "ray":
+        return _error("--address: expected --executor ray with it (the local pool has no cluster address)")
     policy_slug = re.sub(r"[^A-Za-z0-9_.-]+", "-", args.policy).strip("-.") or "policy"
     out = args.out or str(Path("results") / f"{route_set.name}_{policy_slug}_seed{args.seed}")
     summary = run_routes(route_set, args.policy, out, jobs=args.jobs, seed=args.seed, backend=args.backend,
                          resume=args.resume, route_ids=args.route_ids, progress=not args.quiet,
-                         rerun=args.rerun, route_timeout=args.route_timeout or None, checkpoint=args.checkpoint)
+                         rerun=args.rerun, route_timeout=args.route_timeout or None, checkpoint=args.checkpoint,
+                         reps=args.reps, executor=args.executor, address=args.address)
     print(format_summary(summary, out))
     return 0
 
@@ -76,15 +89,23 @@ def cmd_train(args) -> int:
 
 def format_summary(s: dict, out: str) -> str:
     fmt = lambda v: "  n/a" if v is None else f"{v:6.2f}"  # noqa: E731
+    spread = (s.get("repetitions") or {}).get("spread", {})
+
+    def sd(key: str | None, ability: str | None = None) -> str:  # "± std over repetitions", when there are several
+        v = spread.get("abilities", {}).get(ability) if ability else spread.get(key)
+        return f"  ± {v['std']:.2f}" if v else ""
+
+    reps = s.get("repetitions", {}).get("reps")
     rows = [
-        f"\nResults in {out}  ({s['routes_evaluated']}/{s['routes_total']} routes)",
-        f"  Driving Score        {fmt(s['driving_score'])}",
-        f"  Success Rate (%)     {fmt(s['success_rate'])}",
-        f"  Efficiency           {fmt(s['efficiency'])}",
-        f"  Comfortness (B2D)    {fmt(s['comfortness'])}",
-        f"  Comfortness (fixed)  {fmt(s['comfortness_corrected'])}",
+        f"\nResults in {out}  ({s['routes_evaluated']}/{s['routes_total']} route runs"
+        + (f", {reps} repetitions: mean ± std over them)" if reps else ")"),
+        f"  Driving Score        {fmt(s['driving_score'])}{sd('driving_score')}",
+        f"  Success Rate (%)     {fmt(s['success_rate'])}{sd('success_rate')}",
+        f"  Efficiency           {fmt(s['efficiency'])}{sd('efficiency')}",
+        f"  Comfortness (B2D)    {fmt(s['comfortness'])}{sd('comfortness')}",
+        f"  Comfortness (fixed)  {fmt(s['comfortness_corrected'])}{sd('comfortness_corrected')}",
     ]
-    rows += [f"  {k:<20} {fmt(v)}" for k, v in s["abilities"].items()]
+    rows += [f"  {k:<20} {fmt(v)}{sd(None, k)}" for k, v in s["abilities"].items()]
     rows.append("\n  per type                                      routes     DS     SR")
     for t, v in s["per_type"].items():
         rows.append(f"  {t:<44} {v['routes']:>4} {fmt(v['driving_score'])} {fmt(v['success_rate'])}")
@@ -119,18 +140,21 @@ def cmd_list(args) -> int:
 def cmd_replay(args) -> int:
     from caad_sim.viz import replay
 
-    paths = replay.find_recordings(args.result_dir, args.route)
+    paths = replay.find_recordings(args.result_dir, args.route, args.rep)
     if args.screenshot:
+        paths = [p for p in paths if p.name != replay.SUMMARY_RRD]
         if len(paths) > 1:
             from caad_sim.scenario.errors import SpecError
 
             raise SpecError(args.result_dir, "--route", "one route id with --screenshot "
-                            f"(the folder has {len(paths)} recordings)")
+                            f"(and --rep K where it has several repetitions: {len(paths)} recordings match)")
         return replay.screenshot(paths[0], args.screenshot, step=args.step)
     return replay.open_viewer(paths, web=args.web)
 
 
 def cmd_compare(args) -> int:
+    if args.gate or args.rerun or args.junit or args.json:
+        return cmd_gate(args)
     from caad_sim.runner.compare import compare, compare_markdown, write_report
 
     c = compare(args.a, args.b)
@@ -138,6 +162,30 @@ def cmd_compare(args) -> int:
         write_report(c, args.out)
     print(compare_markdown(c))
     return 0
+
+
+def cmd_gate(args) -> int:
+    from caad_sim.runner.compare import check_report_path
+    from caad_sim.runner.gate import EXIT_PASS, EXIT_REGRESSION, gate, gate_junit, gate_markdown, load_config
+    from caad_sim.runner.results import write_json_atomic
+
+    cfg = load_config(args.gate_config, {"ds_margin": args.ds_margin, "ability_alpha": args.ability_alpha,
+                                         "confidence": args.confidence, "max_worse_routes": args.max_worse_routes})
+    outs = {k: check_report_path(v) for k, v in (("md", args.out), ("junit", args.junit), ("json", args.json)) if v}
+    g = gate(args.a, args.b, cfg)
+    report = gate_markdown(g)
+    for kind, path in outs.items():
+        path.parent.mkdir(parents=True, exist_ok=True)
+        if kind == "json":
+            write_json_atomic(path, g)
+        else:
+            path.write_text(gate_junit(g) if kind == "junit" else report)
+    if args.rerun:
+        from caad_sim.viz.scores import log_comparison
+
+        log_comparison(g, args.rerun)
+    print(report)
+    return EXIT_REGRESSION if args.gate and g["verdict"] != "pass" else EXIT_PASS
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -164,16 +212,25 @@ def build_parser() -> argparse.ArgumentParser:
                      help="traffic engine: sumo (every type) or highway (highway-env; the highway and road types)")
     run.add_argument("--jobs", type=int, default=max(1, os.cpu_count() or 1),
                      help="worker processes, one simulation each (default: one per CPU core); results do not depend on it")
+    run.add_argument("--executor", default="local", choices=["local", "ray"],
+                     help="local: a pool of --jobs worker processes; ray: one Ray task per route run, on a local "
+                          "Ray of --jobs CPUs or the cluster at --address (pip install \"caad-sim[ray]\"; docs/scale.md)")
+    run.add_argument("--address", metavar="ADDR", help="with --executor ray: a running cluster (ray start --head), "
+                     "e.g. 10.0.0.1:6379 or auto")
     run.add_argument("--out", help="results folder (default: results/<routes>_<policy>_seed<seed>)")
     run.add_argument("--resume", action="store_true", help="continue a results folder, skipping routes already scored")
     run.add_argument("--seed", type=int, default=0, help="run seed, combined with each route's own seed (default: 0)")
     run.add_argument("--route-ids", nargs="+", metavar="ID", help="run only these route ids of the set")
+    run.add_argument("--reps", type=_positive, default=1, metavar="K",
+                     help="run every route K times, repetition k with traffic seed --seed + k, recorded as the "
+                          "leaderboard's RouteScenario_<id>_rep<k>; summaries give the mean and spread (default: 1)")
     run.add_argument("--route-timeout", type=_seconds, default=ROUTE_TIMEOUT_S, metavar="SECONDS",
                      help="wall-clock limit of one route; a route past it ends 'Failed - Agent timed out' and the run "
                           f"goes on (default: {ROUTE_TIMEOUT_S:g}; 0: no limit)")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
     run.add_argument("--rerun", action="store_true",
-                     help="write a Rerun recording per route (RouteScenario_<id>_rep0.rrd); see `caad-sim replay`")
+                     help="write a Rerun recording per route (RouteScenario_<id>_rep<k>.rrd) and one of the run's "
+                          "scores (summary.rrd); see `caad-sim replay`")
     run.set_defaults(func=cmd_run)
     co = sub.add_parser("collect", help="closed-loop expert runs that write training data",
                         description="Drive every route of a training set with the privileged expert (or, with "
@@ -211,17 +268,34 @@ def build_parser() -> argparse.ArgumentParser:
                                     "native, in the browser (--web, bound to 127.0.0.1), or as a headless PNG.")
     rp.add_argument("result_dir", metavar="RESULT_DIR", help="a results folder")
     rp.add_argument("--route", metavar="ID", help="only this route id (default: every recording in the folder)")
+    rp.add_argument("--rep", type=int, metavar="K", help="only this repetition of --route (default: all of them)")
     rp.add_argument("--web", action="store_true", help="serve the web viewer on http://127.0.0.1:9090 instead")
     rp.add_argument("--screenshot", metavar="FILE.png", help="render one frame headless to FILE.png and exit")
     rp.add_argument("--step", type=int, help="the step --screenshot renders (default: the first infraction, else the last)")
     rp.set_defaults(func=cmd_replay)
-    cp = sub.add_parser("compare", help="two results folders side by side, route by route",
+    cp = sub.add_parser("compare", help="two results folders side by side; --gate: is NEW worse than BASE?",
                         description="Put each route's Driving Score from two results folders side by side: the same "
                                     "policy on --backend sumo and --backend highway (the cross-engine report), or two "
-                                    "checkpoints on one engine.")
-    cp.add_argument("a", metavar="RESULTS_A")
-    cp.add_argument("b", metavar="RESULTS_B")
+                                    "checkpoints on one engine. With --gate, a paired regression test of NEW against "
+                                    "BASE on the same routes, repetitions and seed (docs/ci.md): exit 0 pass, "
+                                    "1 regression, 2 bad input.")
+    cp.add_argument("a", metavar="BASE")
+    cp.add_argument("b", metavar="NEW")
     cp.add_argument("--out", metavar="FILE", help="also write the report (.md, or .json for the numbers)")
+    g = cp.add_argument_group("gate")
+    g.add_argument("--gate", action="store_true", help="decide: exit 1 when NEW is a regression of BASE")
+    g.add_argument("--gate-config", metavar="FILE.yaml", help="thresholds (GateConfig fields); options below win")
+    g.add_argument("--ds-margin", type=float, metavar="DS",
+                   help="fail when the lower bound of ΔDS's interval is below -DS (default: 1.5)")
+    g.add_argument("--confidence", type=float, metavar="P", help="two-sided level of the ΔDS interval (default: 0.95)")
+    g.add_argument("--ability-alpha", type=float, metavar="P",
+                   help="fail when an ability's success drops with one-sided exact p below P (default: 0.05)")
+    g.add_argument("--max-worse-routes", type=int, metavar="N",
+                   help="fail when more than N route runs got worse (default: list them, do not fail on them)")
+    g.add_argument("--junit", metavar="FILE.xml", help="write JUnit XML: one case for DS, one per ability and per route")
+    g.add_argument("--json", metavar="FILE.json", help="write every number behind the verdict as JSON")
+    g.add_argument("--rerun", metavar="FILE.rrd", help="write a Rerun recording of the two runs side by side "
+                   "(per ability and per route, the regressions highlighted)")
     cp.set_defaults(func=cmd_compare)
     ls = sub.add_parser("list", help="list route sets, scenario types or policies")
     ls.add_argument("what", choices=["routes", "scenarios", "policies"])

@@ -40,22 +40,31 @@ def abilities_of(scenario_type: str) -> list[str]:
     return [a for a, types in ABILITIES.items() if scenario_type in types]
 
 
+def ability_successes(row: dict) -> dict[str, bool]:
+    """Whether one route counts as a success for each of its abilities (Bench2Drive's
+    ability_benchmark.py). row: scenario_type, success, score_route, red_light, stop, route_points,
+    first_junction_index (0-based or None). A Traffic_Signs route that failed later still counts if
+    it got through its first junction without a red light or stop infraction."""
+    out = {}
+    for a in abilities_of(row["scenario_type"]):
+        ok = bool(row["success"])
+        if not ok and a == "Traffic_Signs" and row["first_junction_index"] is not None:
+            count = row["first_junction_index"] + 1  # upstream's 1-based index
+            junction_completion = (count + 8) / row["route_points"]
+            ok = row["score_route"] / 100.0 > junction_completion and not row["red_light"] and not row["stop"]
+        out[a] = ok
+    return out
+
+
 def ability_scores(rows: list[dict]) -> dict[str, float | None]:
-    """rows: one per route with a record: scenario_type, success, score_route, red_light, stop,
-    route_points, first_junction_index (0-based or None). Returns succ/total per ability (None when
-    an ability has no route) and their mean over the abilities that have routes."""
+    """rows: one per route with a record (see ability_successes). Returns succ/total per ability
+    (None when an ability has no route) and their mean over the abilities that have routes."""
     succ = {a: 0 for a in ABILITIES}
     total = {a: 0 for a in ABILITIES}
     for r in rows:
-        for a in abilities_of(r["scenario_type"]):
+        for a, ok in ability_successes(r).items():
             total[a] += 1
-            if r["success"]:
-                succ[a] += 1
-            elif a == "Traffic_Signs" and r["first_junction_index"] is not None:
-                count = r["first_junction_index"] + 1  # upstream's 1-based index
-                junction_completion = (count + 8) / r["route_points"]
-                if r["score_route"] / 100.0 > junction_completion and not r["red_light"] and not r["stop"]:
-                    succ[a] += 1
+            succ[a] += int(ok)
     scores = {a: (succ[a] / total[a] if total[a] else None) for a in ABILITIES}
     present = [v for v in scores.values() if v is not None]
     scores["mean"] = sum(present) / len(present) if present else None

@@ -46,8 +46,13 @@ def is_success(record: dict) -> bool:
     return all(not v for k, v in record["infractions"].items() if k != "min_speed_infractions")
 
 
+def record_name(route_id: str, rep: int = 0) -> str:
+    """The leaderboard's name of one repetition of a route."""
+    return f"RouteScenario_{route_id}_rep{rep}"
+
+
 def build_record(
-    *, index: int, route_id: str, scenario_name: str, weather_id: str, save_name: str, town: str,
+    *, index: int, route_id: str, rep: int = 0, scenario_name: str, weather_id: str, save_name: str, town: str,
     route_completion: float, events: list[ev.Event], failure: str | None, route_length: float,
     duration_game: float, duration_system: float,
 ) -> dict:
@@ -56,7 +61,7 @@ def build_record(
     score_route = round(route_completion, ROUND_SCORES)
     return {
         "index": index,
-        "route_id": f"RouteScenario_{route_id}_rep0",
+        "route_id": record_name(route_id, rep),
         "scenario_name": scenario_name,
         "weather_id": str(weather_id),
         "save_name": save_name,

@@ -75,6 +75,16 @@ def leaderboard_values(glob: dict) -> list[str]:
     return [f"{v:.3f}" for v in vals]
 
 
+def ability_row(record: dict, info: dict) -> dict:
+    """What Bench2Drive's ability_benchmark.py reads of one route (see abilities.ability_successes)."""
+    return {
+        "scenario_type": info["scenario_type"], "success": is_success(record),
+        "score_route": record["scores"]["score_route"], "red_light": record["infractions"]["red_light"],
+        "stop": record["infractions"]["stop_infraction"], "route_points": info["route_points"],
+        "first_junction_index": info["first_junction_index"],
+    }
+
+
 def summarize(records: list[dict], route_info: dict[str, dict], metric_infos: dict[str, dict], total_routes: int) -> dict:
     """Bench2Drive's headline numbers. route_info / metric_infos are keyed by record route_id."""
     n = max(total_routes, 1)
@@ -84,15 +94,7 @@ def summarize(records: list[dict], route_info: dict[str, dict], metric_infos: di
     eff = [e for e in (route_efficiency(r) for r in records) if e is not None]
     comfort = [route_smoothness(metric_infos.get(r["route_id"], {})) for r in records]
     comfort_fixed = [route_smoothness(metric_infos.get(r["route_id"], {}), corrected=True) for r in records]
-    rows = []
-    for r in records:
-        info = route_info[r["route_id"]]
-        rows.append({
-            "scenario_type": info["scenario_type"], "success": successes[r["route_id"]],
-            "score_route": r["scores"]["score_route"], "red_light": r["infractions"]["red_light"],
-            "stop": r["infractions"]["stop_infraction"], "route_points": info["route_points"],
-            "first_junction_index": info["first_junction_index"],
-        })
+    rows = [ability_row(r, route_info[r["route_id"]]) for r in records]
     per_type = defaultdict(lambda: {"routes": 0, "ds_sum": 0.0, "successes": 0})
     for r in records:
         t = per_type[route_info[r["route_id"]]["scenario_type"]]
@@ -121,3 +123,40 @@ def summarize(records: list[dict], route_info: dict[str, dict], metric_infos: di
             for r in records
         ],
     }
+
+
+HEADLINE = ("driving_score", "success_rate", "efficiency", "comfortness", "comfortness_corrected")
+_REP_RE = re.compile(r"_rep(\d+)$")
+
+
+def rep_of(record: dict) -> int:
+    """The repetition index of a record (`RouteScenario_<id>_rep<k>`)."""
+    m = _REP_RE.search(record["route_id"])
+    return int(m.group(1)) if m else 0
+
+
+def spread(values: list[float | None]) -> dict | None:
+    """Mean, sample standard deviation, min and max of the values that exist."""
+    vs = [v for v in values if v is not None]
+    if not vs:
+        return None
+    mu = sum(vs) / len(vs)
+    sd = math.sqrt(sum((v - mu) ** 2 for v in vs) / (len(vs) - 1)) if len(vs) > 1 else 0.0
+    return {"mean": round(mu, 4), "std": round(sd, 4), "min": round(min(vs), 4), "max": round(max(vs), 4), "n": len(vs)}
+
+
+def summarize_reps(records: list[dict], route_info: dict, metric_infos: dict, reps: int, routes: int) -> dict:
+    """Each repetition scored on its own as a full run of the route set, and the spread of every
+    headline number over the repetitions."""
+    per_rep = []
+    for k in range(reps):
+        mine = [r for r in records if rep_of(r) == k]
+        s = summarize(mine, route_info, metric_infos, routes)
+        abilities = [v for v in s["abilities"].values() if v is not None]
+        per_rep.append({"rep": k, "routes_evaluated": s["routes_evaluated"], **{h: s[h] for h in HEADLINE},
+                        "abilities": s["abilities"],
+                        "ability_mean": round(sum(abilities) / len(abilities), 4) if abilities else None})
+    keys = (*HEADLINE, "ability_mean")
+    out = {h: spread([p[h] for p in per_rep]) for h in keys}
+    out["abilities"] = {a: spread([p["abilities"][a] for p in per_rep]) for a in per_rep[0]["abilities"]}
+    return {"reps": reps, "per_rep": per_rep, "spread": out}

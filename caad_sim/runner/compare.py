@@ -7,6 +7,7 @@ import json
 from pathlib import Path
 
 from caad_sim.metrics.record import is_success
+from caad_sim.metrics.summary import rep_of
 from caad_sim.runner.results import CHECKPOINT, RUN, checkpoint_records, read_json, route_id_of
 from caad_sim.scenario.errors import SpecError
 
@@ -21,7 +22,13 @@ def _load(folder: str | Path) -> tuple[dict, dict]:
     records = checkpoint_records(read_json(folder / CHECKPOINT, "checkpoint"), folder / CHECKPOINT)
     if not records:
         raise SpecError(folder / CHECKPOINT, "_checkpoint.records", "at least one scored route")
-    return run, {route_id_of(r["route_id"]): r for r in records}
+    return run, {_key(r): r for r in records}
+
+
+def _key(record: dict) -> str:
+    """A record's route id, with its repetition when it is not the first (`2084 rep1`)."""
+    rep = rep_of(record)
+    return route_id_of(record["route_id"]) + (f" rep{rep}" if rep else "")
 
 
 def _label(run: dict, folder) -> str:

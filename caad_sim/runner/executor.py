@@ -3,14 +3,14 @@
 from __future__ import annotations
 
 import time
-from dataclasses import asdict
+from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from caad_sim import ROUTE_TIMEOUT_S, __version__
 from caad_sim.metrics import events as ev
 from caad_sim.metrics.abilities import abilities_of
-from caad_sim.metrics.record import build_record
-from caad_sim.metrics.summary import summarize
+from caad_sim.metrics.record import build_record, record_name
+from caad_sim.metrics.summary import summarize, summarize_reps
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.pool import Outcome, WorkerPool
 from caad_sim.runner.results import ResultsFolder, summary_markdown
@@ -51,11 +51,28 @@ def playable(backend: str, entries: list[RouteEntry]) -> tuple[list[RouteEntry],
     return [e for e in entries if not why[e.id]], {rid: w for rid, w in why.items() if w}
 
 
-def run_route(entry: RouteEntry, policy_name: str, backend_name: str, seed: int, options: dict | None = None) -> dict:
-    """Worker entry point: one route, returned as plain data."""
+@dataclass(frozen=True)
+class RouteRun:
+    """One repetition of one route: the unit of work a worker runs. Repetition k plays traffic seed
+    `--seed` + k, so rep 0 of a multi-rep run is the single run with the same seed."""
+    entry: RouteEntry
+    rep: int = 0
+
+    @property
+    def id(self) -> str:
+        return self.entry.id if self.rep == 0 else f"{self.entry.id} rep {self.rep}"
+
+    @property
+    def name(self) -> str:
+        return record_name(self.entry.id, self.rep)
+
+
+def run_route(task: RouteRun, policy_name: str, backend_name: str, seed: int, options: dict | None = None) -> dict:
+    """Worker entry point: one route repetition, returned as plain data."""
     global _BACKEND
     from caad_sim.runner.episode import run_episode
 
+    entry = task.entry
     if _BACKEND is None or _BACKEND.name != backend_name:
         _BACKEND = make_backend(backend_name)
     try:
@@ -68,9 +85,9 @@ def run_route(entry: RouteEntry, policy_name: str, backend_name: str, seed: int,
     if options and options.get("rerun_dir"):
         from caad_sim.viz.recorder import RerunRecorder, rrd_name
 
-        recorder = RerunRecorder(Path(options["rerun_dir"]) / rrd_name(entry.id))
+        recorder = RerunRecorder(Path(options["rerun_dir"]) / rrd_name(entry.id, task.rep))
     try:
-        result = run_episode(entry, policy, _BACKEND, run_seed=seed, observer=recorder)
+        result = run_episode(entry, policy, _BACKEND, run_seed=seed + task.rep, observer=recorder)
     finally:
         if recorder:  # a complete file even when something outside the episode loop raised
             recorder.close()
@@ -101,8 +118,9 @@ def checkpoint_identity(checkpoint: str | None) -> dict | None:
     return {"sha256": digest.hexdigest()}
 
 
-def save_name(entry: RouteEntry, stamp: str) -> str:
-    return f"RouteScenario_{entry.id}_rep0_{entry.town}_{entry.scenario_name}_{entry.weather_id}_{stamp}"
+def save_name(task: RouteRun, stamp: str) -> str:
+    e = task.entry
+    return f"{task.name}_{e.town}_{e.scenario_name}_{e.weather_id}_{stamp}"
 
 
 def validate(route_set: RouteSet, policy_name: str, checkpoint: str | None = None) -> None:
@@ -119,7 +137,8 @@ def validate(route_set: RouteSet, policy_name: str, checkpoint: str | None = Non
 def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1, seed: int = 0,
                backend: str = "sumo", resume: bool = False, route_ids: list[str] | None = None,
                progress: bool = True, rerun: bool = False, route_timeout: float | None = ROUTE_TIMEOUT_S,
-               checkpoint: str | None = None, log=print) -> dict:
+               checkpoint: str | None = None, reps: int = 1, executor: str = "local", address: str | None = None,
+               log=print) -> dict:
     entries = list(route_set.routes)
     if route_ids:
         known = {e.id for e in entries}
@@ -138,20 +157,22 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
     folder = ResultsFolder(out)
     run = {"caad_sim": __version__, "route_set": route_set.name, "route_set_file": route_set.path,
            "route_ids": [e.id for e in entries], "policy": policy_name, "seed": seed, "backend": backend,
-           "checkpoint": checkpoint_identity(checkpoint),
+           "checkpoint": checkpoint_identity(checkpoint), "reps": reps,
            "started": time.strftime("%m_%d_%H_%M_%S"), "left_out": left_out}
     run, records = folder.open(run, resume)  # takes the folder's lock; released by folder.close()
-    index_of = {e.id: i for i, e in enumerate(entries)}
+    # the leaderboard's RouteIndexer order: every repetition of route i before route i+1
+    tasks = [RouteRun(e, k) for e in entries for k in range(reps)]
+    index_of = {t.name: i for i, t in enumerate(tasks)}
     done = {r["route_id"] for r in records}
-    todo = [e for e in entries if f"RouteScenario_{e.id}_rep0" not in done]
-    total = len(entries)
+    todo = [t for t in tasks if t.name not in done]
+    total = len(tasks)
     if records:
         log(f"resuming: {len(records)} of {total} routes already in {out}")
 
-    def finish(entry: RouteEntry, payload: dict):
-        name = save_name(entry, run["started"])
+    def finish(task: RouteRun, payload: dict):
+        name, entry = save_name(task, run["started"]), task.entry
         rec = build_record(
-            index=index_of[entry.id], route_id=entry.id, scenario_name=entry.scenario_name,
+            index=index_of[task.name], route_id=entry.id, rep=task.rep, scenario_name=entry.scenario_name,
             weather_id=str(entry.weather_id), save_name=name, town=entry.town,
             route_completion=payload["route_completion"], events=payload["events"], failure=payload["failure"],
             route_length=payload["route_length"], duration_game=payload["duration_game"],
@@ -179,22 +200,27 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
         if o.payload is not None:
             payload = o.payload
         elif o.timed_out:
-            payload = _failure_payload(o.entry, ev.AGENT_TIMED_OUT, f"the route ran past its wall-clock limit of "
+            payload = _failure_payload(o.task.entry, ev.AGENT_TIMED_OUT, f"the route ran past its wall-clock limit of "
                                        f"{o.timed_out:g} s (--route-timeout); its worker was stopped")
         elif o.died:
-            payload = _failure_payload(o.entry, ev.SIMULATION_CRASHED, f"the worker process died twice ({o.died})")
+            payload = _failure_payload(o.task.entry, ev.SIMULATION_CRASHED, f"the worker process died twice ({o.died})")
         else:
-            payload = _failure_payload(o.entry, ev.SIMULATION_CRASHED, o.error)
+            payload = _failure_payload(o.task.entry, ev.SIMULATION_CRASHED, o.error)
         with deferred_signals():  # a SIGTERM or Ctrl-C now waits until the route's files are complete
-            rec = finish(o.entry, payload)
+            rec = finish(o.task, payload)
         if bar:
-            bar.set_postfix_str(f"{o.entry.id} {rec['status']} DS {rec['scores']['score_composed']:.1f}")
+            bar.set_postfix_str(f"{o.task.id} {rec['status']} DS {rec['scores']['score_composed']:.1f}")
             bar.update(1)
 
     # with --rerun, a worker is replaced after a few routes (see ROUTES_PER_RECORDING_WORKER)
-    pool = WorkerPool(run_route, jobs=min(jobs, max(1, len(todo))), route_timeout=route_timeout,
-                      routes_per_worker=ROUTES_PER_RECORDING_WORKER if rerun else None,
-                      log=(bar.write if bar else log))
+    pool_kw = dict(jobs=min(jobs, max(1, len(todo))), route_timeout=route_timeout,
+                   routes_per_worker=ROUTES_PER_RECORDING_WORKER if rerun else None, log=(bar.write if bar else log))
+    if executor == "ray":
+        from caad_sim.runner.ray_pool import RayPool
+
+        pool = RayPool(run_route, address=address, **pool_kw)
+    else:
+        pool = WorkerPool(run_route, **pool_kw)
     try:
         try:
             pool.run(todo, (policy_name, backend, seed, options), on_outcome)
@@ -204,8 +230,16 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
         if not records:
             folder.write_checkpoint(records, total, finished=True)
         infos, metrics = folder.load_route_files(records)
-        summary = summarize(sorted(records, key=lambda r: r["index"]), infos, metrics, total)
+        records.sort(key=lambda r: r["index"])
+        summary = summarize(records, infos, metrics, total)
+        if reps > 1:
+            summary["repetitions"] = summarize_reps(records, infos, metrics, reps, len(entries))
         folder.write_summary(summary, summary_markdown(summary, run))
+        if rerun:
+            from caad_sim.viz.scores import log_run_summary
+
+            files = {r["route_id"]: f"{r['route_id']}.rrd" for r in records}
+            log_run_summary(summary, run, folder.out, {k: v for k, v in files.items() if folder.inside(v).exists()})
     finally:
         folder.close()  # the lock goes last: another run may take the folder from here on
     return summary

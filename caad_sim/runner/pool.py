@@ -19,7 +19,6 @@ from multiprocessing.connection import wait
 from typing import Callable
 
 from caad_sim.scenario.errors import SpecError
-from caad_sim.scenario.spec import RouteEntry
 
 STOP_GRACE_S = 2.0  # a stopped worker gets this long to close its recording before SIGKILL
 PR_SET_PDEATHSIG = 1
@@ -76,14 +75,14 @@ class _Worker:
     proc: mp.process.BaseProcess
     conn: object
     routes_done: int = 0
-    task: tuple | None = None  # (entry, attempt) it runs
+    task: tuple | None = None  # (task, attempt) it runs
     started: float = 0.0
 
 
 @dataclass
 class Outcome:
-    """What became of one route: a payload from the worker, or why there is none."""
-    entry: RouteEntry
+    """What became of one task (a route repetition): a payload from the worker, or why there is none."""
+    task: object
     payload: dict | None = None
     died: str = ""  # how the worker died, twice (the route was retried once)
     timed_out: float = 0.0  # the wall-clock limit it ran past
@@ -140,10 +139,11 @@ class WorkerPool:
     def close(self) -> None:
         self._halt(list(self.workers), polite=False)
 
-    def run(self, entries: list[RouteEntry], args: tuple, on_outcome: Callable[[Outcome], None]) -> None:
-        """Run `work(entry, *args)` for every entry; call `on_outcome` in the main process as each
-        ends, in the order they end. A SpecError raised in a worker stops the run and is re-raised."""
-        queue = deque((e, 0) for e in entries)
+    def run(self, tasks: list, args: tuple, on_outcome: Callable[[Outcome], None]) -> None:
+        """Run `work(task, *args)` for every task (anything with an `id` to name it in messages);
+        call `on_outcome` in the main process as each ends, in the order they end. A SpecError
+        raised in a worker stops the run and is re-raised."""
+        queue = deque((t, 0) for t in tasks)
         try:
             while queue or any(w.task for w in self.workers):
                 while queue and (idle := next((w for w in self.workers if not w.task), None)
@@ -162,7 +162,7 @@ class WorkerPool:
                     timeout = max(0.0, min(w.started + self.route_timeout for w in busy) - time.monotonic())
                 ready = set(wait([w.conn for w in busy] + [w.proc.sentinel for w in busy], timeout))
                 for w in busy:
-                    entry, attempt = w.task
+                    task, attempt = w.task
                     if w.conn in ready:
                         try:
                             kind, value = w.conn.recv()
@@ -172,7 +172,7 @@ class WorkerPool:
                             w.task, w.routes_done = None, w.routes_done + 1
                             if kind == "bad_input":
                                 raise value
-                            on_outcome(Outcome(entry, payload=value) if kind == "done" else Outcome(entry, error=value))
+                            on_outcome(Outcome(task, payload=value) if kind == "done" else Outcome(task, error=value))
                             if self.routes_per_worker and w.routes_done >= self.routes_per_worker:
                                 self._halt([w], polite=True)
                             continue
@@ -181,13 +181,13 @@ class WorkerPool:
                         how = _death(w.proc.exitcode)
                         self._halt([w], polite=False)
                         if attempt == 0:
-                            self.log(f"route {entry.id}: the worker process died ({how}); retrying it once in a fresh worker")
-                            queue.appendleft((entry, 1))
+                            self.log(f"route {task.id}: the worker process died ({how}); retrying it once in a fresh worker")
+                            queue.appendleft((task, 1))
                         else:
-                            on_outcome(Outcome(entry, died=how))
+                            on_outcome(Outcome(task, died=how))
                     elif self.route_timeout and time.monotonic() - w.started >= self.route_timeout:
                         self._halt([w], polite=False)
-                        on_outcome(Outcome(entry, timed_out=self.route_timeout))
+                        on_outcome(Outcome(task, timed_out=self.route_timeout))
         finally:
             self.close()
 

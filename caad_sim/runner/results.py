@@ -10,6 +10,7 @@ import re
 import tempfile
 from pathlib import Path
 
+from caad_sim.metrics.record import record_name
 from caad_sim.metrics.summary import LABELS, global_record, leaderboard_values
 from caad_sim.scenario.errors import SpecError
 
@@ -17,7 +18,8 @@ CHECKPOINT = "checkpoint.json"
 RUN = "run.json"
 LOCK = ".lock"  # held (flock) by the one run writing the folder; the OS drops it when that run dies
 # Run settings that must match for --resume to continue a folder.
-RUN_KEYS = ("route_set", "route_ids", "policy", "checkpoint", "seed", "backend")
+RUN_KEYS = ("route_set", "route_ids", "policy", "checkpoint", "seed", "backend", "reps")
+RUN_DEFAULTS = {"reps": 1}  # what a run.json written before the key existed meant
 
 
 def write_json_atomic(path: Path, obj) -> None:
@@ -133,10 +135,10 @@ class ResultsFolder:
             raise SpecError(self.out / RUN, "<root>", "the JSON object of run settings `caad-sim run` writes",
                             type(old).__name__)
         for k in RUN_KEYS:
-            if old.get(k) != run.get(k):
+            if old.get(k, RUN_DEFAULTS.get(k)) != run.get(k, RUN_DEFAULTS.get(k)):
                 raise SpecError(self.out / RUN, k, f"the same value as this run to --resume ({run.get(k)!r})", old.get(k))
         records = checkpoint_records(read_json(ckpt, "checkpoint"), ckpt)
-        wanted = {f"RouteScenario_{rid}_rep0" for rid in run["route_ids"]}
+        wanted = {record_name(rid, k) for rid in run["route_ids"] for k in range(run.get("reps", 1))}
         stray = [r["route_id"] for r in records if r["route_id"] not in wanted]
         if stray:
             raise SpecError(ckpt, "_checkpoint.records", "records of this run's routes only", stray[0])
@@ -178,7 +180,8 @@ class ResultsFolder:
 def summary_markdown(summary: dict, run: dict) -> str:
     fmt = lambda v: "n/a" if v is None else f"{v:.2f}"  # noqa: E731
     lines = [
-        f"# caad-sim results: {run['route_set']} with `{run['policy']}` (seed {run['seed']}, {run['backend']})", "",
+        f"# caad-sim results: {run['route_set']} with `{run['policy']}` (seed {run['seed']}, {run['backend']}"
+        + (f", {run['reps']} repetitions)" if run.get("reps", 1) > 1 else ")"), "",
         f"{summary['routes_evaluated']} of {summary['routes_total']} routes evaluated.", "",
         "| Driving Score | Success Rate (%) | Efficiency | Comfortness (B2D) | Comfortness (corrected) |",
         "|---:|---:|---:|---:|---:|",
@@ -186,6 +189,7 @@ def summary_markdown(summary: dict, run: dict) -> str:
         f"| {fmt(summary['comfortness'])} | {fmt(summary['comfortness_corrected'])} |", "",
         "| " + " | ".join(summary["abilities"]) + " |", "|" + "---:|" * len(summary["abilities"]),
         "| " + " | ".join(fmt(v) for v in summary["abilities"].values()) + " |", "",
+        *reps_markdown(summary.get("repetitions")),
         "## Per scenario type", "", "| type | routes | DS | SR (%) |", "|---|---:|---:|---:|",
     ]
     for t, v in summary["per_type"].items():
@@ -195,3 +199,19 @@ def summary_markdown(summary: dict, run: dict) -> str:
         lines.append(f"| {r['route_id']} | {r['scenario_type']} | {r['status']} | {fmt(r['score_route'])} "
                      f"| {r['score_penalty']:.3f} | {fmt(r['score_composed'])} |")
     return "\n".join(lines) + "\n"
+
+
+def reps_markdown(reps: dict | None) -> list[str]:
+    """The spread over repetitions: one row per headline number."""
+    if not reps:
+        return []
+    names = {"driving_score": "Driving Score", "success_rate": "Success Rate (%)", "efficiency": "Efficiency",
+             "comfortness": "Comfortness (B2D)", "comfortness_corrected": "Comfortness (corrected)",
+             "ability_mean": "Ability mean"}
+    lines = [f"## Over {reps['reps']} repetitions (traffic seeds seed … seed+{reps['reps'] - 1})", "",
+             "| | mean | std | min | max |", "|---|---:|---:|---:|---:|"]
+    for key, name in names.items():
+        s = reps["spread"].get(key)
+        if s:
+            lines.append(f"| {name} | {s['mean']:.2f} | {s['std']:.2f} | {s['min']:.2f} | {s['max']:.2f} |")
+    return lines + [""]

@@ -22,6 +22,7 @@ import numpy as np
 
 from caad_sim import STEP_S
 from caad_sim.geometry.frames import from_ego_frame
+from caad_sim.metrics.record import record_name
 from caad_sim.runner.episode import EpisodeObserver, metric_frame
 
 RERUN_VERSION = "0.41.0"
@@ -47,9 +48,9 @@ SPATIAL_SKY_BLUE = (90, 180, 250)
 METRICS = ("speed", "acceleration", "route_completion", "penalty", "driving_score")
 
 
-def rrd_name(route_id: str) -> str:
-    """The recording of a route, named like its checkpoint record (`RouteScenario_<id>_rep0`)."""
-    return f"RouteScenario_{route_id}_rep0.rrd"
+def rrd_name(route_id: str, rep: int = 0) -> str:
+    """The recording of one repetition of a route, named like its checkpoint record (`RouteScenario_<id>_rep<k>`)."""
+    return f"{record_name(route_id, rep)}.rrd"
 
 
 def _xyz(xy: np.ndarray, z: float = 0.0) -> np.ndarray:
@@ -139,7 +140,7 @@ class RerunRecorder(EpisodeObserver):
                      "/world/plan/spatial": _Columns(rr.LineStrips3D), "/world/plan/modes": _Columns(rr.LineStrips3D),
                      "/world/forecasts": _Columns(rr.LineStrips3D),
                      **{f"/metrics/{k}": _Columns(rr.Scalars) for k in METRICS}}
-        self.rec = rr.RecordingStream(APP_ID, recording_id=f"route_{entry.id}", send_properties=False)
+        self.rec = rr.RecordingStream(APP_ID, recording_id=self.path.stem, send_properties=False)
         self.rec.set_log_time_enabled(False)  # wall-clock timestamps would break byte-equal reruns
         self.part.parent.mkdir(parents=True, exist_ok=True)
         self.rec.save(str(self.part), default_blueprint=blueprint())

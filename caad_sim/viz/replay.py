@@ -7,32 +7,46 @@ import os
 import signal
 import subprocess
 import sys
+import glob
 import tempfile
 from pathlib import Path
 
 from caad_sim.scenario.errors import SpecError
 from caad_sim.viz.recorder import APP_ID, blueprint, rrd_name
 
+SUMMARY_RRD = "summary.rrd"  # the run recording: scores, abilities, per-route table
+
 WEB_PORT, GRPC_PORT = 9090, 9876
 
 
-def find_recordings(result_dir: str | Path, route: str | None = None) -> list[Path]:
+def find_recordings(result_dir: str | Path, route: str | None = None, rep: int | None = None) -> list[Path]:
+    """The recordings `caad-sim replay` opens: the run recording (summary.rrd) first when there is
+    one and no route was named, then each route's, repetitions in order."""
     folder = Path(result_dir)
     if not folder.is_dir():
         raise SpecError(folder, "RESULT_DIR", "a results folder written by `caad-sim run ... --rerun`")
     if route is not None:
-        path = folder / rrd_name(route)
-        if not path.exists():
+        paths = [folder / rrd_name(route, rep)] if rep is not None else sorted(
+            folder.glob(f"{glob.escape(rrd_name(route, 0))[:-len('0.rrd')]}*.rrd"), key=_rep_of)
+        paths = [p for p in paths if p.exists()]
+        if not paths:
             from caad_sim.runner.results import route_id_of
 
-            have = ", ".join(route_id_of(p.name) for p in sorted(folder.glob("RouteScenario_*.rrd"))) or "none"
-            raise SpecError(folder, "--route", f"a route with a recording (have: {have})", route)
-        return [check_recording(path)]
-    paths = sorted(folder.glob("RouteScenario_*_rep0.rrd"))
+            have = ", ".join(sorted({route_id_of(p.name) for p in folder.glob("RouteScenario_*.rrd")})) or "none"
+            raise SpecError(folder, "--route", f"a route with a recording (have: {have})",
+                            route if rep is None else f"{route} rep {rep}")
+        return [check_recording(p) for p in paths]
+    paths = sorted(folder.glob("RouteScenario_*_rep*.rrd"), key=lambda p: (p.name[:p.name.rfind("_rep")], _rep_of(p)))
     if not paths:
-        raise SpecError(folder, "RESULT_DIR", "a folder holding RouteScenario_<id>_rep0.rrd files "
+        raise SpecError(folder, "RESULT_DIR", "a folder holding RouteScenario_<id>_rep<k>.rrd files "
                         "(run with --rerun to write them)")
-    return [check_recording(p) for p in paths]
+    summary = folder / SUMMARY_RRD
+    return ([check_recording(summary)] if summary.exists() else []) + [check_recording(p) for p in paths]
+
+
+def _rep_of(path: Path) -> int:
+    tail = path.stem[path.stem.rfind("_rep") + 4:]
+    return int(tail) if tail.isdigit() else -1
 
 
 VULKAN_HINT = "headless rendering needs a Vulkan driver: apt-get install mesa-vulkan-drivers libvulkan1"

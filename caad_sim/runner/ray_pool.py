@@ -1,0 +1,89 @@
+"""Routes as Ray tasks (`caad-sim run --executor ray`): the WorkerPool's contract on a cluster.
+
+One task per route run. Ray retries a task once when its worker process dies (max_retries=1);
+a second death is that route's crash. A route past its wall-clock limit has its task cancelled
+(force: the worker is killed). The driver writes the results as tasks finish, exactly as with
+the local pool, so `--resume` and the result bytes do not depend on the executor."""
+
+from __future__ import annotations
+
+import time
+from typing import Callable
+
+from caad_sim.runner.pool import Outcome
+from caad_sim.scenario.errors import SpecError
+
+
+def _ray():
+    try:
+        import ray
+    except ImportError:
+        raise SpecError("--executor", "executor", 'Ray installed for --executor ray (pip install "caad-sim[ray]")') from None
+    return ray
+
+
+class RayPool:
+    def __init__(self, work: Callable, jobs: int, route_timeout: float | None = None, address: str | None = None,
+                 routes_per_worker: int | None = None, log=None):
+        self.work, self.jobs, self.route_timeout, self.address = work, max(1, jobs), route_timeout, address
+        self.routes_per_worker, self.log = routes_per_worker, log or (lambda msg: None)
+
+    def _connect(self, ray) -> tuple[bool, int]:
+        """Join the cluster at --address, or start a local one of `jobs` CPUs. Returns whether we
+        started it (and so stop it) and how many tasks to keep in flight."""
+        if ray.is_initialized():
+            return False, max(1, int(ray.cluster_resources().get("CPU", self.jobs)))
+        try:
+            ray.init(address=self.address, num_cpus=None if self.address else self.jobs, include_dashboard=False,
+                     logging_level="ERROR", log_to_driver=False, configure_logging=False)
+        except ConnectionError as e:
+            raise SpecError("--address", "address", "the address of a running Ray cluster (ray start --head)",
+                            f"{self.address}: {e}") from None
+        cpus = int(ray.cluster_resources().get("CPU", self.jobs))
+        return True, max(1, cpus if self.address else self.jobs)
+
+    def run(self, tasks: list, args: tuple, on_outcome: Callable[[Outcome], None]) -> None:
+        ray = _ray()
+        started, slots = self._connect(ray)
+        options = {"max_retries": 1, "num_cpus": 1, "retry_exceptions": False}
+        if self.routes_per_worker:
+            options["max_calls"] = self.routes_per_worker  # a fresh worker process after that many routes
+        remote = ray.remote(**options)(self.work)
+        queue = list(reversed(tasks))
+        pending: dict = {}  # ObjectRef -> (task, submitted)
+        try:
+            while queue or pending:
+                while queue and len(pending) < slots:
+                    task = queue.pop()
+                    pending[remote.remote(task, *args)] = (task, time.monotonic())
+                timeout = None
+                if self.route_timeout:
+                    timeout = max(0.0, min(t0 for _, t0 in pending.values()) + self.route_timeout - time.monotonic())
+                ready, _ = ray.wait(list(pending), num_returns=1, timeout=timeout)
+                for ref in ready:
+                    task, _ = pending.pop(ref)
+                    on_outcome(self._outcome(ray, ref, task))
+                if self.route_timeout:
+                    now = time.monotonic()
+                    for ref, (task, t0) in list(pending.items()):
+                        if now - t0 >= self.route_timeout:
+                            ray.cancel(ref, force=True)
+                            del pending[ref]
+                            on_outcome(Outcome(task, timed_out=self.route_timeout))
+        finally:
+            for ref in pending:
+                ray.cancel(ref, force=True)
+            if started:
+                ray.shutdown()
+
+    @staticmethod
+    def _outcome(ray, ref, task) -> Outcome:
+        try:
+            return Outcome(task, payload=ray.get(ref))
+        except ray.exceptions.RayTaskError as e:  # raised by the route's code in the worker
+            cause = e.cause
+            if isinstance(cause, SpecError):
+                raise SpecError(cause.file, cause.field, cause.expected, cause.got) from None
+            return Outcome(task, error=f"{type(cause).__name__}: {cause}")
+        except ray.exceptions.RayError as e:  # the worker (or its node) died, after the one retry
+            return Outcome(task, died=f"{type(e).__name__}: {str(e).strip().splitlines()[0][:200]}")

@@ -1,0 +1,248 @@
+"""Repetitions, the regression gate (`caad-sim compare --gate`), its JUnit/JSON/markdown reports, the
+pytest plugin and the scores in Rerun. Every run is the real CLI on real smoke routes in SUMO."""
+
+import json
+import shutil
+from xml.etree import ElementTree as ET
+
+import pytest
+
+from caad_sim.runner.gate import GateConfig, bootstrap_mean_ci, gate, sign_test_drop
+from procs import cli, one_error_line
+
+ROUTES = ["2273", "2373", "2084"]  # in the set's order; idm completes all three, the blind cruise policy hits a car on 2084
+REPS = 2
+
+
+def run(out, policy="idm", *extra):
+    p = cli("run", "--routes", "smoke", "--route-ids", *ROUTES, "--policy", policy, "--jobs", "2", "--reps", str(REPS),
+            "--out", out, "--quiet", *extra)
+    assert p.returncode == 0, p.stderr
+    return out
+
+
+def checkpoint(folder):
+    return json.loads((folder / "checkpoint.json").read_text())
+
+
+def without_clock(doc):
+    """A checkpoint's records without the wall-clock fields (duration_system, the stamp in save_name)."""
+    recs = []
+    for r in doc["_checkpoint"]["records"]:
+        r = json.loads(json.dumps(r))
+        r["meta"].pop("duration_system")
+        r["save_name"] = r["save_name"].rsplit("_", 5)[0]
+        recs.append(r)
+    return recs
+
+
+@pytest.fixture(scope="module")
+def base(tmp_path_factory):
+    return run(tmp_path_factory.mktemp("base") / "idm", "idm", "--rerun")
+
+
+@pytest.fixture(scope="module")
+def worse(tmp_path_factory):
+    return run(tmp_path_factory.mktemp("worse") / "cruise", "cruise", "--rerun")
+
+
+# -------------------------------------------------------------------------------------- repetitions
+def test_reps_are_recorded_as_the_leaderboards_repetitions(base):
+    doc = checkpoint(base)
+    names = [r["route_id"] for r in doc["_checkpoint"]["records"]]
+    assert names == [f"RouteScenario_{rid}_rep{k}" for rid in ROUTES for k in range(REPS)]
+    assert [r["index"] for r in doc["_checkpoint"]["records"]] == list(range(len(ROUTES) * REPS))
+    assert doc["_checkpoint"]["progress"] == [6, 6]
+    for r in doc["_checkpoint"]["records"]:
+        assert r["save_name"].startswith(r["route_id"] + "_Town")
+        assert (base / r["save_name"] / "metric_info.json").is_file()
+        assert (base / f"{r['route_id']}.rrd").is_file()
+    summary = json.loads((base / "summary.json").read_text())
+    reps = summary["repetitions"]
+    assert reps["reps"] == REPS and [p["rep"] for p in reps["per_rep"]] == [0, 1]
+    per_rep_ds = [p["driving_score"] for p in reps["per_rep"]]
+    assert reps["spread"]["driving_score"]["mean"] == pytest.approx(sum(per_rep_ds) / REPS, abs=1e-3)
+    assert summary["driving_score"] == pytest.approx(sum(per_rep_ds) / REPS, abs=1e-3)
+    assert "Over 2 repetitions" in (base / "summary.md").read_text()
+
+
+def test_rep_k_plays_traffic_seed_plus_k(base, tmp_path):
+    one = tmp_path / "seed1"
+    p = cli("run", "--routes", "smoke", "--route-ids", ROUTES[0], "--policy", "idm", "--jobs", "1", "--seed", "1",
+            "--out", one, "--quiet")
+    assert p.returncode == 0, p.stderr
+    single = checkpoint(one)["_checkpoint"]["records"][0]
+    rep1 = next(r for r in checkpoint(base)["_checkpoint"]["records"] if r["route_id"] == f"RouteScenario_{ROUTES[0]}_rep1")
+    assert (one / single["save_name"] / "metric_info.json").read_bytes() == \
+        (base / rep1["save_name"] / "metric_info.json").read_bytes()
+
+
+def test_a_multi_rep_run_resumes_where_it_stopped(base, tmp_path):
+    out = tmp_path / "res"
+    shutil.copytree(base, out)
+    doc = checkpoint(out)
+    cut = doc["_checkpoint"]["records"][:3]  # as if the run had stopped after three route runs
+    doc["_checkpoint"]["records"], doc["_checkpoint"]["progress"] = cut, [3, 6]
+    (out / "checkpoint.json").write_text(json.dumps(doc))
+    p = cli("run", "--routes", "smoke", "--route-ids", *ROUTES, "--policy", "idm", "--jobs", "2", "--reps", str(REPS),
+            "--out", out, "--quiet", "--resume", "--rerun")
+    assert p.returncode == 0, p.stderr
+    assert "resuming: 3 of 6" in p.stdout
+    assert without_clock(checkpoint(out)) == without_clock(checkpoint(base))
+    p = cli("run", "--routes", "smoke", "--route-ids", *ROUTES, "--policy", "idm", "--reps", "3", "--out", out,
+            "--quiet", "--resume")
+    assert p.returncode == 2 and "reps" in one_error_line(p.stderr)
+
+
+# -------------------------------------------------------------------------------------- statistics
+def test_sign_test_is_the_exact_binomial_tail():
+    assert sign_test_drop(0, 0) == 1.0
+    assert sign_test_drop(5, 0) == pytest.approx(1 / 32)
+    assert sign_test_drop(4, 1) == pytest.approx(6 / 32)
+    assert sign_test_drop(0, 3) == 1.0
+
+
+def test_bootstrap_interval_resamples_routes_and_is_deterministic():
+    groups = [[0.0, 0.0], [-40.0, -40.0], [0.0, 0.0], [0.0, 0.0]]
+    lo, hi = bootstrap_mean_ci(groups, 0.95, 5000, 0)
+    assert (lo, hi) == bootstrap_mean_ci(groups, 0.95, 5000, 0)
+    assert lo < -10.0 < hi <= 0.0  # the mean is -10; a resample without route 2 gives 0
+    assert bootstrap_mean_ci([[1.0], [1.0]], 0.95, 1000, 3) == (1.0, 1.0)
+
+
+# -------------------------------------------------------------------------------------- the gate
+def test_a_worse_policy_fails_the_gate_and_is_named_route_by_route(base, worse, tmp_path):
+    junit, report = tmp_path / "gate.xml", tmp_path / "gate.json"
+    p = cli("compare", base, worse, "--gate", "--junit", junit, "--json", report, "--out", tmp_path / "gate.md")
+    assert p.returncode == 1, p.stdout + p.stderr
+    g = json.loads(report.read_text())
+    assert g["verdict"] == "regression" and g["driving_score"]["ci_low"] < -1.5
+    worse_routes = {w["route_id"] for w in g["worse"]}
+    assert "2084" in worse_routes
+    for w in g["worse"]:
+        assert w["status_new"] != w["status_base"] or w["ds_new"] < w["ds_base"]
+        assert w["infractions_new"] and w["recording_new"].endswith(f"RouteScenario_{w['route_id']}_rep{w['rep']}.rrd")
+    md = (tmp_path / "gate.md").read_text()
+    assert "❌ regression" in md and "| 2084 |" in md and p.stdout.strip() == md.strip()
+    suite = ET.parse(junit).getroot()
+    cases = {(c.get("classname"), c.get("name")): c for c in suite.iter("testcase")}
+    assert ("caad_sim.gate", "driving_score") in cases
+    assert {n for c, n in cases if c == "caad_sim.gate.route"} == set(ROUTES)
+    assert {n for c, n in cases if c == "caad_sim.gate.ability"} == set(g["abilities"])
+    assert cases[("caad_sim.gate", "driving_score")].find("failure") is not None
+    assert int(suite.get("tests")) == len(cases) and int(suite.get("failures")) >= 1
+    # the routes that got worse fail as test cases once a team sets a limit on them
+    p = cli("compare", base, worse, "--gate", "--max-worse-routes", "0", "--junit", junit)
+    assert p.returncode == 1
+    failing = {c.get("name") for c in ET.parse(junit).getroot().iter("testcase")
+               if c.get("classname") == "caad_sim.gate.route" and c.find("failure") is not None}
+    assert failing == worse_routes
+
+
+def test_the_same_results_against_themselves_pass(base, tmp_path):
+    p = cli("compare", base, base, "--gate", "--json", tmp_path / "g.json")
+    assert p.returncode == 0, p.stdout + p.stderr
+    g = json.loads((tmp_path / "g.json").read_text())
+    assert g["verdict"] == "pass" and g["driving_score"]["delta"] == 0 and not g["worse"]
+    assert "✅ pass" in p.stdout
+
+
+def test_the_better_run_as_new_passes(base, worse):
+    assert cli("compare", worse, base, "--gate").returncode == 0
+
+
+def test_thresholds_come_from_a_config_file_and_options_win(base, worse, tmp_path):
+    cfg = tmp_path / "gate.yaml"
+    cfg.write_text("ds_margin: 1000\nability_alpha: 0.000001\n")
+    assert cli("compare", base, worse, "--gate", "--gate-config", cfg).returncode == 0
+    assert cli("compare", base, worse, "--gate", "--gate-config", cfg, "--ds-margin", "1").returncode == 1
+    cfg.write_text("ds_margin: 1\nconfidance: 0.9\n")
+    p = cli("compare", base, worse, "--gate", "--gate-config", cfg)
+    assert p.returncode == 2 and str(cfg) in one_error_line(p.stderr) and "confidance" in one_error_line(p.stderr)
+
+
+def test_runs_that_do_not_pair_are_bad_input_in_one_line(base, tmp_path):
+    other = tmp_path / "one_rep"
+    p = cli("run", "--routes", "smoke", "--route-ids", *ROUTES, "--policy", "idm", "--jobs", "2", "--out", other, "--quiet")
+    assert p.returncode == 0, p.stderr
+    p = cli("compare", base, other, "--gate")
+    assert p.returncode == 2 and "reps" in one_error_line(p.stderr)
+    fewer = tmp_path / "fewer"
+    p = cli("run", "--routes", "smoke", "--route-ids", *ROUTES[1:], "--policy", "idm", "--jobs", "2", "--reps", "2",
+            "--out", fewer, "--quiet")
+    assert p.returncode == 0, p.stderr
+    p = cli("compare", base, fewer, "--gate")
+    assert p.returncode == 2 and "route_ids" in one_error_line(p.stderr) and "2273" in one_error_line(p.stderr)
+    p = cli("compare", base, tmp_path / "nowhere", "--gate")
+    assert p.returncode == 2 and "checkpoint.json" in one_error_line(p.stderr)
+
+
+def test_gate_verdict_is_the_same_for_the_same_folders(base, worse):
+    assert gate(base, worse, GateConfig()) == gate(base, worse, GateConfig())
+
+
+# -------------------------------------------------------------------------------------- pytest plugin
+pytest_plugins = ["pytester"]
+
+
+@pytest.mark.parametrize("policy, outcome", [("cruise", "failed"), ("idm", "passed")])
+def test_the_pytest_plugin_turns_the_gate_into_test_results(base, pytester, policy, outcome):
+    result = pytester.runpytest_subprocess("-p", "no:cacheprovider", "--caad-policy", policy, "--caad-baseline",
+                                           str(base), "--caad-routes", "smoke", "--caad-jobs", "2", timeout=600)
+    counts = result.parseoutcomes()
+    n_cases = 1 + 2 + len(ROUTES)  # DS, the abilities the three routes test (Merging, Traffic_Signs), each route
+    assert sum(counts.get(k, 0) for k in ("passed", "failed")) == n_cases, result.stdout.str()
+    if outcome == "failed":
+        assert counts.get("failed", 0) >= 1
+        result.stdout.fnmatch_lines(["*caad-gate::driving_score*", "*caad-sim gate: ΔDS*"])
+    else:
+        assert counts.get("passed") == n_cases and not counts.get("failed")
+    result.stdout.fnmatch_lines(["*caad-sim gate*"])
+
+
+# -------------------------------------------------------------------------------------- scores in Rerun
+def _rrd(path, entity: str):
+    import rerun as rr
+
+    chunks = list(rr.chunk.RrdReader(path).stream().filter(content=entity).to_chunks())
+    rows = []
+    for chunk in chunks:
+        rows += chunk.to_record_batch().to_pylist()
+    return rows
+
+
+def _bars(path, entity: str) -> list[float]:
+    """The values of the bar chart logged at `entity`."""
+    values = next(v for r in _rrd(path, entity) for k, v in r.items() if k.endswith("values") and v is not None)
+    tensor = values[0] if isinstance(values, list) else values
+    return [float(x) for x in tensor["buffer"]]
+
+
+def test_the_run_recording_holds_the_scores_and_names_every_route_recording(base):
+    summary = json.loads((base / "summary.json").read_text())
+    values = _bars(base / "summary.rrd", "/scores/headline")
+    assert values[0] == pytest.approx(summary["driving_score"]) and values[1] == pytest.approx(summary["success_rate"])
+    abilities = _bars(base / "summary.rrd", "/scores/abilities")
+    assert abilities[1] == pytest.approx(summary["abilities"]["Merging"])
+    routes = [r for r in _rrd(base / "summary.rrd", "/routes") if any(k.endswith("recording") for k in r)]
+    named = [next(v for k, v in r.items() if k.endswith("recording")) for r in routes]
+    named = [n[0] if isinstance(n, list) else n for n in named]
+    assert sorted(named) == sorted(f"RouteScenario_{rid}_rep{k}.rrd" for rid in ROUTES for k in range(REPS))
+    assert all((base / n).is_file() for n in named)
+
+    from caad_sim.viz.replay import find_recordings
+
+    paths = find_recordings(base)
+    assert paths[0].name == "summary.rrd" and len(paths) == 1 + len(named)
+    assert [p.name for p in find_recordings(base, "2084")] == ["RouteScenario_2084_rep0.rrd", "RouteScenario_2084_rep1.rrd"]
+
+
+def test_compare_rerun_shows_the_two_runs_and_highlights_the_regressions(base, worse, tmp_path):
+    out = tmp_path / "cmp.rrd"
+    assert cli("compare", base, worse, "--rerun", out).returncode == 0  # without --gate: a report, not a verdict
+    g = gate(base, worse)
+    red = _bars(out, "/scores/delta/worse")
+    for value, route in zip(red, g["per_route"]):
+        assert (value != 0) == bool(route["worse_runs"] and route["ds_new"] != route["ds_base"])
+    new = _bars(out, "/scores/abilities/new")
+    assert new[1] == pytest.approx(g["abilities"]["Merging"]["success_new"])

@@ -85,15 +85,24 @@ def ability_row(record: dict, info: dict) -> dict:
     }
 
 
-def summarize(records: list[dict], route_info: dict[str, dict], metric_infos: dict[str, dict], total_routes: int) -> dict:
-    """Bench2Drive's headline numbers. route_info / metric_infos are keyed by record route_id."""
+def route_comfort(metric_infos: dict[str, dict]) -> dict[str, tuple[float, float]]:
+    """Each route's smoothness (Bench2Drive-faithful, corrected), keyed like metric_infos."""
+    return {k: (route_smoothness(m), route_smoothness(m, corrected=True)) for k, m in metric_infos.items()}
+
+
+def summarize(records: list[dict], route_info: dict[str, dict], metric_infos: dict[str, dict], total_routes: int,
+              comfort: dict[str, tuple[float, float]] | None = None) -> dict:
+    """Bench2Drive's headline numbers. route_info / metric_infos / comfort (route_comfort, computed
+    here when not given) are keyed by record route_id."""
     n = max(total_routes, 1)
     ds = sum(r["scores"]["score_composed"] for r in records) / n
     successes = {r["route_id"]: is_success(r) for r in records}
     sr = sum(successes.values()) / n
     eff = [e for e in (route_efficiency(r) for r in records) if e is not None]
-    comfort = [route_smoothness(metric_infos.get(r["route_id"], {})) for r in records]
-    comfort_fixed = [route_smoothness(metric_infos.get(r["route_id"], {}), corrected=True) for r in records]
+    if comfort is None:
+        comfort = route_comfort({r["route_id"]: metric_infos.get(r["route_id"], {}) for r in records})
+    comfort_b2d = [comfort.get(r["route_id"], (0.0, 0.0))[0] for r in records]
+    comfort_fixed = [comfort.get(r["route_id"], (0.0, 0.0))[1] for r in records]
     rows = [ability_row(r, route_info[r["route_id"]]) for r in records]
     per_type = defaultdict(lambda: {"routes": 0, "ds_sum": 0.0, "successes": 0})
     for r in records:
@@ -107,7 +116,7 @@ def summarize(records: list[dict], route_info: dict[str, dict], metric_infos: di
         "driving_score": round(ds, 4),
         "success_rate": round(100.0 * sr, 4),
         "efficiency": round(sum(eff) / len(eff), 4) if eff else None,
-        "comfortness": round(100.0 * sum(comfort) / max(len(records), 1), 4),
+        "comfortness": round(100.0 * sum(comfort_b2d) / max(len(records), 1), 4),
         "comfortness_corrected": round(100.0 * sum(comfort_fixed) / max(len(records), 1), 4),
         "abilities": {k: (round(100.0 * v, 4) if v is not None else None) for k, v in ability_scores(rows).items()},
         "per_type": {
@@ -145,13 +154,13 @@ def spread(values: list[float | None]) -> dict | None:
     return {"mean": round(mu, 4), "std": round(sd, 4), "min": round(min(vs), 4), "max": round(max(vs), 4), "n": len(vs)}
 
 
-def summarize_reps(records: list[dict], route_info: dict, metric_infos: dict, reps: int, routes: int) -> dict:
+def summarize_reps(records: list[dict], route_info: dict, comfort: dict, reps: int, routes: int) -> dict:
     """Each repetition scored on its own as a full run of the route set, and the spread of every
-    headline number over the repetitions."""
+    headline number over the repetitions. comfort: route_comfort of every record."""
     per_rep = []
     for k in range(reps):
         mine = [r for r in records if rep_of(r) == k]
-        s = summarize(mine, route_info, metric_infos, routes)
+        s = summarize(mine, route_info, {}, routes, comfort=comfort)
         abilities = [v for v in s["abilities"].values() if v is not None]
         per_rep.append({"rep": k, "routes_evaluated": s["routes_evaluated"], **{h: s[h] for h in HEADLINE},
                         "abilities": s["abilities"],

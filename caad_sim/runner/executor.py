@@ -10,7 +10,7 @@ from caad_sim import ROUTE_TIMEOUT_S, __version__
 from caad_sim.metrics import events as ev
 from caad_sim.metrics.abilities import abilities_of
 from caad_sim.metrics.record import build_record, record_name
-from caad_sim.metrics.summary import summarize, summarize_reps
+from caad_sim.metrics.summary import route_comfort, summarize, summarize_reps
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.pool import Outcome, WorkerPool
 from caad_sim.runner.results import ResultsFolder, summary_markdown
@@ -231,9 +231,10 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
             folder.write_checkpoint(records, total, finished=True)
         infos, metrics = folder.load_route_files(records)
         records.sort(key=lambda r: r["index"])
-        summary = summarize(records, infos, metrics, total)
+        comfort = route_comfort(metrics)
+        summary = summarize(records, infos, metrics, total, comfort=comfort)
         if reps > 1:
-            summary["repetitions"] = summarize_reps(records, infos, metrics, reps, len(entries))
+            summary["repetitions"] = summarize_reps(records, infos, comfort, reps, len(entries))
         folder.write_summary(summary, summary_markdown(summary, run))
         if rerun:
             from caad_sim.viz.scores import log_run_summary

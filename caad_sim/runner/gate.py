@@ -93,9 +93,9 @@ class RunFolder:
         return str(path) if path.exists() else None
 
 
-def check_paired(base: RunFolder, new: RunFolder) -> None:
+def check_paired(base: RunFolder, new: RunFolder, keys=PAIRED_KEYS) -> None:
     """Refuse two runs whose route runs do not pair, in one line that says what differs."""
-    for key in PAIRED_KEYS:
+    for key in keys:
         a, b = base.settings.get(key), new.settings.get(key)
         if a != b:
             if key == "route_ids" and isinstance(a, list) and isinstance(b, list):
@@ -145,11 +145,14 @@ def _success(record: dict) -> bool:
     return is_success(record)
 
 
-def gate(base_folder: str | Path, new_folder: str | Path, config: GateConfig | None = None) -> dict:
-    """The gate's verdict and every number behind it, as plain data (the JSON report)."""
+def gate(base_folder: str | Path, new_folder: str | Path, config: GateConfig | None = None,
+         paired_keys=PAIRED_KEYS) -> dict:
+    """The gate's verdict and every number behind it, as plain data (the JSON report).
+    `paired_keys` without "seed" pairs runs of different traffic seeds: the noise-floor study
+    (tools/noise_floor.py) does that on purpose; the CLI never does."""
     cfg = config or GateConfig()
     base, new = RunFolder(base_folder), RunFolder(new_folder)
-    check_paired(base, new)
+    check_paired(base, new, paired_keys)
     names = list(base.records)
     ds = {n: (base.records[n]["scores"]["score_composed"], new.records[n]["scores"]["score_composed"]) for n in names}
     by_route: dict[str, list[str]] = defaultdict(list)

@@ -116,7 +116,7 @@ def test_a_worse_policy_fails_the_gate_and_is_named_route_by_route(base, worse, 
     p = cli("compare", base, worse, "--gate", "--junit", junit, "--json", report, "--out", tmp_path / "gate.md")
     assert p.returncode == 1, p.stdout + p.stderr
     g = json.loads(report.read_text())
-    assert g["verdict"] == "regression" and g["driving_score"]["ci_low"] < -1.5
+    assert g["verdict"] == "regression" and g["driving_score"]["ci_low"] < -GateConfig().ds_margin
     worse_routes = {w["route_id"] for w in g["worse"]}
     assert "2084" in worse_routes
     for w in g["worse"]:

@@ -44,11 +44,50 @@ def null_row(a: Path, b: Path) -> str:
             f"| [{d['ci_low']:+.2f}, {d['ci_high']:+.2f}] | {pmin:.3f} | {len(g['worse'])} | {g['verdict']} |")
 
 
+def seed_table(folders: list[Path]) -> dict[str, dict[int, float]]:
+    """{route id: {traffic seed: DS}} over folders of one policy (seed = the run's seed + rep)."""
+    table: dict[str, dict[int, float]] = defaultdict(dict)
+    for folder in folders:
+        seed = json.loads((folder / "run.json").read_text())["seed"]
+        for r in json.loads((folder / "checkpoint.json").read_text())["_checkpoint"]["records"]:
+            rid, rep = r["route_id"].rsplit("_rep", 1)
+            table[rid][seed + int(rep)] = r["scores"]["score_composed"]
+    return table
+
+
+def split_rows(policy: str, folders: list[Path], k: int, draws: int, margins=(1.5, 2.0, 3.0)) -> str:
+    """Draw `draws` random pairs of disjoint k-seed sets from the seeds the folders hold, gate one
+    against the other on ΔDS (the CLI's bootstrap) and report the lower bounds: the false alarms
+    a margin would raise for a policy that only met other traffic."""
+    import numpy as np
+
+    from caad_sim.runner.gate import GateConfig, bootstrap_mean_ci
+
+    table = seed_table(folders)
+    seeds = sorted(set.intersection(*(set(v) for v in table.values())))
+    if len(seeds) < 2 * k:
+        raise SystemExit(f"{policy}: {len(seeds)} seeds, need {2 * k} for k = {k}")
+    rng, cfg, lows = np.random.default_rng(0), GateConfig(), []
+    for _ in range(draws):
+        pick = rng.permutation(seeds)
+        a, b = pick[:k], pick[k:2 * k]
+        groups = [[v[int(sb)] - v[int(sa)] for sa, sb in zip(a, b)] for v in table.values()]
+        lo, _ = bootstrap_mean_ci(groups, cfg.confidence, 2000, int(rng.integers(1 << 31)))
+        lows.append(lo)
+    lows = np.array(lows)
+    alarms = " | ".join(f"{100.0 * np.mean(lows < -m):.0f} %" for m in margins)
+    return (f"| {policy} | {len(seeds)} | {k} | {draws} | {np.median(lows):+.2f} | {np.quantile(lows, 0.05):+.2f} "
+            f"| {alarms} |")
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("folders", nargs="+", type=Path, help="results folders of runs with --reps")
     p.add_argument("--null", nargs="*", default=[], metavar="A:B",
                    help="two folders of one policy on disjoint seeds, gated against each other")
+    p.add_argument("--splits", nargs="*", default=[], metavar="POLICY=A[,B]:K",
+                   help="folders of one policy; random disjoint K-seed sets gated against each other")
+    p.add_argument("--draws", type=int, default=200)
     args = p.parse_args(argv)
     print("| policy | traffic seeds | DS | SR (%) | ability mean | per-route DS std | routes that move |")
     print("|---|---|---|---|---|---:|---:|")
@@ -60,6 +99,14 @@ def main(argv=None) -> int:
         for pair in args.null:
             a, b = pair.split(":")
             print(null_row(Path(a), Path(b)))
+    if args.splits:
+        print("\n| policy | seeds | K | draws | median lower bound | 5th percentile | false alarms at margin 1.5 "
+              "| at 2.0 | at 3.0 |")
+        print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+        for spec in args.splits:
+            head, k = spec.rsplit(":", 1)
+            policy, folders = head.split("=", 1)
+            print(split_rows(policy, [Path(f) for f in folders.split(",")], int(k), args.draws))
     return 0
 
 

@@ -265,7 +265,8 @@ def build_parser() -> argparse.ArgumentParser:
     tr.set_defaults(func=cmd_train)
     rp = sub.add_parser("replay", help="open the Rerun recordings of a results folder",
                         description="Open the recordings written by `caad-sim run ... --rerun` in the Rerun viewer: "
-                                    "native, in the browser (--web, bound to 127.0.0.1), or as a headless PNG.")
+                                    "the run's scores (summary.rrd) first, then every route run's; native, in the "
+                                    "browser (--web, bound to 127.0.0.1), or one route's frame as a headless PNG.")
     rp.add_argument("result_dir", metavar="RESULT_DIR", help="a results folder")
     rp.add_argument("--route", metavar="ID", help="only this route id (default: every recording in the folder)")
     rp.add_argument("--rep", type=int, metavar="K", help="only this repetition of --route (default: all of them)")
@@ -286,7 +287,7 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--gate", action="store_true", help="decide: exit 1 when NEW is a regression of BASE")
     g.add_argument("--gate-config", metavar="FILE.yaml", help="thresholds (GateConfig fields); options below win")
     g.add_argument("--ds-margin", type=float, metavar="DS",
-                   help="fail when the lower bound of ΔDS's interval is below -DS (default: 1.5)")
+                   help="fail when the lower bound of ΔDS's interval is below -DS (default: 3.0, see docs/ci.md)")
     g.add_argument("--confidence", type=float, metavar="P", help="two-sided level of the ΔDS interval (default: 0.95)")
     g.add_argument("--ability-alpha", type=float, metavar="P",
                    help="fail when an ability's success drops with one-sided exact p below P (default: 0.05)")

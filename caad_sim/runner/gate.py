@@ -31,6 +31,7 @@ from caad_sim.scenario.errors import SpecError
 EXIT_PASS, EXIT_REGRESSION = 0, 1
 # Settings both runs must share for their routes to pair; --policy and --checkpoint are what differs.
 PAIRED_KEYS = ("route_set", "route_ids", "seed", "reps", "backend")
+MARKDOWN_WORSE_ROWS = 40  # a pull-request comment stays readable; JSON and JUnit hold them all
 
 
 class GateConfig(BaseModel):
@@ -38,7 +39,8 @@ class GateConfig(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     confidence: float = Field(0.95, gt=0.5, lt=1.0, description="two-sided level of the ΔDS interval")
-    ds_margin: float = Field(1.5, ge=0.0, description="a regression when the ΔDS lower bound < -ds_margin")
+    # 3 DS: an equal policy that only met other traffic (mini54, 5 reps) falls below -3 in 6 % of draws (docs/ci.md)
+    ds_margin: float = Field(3.0, ge=0.0, description="a regression when the ΔDS lower bound < -ds_margin")
     ability_alpha: float = Field(0.05, gt=0.0, lt=1.0, description="a regression when an ability's p < this")
     max_worse_routes: int | None = Field(None, ge=0, description="a regression past this many worse route "
                                          "runs (default: listed, never failing on their own)")
@@ -200,7 +202,8 @@ def gate(base_folder: str | Path, new_folder: str | Path, config: GateConfig | N
 
     reasons = []
     if lo < -cfg.ds_margin:
-        reasons.append(f"ΔDS {cfg.confidence:.0%} lower bound {lo:+.2f} is below -{cfg.ds_margin:g}")
+        reasons.append(f"ΔDS {cfg.confidence:.0%} lower bound {lo:+.2f} is below -{cfg.ds_margin:g}: a drop of more "
+                       f"than {cfg.ds_margin:g} DS is not ruled out")
     for name, a in abilities.items():
         if a["regression"]:
             reasons.append(f"{name} success {a['success_base']:.1f}% -> {a['success_new']:.1f}% "
@@ -249,11 +252,13 @@ def gate_markdown(g: dict) -> str:
     if g["worse"]:
         lines += ["", "| route | rep | type | status BASE → NEW | DS | infractions (NEW) | recording |",
                   "|---|---:|---|---|---|---|---|"]
-        for w in g["worse"]:
+        for w in g["worse"][:MARKDOWN_WORSE_ROWS]:
             inf = "; ".join(f"{k}: {len(v)}" for k, v in w["infractions_new"].items()) or "-"
             rec = f"`{w['recording_new']}`" if w["recording_new"] else "-"
             lines.append(f"| {w['route_id']} | {w['rep']} | {w['scenario_type']} | {w['status_base']} → "
                          f"{w['status_new']} | {w['ds_base']:.1f} → {w['ds_new']:.1f} | {inf} | {rec} |")
+        if len(g["worse"]) > MARKDOWN_WORSE_ROWS:
+            lines.append(f"\n… and {len(g['worse']) - MARKDOWN_WORSE_ROWS} more (the JSON and JUnit reports list every one).")
     lines += ["", f"Thresholds: ΔDS lower bound ≥ -{cfg['ds_margin']:g}, ability p ≥ {cfg['ability_alpha']:g}"
               + ("" if cfg["max_worse_routes"] is None else f", at most {cfg['max_worse_routes']} worse route runs")
               + f"; {cfg['bootstrap_resamples']} bootstrap resamples of routes (seed {cfg['bootstrap_seed']})."]

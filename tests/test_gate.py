@@ -161,18 +161,31 @@ def test_thresholds_come_from_a_config_file_and_options_win(base, worse, tmp_pat
     assert p.returncode == 2 and str(cfg) in one_error_line(p.stderr) and "confidance" in one_error_line(p.stderr)
 
 
+def _edited_copy(base, dst, **run_changes):
+    """A copy of `base` whose run.json says other settings (what a run with them would have written)."""
+    shutil.copytree(base, dst)
+    run_json = json.loads((dst / "run.json").read_text())
+    run_json.update(run_changes)
+    (dst / "run.json").write_text(json.dumps(run_json))
+    return dst
+
+
 def test_runs_that_do_not_pair_are_bad_input_in_one_line(base, tmp_path):
-    other = tmp_path / "one_rep"
-    p = cli("run", "--routes", "smoke", "--route-ids", *ROUTES, "--policy", "idm", "--jobs", "2", "--out", other, "--quiet")
-    assert p.returncode == 0, p.stderr
+    other = _edited_copy(base, tmp_path / "one_rep", reps=1)
     p = cli("compare", base, other, "--gate")
     assert p.returncode == 2 and "reps" in one_error_line(p.stderr)
-    fewer = tmp_path / "fewer"
-    p = cli("run", "--routes", "smoke", "--route-ids", *ROUTES[1:], "--policy", "idm", "--jobs", "2", "--reps", "2",
-            "--out", fewer, "--quiet")
-    assert p.returncode == 0, p.stderr
+    fewer = _edited_copy(base, tmp_path / "fewer", route_ids=ROUTES[1:])
     p = cli("compare", base, fewer, "--gate")
     assert p.returncode == 2 and "route_ids" in one_error_line(p.stderr) and "2273" in one_error_line(p.stderr)
+    reseeded = _edited_copy(base, tmp_path / "seed1", seed=1)
+    p = cli("compare", base, reseeded, "--gate")
+    assert p.returncode == 2 and "'seed'" in one_error_line(p.stderr)
+    unfinished = _edited_copy(base, tmp_path / "unfinished")
+    doc = checkpoint(unfinished)
+    doc["_checkpoint"]["records"], doc["_checkpoint"]["progress"] = doc["_checkpoint"]["records"][:2], [2, 6]
+    (unfinished / "checkpoint.json").write_text(json.dumps(doc))
+    p = cli("compare", base, unfinished, "--gate")
+    assert p.returncode == 2 and "finished run" in one_error_line(p.stderr)
     p = cli("compare", base, tmp_path / "nowhere", "--gate")
     assert p.returncode == 2 and "checkpoint.json" in one_error_line(p.stderr)
 

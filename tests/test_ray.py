@@ -62,16 +62,6 @@ def test_a_killed_ray_worker_costs_its_route_one_retry_not_the_run(local, tmp_pa
         assert got[name][0] == want[name][0] and got[name][2]["scores"] == want[name][2]["scores"], name
 
 
-def test_a_worker_that_dies_every_time_is_that_routes_crash(tmp_path):
-    p = cli("run", "--routes", "smoke", "--route-ids", "2273", "2373", "--policy", "hostile_policies:self_killer",
-            "--jobs", "2", "--out", tmp_path / "ray", "--quiet", "--executor", "ray", CAAD_SIM_HOSTILE_ROUTE="2373")
-    assert p.returncode == 0, p.stderr
-    doc = json.loads((tmp_path / "ray" / "checkpoint.json").read_text())
-    status = {r["route_id"]: r["status"] for r in doc["_checkpoint"]["records"]}
-    assert status["RouteScenario_2373_rep0"] == "Failed - Simulation crashed"
-    assert status["RouteScenario_2273_rep0"] != "Failed - Simulation crashed"
-
-
 def test_address_without_ray_executor_is_refused(tmp_path):
     p = cli("run", "--routes", "smoke", "--address", "auto", "--out", tmp_path / "x", "--quiet")
     assert p.returncode == 2 and "--executor ray" in one_error_line(p.stderr)
@@ -91,8 +81,16 @@ def _ray_processes() -> set[int]:
 
 
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc for the process tree")
-def test_no_ray_process_outlives_the_run(tmp_path):
+def test_a_worker_that_dies_every_time_is_that_routes_crash_and_no_ray_process_outlives_the_run(tmp_path):
     before = _ray_processes()
-    p = run(tmp_path / "ray", "idm", "--route-ids", "2273", "--executor", "ray")
+    p = cli("run", "--routes", "smoke", "--route-ids", "2273", "2373", "--policy", "hostile_policies:self_killer",
+            "--jobs", "2", "--out", tmp_path / "ray", "--quiet", "--executor", "ray", CAAD_SIM_HOSTILE_ROUTE="2373")
     assert p.returncode == 0, p.stderr
+    doc = json.loads((tmp_path / "ray" / "checkpoint.json").read_text())
+    status = {r["route_id"]: r["status"] for r in doc["_checkpoint"]["records"]}
+    assert status["RouteScenario_2373_rep0"] == "Failed - Simulation crashed"
+    assert status["RouteScenario_2273_rep0"] != "Failed - Simulation crashed"
+    info = json.loads((tmp_path / "ray" / next(r["save_name"] for r in doc["_checkpoint"]["records"]
+                                                if r["route_id"] == "RouteScenario_2373_rep0") / "route_info.json").read_text())
+    assert "died twice" in info["error"]
     assert wait_for(lambda: not (_ray_processes() - before), timeout=20), _ray_processes() - before

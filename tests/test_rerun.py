@@ -50,11 +50,12 @@ def recorded(tmp_path_factory):
 
 def test_one_complete_recording_per_route(recorded):
     out, recs = recorded
-    assert sorted(p.name for p in out.glob("*.rrd")) == sorted(rrd_name(r) for r in ROUTES)
+    assert sorted(p.name for p in out.glob("RouteScenario_*.rrd")) == sorted(rrd_name(r) for r in ROUTES)
+    assert (out / "summary.rrd").is_file()  # the run's scores, written once every route has finished
     assert not list(out.glob("*.part"))
     for r in ROUTES:
         (entry,) = rr.chunk.RrdReader(out / rrd_name(r)).recordings()
-        assert entry.recording_id == f"route_{r}"
+        assert entry.recording_id == f"RouteScenario_{r}_rep0"  # its record's name: repetitions stay apart
 
 
 @pytest.mark.parametrize("route", ROUTES)
@@ -118,18 +119,19 @@ def test_killed_run_keeps_finished_recordings_and_resumes(tmp_path):
     proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.time() + 300
     try:
-        while time.time() < deadline and len(list(out.glob("*.rrd"))) < 1:
+        while time.time() < deadline and len(list(out.glob("RouteScenario_*.rrd"))) < 1:
             time.sleep(0.05)
     finally:
         os.killpg(proc.pid, signal.SIGKILL)
         proc.wait()
-    done = list(out.glob("*.rrd"))
-    assert len(done) >= 1
+    done = list(out.glob("RouteScenario_*.rrd"))
+    assert len(done) >= 1 and not (out / "summary.rrd").exists()
     for p in done:  # a finished route's file has its footer
         assert len(rows(p, "/world/ego")) > 0
     rc = subprocess.run(cmd + ["--resume"], capture_output=True, text=True)
     assert rc.returncode == 0, rc.stderr
-    assert sorted(p.name for p in out.glob("*.rrd")) == sorted(rrd_name(r) for r in ROUTES)
+    assert sorted(p.name for p in out.glob("RouteScenario_*.rrd")) == sorted(rrd_name(r) for r in ROUTES)
+    assert (out / "summary.rrd").is_file()  # the run's scores, written once every route has finished
     assert not list(out.glob("*.part"))
 
 
@@ -161,7 +163,7 @@ def test_replay_errors_name_the_folder_and_field(recorded, tmp_path, capsys):
     assert main(["replay", str(out), "--route", "424242"]) == 2
     assert "'--route'" in capsys.readouterr().err
     assert main(["replay", str(tmp_path)]) == 2
-    assert "RouteScenario_<id>_rep0.rrd" in capsys.readouterr().err
+    assert "RouteScenario_<id>_rep<k>.rrd" in capsys.readouterr().err
     assert main(["replay", str(out), "--screenshot", str(tmp_path / "x.png")]) == 2  # three recordings, no --route
     assert "one route id" in capsys.readouterr().err
     assert not Path(tmp_path / "x.png").exists()

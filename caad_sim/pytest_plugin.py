@@ -47,7 +47,7 @@ def pytest_collection_modifyitems(session, config, items) -> None:
     if not config.getoption("caad_baseline") or not config.getoption("caad_routes"):
         raise pytest.UsageError("--caad-policy needs --caad-baseline RESULTS and --caad-routes NAME|FILE")
     try:
-        settings, routes, abilities = _baseline(config)
+        _, routes, abilities = _baseline(config)
     except SpecError as e:
         raise pytest.UsageError(f"--caad-baseline: {e}") from None
     parent = GateCollector.from_parent(session, name="caad-gate")

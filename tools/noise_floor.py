@@ -17,6 +17,8 @@ import sys
 from collections import defaultdict
 from pathlib import Path
 
+from caad_sim.runner.results import route_id_of
+
 
 def spread_row(folder: Path) -> str:
     s = json.loads((folder / "summary.json").read_text())
@@ -26,7 +28,7 @@ def spread_row(folder: Path) -> str:
     doc = json.loads((folder / "checkpoint.json").read_text())
     by_route = defaultdict(list)
     for r in doc["_checkpoint"]["records"]:
-        by_route[r["route_id"].rsplit("_rep", 1)[0]].append((r["scores"]["score_composed"], r["status"]))
+        by_route[route_id_of(r["route_id"])].append((r["scores"]["score_composed"], r["status"]))
     route_sd = statistics.mean(statistics.stdev(d for d, _ in v) for v in by_route.values())
     moving = sum(1 for v in by_route.values() if len({st for _, st in v}) > 1 or len({d for d, _ in v}) > 1)
     f = lambda k: f"{sp[k]['mean']:.2f} ± {sp[k]['std']:.2f} ({sp[k]['min']:.2f}–{sp[k]['max']:.2f})"  # noqa: E731

@@ -24,6 +24,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
 from caad_sim.metrics.abilities import ABILITIES, ability_successes
+from caad_sim.metrics.record import is_success
 from caad_sim.metrics.summary import ability_row, rep_of
 from caad_sim.runner.results import CHECKPOINT, RUN, RUN_DEFAULTS, checkpoint_records, read_json, route_id_of
 from caad_sim.scenario.errors import SpecError
@@ -141,12 +142,6 @@ def _rank(status: str) -> int:
     return STATUS_RANK.get(status, 2)
 
 
-def _success(record: dict) -> bool:
-    from caad_sim.metrics.record import is_success
-
-    return is_success(record)
-
-
 def gate(base_folder: str | Path, new_folder: str | Path, config: GateConfig | None = None,
          paired_keys=PAIRED_KEYS) -> dict:
     """The gate's verdict and every number behind it, as plain data (the JSON report).
@@ -164,8 +159,9 @@ def gate(base_folder: str | Path, new_folder: str | Path, config: GateConfig | N
     lo, hi = bootstrap_mean_ci(deltas, cfg.confidence, cfg.bootstrap_resamples, cfg.bootstrap_seed)
     mean = lambda xs: sum(xs) / len(xs)  # noqa: E731
     ds_base, ds_new = mean([v[0] for v in ds.values()]), mean([v[1] for v in ds.values()])
-    sr_base = 100.0 * mean([_success(base.records[n]) for n in names])
-    sr_new = 100.0 * mean([_success(new.records[n]) for n in names])
+    ok = {n: (is_success(base.records[n]), is_success(new.records[n])) for n in names}  # once per route run
+    sr_base = 100.0 * mean([ok[n][0] for n in names])
+    sr_new = 100.0 * mean([ok[n][1] for n in names])
 
     abilities = {}
     for ability in ABILITIES:
@@ -187,7 +183,7 @@ def gate(base_folder: str | Path, new_folder: str | Path, config: GateConfig | N
     worse_runs, better_runs = [], 0
     for n in names:
         a, b = base.records[n], new.records[n]
-        got_worse = _rank(b["status"]) > _rank(a["status"]) or (_success(a) and not _success(b))
+        got_worse = _rank(b["status"]) > _rank(a["status"]) or (ok[n][0] and not ok[n][1])
         if got_worse:
             worse_runs.append({
                 "route_id": route_id_of(n), "rep": rep_of(b), "record": n,
@@ -197,7 +193,7 @@ def gate(base_folder: str | Path, new_folder: str | Path, config: GateConfig | N
                 "infractions_new": {k: v for k, v in b["infractions"].items() if v},
                 "recording_new": new.recording(n), "recording_base": base.recording(n),
             })
-        elif _rank(b["status"]) < _rank(a["status"]) or (_success(b) and not _success(a)):
+        elif _rank(b["status"]) < _rank(a["status"]) or (ok[n][1] and not ok[n][0]):
             better_runs += 1
 
     reasons = []

@@ -48,7 +48,7 @@ def main(argv=None) -> int:
                 out = tmp / f"{executor}{jobs}"
                 t = time.perf_counter()
                 s = run_routes(route_set, args.policy, str(out), jobs=jobs, executor=executor, route_ids=ids,
-                               progress=False, log=lambda msg: None)
+                               progress=False)
                 wall = time.perf_counter() - t
                 files[(executor, jobs)] = result_bytes(out)
                 rows.append({"executor": executor, "workers": jobs, "routes": n, "wall_s": round(wall, 1),

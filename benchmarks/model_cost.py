@@ -16,6 +16,7 @@ import time
 import numpy as np
 import torch
 
+from caad_sim import STEP_S
 from caad_sim.model.config import ModelConfig
 from caad_sim.model.losses import caad_loss
 from caad_sim.model.network import CaADPlanner
@@ -54,7 +55,7 @@ def observations(entry, policy, steps: int):
         build.append(time.perf_counter() - t)
         obs_list.append(obs)
         plan: Plan = policy.act(obs)
-        st = model.step(st, *ctrl.control(plan.temporal, plan.spatial, float(st.speed)), 0.1)
+        st = model.step(st, *ctrl.control(plan.temporal, plan.spatial, float(st.speed)), STEP_S)
         scene = backend.step(EgoState(float(st.x), float(st.y), float(st.yaw), float(st.speed), float(st.accel),
                                       float(st.lat_accel), float(st.yaw_rate), float(st.steer), p.length, p.width))
     backend.close()

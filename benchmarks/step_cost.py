@@ -18,6 +18,7 @@ import time
 
 import numpy as np
 
+from caad_sim import STEP_S
 from caad_sim.metrics.criteria import CriteriaSet
 from caad_sim.policies.base import EpisodeInfo, Plan, WorldView
 from caad_sim.policies.observation import ObservationBuilder
@@ -51,7 +52,7 @@ def harness_pass(entry, policy_name, steps, seed, engine):
             a, d = ctrl.control(out.temporal, out.spatial, float(st.speed))
         else:
             a, d = out.accel, out.steer
-        st = model.step(st, a, d, 0.1)
+        st = model.step(st, a, d, STEP_S)
         ego = EgoState(float(st.x), float(st.y), float(st.yaw), float(st.speed), float(st.accel), float(st.lat_accel),
                        float(st.yaw_rate), float(st.steer), p.length, p.width)
         t3 = time.perf_counter()

@@ -3,6 +3,9 @@
 __version__ = "0.1.0"
 
 STEP_S = 0.1  # fixed simulation, policy and metric step (10 Hz)
+# The ego: a Lincoln MKZ 2020, Bench2Drive's ego vehicle (bounding box, m)
+EGO_LENGTH = 4.89
+EGO_WIDTH = 1.84
 MAX_STEPS = 2000  # Bench2Drive's tick cap: 4000 ticks at 20 Hz = 200 s of simulated time
 # Default wall-clock limit of one route (`--route-timeout`): the slowest expert route takes ~30 s here,
 # so a learned policy 20x slower still fits; only a hang reaches it.

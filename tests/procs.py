@@ -9,7 +9,7 @@ import sys
 import time
 from pathlib import Path
 
-from caad_sim.runner.results import route_id_of
+from caad_sim.metrics.record import route_id_of
 
 HERE = Path(__file__).parent
 
@@ -34,7 +34,8 @@ def start(*args, **extra) -> subprocess.Popen:
 
 
 sys.path.insert(0, str(HERE.parent / "tools"))
-from kill_campaign import alive, descendants as children, is_worker  # noqa: E402, F401 (re-exported)
+from kill_campaign import alive, is_worker  # noqa: E402, F401 (re-exported)
+from kill_campaign import descendants as children  # noqa: E402
 
 
 def wait_for(predicate, timeout: float, step: float = 0.1) -> bool:

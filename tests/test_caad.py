@@ -30,8 +30,8 @@ from caad_sim.scenario.spec import load_route_set
 from caad_sim.train.collect import CollectSettings, collect
 from caad_sim.train.data import load_dataset
 from caad_sim.train.imitation import build_tensors, train
-from tests.test_rerun import rows
 from caad_sim.viz.recorder import rrd_name
+from tests.test_rerun import rows
 
 REPO = Path(__file__).resolve().parents[1]
 SMOKE = load_route_set("smoke")

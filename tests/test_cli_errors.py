@@ -13,7 +13,7 @@ def cli(*args, cwd=None):
 
 
 def one_line(stderr: str) -> str:
-    lines = [l for l in stderr.splitlines() if l.strip()]
+    lines = [ln for ln in stderr.splitlines() if ln.strip()]
     assert len(lines) == 1, stderr
     assert lines[0].startswith("caad-sim: error: ")
     return lines[0]

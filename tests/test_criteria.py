@@ -2,10 +2,10 @@
 
 import numpy as np
 import pytest
+from scenes import scene, straight_map, straight_route
 
 from caad_sim.metrics import criteria as cr
 from caad_sim.metrics.record import score_penalty
-from conftest import scene, straight_map, straight_route
 
 
 def run(criterion, scenes, map_data=None, route=None):
@@ -56,7 +56,7 @@ def test_wrong_direction_counts_unless_the_scenario_allows_it():
     scenes = [scene(k, k + 0.5, y=3.5 if 30 <= k <= 33 else 0.0) for k in range(100)]
     evs = run(cr.OutsideRouteLanes(), scenes)
     assert evs[0].message.startswith("Agent went outside its route lanes for about 4.0 meters")
-    allowed = [scene(k, k + 0.5, y=3.5 if 30 <= k <= 33 else 0.0, blackboard={"wrong_direction_test": False})
+    allowed = [scene(k, k + 0.5, y=3.5 if 30 <= k <= 33 else 0.0, wrong_direction_test=False)
                for k in range(100)]
     assert run(cr.OutsideRouteLanes(), allowed) == []
 
@@ -117,7 +117,7 @@ def test_agent_blocked_after_60_s_unless_switched_off():
     stuck = [scene(k, 10.0, speed=0.0) for k in range(602)]
     evs = run(cr.ActorBlocked(), stuck)
     assert len(evs) == 1 and evs[0].step == 601 and evs[0].terminal
-    off = [scene(k, 10.0, speed=0.0, blackboard={"actor_blocked_test": False}) for k in range(700)]
+    off = [scene(k, 10.0, speed=0.0, actor_blocked_test=False) for k in range(700)]
     assert run(cr.ActorBlocked(), off) == []
 
 
@@ -132,10 +132,9 @@ def test_min_speed_ratio_at_checkpoints():
 def test_yield_to_emergency_vehicle():
     ev_behind = [{"id": "ev", "kind": "emergency", "x": 30.0, "speed": 12.0}]
     ev_ahead = [{"id": "ev", "kind": "emergency", "x": 70.0, "speed": 12.0}]
-    bb = {"emergency_vehicle": "ev"}
-    failed = run(cr.YieldToEmergencyVehicle(), [scene(0, 50.0, agent_rows=ev_behind, blackboard=bb),
+    failed = run(cr.YieldToEmergencyVehicle(), [scene(0, 50.0, agent_rows=ev_behind, emergency_vehicle="ev"),
                                                scene(1, 51.0, agent_rows=ev_behind)])
     assert [e.key for e in failed] == ["yield_emergency_vehicle_infractions"]
-    ok = run(cr.YieldToEmergencyVehicle(), [scene(0, 50.0, agent_rows=ev_behind, blackboard=bb),
-                                           scene(1, 50.0, agent_rows=ev_ahead, blackboard=bb), scene(2, 51.0)])
+    ok = run(cr.YieldToEmergencyVehicle(), [scene(0, 50.0, agent_rows=ev_behind, emergency_vehicle="ev"),
+                                           scene(1, 50.0, agent_rows=ev_ahead, emergency_vehicle="ev"), scene(2, 51.0)])
     assert ok == []

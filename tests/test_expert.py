@@ -1,7 +1,7 @@
 """The expert's forecasts: what it assumes the other road users will do."""
 
 import numpy as np
-from conftest import agents, straight_map
+from scenes import agents, straight_map
 
 from caad_sim.policies.expert.prediction import LanePredictor
 

@@ -6,9 +6,9 @@ import shutil
 from xml.etree import ElementTree as ET
 
 import pytest
+from procs import cli, one_error_line
 
 from caad_sim.runner.gate import GateConfig, bootstrap_mean_ci, gate, sign_test_drop
-from procs import cli, one_error_line
 
 ROUTES = ["2273", "2373", "2084"]  # in the set's order; idm completes all three, the blind cruise policy hits a car on 2084
 REPS = 2
@@ -87,7 +87,7 @@ def test_a_multi_rep_run_resumes_where_it_stopped(base, tmp_path):
     p = cli("run", "--routes", "smoke", "--route-ids", *ROUTES, "--policy", "idm", "--jobs", "2", "--reps", str(REPS),
             "--out", out, "--quiet", "--resume", "--rerun")
     assert p.returncode == 0, p.stderr
-    assert "resuming: 3 of 6" in p.stdout
+    assert "caad-sim: resuming: 3 of 6" in p.stderr
     assert without_clock(checkpoint(out)) == without_clock(checkpoint(base))
     p = cli("run", "--routes", "smoke", "--route-ids", *ROUTES, "--policy", "idm", "--reps", "3", "--out", out,
             "--quiet", "--resume")

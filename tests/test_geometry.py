@@ -2,7 +2,13 @@ import numpy as np
 import shapely
 
 from caad_sim.geometry import (
-    Polyline, box_corners, box_polygons, boxes_overlap, from_ego_frame, resample_polyline, to_ego_frame,
+    Polyline,
+    box_corners,
+    box_polygons,
+    boxes_overlap,
+    from_ego_frame,
+    resample_polyline,
+    to_ego_frame,
 )
 
 

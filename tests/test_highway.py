@@ -31,7 +31,7 @@ def test_every_supported_type_is_in_mini54_or_bench220():
 @pytest.fixture(scope="module")
 def highway_mini(tmp_path_factory):
     out = tmp_path_factory.mktemp("hw") / "res"
-    summary = run_routes(MINI, "expert", str(out), jobs=2, backend="highway", progress=False, log=lambda *_: None)
+    summary = run_routes(MINI, "expert", str(out), jobs=2, backend="highway", progress=False)
     return out, summary
 
 
@@ -51,8 +51,8 @@ def test_cli_names_what_highway_leaves_out(tmp_path, capsys):
     rc = main(["run", "--routes", "mini54", "--backend", "highway", "--route-ids", "1773", "2373", "--out",
                str(tmp_path / "o"), "--quiet"])
     assert rc == 0
-    out = capsys.readouterr().out
-    assert "leaves out 1 route(s)" in out and "VanillaSignalizedTurnEncounterRedLight" in out
+    err = capsys.readouterr().err
+    assert "caad-sim: --backend highway leaves out 1 route(s)" in err and "VanillaSignalizedTurnEncounterRedLight" in err
 
 
 def test_cross_engine_report_pairs_each_route(highway_mini, tmp_path, capsys):

@@ -11,10 +11,10 @@ import pytest
 import yaml
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
+from procs import one_error_line
 
 from caad_sim.cli.main import main
 from caad_sim.paths import data_dir
-from procs import one_error_line
 
 GOOD = {"id": "1773", "scenario_type": "ParkedObstacle", "town": "Town12", "weather_id": 25, "length_m": 134.0,
         "turn_deg": 0.0, "trigger_at_m": 10.0, "params": {"direction": "right", "distance": "40", "speed": "43"},

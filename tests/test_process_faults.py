@@ -10,9 +10,9 @@ import sys
 import time
 
 import pytest
+from procs import alive, children, cli, one_error_line, records, start, wait_for, workers_started
 
 from caad_sim.scenario.errors import SpecError
-from procs import alive, children, cli, one_error_line, records, start, wait_for, workers_started
 
 pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc for the process tree")
 

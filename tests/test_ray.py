@@ -7,7 +7,6 @@ import os
 import sys
 
 import pytest
-
 from procs import cli, one_error_line, wait_for
 
 ROUTES = ["2273", "3540", "2373", "2084"]

@@ -16,11 +16,12 @@ import rerun as rr
 from caad_sim.backends.sumo import SumoBackend
 from caad_sim.cli.main import main
 from caad_sim.metrics import events as ev
+from caad_sim.metrics.record import route_id_of
 from caad_sim.runner.episode import run_episode
 from caad_sim.runner.executor import run_routes
-from caad_sim.runner.results import route_id_of
 from caad_sim.scenario.spec import load_route_set
 from caad_sim.viz.recorder import RerunRecorder, rrd_name
+from caad_sim.viz.replay import vulkan_driver
 
 SMOKE = load_route_set("smoke")
 ROUTES = ["1773", "2084", "2416"]  # cruise collides, runs a red light, ...
@@ -135,27 +136,37 @@ def test_killed_run_keeps_finished_recordings_and_resumes(tmp_path):
     assert not list(out.glob("*.part"))
 
 
-def test_replay_screenshot_renders_the_first_infraction_or_names_the_missing_driver(recorded, tmp_path, capsys):
-    """With a Vulkan driver (CI installs lavapipe) the frame is drawn; without one (a fresh machine)
-    the command says which packages it needs, exits 2 and writes nothing."""
-    from caad_sim.viz.replay import vulkan_driver
+def _infraction_route(recs) -> str:
+    return next(r for r in ROUTES if any(recs[r]["infractions"].values()))
 
+
+@pytest.mark.skipif(vulkan_driver() is None, reason="no Vulkan driver: the viewer cannot render (apt install "
+                    "mesa-vulkan-drivers libvulkan1; .ci/run installs them)")
+def test_replay_screenshot_renders_the_first_infraction(recorded, tmp_path, capsys):
     out, recs = recorded
-    route = next(r for r in ROUTES if any(recs[r]["infractions"].values()))
     png = tmp_path / "shot.png"
-    rc = main(["replay", str(out), "--route", route, "--screenshot", str(png), "--step", "12"])
-    err = capsys.readouterr().err
-    if vulkan_driver() is None:
-        assert rc == 2 and not png.exists()
-        assert "--screenshot" in err and "mesa-vulkan-drivers" in err and len(err.strip().splitlines()) == 1
-        return
+    rc = main(["replay", str(out), "--route", _infraction_route(recs), "--screenshot", str(png), "--step", "12"])
     assert rc == 0
     from PIL import Image
 
     img = Image.open(png)
     assert img.size[0] >= 1600 and img.size[1] >= 900
-    assert "step 12" in err
+    assert "step 12" in capsys.readouterr().err
     assert np.asarray(img.convert("L")).std() > 5  # a drawn frame, not a blank one
+
+
+def test_replay_screenshot_without_a_driver_names_the_packages(recorded, tmp_path, capsys, monkeypatch):
+    """On a machine with no Vulkan driver the command says which packages it needs, exits 2 and
+    writes nothing (rather than failing after seconds inside the viewer)."""
+    import caad_sim.viz.replay as replay
+
+    monkeypatch.setattr(replay, "vulkan_driver", lambda: None)
+    out, recs = recorded
+    png = tmp_path / "shot.png"
+    assert main(["replay", str(out), "--route", _infraction_route(recs), "--screenshot", str(png)]) == 2
+    err = capsys.readouterr().err
+    assert not png.exists()
+    assert "--screenshot" in err and "mesa-vulkan-drivers" in err and len(err.strip().splitlines()) == 1
 
 
 def test_replay_errors_name_the_folder_and_field(recorded, tmp_path, capsys):

@@ -5,7 +5,6 @@ import csv
 import json
 from pathlib import Path
 
-
 from caad_sim.backends.sumo import SumoBackend
 from caad_sim.metrics.abilities import SCENARIO_TYPES
 from caad_sim.scenario.spec import available_scenarios, load_route_set

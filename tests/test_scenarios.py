@@ -56,7 +56,7 @@ def assert_expert_passes(record):
 def test_hard_brake_leader_stops_just_ahead_of_the_ego(engine):
     rec, _, record = play("3540", engine=engine)
     gaps = []
-    for sc, k, s_a, lat in scenario_agents(rec, lambda a: (a.role == "scenario") & (a.speed < 0.1)):
+    for sc, _, s_a, lat in scenario_agents(rec, lambda a: (a.role == "scenario") & (a.speed < 0.1)):
         s_e = route_coords(rec.route, sc.ego.x, sc.ego.y)[0][0]
         if abs(lat) < 1.0 and s_a > s_e:
             gaps.append(s_a - s_e)
@@ -256,7 +256,7 @@ def test_sequential_lane_changes_end_two_lanes_over(engine):
 @BOTH
 def test_control_loss_shakes_the_controls(engine):
     rec, _, record = play("3561", engine=engine)
-    noisy = [sc.blackboard.get("control_noise") for sc in rec.scenes if sc.blackboard.get("control_noise")]
+    noisy = [sc.scenario.control_noise for sc in rec.scenes if sc.scenario.control_noise != (0.0, 0.0)]
     assert len(noisy) >= 20 and len({n for n in noisy}) >= 3  # seconds of changing noise
     assert_expert_passes(record)
 

@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from caad_sim.metrics.abilities import SCENARIO_TYPES, ability_scores, abilities_of
+from caad_sim.metrics.abilities import SCENARIO_TYPES, abilities_of, ability_scores
 from caad_sim.metrics.comfort import route_smoothness
 from caad_sim.metrics.events import Event
 from caad_sim.metrics.record import build_record, is_success
@@ -46,26 +46,42 @@ def test_driving_score_counts_missing_routes_as_zero():
     s = summarize(recs, info, {}, total_routes=4)
     assert s["driving_score"] == pytest.approx((100.0 + 50.0) / 4)
     assert s["success_rate"] == pytest.approx(25.0)
-    g = global_record(recs, 4)
+    g = global_record(recs, 4, infos(recs))
     assert g["scores_mean"]["score_composed"] == pytest.approx(37.5)
     # infractions per km driven: none here; km = 0.1 * 1 + 0.1 * 0.5
     assert g["infractions"]["collisions_vehicle"] == 0.0
 
 
+def infos(recs, *events):
+    """route_info.json of each record: the events' numbers, which the record keeps as strings."""
+    return {r["route_id"]: {"events": [e.to_dict() for e in events]} for r in recs}
+
+
 def test_global_record_per_km_and_outside_metres():
-    msg = "Agent went outside its route lanes for about 6.0 meters (4.46% of the completed route)"
-    recs = [record("1", 100.0, [ev("collisions_vehicle"), ev("outside_route_lanes", 4.46, msg)], length=500.0)]
-    g = global_record(recs, 1)
+    outside = Event("outside_route_lanes", 0, 0.0, "m", value=4.46, distance=6.0)
+    recs = [record("1", 100.0, [ev("collisions_vehicle"), outside], length=500.0)]
+    g = global_record(recs, 1, infos(recs, outside))
     assert g["infractions"]["collisions_vehicle"] == pytest.approx(2.0)  # 1 per 0.5 km
     assert g["infractions"]["outside_route_lanes"] == pytest.approx(0.006)  # metres / 1000, not per km
 
 
-def test_efficiency_parses_the_messages():
-    r = record(events=[ev("min_speed_infractions", message="Average speed is 80.0% of the surrounding traffic's one"),
-                       ev("min_speed_infractions", message="Average speed is 1200.0% of the surrounding traffic's one"),
-                       ev("min_speed_infractions", message="Average speed is 60.0% of the surrounding traffic's one")])
-    assert route_efficiency(r) == pytest.approx(70.0)  # values above 1000 dropped
-    assert route_efficiency(record()) is None
+def test_efficiency_is_the_mean_min_speed_percentage():
+    events = [ev("min_speed_infractions", v) for v in (80.0, 1200.0, 60.0)]
+    assert route_efficiency({"events": [e.to_dict() for e in events]}) == pytest.approx(70.0)  # above 1000 dropped
+    assert route_efficiency({"events": []}) is None
+
+
+def test_outside_lanes_message_and_event_carry_the_same_metres():
+    from scenes import scene, straight_map, straight_route
+
+    from caad_sim.metrics.criteria import OutsideRouteLanes
+
+    c = OutsideRouteLanes()
+    c.reset(straight_map(), straight_route())
+    for k in range(40):  # 10 m of the 40 driven beside the road
+        c.update(scene(k, float(k), y=6.0 if 10 <= k < 20 else 0.0))
+    (e,) = c.terminate(scene(40, 40.0))
+    assert e.distance == pytest.approx(10.0, abs=1.01) and f"about {e.distance} meters" in e.message
 
 
 def test_ability_mapping_and_traffic_signs_partial_credit():

@@ -49,7 +49,7 @@ def entry_lines(r: dict, weather: int, seed: int, rid: str | None = None, params
 
 
 def write(name: str, description: str, blocks: list[list[str]]) -> None:
-    lines = [f"name: {name}", "description: >", *(f"  {l}" for l in description.splitlines()), "routes:"]
+    lines = [f"name: {name}", "description: >", *(f"  {ln}" for ln in description.splitlines()), "routes:"]
     for b in blocks:
         lines += b
     (OUT / f"{name}.yaml").write_text("\n".join(lines) + "\n")

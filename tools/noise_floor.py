@@ -17,7 +17,7 @@ import sys
 from collections import defaultdict
 from pathlib import Path
 
-from caad_sim.runner.results import route_id_of
+from caad_sim.metrics.record import route_id_of
 
 
 def spread_row(folder: Path) -> str:

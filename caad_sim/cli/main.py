@@ -8,7 +8,7 @@ import re
 import sys
 from pathlib import Path
 
-from caad_sim import ROUTE_TIMEOUT_S, __version__
+from caad_sim import ROUTE_TIMEOUT_S, __version__, logs
 
 EXIT_BAD_INPUT = 2
 EXIT_INTERRUPTED = 130  # Ctrl-C
@@ -309,6 +309,7 @@ def main(argv=None) -> int:
     from caad_sim.scenario.errors import SpecError
 
     args = build_parser().parse_args(argv)
+    logs.configure()
     if getattr(args, "jobs", 1) is not None and getattr(args, "jobs", 1) < 1:
         return _error("--jobs: expected a positive number of worker processes")
     try:

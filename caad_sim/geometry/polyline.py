@@ -69,26 +69,32 @@ class Polyline:
         """Arc length and signed lateral offset (left positive) of points (..., 2) on the polyline.
         Points before its start or past its end are clamped to it; with `extend`, they are measured
         along the first or last segment continued straight on (s < 0 or s > length)."""
-        xy = np.asarray(xy, dtype=float)
-        flat = xy.reshape(-1, 2)
-        a = self.points[:-1]
-        d = self.points[1:] - a
-        seg_len2 = np.maximum(np.einsum("ij,ij->i", d, d), 1e-12)
-        rel = flat[:, None, :] - a[None, :, :]
-        t_raw = np.einsum("nij,ij->ni", rel, d) / seg_len2
-        t = np.clip(t_raw, 0.0, 1.0)
-        closest = a[None] + t[..., None] * d[None]
-        dist2 = np.sum((flat[:, None, :] - closest) ** 2, axis=-1)
-        k = np.argmin(dist2, axis=1)
-        rows = np.arange(len(flat))
-        seg_len = np.sqrt(seg_len2[k])
-        s = self.s[k] + t[rows, k] * seg_len
-        cross = d[k, 0] * rel[rows, k, 1] - d[k, 1] * rel[rows, k, 0]
-        lateral = np.sign(cross) * np.sqrt(dist2[rows, k])
-        if extend:
-            last = len(d) - 1
-            for j, beyond in ((0, (k == 0) & (t_raw[:, 0] < 0.0)), (last, (k == last) & (t_raw[:, last] > 1.0))):
-                if np.any(beyond):
-                    s[beyond] = self.s[j] + t_raw[beyond, j] * seg_len[beyond]
-                    lateral[beyond] = cross[beyond] / seg_len[beyond]
-        return s.reshape(xy.shape[:-1]), lateral.reshape(xy.shape[:-1])
+        return project(self.points, self.s, xy, extend)
+
+
+def project(points: np.ndarray, s_at: np.ndarray, xy, extend: bool = False):
+    """Polyline.project on a polyline given by its points and the arc coordinate of each point
+    (its own length, or another path's coordinate such as the route's s on a resampled piece)."""
+    xy = np.asarray(xy, dtype=float)
+    flat = xy.reshape(-1, 2)
+    a = points[:-1]
+    d = points[1:] - a
+    seg_len2 = np.maximum(np.einsum("ij,ij->i", d, d), 1e-12)
+    rel = flat[:, None, :] - a[None, :, :]
+    t_raw = np.einsum("nij,ij->ni", rel, d) / seg_len2
+    t = np.clip(t_raw, 0.0, 1.0)
+    closest = a[None] + t[..., None] * d[None]
+    dist2 = np.sum((flat[:, None, :] - closest) ** 2, axis=-1)
+    k = np.argmin(dist2, axis=1)
+    rows = np.arange(len(flat))
+    seg_len = np.sqrt(seg_len2[k])
+    s = s_at[k] + t[rows, k] * seg_len
+    cross = d[k, 0] * rel[rows, k, 1] - d[k, 1] * rel[rows, k, 0]
+    lateral = np.sign(cross) * np.sqrt(dist2[rows, k])
+    if extend:
+        last = len(d) - 1
+        for j, beyond in ((0, (k == 0) & (t_raw[:, 0] < 0.0)), (last, (k == last) & (t_raw[:, last] > 1.0))):
+            if np.any(beyond):
+                s[beyond] = s_at[j] + t_raw[beyond, j] * seg_len[beyond]
+                lateral[beyond] = cross[beyond] / seg_len[beyond]
+    return s.reshape(xy.shape[:-1]), lateral.reshape(xy.shape[:-1])

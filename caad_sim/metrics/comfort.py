@@ -11,7 +11,9 @@ from __future__ import annotations
 import numpy as np
 from scipy.signal import savgol_filter
 
-DT = 0.1
+from caad_sim import STEP_S
+
+DT = STEP_S
 BOUNDS = {
     "min_lon_accel": -4.05, "max_lon_accel": 2.40, "max_abs_lat_accel": 4.89, "max_abs_mag_jerk": 8.37,
     "max_abs_lon_jerk": 4.13, "max_abs_yaw_accel": 1.93, "max_abs_yaw_rate": 0.95,

@@ -8,17 +8,19 @@ is doubled to search the same distance per second (docs/metrics.md).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import shapely
 from shapely.geometry import LineString
 
+from caad_sim import STEP_S
 from caad_sim.geometry.boxes import box_polygons
 from caad_sim.geometry.frames import wrap_angle
 from caad_sim.metrics import events as ev
 from caad_sim.world.types import MapData, Route, Scene
 
 TICK_RATIO = 2  # 20 Hz leaderboard ticks per caad-sim step
-VEHICLE_KINDS = ("car", "truck", "bus", "bicycle", "emergency")
 
 
 class Criterion:
@@ -40,9 +42,9 @@ def _passed(route: Route, start: int, window: int, xy: np.ndarray) -> int:
     """The leaderboard's rule: the last route index in [start, start+window] whose forward
     vector points away from the ego (dot(ego - point, forward) > 0), or start if none."""
     end = min(start + window + 1, len(route.points))
-    rel = xy - route.points[start:end]
-    fwd = np.stack([np.cos(route.heading[start:end]), np.sin(route.heading[start:end])], axis=-1)
-    hits = np.flatnonzero(np.einsum("ij,ij->i", rel, fwd) > 0)
+    pts, fwd = route.points[start:end], route.forward[start:end]
+    ahead = (xy[0] - pts[:, 0]) * fwd[:, 0] + (xy[1] - pts[:, 1]) * fwd[:, 1] > 0
+    hits = np.flatnonzero(ahead)
     return start + int(hits[-1]) if len(hits) else start
 
 
@@ -91,7 +93,7 @@ class OutsideRouteLanes(Criterion):
         lane, dist, heading = self.map.nearest_lane(ego.xy)
         outside = dist > 0.5 * lane.width + self.ALLOWED_OUT_DISTANCE
         wrong = False
-        if scene.blackboard.get("wrong_direction_test", True) and not lane.in_junction and not outside:
+        if scene.scenario.wrong_direction_test and not lane.in_junction and not outside:
             wrong = abs(float(wrap_angle(ego.yaw - heading))) > self.MAX_VEHICLE_ANGLE
         return outside, wrong
 
@@ -115,10 +117,10 @@ class OutsideRouteLanes(Criterion):
     def terminate(self, scene):
         if self.wrong <= 0:
             return []
-        pct = self.percentage
+        pct, metres = self.percentage, round(self.wrong, 3)
         step = self.first_step if self.first_step is not None else scene.step
-        return [ev.Event("outside_route_lanes", step, step * 0.1, ev.outside_lanes_message(self.wrong, pct),
-                         *self.first_xy, value=round(pct, 2))]
+        return [ev.Event("outside_route_lanes", step, step * STEP_S, ev.outside_lanes_message(metres, pct),
+                         *self.first_xy, value=round(pct, 2), distance=metres)]
 
 
 class Collision(Criterion):
@@ -188,7 +190,7 @@ class RunningRedLight(Criterion):
         for sl in self.lines:
             if scene.signals.get(sl.id) != "red":
                 continue
-            if np.linalg.norm(ego.xy - sl.position) > self.DISTANCE_LIGHT or sl.id == self.last_light:
+            if math.hypot(ego.x - sl.position[0], ego.y - sl.position[1]) > self.DISTANCE_LIGHT or sl.id == self.last_light:
                 continue
             if np.cos(ego.yaw - sl.heading) <= 0:
                 continue
@@ -224,7 +226,7 @@ class RunningStop(Criterion):
 
     def _affected(self, ego, sl) -> bool:
         centre, fwd, half_len, half_w = self.zones[sl.id]
-        if np.linalg.norm(ego.xy - centre) > self.PROXIMITY_THRESHOLD:
+        if math.hypot(ego.x - centre[0], ego.y - centre[1]) > self.PROXIMITY_THRESHOLD:
             return False
         heading = np.array([np.cos(ego.yaw), np.sin(ego.yaw)])
         if float(heading @ fwd) < -0.17:
@@ -299,7 +301,7 @@ class InRoute(Criterion):
 
 
 class ActorBlocked(Criterion):
-    """Below 0.1 m/s for more than 60 s; off while a scenario with a timeout runs (blackboard)."""
+    """Below 0.1 m/s for more than 60 s; off while a scenario with a timeout runs."""
 
     name = "vehicle_blocked"
     MIN_SPEED = 0.1
@@ -311,7 +313,7 @@ class ActorBlocked(Criterion):
         self.fired = False
 
     def update(self, scene):
-        if self.fired or not scene.blackboard.get("actor_blocked_test", True):
+        if self.fired or not scene.scenario.actor_blocked_test:
             self.since = None
             return []
         if scene.ego.speed >= self.MIN_SPEED:
@@ -355,7 +357,7 @@ class MinimumSpeed(Criterion):
 
     def update(self, scene):
         agents = scene.agents
-        bg = (agents.role == "background") & np.isin(agents.kind, VEHICLE_KINDS)
+        bg = agents.background_vehicles
         if np.any(bg):
             self.ego_sum += scene.ego.speed
             self.bg_sum += float(np.mean(agents.speed[bg]))
@@ -387,7 +389,7 @@ class YieldToEmergencyVehicle(Criterion):
         self.done = False
 
     def _status(self, scene):
-        ev_id = scene.blackboard.get("emergency_vehicle", "")
+        ev_id = scene.scenario.emergency_vehicle
         if not ev_id:
             return None
         k = np.flatnonzero(scene.agents.ids == ev_id)
@@ -400,7 +402,7 @@ class YieldToEmergencyVehicle(Criterion):
     def update(self, scene):
         if self.done:
             return []
-        running = bool(scene.blackboard.get("emergency_vehicle", ""))
+        running = bool(scene.scenario.emergency_vehicle)
         if running:
             self.active = True
             status = self._status(scene)
@@ -436,8 +438,8 @@ class ScenarioTimeout(Criterion):
         self.fired = False
 
     def update(self, scene):
-        start = scene.blackboard.get("scenario_started_at")
-        if self.fired or start is None or not scene.blackboard.get("scenario_running", False):
+        start = scene.scenario.started_at
+        if self.fired or start is None or not scene.scenario.running:
             return []
         if scene.time - float(start) > self.TIMEOUT:
             self.fired = True

@@ -49,13 +49,17 @@ class Event:
     value: float | None = None  # outside_route_lanes: percentage; min speed: percentage
     other_id: str = ""
     terminal: bool = False
+    distance: float | None = None  # outside_route_lanes: metres driven outside, as its message rounds them
 
     def to_dict(self) -> dict:
-        return {
+        d = {
             "key": self.key, "step": self.step, "time": round(self.time, 3), "message": self.message,
             "x": round(self.x, 3), "y": round(self.y, 3), "value": self.value, "other_id": self.other_id,
             "terminal": self.terminal,
         }
+        if self.distance is not None:
+            d["distance"] = self.distance
+        return d
 
 
 def collision_message(type_id: str, other_id: str, x: float, y: float) -> str:
@@ -71,7 +75,8 @@ def stop_message(stop_id: str, x: float, y: float) -> str:
 
 
 def outside_lanes_message(metres: float, percentage: float) -> str:
-    return (f"Agent went outside its route lanes for about {round(metres, 3)} meters "
+    """metres as the caller rounds them (Event.distance carries the same number)."""
+    return (f"Agent went outside its route lanes for about {metres} meters "
             f"({round(percentage, 2)}% of the completed route)")
 
 

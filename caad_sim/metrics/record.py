@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 from caad_sim.metrics import events as ev
 
 ROUND_SCORES = 6
@@ -49,6 +51,21 @@ def is_success(record: dict) -> bool:
 def record_name(route_id: str, rep: int = 0) -> str:
     """The leaderboard's name of one repetition of a route."""
     return f"RouteScenario_{route_id}_rep{rep}"
+
+
+_NAME_RE = re.compile(r"RouteScenario_(.+?)_rep(\d+)")
+
+
+def route_id_of(name: str) -> str:
+    """The route id in a leaderboard name `RouteScenario_<id>_rep<k>[...]` (ids may hold '_')."""
+    m = _NAME_RE.match(name)
+    return m.group(1) if m else name
+
+
+def rep_of(record: dict) -> int:
+    """The repetition index of a record (`RouteScenario_<id>_rep<k>`)."""
+    m = _NAME_RE.match(record["route_id"])
+    return int(m.group(2)) if m else 0
 
 
 def build_record(

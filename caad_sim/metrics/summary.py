@@ -5,15 +5,13 @@ ability_benchmark.py)."""
 from __future__ import annotations
 
 import math
-import re
 from collections import defaultdict
 
 from caad_sim.metrics import events as ev
 from caad_sim.metrics.abilities import ability_scores
 from caad_sim.metrics.comfort import route_smoothness
-from caad_sim.metrics.record import is_success
+from caad_sim.metrics.record import is_success, rep_of
 
-PERCENT_RE = re.compile(r"\b\d+\.?\d*%")
 LABELS = [
     "Avg. driving score", "Avg. route completion", "Avg. infraction penalty", "Collisions with pedestrians",
     "Collisions with vehicles", "Collisions with layout", "Red lights infractions", "Stop sign infractions",
@@ -27,14 +25,21 @@ _VALUE_KEYS = [
 ]
 
 
-def route_efficiency(record: dict) -> float | None:
-    values = [float(m[:-1]) for msg in record["infractions"]["min_speed_infractions"] for m in PERCENT_RE.findall(msg)]
-    values = [v for v in values if v <= 1000]
+def event_numbers(info: dict, key: str, field: str = "value") -> list[float]:
+    """The numbers of a route's events of one kind, from its route_info.json: the leaderboard's
+    record keeps only their message strings."""
+    return [float(e[field]) for e in info.get("events", ()) if e["key"] == key and e.get(field) is not None]
+
+
+def route_efficiency(info: dict) -> float | None:
+    """Mean min-speed percentage of a route; above 1000 % dropped, as Bench2Drive's script does."""
+    values = [v for v in event_numbers(info, "min_speed_infractions") if v <= 1000]
     return sum(values) / len(values) if values else None
 
 
-def global_record(records: list[dict], total_routes: int) -> dict:
-    """The leaderboard's `global_record` (compute_global_statistics)."""
+def global_record(records: list[dict], total_routes: int, route_info: dict[str, dict]) -> dict:
+    """The leaderboard's `global_record` (compute_global_statistics). route_info: each record's
+    route_info.json, by record route_id."""
     n = max(total_routes, 1)
     keys = ("score_composed", "score_route", "score_penalty")
     means = {k: round(sum(r["scores"][k] for r in records) / n, 6) for k in keys}
@@ -47,7 +52,7 @@ def global_record(records: list[dict], total_routes: int) -> dict:
     infractions = {}
     for key in ev.INFRACTION_KEYS:
         if key == "outside_route_lanes":
-            metres = sum(float(m.split()[8]) for r in records for m in r["infractions"][key])
+            metres = sum(m for r in records for m in event_numbers(route_info[r["route_id"]], key, "distance"))
             infractions[key] = round(metres / 1000.0, 3)
         else:
             infractions[key] = round(sum(len(r["infractions"][key]) for r in records) / km, 3)
@@ -98,7 +103,7 @@ def summarize(records: list[dict], route_info: dict[str, dict], metric_infos: di
     ds = sum(r["scores"]["score_composed"] for r in records) / n
     successes = {r["route_id"]: is_success(r) for r in records}
     sr = sum(successes.values()) / n
-    eff = [e for e in (route_efficiency(r) for r in records) if e is not None]
+    eff = [e for e in (route_efficiency(route_info[r["route_id"]]) for r in records) if e is not None]
     if comfort is None:
         comfort = route_comfort({r["route_id"]: metric_infos.get(r["route_id"], {}) for r in records})
     comfort_b2d = [comfort.get(r["route_id"], (0.0, 0.0))[0] for r in records]
@@ -135,13 +140,6 @@ def summarize(records: list[dict], route_info: dict[str, dict], metric_infos: di
 
 
 HEADLINE = ("driving_score", "success_rate", "efficiency", "comfortness", "comfortness_corrected")
-_REP_RE = re.compile(r"_rep(\d+)$")
-
-
-def rep_of(record: dict) -> int:
-    """The repetition index of a record (`RouteScenario_<id>_rep<k>`)."""
-    m = _REP_RE.search(record["route_id"])
-    return int(m.group(1)) if m else 0
 
 
 def spread(values: list[float | None]) -> dict | None:

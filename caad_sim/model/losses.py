@@ -10,7 +10,8 @@ import torch
 import torch.nn.functional as F
 
 from caad_sim.model.config import ModelConfig
-from caad_sim.model.network import pick as _pick, progress_of
+from caad_sim.model.network import pick as _pick
+from caad_sim.model.network import progress_of
 
 
 def focal_loss(logits: torch.Tensor, target: torch.Tensor, gamma: float) -> torch.Tensor:

@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any, Mapping, Protocol, runtime_checkable
+from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
@@ -28,18 +29,24 @@ class Plan:
         return bool(np.all(np.isfinite(self.temporal)) and np.all(np.isfinite(self.spatial)))
 
     @staticmethod
-    def along_path(path: np.ndarray, distance_at: np.ndarray, extras=None) -> "Plan":
+    def along_path(path: np.ndarray, distance_at: np.ndarray, extras=None) -> Plan:
         """A plan on an ego-frame path (starting at the ego) with the distance travelled at each
         temporal waypoint time."""
         poly = Polyline(path) if len(path) >= 2 else Polyline(np.array([[0.0, 0.0], [1e-3, 0.0]]))
         temporal, _ = poly.interpolate(np.asarray(distance_at, dtype=float))
-        spatial = resample_polyline(path, SPATIAL_STEP)[1 : SPATIAL_POINTS + 1]
-        if len(spatial) < SPATIAL_POINTS:  # pad a short path by extending its last heading
-            last, heading = poly.interpolate(poly.length)
-            ext = np.arange(1, SPATIAL_POINTS - len(spatial) + 1)[:, None] * SPATIAL_STEP
-            start = spatial[-1] if len(spatial) else last
-            spatial = np.vstack([spatial, start + ext * np.array([np.cos(heading), np.sin(heading)])])
-        return Plan(temporal=temporal, spatial=spatial, extras=extras or {})
+        return Plan(temporal=temporal, spatial=spatial_points(poly), extras=extras or {})
+
+
+def spatial_points(path: Polyline) -> np.ndarray:
+    """(SPATIAL_POINTS, 2): every SPATIAL_STEP m along an ego-frame path that starts at the ego;
+    a path too short is continued along its last heading."""
+    spatial = resample_polyline(path.points, SPATIAL_STEP)[1 : SPATIAL_POINTS + 1]
+    if len(spatial) < SPATIAL_POINTS:
+        last, heading = path.interpolate(path.length)
+        ext = np.arange(1, SPATIAL_POINTS - len(spatial) + 1)[:, None] * SPATIAL_STEP
+        start = spatial[-1] if len(spatial) else last
+        spatial = np.vstack([spatial, start + ext * np.array([np.cos(heading), np.sin(heading)])])
+    return spatial
 
 
 @dataclass(frozen=True)

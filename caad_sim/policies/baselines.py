@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from caad_sim import EGO_LENGTH, STEP_S
 from caad_sim.policies.base import TEMPORAL_DT, TEMPORAL_STEPS, EpisodeInfo, Plan
 from caad_sim.policies.idm import IDMParams, idm_accel
 from caad_sim.policies.observation import LIGHT_STATES, STOP_KINDS, Observation
@@ -62,7 +63,7 @@ class IDMPolicy:
         if not np.any(ahead):
             return np.inf, 0.0
         k = np.argmin(np.where(ahead, s, np.inf))
-        gap = s[k] - 0.5 * now[valid][k, 5] - 0.5 * 4.89
+        gap = s[k] - 0.5 * now[valid][k, 5] - 0.5 * EGO_LENGTH
         heading = np.arctan2(now[valid][k, 3], now[valid][k, 2])
         return max(gap, 0.0), float(now[valid][k, 4] * max(np.cos(heading), 0.0))
 
@@ -70,7 +71,7 @@ class IDMPolicy:
         """Gap to a stop line we must stop at, from the ego's front bumper, or inf."""
         if obs.stop_kind == 0 or obs.stop_distance < 0:
             return np.inf
-        front_gap = obs.stop_distance - 0.5 * 4.89
+        front_gap = obs.stop_distance - 0.5 * EGO_LENGTH
         kind = STOP_KINDS[obs.stop_kind]
         if kind == "traffic_light":
             state = LIGHT_STATES[obs.traffic_light]
@@ -109,10 +110,10 @@ class IDMPolicy:
             gap, lead_speed = stop_gap, 0.0
         # Unroll IDM for 3 s at 0.1 s with the obstacle moving at constant speed.
         s, v, dists = 0.0, speed, []
-        for k in range(1, int(TEMPORAL_STEPS * TEMPORAL_DT / 0.1) + 1):
-            a = idm_accel(v, v0, gap - s + lead_speed * k * 0.1, v - lead_speed, self.params)
-            v_new = max(v + a * 0.1, 0.0)
-            s += 0.5 * (v + v_new) * 0.1
+        for k in range(1, int(TEMPORAL_STEPS * TEMPORAL_DT / STEP_S) + 1):
+            a = idm_accel(v, v0, gap - s + lead_speed * k * STEP_S, v - lead_speed, self.params)
+            v_new = max(v + a * STEP_S, 0.0)
+            s += 0.5 * (v + v_new) * STEP_S
             v = v_new
             if k % 5 == 0:
                 dists.append(s)

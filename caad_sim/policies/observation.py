@@ -47,12 +47,20 @@ class Observation:
 
 
 class ObservationBuilder:
-    """Keeps the history and the ego's route progress; one per episode."""
+    """Keeps the history and the ego's route progress; one per episode.
+
+    Everything static per route (lane polylines, target points' route positions, stop lines on
+    the route) is computed once here; a step is a handful of array operations over the whole
+    history, whatever the number of agents."""
 
     def __init__(self, map_data: MapData, route: Route):
         self.map, self.route = map_data, route
+        # per kept step: (agent codes, (n, 6) world-frame x, y, yaw, speed, length, width)
         self.history: deque = deque(maxlen=HISTORY_STEPS)
+        self._codes: dict[str, int] = {}  # agent id -> small int, stable for the episode
+        self._ids: list[str] = []  # code -> agent id
         self.tracker = RouteTracker(route)
+        self.slot_ids: list[str] = []  # the agent id in each filled slot (training labels; not in the Observation)
         route_lanes = {lid: i for i, lid in enumerate(route.lane_ids)}
         self.stops = []  # (route s of the line, stop line)
         for sl in map_data.stop_lines:
@@ -60,27 +68,29 @@ class ObservationBuilder:
                 s, _ = route.polyline.project(sl.position)
                 self.stops.append((float(s), sl))
         self.stops.sort(key=lambda t: t[0])
+        self._target_s = np.array([route.polyline.project(t)[0] for t in route.target_points])
         lanes = list(map_data.lanes.values())
-        self._lane_pts = [lane.polyline.interpolate(np.linspace(0.0, lane.polyline.length, POLYLINE_POINTS))[0] for lane in lanes]
-        self._lane_kind = [LANE_KINDS.index(lane.kind) for lane in lanes]
+        self._lane_pts = np.stack([lane.polyline.interpolate(np.linspace(0.0, lane.polyline.length, POLYLINE_POINTS))[0]
+                                   for lane in lanes]) if lanes else np.zeros((0, POLYLINE_POINTS, 2))
+        self._lane_kind = np.array([LANE_KINDS.index(lane.kind) for lane in lanes], dtype=int)
+        self._speed_limit = {lid: lane.speed_limit for lid, lane in map_data.lanes.items()}
 
     def build(self, scene: Scene) -> Observation:
         ego = scene.ego
-        self.history.append(scene.agents)
+        self._remember(scene.agents)
         s_ego = self.tracker.update(ego.xy)
         route = self.route
         lane = route.lane_ids[self.tracker.index]
-        speed_limit = self.map.lanes[lane].speed_limit if lane in self.map.lanes else 13.9
-        ego_status = np.array([ego.speed, ego.acc_lon, ego.acc_lat, ego.yaw_rate, ego.steer, speed_limit])
+        ego_status = np.array([ego.speed, ego.acc_lon, ego.acc_lat, ego.yaw_rate, ego.steer,
+                               self._speed_limit.get(lane, 13.9)])
         # route ahead
         s_pts = s_ego + np.arange(ROUTE_POINTS) * ROUTE_STEP
         mask = s_pts <= route.length
         xy = np.stack([np.interp(s_pts, route.s, route.points[:, 0]), np.interp(s_pts, route.s, route.points[:, 1])], -1)
         route_pts = np.where(mask[:, None], to_ego_frame(xy, ego.x, ego.y, ego.yaw), 0.0)
         # target point: the first sparse target at least 5 m ahead along the route
-        tgt_s = np.array([route.polyline.project(t)[0] for t in route.target_points])
-        ahead = np.flatnonzero(tgt_s > s_ego + 5.0)
-        k = int(ahead[0]) if len(ahead) else len(tgt_s) - 1
+        ahead = np.flatnonzero(self._target_s > s_ego + 5.0)
+        k = int(ahead[0]) if len(ahead) else len(self._target_s) - 1
         target = to_ego_frame(route.target_points[k], ego.x, ego.y, ego.yaw)
         command = int(route.command[self.tracker.index])
         agents, agents_mask, agents_kind = self._agents(scene)
@@ -98,48 +108,56 @@ class ObservationBuilder:
             polylines, map_mask, map_kind, light, kind, float(dist),
         )
 
+    def _remember(self, agents) -> None:
+        codes = self._codes
+        for aid in agents.ids:
+            if aid not in codes:
+                codes[aid] = len(self._ids)
+                self._ids.append(aid)
+        self.history.append((np.array([codes[a] for a in agents.ids], dtype=np.intp),
+                             np.stack([agents.x, agents.y, agents.yaw, agents.speed, agents.length, agents.width], -1)))
+
     def _agents(self, scene: Scene):
         ego = scene.ego
         now = scene.agents
         out = np.zeros((MAX_AGENTS, HISTORY_STEPS, len(AGENT_FEATURES)))
         mask = np.zeros((MAX_AGENTS, HISTORY_STEPS), dtype=bool)
         kinds = np.full(MAX_AGENTS, -1, dtype=int)
-        self.slot_ids = []  # the agent id in each filled slot (for training labels; not part of the Observation)
+        self.slot_ids = []
         if len(now) == 0:
             return out, mask, kinds
+        # the present's nearest agents within the radius, nearest first, take the slots
         d = np.hypot(now.x - ego.x, now.y - ego.y)
         order = np.argsort(d, kind="stable")
-        chosen = [i for i in order if d[i] <= AGENT_RADIUS][:MAX_AGENTS]
-        slot = {now.ids[i]: j for j, i in enumerate(chosen)}
+        chosen = order[d[order] <= AGENT_RADIUS][:MAX_AGENTS]
         self.slot_ids = [now.ids[i] for i in chosen]
-        for j, i in enumerate(chosen):
-            kinds[j] = AGENT_KINDS.index(now.kind[i])
+        kinds[: len(chosen)] = [AGENT_KINDS.index(k) for k in now.kind[chosen]]
+        slot_of = np.full(len(self._ids), -1, dtype=np.intp)
+        slot_of[self.history[-1][0][chosen]] = np.arange(len(chosen))
+        # every kept step at once: which slot each past row fills, at which time index
         offset = HISTORY_STEPS - len(self.history)
-        for t, past in enumerate(self.history):
-            slots = np.array([slot.get(aid, -1) for aid in past.ids], dtype=int)
-            ok = slots >= 0
-            if not np.any(ok):
-                continue
-            j = slots[ok]
-            xy = to_ego_frame(np.stack([past.x[ok], past.y[ok]], -1), ego.x, ego.y, ego.yaw)
-            yaw = wrap_angle(past.yaw[ok] - ego.yaw)
-            out[j, offset + t] = np.stack([xy[:, 0], xy[:, 1], np.cos(yaw), np.sin(yaw), past.speed[ok],
-                                           past.length[ok], past.width[ok]], -1)
-            mask[j, offset + t] = True
+        codes = np.concatenate([c for c, _ in self.history])
+        rows = np.concatenate([f for _, f in self.history])
+        when = np.repeat(np.arange(offset, HISTORY_STEPS), [len(c) for c, _ in self.history])
+        slots = slot_of[codes]
+        ok = slots >= 0
+        j, t, f = slots[ok], when[ok], rows[ok]
+        xy = to_ego_frame(f[:, :2], ego.x, ego.y, ego.yaw)
+        yaw = wrap_angle(f[:, 2] - ego.yaw)
+        out[j, t] = np.stack([xy[:, 0], xy[:, 1], np.cos(yaw), np.sin(yaw), f[:, 3], f[:, 4], f[:, 5]], -1)
+        mask[j, t] = True
         return out, mask, kinds
 
     def _map(self, ego):
         polylines = np.zeros((MAX_POLYLINES, POLYLINE_POINTS, 2))
         mask = np.zeros((MAX_POLYLINES, POLYLINE_POINTS), dtype=bool)
         kinds = np.full(MAX_POLYLINES, -1, dtype=int)
-        near = []
-        for k, pts in enumerate(self._lane_pts):
-            d = float(np.min(np.hypot(pts[:, 0] - ego.x, pts[:, 1] - ego.y)))
-            if d <= MAP_RADIUS:
-                near.append((d, k))
-        near.sort()
-        for j, (_, k) in enumerate(near[:MAX_POLYLINES]):
-            polylines[j] = to_ego_frame(self._lane_pts[k], ego.x, ego.y, ego.yaw)
-            mask[j] = True
-            kinds[j] = self._lane_kind[k]
+        pts = self._lane_pts
+        d = np.hypot(pts[:, :, 0] - ego.x, pts[:, :, 1] - ego.y).min(axis=1)
+        near = np.flatnonzero(d <= MAP_RADIUS)
+        near = near[np.argsort(d[near], kind="stable")][:MAX_POLYLINES]  # nearest first, ties by lane order
+        n = len(near)
+        polylines[:n] = to_ego_frame(pts[near], ego.x, ego.y, ego.yaw)
+        mask[:n] = True
+        kinds[:n] = self._lane_kind[near]
         return polylines, mask, kinds

@@ -6,9 +6,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from caad_sim.metrics.record import is_success
-from caad_sim.metrics.summary import rep_of
-from caad_sim.runner.results import CHECKPOINT, RUN, checkpoint_records, read_json, route_id_of
+from caad_sim.metrics.record import is_success, rep_of, route_id_of
+from caad_sim.runner.results import CHECKPOINT, RUN, checkpoint_records, read_json
 from caad_sim.scenario.errors import SpecError
 
 

@@ -170,8 +170,8 @@ class Episode:
             return None
         if self.observer:
             self.observer.on_plan(self.scene, self.plan)
-        noise = self.scene.blackboard.get("control_noise")  # ControlLoss: the scenario shakes the ego's controls
-        if noise:
+        noise = self.scene.scenario.control_noise  # ControlLoss: the scenario shakes the ego's controls
+        if noise != (0.0, 0.0):
             accel, steer = accel + noise[0], steer + noise[1]
         self.state = self.model.step(self.state, accel, steer, STEP_S)
         try:

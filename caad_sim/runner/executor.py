@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+import logging
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from caad_sim import ROUTE_TIMEOUT_S, __version__
+from caad_sim import ROUTE_TIMEOUT_S, __version__, logs
 from caad_sim.metrics import events as ev
 from caad_sim.metrics.abilities import abilities_of
 from caad_sim.metrics.record import build_record, record_name
@@ -17,6 +18,8 @@ from caad_sim.runner.results import ResultsFolder, summary_markdown
 from caad_sim.runner.signals import deferred_signals
 from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.spec import RouteEntry, RouteSet, check_entry, load_scenario
+
+log = logging.getLogger(__name__)
 
 _BACKEND = None  # one simulation per worker process, reused across its routes
 # Each Rerun RecordingStream leaves two threads and a few MB behind when closed (rerun-io/rerun#2116),
@@ -138,7 +141,7 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
                backend: str = "sumo", resume: bool = False, route_ids: list[str] | None = None,
                progress: bool = True, rerun: bool = False, route_timeout: float | None = ROUTE_TIMEOUT_S,
                checkpoint: str | None = None, reps: int = 1, executor: str = "local", address: str | None = None,
-               log=print) -> dict:
+               ) -> dict:
     entries = list(route_set.routes)
     if route_ids:
         known = {e.id for e in entries}
@@ -150,7 +153,7 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
     entries, left_out = playable(backend, entries)  # an engine plays what it can; the rest is named
     if left_out:
         types = sorted({e.scenario_type for e in route_set.routes if e.id in left_out})
-        log(f"--backend {backend} leaves out {len(left_out)} route(s) of {len(types)} type(s) it cannot play "
+        log.info(f"--backend {backend} leaves out {len(left_out)} route(s) of {len(types)} type(s) it cannot play "
             f"({', '.join(types)}): {next(iter(left_out.values()))}")
     if not entries:
         raise SpecError(route_set.path, "scenario_type", f"at least one route of a type --backend {backend} plays")
@@ -166,8 +169,9 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
     done = {r["route_id"] for r in records}
     todo = [t for t in tasks if t.name not in done]
     total = len(tasks)
+    infos = folder.load_route_info(records)  # the events' numbers, which the records keep as strings
     if records:
-        log(f"resuming: {len(records)} of {total} routes already in {out}")
+        log.info(f"resuming: {len(records)} of {total} routes already in {out}")
 
     def finish(task: RouteRun, payload: dict):
         name, entry = save_name(task, run["started"]), task.entry
@@ -183,15 +187,10 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
             info["error"] = payload["error"]
         folder.write_route(name, payload["metric_info"], info)
         records.append(rec)
-        folder.write_checkpoint(records, total, finished=len(records) == total)
+        infos[rec["route_id"]] = info
+        folder.write_checkpoint(records, total, finished=len(records) == total, route_info=infos)
         return rec
 
-    bar = None
-    if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=total, initial=total - len(todo), unit="route", desc=f"{route_set.name}/{policy_name}",
-                   dynamic_ncols=True)
     options = {"rerun_dir": str(folder.out)} if rerun else {}
     if checkpoint is not None:
         options["checkpoint"] = str(Path(checkpoint).resolve())
@@ -214,7 +213,7 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
 
     # with --rerun, a worker is replaced after a few routes (see ROUTES_PER_RECORDING_WORKER)
     pool_kw = dict(jobs=min(jobs, max(1, len(todo))), route_timeout=route_timeout,
-                   routes_per_worker=ROUTES_PER_RECORDING_WORKER if rerun else None, log=(bar.write if bar else log))
+                   routes_per_worker=ROUTES_PER_RECORDING_WORKER if rerun else None)
     if executor == "ray":
         from caad_sim.runner.ray_pool import RayPool
 
@@ -222,14 +221,12 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
     else:
         pool = WorkerPool(run_route, **pool_kw)
     try:
-        try:
+        with logs.progress(progress, total=total, initial=total - len(todo), unit="route",
+                           desc=f"{route_set.name}/{policy_name}") as bar:
             pool.run(todo, (policy_name, backend, seed, options), on_outcome)
-        finally:
-            if bar:
-                bar.close()
         if not records:
-            folder.write_checkpoint(records, total, finished=True)
-        infos, metrics = folder.load_route_files(records)
+            folder.write_checkpoint(records, total, finished=True, route_info=infos)
+        metrics = folder.load_metric_info(records)
         records.sort(key=lambda r: r["index"])
         comfort = route_comfort(metrics)
         summary = summarize(records, infos, metrics, total, comfort=comfort)

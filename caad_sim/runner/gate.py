@@ -24,9 +24,9 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
 from caad_sim.metrics.abilities import ABILITIES, ability_successes
-from caad_sim.metrics.record import is_success
-from caad_sim.metrics.summary import ability_row, rep_of
-from caad_sim.runner.results import CHECKPOINT, RUN, RUN_DEFAULTS, checkpoint_records, read_json, route_id_of
+from caad_sim.metrics.record import is_success, rep_of, route_id_of
+from caad_sim.metrics.summary import ability_row
+from caad_sim.runner.results import CHECKPOINT, RUN, RUN_DEFAULTS, checkpoint_records, read_json
 from caad_sim.scenario.errors import SpecError
 
 EXIT_PASS, EXIT_REGRESSION = 0, 1
@@ -168,8 +168,8 @@ def gate(base_folder: str | Path, new_folder: str | Path, config: GateConfig | N
         routes = [rid for rid, runs in by_route.items() if ability in base.abilities[runs[0]]]
         if not routes:
             continue
-        frac = lambda run, runs: mean([run.abilities[n][ability] for n in runs])  # noqa: E731
-        pairs = [(frac(base, by_route[r]), frac(new, by_route[r])) for r in routes]
+        pairs = [(mean([base.abilities[n][ability] for n in by_route[r]]),
+                  mean([new.abilities[n][ability] for n in by_route[r]])) for r in routes]
         worse = [r for r, (a, b) in zip(routes, pairs) if b < a]
         better = [r for r, (a, b) in zip(routes, pairs) if b > a]
         p = sign_test_drop(len(worse), len(better))

@@ -7,6 +7,7 @@ worker killed; and no worker outlives the main process, however that process end
 
 from __future__ import annotations
 
+import logging
 import multiprocessing as mp
 import os
 import signal
@@ -14,14 +15,16 @@ import sys
 import threading
 import time
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass
 from multiprocessing.connection import wait
-from typing import Callable
 
 from caad_sim.scenario.errors import SpecError
 
 STOP_GRACE_S = 2.0  # a stopped worker gets this long to close its recording before SIGKILL
 PR_SET_PDEATHSIG = 1
+
+log = logging.getLogger(__name__)
 
 
 class WorkerStop(BaseException):
@@ -91,9 +94,9 @@ class Outcome:
 
 class WorkerPool:
     def __init__(self, work: Callable, jobs: int, route_timeout: float | None = None,
-                 routes_per_worker: int | None = None, log=None):
+                 routes_per_worker: int | None = None):
         self.work, self.jobs, self.route_timeout = work, max(1, jobs), route_timeout
-        self.routes_per_worker, self.log = routes_per_worker, log or (lambda msg: None)
+        self.routes_per_worker = routes_per_worker
         self.ctx = mp.get_context("spawn")
         self.workers: list[_Worker] = []
 
@@ -181,7 +184,7 @@ class WorkerPool:
                         how = _death(w.proc.exitcode)
                         self._halt([w], polite=False)
                         if attempt == 0:
-                            self.log(f"route {task.id}: the worker process died ({how}); retrying it once in a fresh worker")
+                            log.warning(f"route {task.id}: the worker process died ({how}); retrying it once in a fresh worker")
                             queue.appendleft((task, 1))
                         else:
                             on_outcome(Outcome(task, died=how))

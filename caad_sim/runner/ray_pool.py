@@ -8,7 +8,7 @@ the local pool, so `--resume` and the result bytes do not depend on the executor
 from __future__ import annotations
 
 import time
-from typing import Callable
+from collections.abc import Callable
 
 from caad_sim.runner.pool import Outcome
 from caad_sim.scenario.errors import SpecError
@@ -24,9 +24,9 @@ def _ray():
 
 class RayPool:
     def __init__(self, work: Callable, jobs: int, route_timeout: float | None = None, address: str | None = None,
-                 routes_per_worker: int | None = None, log=None):
+                 routes_per_worker: int | None = None):
         self.work, self.jobs, self.route_timeout, self.address = work, max(1, jobs), route_timeout, address
-        self.routes_per_worker, self.log = routes_per_worker, log or (lambda msg: None)
+        self.routes_per_worker = routes_per_worker
 
     def _connect(self, ray) -> tuple[bool, int]:
         """Join the cluster at --address, or start a local one of `jobs` CPUs. Returns whether we

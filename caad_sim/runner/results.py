@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import json
 import os
-import re
 import tempfile
 from pathlib import Path
 
@@ -34,12 +33,6 @@ def write_json_atomic(path: Path, obj) -> None:
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
-
-
-def route_id_of(key: str) -> str:
-    """The route id in a leaderboard name `RouteScenario_<id>_rep<k>[...]` (ids may hold '_')."""
-    m = re.match(r"RouteScenario_(.+?)_rep\d+", key)
-    return m.group(1) if m else key
 
 
 def read_json(path: Path, what: str):
@@ -150,9 +143,9 @@ class ResultsFolder:
         write_json_atomic(folder / "metric_info.json", metric_info)
         write_json_atomic(folder / "route_info.json", route_info)
 
-    def write_checkpoint(self, records: list[dict], total: int, finished: bool) -> dict:
+    def write_checkpoint(self, records: list[dict], total: int, finished: bool, route_info: dict[str, dict]) -> dict:
         records = sorted(records, key=lambda r: r["index"])
-        glob = global_record(records, total)
+        glob = global_record(records, total, route_info)
         doc = {
             "_checkpoint": {"global_record": glob, "progress": [len(records), total], "records": records},
             "entry_status": "Finished" if finished else "Started",
@@ -164,13 +157,11 @@ class ResultsFolder:
         write_json_atomic(self.out / CHECKPOINT, doc)
         return doc
 
-    def load_route_files(self, records: list[dict]) -> tuple[dict, dict]:
-        infos, metrics = {}, {}
-        for r in records:
-            folder = self.inside(r["save_name"])
-            infos[r["route_id"]] = read_json(folder / "route_info.json", "route_info")
-            metrics[r["route_id"]] = read_json(folder / "metric_info.json", "metric_info")
-        return infos, metrics
+    def load_route_info(self, records: list[dict]) -> dict[str, dict]:
+        return {r["route_id"]: read_json(self.inside(r["save_name"]) / "route_info.json", "route_info") for r in records}
+
+    def load_metric_info(self, records: list[dict]) -> dict[str, dict]:
+        return {r["route_id"]: read_json(self.inside(r["save_name"]) / "metric_info.json", "metric_info") for r in records}
 
     def write_summary(self, summary: dict, markdown: str) -> None:
         write_json_atomic(self.out / "summary.json", summary)

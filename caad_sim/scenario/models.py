@@ -122,11 +122,11 @@ Ref = Annotated[str, Field(pattern=PARAM_REF), AfterValidator(_known_param)]  # 
 
 
 def _numref(lo: float, hi: float):
-    return Union[_num(lo, hi), Ref]
+    return _num(lo, hi) | Ref
 
 
-Side = Union[Literal["left", "right"], Ref]
-Gap = Union[_num(3.0, 1000.0), Interval, Ref]
+Side = Literal["left", "right"] | Ref
+Gap = _num(3.0, 1000.0) | Interval | Ref
 EdgeList = Annotated[list[Annotated[str, Field(pattern=r"^[A-Za-z0-9_]{1,32}$")]], Field(min_length=1, max_length=16)]
 
 
@@ -153,7 +153,7 @@ class RoadBlock(Strict):
     speed_limit: _num(1.0, 45.0) | None = None
     ramp_speed_limit: _num(1.0, 45.0) | None = None
     exit_speed_limit: _num(1.0, 45.0) | None = None
-    curve: Union[Literal["route"], _num(-180.0, 180.0)] | None = None
+    curve: Literal["route"] | _num(-180.0, 180.0) | None = None
     curve_radius: _num(5.0, 2000.0) | None = None
     front_margin: _num(0.0, 1000.0) | None = None
     approach: _num(0.0, 1000.0) | None = None
@@ -163,7 +163,7 @@ class RoadBlock(Strict):
     ramp_angle_deg: _num(0.0, 60.0) | None = None
     exit_angle_deg: _num(0.0, 90.0) | None = None
     merge_at: _num(0.0, 2000.0) | None = None
-    ego_lane: Union[Literal["parking"], Annotated[int, Field(strict=True, ge=0, le=5)], LaneChoice] | None = None
+    ego_lane: Literal["parking"] | Annotated[int, Field(strict=True, ge=0, le=5)] | LaneChoice | None = None
     ego_turn: Literal["left", "right", "straight", "route"] | None = None
     ego_approach: Literal["N", "S", "E", "W"] | None = None
     ego_major: bool | None = None
@@ -263,7 +263,7 @@ class ControlLossSpec(Strict):
 class PriorityRunnerSpec(Strict):
     behaviour: Literal["priority_runner"]
     kind: Literal["car", "emergency"] = "car"
-    direction: Union[Literal["left", "right", "opposite"], Ref] = "right"
+    direction: Literal["left", "right", "opposite"] | Ref = "right"
     speed: _numref(1.0, 45.0) = 12.0
     spawn_within_s: _num(0.1, 30.0) = 4.0
     lead_s: _num(-10.0, 10.0) = 0.0  # s it reaches the meeting point after the ego's centre
@@ -325,7 +325,7 @@ ACTOR_MODELS = {m.model_fields["behaviour"].annotation.__args__[0]: m for m in (
     ObstacleSpec, CrossingSpec, CutInSpec, SideRidersSpec, EmergencyVehicleSpec, ControlLossSpec, PriorityRunnerSpec,
     HardBrakeSpec, ActorFlowSpec, TrafficLightSpec, InvadingFlowSpec)}
 BEHAVIOUR_NAMES = tuple(ACTOR_MODELS)
-ActorSpec = Annotated[Union[tuple(ACTOR_MODELS.values())], Field(discriminator="behaviour")]
+ActorSpec = Annotated[Union[tuple(ACTOR_MODELS.values())], Field(discriminator="behaviour")]  # noqa: UP007 (a tuple of models)
 
 
 class ScenarioFile(Strict):

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from caad_sim import __version__
+from caad_sim import __version__, logs
 from caad_sim.geometry.frames import to_ego_frame
 from caad_sim.model.config import FUTURE_STEPS
 from caad_sim.model.features import OBS_FIELDS
@@ -153,7 +153,7 @@ def _init_worker(parent_pid: int):
 
 
 def collect(route_set, out: str, settings: CollectSettings, jobs: int = 1, progress: bool = True,
-            resume: bool = False, log=print) -> dict:
+            resume: bool = False) -> dict:
     """Every route of `route_set` (never an evaluation route set), `jobs` processes at a time."""
     if route_set.name in ("mini54", "bench220", "smoke"):
         raise SpecError(route_set.path, "--routes", "a training route set (collecting on evaluation routes "
@@ -173,35 +173,29 @@ def collect(route_set, out: str, settings: CollectSettings, jobs: int = 1, progr
             raise SpecError(folder / "manifest.json", "settings", "the same settings to --resume", old.get("settings"))
         manifest["routes"] = old["routes"]
     todo = [e for e in route_set.routes if e.id not in manifest["routes"]]
-    bar = None
-    if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=len(route_set.routes), initial=len(route_set.routes) - len(todo), unit="route",
-                   desc=f"collect {route_set.name}" + (" (DAgger)" if settings.student else ""), dynamic_ncols=True)
     t0 = time.perf_counter()
     ctx = mp.get_context("spawn")
-    with cf.ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=ctx, initializer=_init_worker,
-                               initargs=(os.getpid(),)) as pool:
-        futures = {pool.submit(collect_route, e, str(folder), settings): e for e in todo}
-        for fut in cf.as_completed(futures):
-            entry = futures[fut]
-            try:
-                info = fut.result()
-            except SpecError:
-                raise
-            except Exception as e:
-                info = {"route_id": entry.id, "rows": 0, "error": f"{type(e).__name__}: {e}"}
-            if info.get("rows"):
-                manifest["routes"][entry.id] = {k: v for k, v in info.items() if k != "route_id"}
-            else:
-                manifest["failed"][entry.id] = info.get("error", "")
-            write_manifest(folder, manifest)
-            if bar:
-                bar.set_postfix_str(f"{entry.id} {info.get('rows', 0)} rows")
-                bar.update(1)
-    if bar:
-        bar.close()
+    with logs.progress(progress, total=len(route_set.routes), initial=len(route_set.routes) - len(todo), unit="route",
+                       desc=f"collect {route_set.name}" + (" (DAgger)" if settings.student else "")) as bar:
+        with cf.ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=ctx, initializer=_init_worker,
+                                   initargs=(os.getpid(),)) as pool:
+            futures = {pool.submit(collect_route, e, str(folder), settings): e for e in todo}
+            for fut in cf.as_completed(futures):
+                entry = futures[fut]
+                try:
+                    info = fut.result()
+                except SpecError:
+                    raise
+                except Exception as e:
+                    info = {"route_id": entry.id, "rows": 0, "error": f"{type(e).__name__}: {e}"}
+                if info.get("rows"):
+                    manifest["routes"][entry.id] = {k: v for k, v in info.items() if k != "route_id"}
+                else:
+                    manifest["failed"][entry.id] = info.get("error", "")
+                write_manifest(folder, manifest)
+                if bar:
+                    bar.set_postfix_str(f"{entry.id} {info.get('rows', 0)} rows")
+                    bar.update(1)
     manifest["wall_s"] = round(time.perf_counter() - t0, 1)
     manifest["rows"] = sum(v["rows"] for v in manifest["routes"].values())
     write_manifest(folder, manifest)

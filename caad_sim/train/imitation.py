@@ -7,6 +7,7 @@ routes of the training data (never an evaluation route)."""
 from __future__ import annotations
 
 import json
+import logging
 import math
 import subprocess
 import time
@@ -14,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from caad_sim import __version__
+from caad_sim import __version__, logs
 from caad_sim.model.config import PRESETS, TrainConfig
 from caad_sim.model.features import model_inputs
 from caad_sim.scenario.errors import SpecError
@@ -22,6 +23,8 @@ from caad_sim.scenario.models import validated
 from caad_sim.train.data import load_dataset, read_manifest
 
 CHUNK = 4096  # rows per feature-building chunk (bounds the float64 temporaries)
+
+log = logging.getLogger(__name__)
 
 
 def load_train_config(ref: str) -> TrainConfig:
@@ -170,7 +173,7 @@ def _rerun(history: list[dict], evals: list[dict], path: Path) -> None:
 
 
 def train(data: list[str], config: str, out: str, *, progress: bool = True, seed: int | None = None,
-          epochs: int | None = None, init: str | None = None, log=print) -> dict:
+          epochs: int | None = None, init: str | None = None) -> dict:
     import torch
 
     from caad_sim.model import checkpoint as ckpt
@@ -214,44 +217,38 @@ def train(data: list[str], config: str, out: str, *, progress: bool = True, seed
     gen = torch.Generator().manual_seed(cfg.seed)
     history, evals = [], []
     best = (math.inf, None, -1)
-    bar = None
-    if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=total, unit="step", desc=f"train {config}", dynamic_ncols=True)
     step = 0
     train_t = torch.from_numpy(train_idx)
-    for epoch in range(cfg.epochs):
-        order = train_t[torch.randperm(len(train_t), generator=gen)]
-        running = []
-        for i in range(steps_per_epoch):
-            b = {k: v[order[i * cfg.batch_size : (i + 1) * cfg.batch_size]] for k, v in x.items()}
-            loss, parts = caad_loss(model(b), b, cfg.model)
-            opt.zero_grad(set_to_none=True)
-            loss.backward()
-            torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.grad_clip)
-            opt.step()
-            sched.step()
-            running.append(float(loss.detach()))
-            if step % 10 == 0:
-                history.append({"step": step, "loss": round(float(np.mean(running[-10:])), 5),
-                                "lr": sched.get_last_lr()[0], **{k: round(v, 5) for k, v in parts.items()}})
-            step += 1
-            if bar:
-                bar.set_postfix_str(f"epoch {epoch + 1}/{cfg.epochs} loss {np.mean(running[-20:]):.3f}")
-                bar.update(1)
-        m = open_loop_metrics(model, x, held_idx) if len(held_idx) else {}
-        m.update(epoch=epoch + 1, step=step, train_loss=round(float(np.mean(running)), 5))
-        evals.append(m)
-        msg = f"epoch {epoch + 1}: train loss {m['train_loss']:.4f}" + (
-            f", held-out loss {m['loss']:.4f}, plan ADE {m['plan_ade']:.3f} m, FDE {m['plan_fde']:.3f} m, "
-            f"mode acc {m['mode_accuracy']:.3f}, agent minADE {m['agent_min_ade']:.3f} m" if len(held_idx) else "")
-        (bar.write if bar else log)(msg)
-        key = m.get("plan_ade", m["train_loss"])
-        if key < best[0]:
-            best = (key, {k: v.detach().clone() for k, v in model.state_dict().items()}, epoch + 1)
-    if bar:
-        bar.close()
+    with logs.progress(progress, total=total, unit="step", desc=f"train {config}") as bar:
+        for epoch in range(cfg.epochs):
+            order = train_t[torch.randperm(len(train_t), generator=gen)]
+            running = []
+            for i in range(steps_per_epoch):
+                b = {k: v[order[i * cfg.batch_size : (i + 1) * cfg.batch_size]] for k, v in x.items()}
+                loss, parts = caad_loss(model(b), b, cfg.model)
+                opt.zero_grad(set_to_none=True)
+                loss.backward()
+                torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.grad_clip)
+                opt.step()
+                sched.step()
+                running.append(float(loss.detach()))
+                if step % 10 == 0:
+                    history.append({"step": step, "loss": round(float(np.mean(running[-10:])), 5),
+                                    "lr": sched.get_last_lr()[0], **{k: round(v, 5) for k, v in parts.items()}})
+                step += 1
+                if bar:
+                    bar.set_postfix_str(f"epoch {epoch + 1}/{cfg.epochs} loss {np.mean(running[-20:]):.3f}")
+                    bar.update(1)
+            m = open_loop_metrics(model, x, held_idx) if len(held_idx) else {}
+            m.update(epoch=epoch + 1, step=step, train_loss=round(float(np.mean(running)), 5))
+            evals.append(m)
+            msg = f"epoch {epoch + 1}: train loss {m['train_loss']:.4f}" + (
+                f", held-out loss {m['loss']:.4f}, plan ADE {m['plan_ade']:.3f} m, FDE {m['plan_fde']:.3f} m, "
+                f"mode acc {m['mode_accuracy']:.3f}, agent minADE {m['agent_min_ade']:.3f} m" if len(held_idx) else "")
+            log.info(msg)
+            key = m.get("plan_ade", m["train_loss"])
+            if key < best[0]:
+                best = (key, {k: v.detach().clone() for k, v in model.state_dict().items()}, epoch + 1)
     model.load_state_dict(best[1])
     folder = Path(out)
     chosen = next(e for e in evals if e["epoch"] == best[2])

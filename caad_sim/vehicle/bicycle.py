@@ -9,11 +9,13 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from caad_sim import EGO_LENGTH, EGO_WIDTH
+
 
 @dataclass(frozen=True)
 class BicycleParams:
-    length: float = 4.89  # Lincoln MKZ 2020, Bench2Drive's ego
-    width: float = 1.84
+    length: float = EGO_LENGTH
+    width: float = EGO_WIDTH
     wheelbase: float = 2.85
     max_accel: float = 3.0  # m/s^2
     max_decel: float = 8.0  # m/s^2 (full braking)

@@ -3,11 +3,11 @@
 
 from __future__ import annotations
 
+import glob
 import os
 import signal
 import subprocess
 import sys
-import glob
 import tempfile
 from pathlib import Path
 
@@ -30,7 +30,7 @@ def find_recordings(result_dir: str | Path, route: str | None = None, rep: int |
             folder.glob(f"{glob.escape(rrd_name(route, 0))[:-len('0.rrd')]}*.rrd"), key=_rep_of)
         paths = [p for p in paths if p.exists()]
         if not paths:
-            from caad_sim.runner.results import route_id_of
+            from caad_sim.metrics.record import route_id_of
 
             have = ", ".join(sorted({route_id_of(p.name) for p in folder.glob("RouteScenario_*.rrd")})) or "none"
             raise SpecError(folder, "--route", f"a route with a recording (have: {have})",

@@ -84,7 +84,7 @@ def draw(rec: TrackRecorder, path, title: str | None = None, margin: float = 25.
             _box(ax, *tr[0], facecolor=colour, edgecolor="black", lw=0.5, alpha=0.8, zorder=4)
     ax.plot(ego[:, 0], ego[:, 1], color="#1f77b4", lw=2.2, zorder=5, label="ego path")
     ax.plot(*ego[0], "o", color="#1f77b4", ms=7, zorder=6)
-    for k, (step, x, y, msg) in enumerate(rec.marks[:9], start=1):
+    for k, (_, x, y, _) in enumerate(rec.marks[:9], start=1):
         ax.plot(x, y, "*", color="#ff7f0e", ms=13, mec="black", mew=0.6, zorder=7)
         ax.annotate(str(k), (x, y), xytext=(4, 4), textcoords="offset points", fontsize=8, weight="bold", zorder=8)
     notes = "\n".join(f"{k}. t={step / 10:.1f} s  {msg}" for k, (step, _, _, msg) in enumerate(rec.marks[:9], start=1))

@@ -5,19 +5,21 @@ All arrays are numpy, SI units, world frame x east / y north / yaw counter-clock
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
 from types import MappingProxyType
-from typing import Mapping
 
 import numpy as np
 import shapely
 from shapely.geometry import Polygon
 
+from caad_sim import EGO_LENGTH, EGO_WIDTH
 from caad_sim.geometry.polyline import Polyline, offset_polyline
 
 LANE_KINDS = ("driving", "parking", "bike", "sidewalk")
 AGENT_KINDS = ("car", "truck", "bus", "bicycle", "pedestrian", "emergency", "static")
+VEHICLE_KINDS = ("car", "truck", "bus", "bicycle", "emergency")
 COMMANDS = ("follow_lane", "left", "right", "straight", "change_lane_left", "change_lane_right")
 COMMAND_INDEX = {c: i for i, c in enumerate(COMMANDS)}
 # Who has the right of way on a junction link, from the ego's side of it.
@@ -111,15 +113,27 @@ class MapData:
             width=np.asarray(width), kind=np.asarray(kinds), lane_ids=list(self.lanes.keys()),
         )
 
+    def _segment_distances(self, xy, kinds) -> np.ndarray:
+        """Distance from one point to every centreline segment (inf for lanes of other kinds)."""
+        seg = self._seg
+        if "len2" not in seg:  # static per map: the columns apart, contiguous
+            a, d = seg["a"], seg["d"]
+            seg.update(ax=a[:, 0].copy(), ay=a[:, 1].copy(), dx=d[:, 0].copy(), dy=d[:, 1].copy(),
+                       len2=np.maximum(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1], 1e-12))
+        mask = seg.get(("kinds", kinds))
+        if mask is None:
+            mask = seg[("kinds", kinds)] = np.isin(seg["kind"], kinds)
+        x, y = float(xy[0]), float(xy[1])
+        rx, ry, dx, dy = x - seg["ax"], y - seg["ay"], seg["dx"], seg["dy"]
+        t = np.minimum(np.maximum((rx * dx + ry * dy) / seg["len2"], 0.0), 1.0)
+        px, py = rx - t * dx, ry - t * dy
+        return np.where(mask, np.sqrt(px * px + py * py), np.inf)
+
     def lane_distances(self, xy, kinds=("driving", "parking")):
         """For one point: distance to each lane's centreline (inf for lanes of other kinds), and the
         heading of the closest segment of each lane. Returns (lane_ids, distance, heading)."""
         seg = self._seg
-        rel = np.asarray(xy, dtype=float) - seg["a"]
-        len2 = np.maximum(np.einsum("ij,ij->i", seg["d"], seg["d"]), 1e-12)
-        t = np.clip(np.einsum("ij,ij->i", rel, seg["d"]) / len2, 0.0, 1.0)
-        dist = np.linalg.norm(rel - t[:, None] * seg["d"], axis=1)
-        dist = np.where(np.isin(seg["kind"], kinds), dist, np.inf)
+        dist = self._segment_distances(xy, tuple(kinds))
         n = len(seg["lane_ids"])
         best = np.full(n, np.inf)
         np.minimum.at(best, seg["lane_of"], dist)
@@ -131,10 +145,14 @@ class MapData:
         return seg["lane_ids"], best, heading
 
     def nearest_lane(self, xy, kinds=("driving", "parking")):
-        """(lane, distance to its centreline, heading there) of the closest lane of the given kinds."""
-        ids, dist, heading = self.lane_distances(xy, kinds)
-        k = int(np.argmin(dist))
-        return self.lanes[ids[k]], float(dist[k]), float(heading[k])
+        """(lane, distance to its centreline, heading there) of the closest lane of the given kinds.
+        Segments are stored lane by lane, so the first closest segment is that of the first closest
+        lane, as lane_distances would pick it."""
+        seg = self._seg
+        dist = self._segment_distances(xy, tuple(kinds))
+        i = int(np.argmin(dist))
+        d = seg["d"][i]
+        return self.lanes[seg["lane_ids"][seg["lane_of"][i]]], float(dist[i]), float(np.arctan2(d[1], d[0]))
 
     def link_via(self, lane_id: str) -> LaneLink | None:
         """The junction link whose internal lanes include `lane_id`."""
@@ -167,6 +185,11 @@ class Route:
         return float(self.s[-1])
 
     @cached_property
+    def forward(self) -> np.ndarray:
+        """(N, 2) unit travel direction at each point."""
+        return np.stack([np.cos(self.heading), np.sin(self.heading)], axis=-1)
+
+    @cached_property
     def polyline(self) -> Polyline:
         return Polyline(self.points)
 
@@ -186,8 +209,8 @@ class EgoState:
     acc_lat: float = 0.0
     yaw_rate: float = 0.0
     steer: float = 0.0
-    length: float = 4.89  # Lincoln MKZ 2020, the Bench2Drive ego
-    width: float = 1.84
+    length: float = EGO_LENGTH
+    width: float = EGO_WIDTH
 
     @property
     def xy(self) -> np.ndarray:
@@ -215,14 +238,14 @@ class Agents:
         return len(self.ids)
 
     @staticmethod
-    def empty() -> "Agents":
+    def empty() -> Agents:
         z = np.zeros(0)
         s = np.zeros(0, dtype="<U1")
         b = np.zeros(0, dtype=bool)
         return Agents(s, s, s, s, z, z, z, z, z, z, b, b)
 
     @staticmethod
-    def from_rows(rows: list[dict]) -> "Agents":
+    def from_rows(rows: list[dict]) -> Agents:
         if not rows:
             return Agents.empty()
         col = lambda k, dt=float: np.array([r[k] for r in rows], dtype=dt)  # noqa: E731
@@ -232,8 +255,31 @@ class Agents:
             emergency_lights=col("emergency_lights", bool), door_open=col("door_open", bool),
         )
 
-    def select(self, mask) -> "Agents":
+    def select(self, mask) -> Agents:
         return Agents(**{k: getattr(self, k)[mask] for k in self.__dataclass_fields__})
+
+    @cached_property
+    def background_vehicles(self) -> np.ndarray:
+        """(n,) bool: background traffic that drives (Bench2Drive's min-speed reference)."""
+        return np.array([r == "background" and k in VEHICLE_KINDS for r, k in zip(self.role.tolist(), self.kind.tolist())],
+                        dtype=bool)
+
+
+@dataclass(frozen=True)
+class ScenarioState:
+    """What the scenario script tells the criteria and the runner this step: the state the
+    leaderboard keeps on its py_trees blackboard. Written by the backend and its scenario actors
+    only; policies never read it (a learned policy gets the Observation)."""
+
+    started_at: float | None = None  # s of simulated time at which the ego reached the trigger
+    running: bool = False  # started and not yet ended (a scenario may end some metres after its trigger)
+    # ActorBlocked applies; off while a scenario with a timeout runs (the leaderboard's AC_SwitchActorBlockedTest)
+    actor_blocked_test: bool = True
+    # OutsideRouteLanes counts driving against traffic; off while a scenario lets the ego use the
+    # opposite lane (AC_SwitchWrongDirectionTest)
+    wrong_direction_test: bool = True
+    emergency_vehicle: str = ""  # id of the emergency vehicle the ego must let pass, while it comes up
+    control_noise: tuple[float, float] = (0.0, 0.0)  # ControlLoss: m/s^2 and rad added to the ego's controls
 
 
 @dataclass(frozen=True)
@@ -243,7 +289,8 @@ class Scene:
     ego: EgoState
     agents: Agents
     signals: Mapping[str, str]  # stop line id -> red | yellow | green (traffic lights) or stop (stop signs)
-    # Scenario state the criteria need, as the leaderboard's blackboard carries it:
-    # actor_blocked_test (bool), wrong_direction_test (bool), scenario_started (bool), emergency_vehicle (id or "").
-    blackboard: Mapping[str, object] = field(default_factory=dict)
+    scenario: ScenarioState = ScenarioState()
+    # Privileged: each signalised junction link (by its first internal lane) -> SUMO's link state
+    # letter (G, g, y, r, ...). Read by the expert only.
+    link_states: Mapping[str, str] = field(default_factory=dict)
     scenario_events: tuple[str, ...] = ()  # what the scenario script did this step, for the event log

@@ -6,8 +6,11 @@ scenario actors and the Scene read-out. Only the engine under the TraCI calls di
 
 from __future__ import annotations
 
+import functools
+
+from caad_sim import EGO_LENGTH, EGO_WIDTH
 from caad_sim.backends.base import EngineError
-from caad_sim.backends.sumo.engine import VTYPES, SumoBackend, background_flows
+from caad_sim.backends.sumo.engine import NETWORKS_KEPT, VTYPES, SumoBackend, background_flows, load_network
 from caad_sim.scenario.errors import SpecError
 
 # Scenario types on highways and straight or curved roads, with no junction, light, pedestrian or
@@ -20,7 +23,14 @@ SUPPORTED_TYPES = (
 WHY_NOT = ("highway-env has no traffic lights, stop signs, junction right of way, pedestrians or "
            "opposite-lane overtaking; run it with --backend sumo")
 
-_GRAPHS: dict[int, object] = {}  # id(MapData) -> RoadGraph, reused across a worker's routes
+
+
+@functools.lru_cache(maxsize=NETWORKS_KEPT)
+def road_graph(net_path: str):
+    """highway-env's road graph of a generated network, kept as long as its parsed network."""
+    from caad_sim.backends.highway.network import build_road_graph
+
+    return build_road_graph(load_network(net_path)[1])
 
 
 def refuse(scenario_type: str) -> str | None:
@@ -31,7 +41,7 @@ def refuse(scenario_type: str) -> str | None:
 class HighwayBackend(SumoBackend):
     name = "highway"
 
-    def reset(self, entry, seed, ego_size=(4.89, 1.84)):
+    def reset(self, entry, seed, ego_size=(EGO_LENGTH, EGO_WIDTH)):
         why = refuse(entry.scenario_type)
         if why:
             raise SpecError(entry.source or "route entry", "scenario_type", f"a type the highway engine plays ({why})",
@@ -39,13 +49,10 @@ class HighwayBackend(SumoBackend):
         return super().reset(entry, seed, ego_size)
 
     def _start_engine(self, net_path, layout, spec, seed):
-        from caad_sim.backends.highway.network import build_road_graph
         from caad_sim.backends.highway.traci import HighwayTraci, vtype_table
 
         try:
-            graph = _GRAPHS.get(id(self.map))
-            if graph is None:
-                graph = _GRAPHS[id(self.map)] = build_road_graph(self.map)
+            graph = road_graph(net_path)
             vtypes = vtype_table(VTYPES)
             vtypes["ego"].update(length=self.ego_length, width=self.ego_width)
             self.ls = HighwayTraci(self.map, graph, vtypes, background_flows(layout, spec), seed % (2**31))

@@ -20,14 +20,13 @@ from highway_env.road.road import Road
 from highway_env.vehicle.behavior import IDMVehicle
 from highway_env.vehicle.kinematics import Vehicle
 
+from caad_sim import EGO_LENGTH, EGO_WIDTH, STEP_S
 from caad_sim.backends.highway.network import RoadGraph
-
-STEP_S = 0.1
 
 
 def vtype_table(vtypes_xml: str) -> dict[str, dict]:
     """The SUMO vType definitions (shared with the SUMO backend) as plain numbers."""
-    root = ET.fromstring(f"<r>{vtypes_xml.format(length=4.89, width=1.84)}</r>")
+    root = ET.fromstring(f"<r>{vtypes_xml.format(length=EGO_LENGTH, width=EGO_WIDTH)}</r>")
     table = {}
     for t in root.iter("vType"):
         a = t.attrib
@@ -128,7 +127,7 @@ class Puppet(_Driven, Vehicle):
 
 
 class _Domain:
-    def __init__(self, sim: "HighwayTraci"):
+    def __init__(self, sim: HighwayTraci):
         self.sim = sim
 
 

@@ -8,6 +8,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from caad_sim import STEP_S
+from caad_sim.backends.base import JunctionTraci
 from caad_sim.geometry import boxes_overlap
 from caad_sim.geometry.polyline import Polyline, offset_polyline
 from caad_sim.scenario.spec import RouteEntry, param
@@ -16,13 +18,12 @@ from caad_sim.world.types import MapData, Route
 
 @dataclass
 class SumoContext:
-    ls: object  # the libsumo module
+    ls: JunctionTraci  # libsumo itself, or an engine that answers the same calls (backends/base.py)
     map: MapData
     route: Route
     entry: RouteEntry
     rng: np.random.Generator
     ego_edges: list[str]
-    step_s: float = 0.1
 
 
 def sumo_pose(x, y, yaw, length):
@@ -75,8 +76,8 @@ class Actor:
         """Agents this actor plays outside SUMO (pedestrians, an open door), for the Scene."""
         return []
 
-    def blackboard(self) -> dict:
-        """Scenario state for the criteria (emergency vehicle id, control noise, ...)."""
+    def scenario_state(self) -> dict:
+        """This actor's fields of the step's ScenarioState (emergency_vehicle, control_noise)."""
         return {}
 
 
@@ -426,7 +427,7 @@ class InvadingFlow(Actor):
 
     def update(self, progress, time):
         for v in self.pending + self.active:
-            v[1] += self.speed * self.ctx.step_s
+            v[1] += self.speed * STEP_S
         self._place()
         return []
 
@@ -714,7 +715,7 @@ class CutIn(ScriptedVehicle):
             return []
         ego_v = _ego_state(ls) or 0.0
         events = []
-        dt = self.ctx.step_s
+        dt = STEP_S
         if self.state == "waiting":
             if self.mode == "sync":
                 self.v = ego_v
@@ -783,7 +784,7 @@ class SideRiders(ScriptedVehicle):
                 continue
             moving = self.t_start is not None and r[1] < self.s0 + self.drive + 6.0 * self.riders.index(r)
             if moving:
-                r[1] += self.speed * self.ctx.step_s
+                r[1] += self.speed * STEP_S
             if r[1] >= self.ctx.route.s[-1] - 1.0:
                 ls.vehicle.remove(r[0])
                 continue
@@ -836,7 +837,7 @@ class EmergencyVehicle(Actor):
                 return ["the emergency vehicle has passed the ego"]
         return []
 
-    def blackboard(self):
+    def scenario_state(self):
         return {"emergency_vehicle": self.id} if self.added and not self.done else {}
 
 
@@ -864,7 +865,7 @@ class ControlLoss(Actor):
             self.noise = (0.0, 0.0)
         return events
 
-    def blackboard(self):
+    def scenario_state(self):
         return {"control_noise": self.noise} if self.noise != (0.0, 0.0) else {}
 
 

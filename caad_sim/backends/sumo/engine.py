@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 import shutil
 import tempfile
@@ -9,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from caad_sim import EGO_LENGTH, EGO_WIDTH, STEP_S
 from caad_sim.backends.base import EngineError
 from caad_sim.backends.sumo.actors import BEHAVIOURS, BLIND_PREFIX, SumoContext, sumo_pose
 from caad_sim.backends.sumo.mapdata import build_map, build_route
@@ -16,11 +18,11 @@ from caad_sim.backends.sumo.netgen import build_network
 from caad_sim.scenario.roads import TEMPLATES
 from caad_sim.scenario.spec import RouteEntry, load_scenario
 from caad_sim.world.progress import RouteTracker
-from caad_sim.world.types import Agents, EgoState, Scene
+from caad_sim.world.types import Agents, EgoState, ScenarioState, Scene
 
 WARMUP_S = 40.0
 SUMO_OPTIONS = [
-    "--step-length", "0.1", "--no-step-log", "true", "--time-to-teleport", "-1",
+    "--step-length", str(STEP_S), "--no-step-log", "true", "--time-to-teleport", "-1",
     "--collision.action", "warn", "--collision.mingap-factor", "0", "--collision.check-junctions", "true",
     "--lanechange.duration", "2", "--no-warnings", "true", "--default.speeddev", "0.1",
     "--lanechange.overtake-right", "true",  # CARLA traffic has no keep-right rule; an emergency vehicle must pass either side
@@ -62,7 +64,18 @@ def background_flows(layout, spec) -> list[tuple[list[str], float]]:
     return flows
 
 
-_NET_CACHE: dict[str, tuple] = {}  # net path -> (sumolib net, MapData): a worker reuses them across routes
+# A worker reuses a network's parsed form across its routes; a long-lived process (a gym training
+# loop over many route types) keeps only the most recent ones.
+NETWORKS_KEPT = 16
+
+
+@functools.lru_cache(maxsize=NETWORKS_KEPT)
+def load_network(net_path: str) -> tuple:
+    """(sumolib net, MapData) of a generated .net.xml."""
+    import sumolib
+
+    net = sumolib.net.readNet(net_path, withInternal=True)
+    return net, build_map(net)
 
 
 def _libsumo():
@@ -78,30 +91,28 @@ class SumoBackend:
         self.ls = None
         self.tmp = None
         self.running = False
+        self._vehicle_static: dict[str, tuple] = {}
 
     # -- reset -----------------------------------------------------------------------------------
-    def reset(self, entry: RouteEntry, seed: int, ego_size=(4.89, 1.84)):
+    def reset(self, entry: RouteEntry, seed: int, ego_size=(EGO_LENGTH, EGO_WIDTH)):
         self.close()
         spec = load_scenario(entry.scenario_type, entry.source)
         layout = TEMPLATES[spec.road["template"]](spec.road, entry)
         net_path = build_network(layout)
         key = str(net_path)
-        if key not in _NET_CACHE:
-            import sumolib
-
-            net = sumolib.net.readNet(key, withInternal=True)
-            _NET_CACHE[key] = (net, build_map(net))
-        net, map_data = _NET_CACHE[key]
+        net, map_data = load_network(key)
         route, ego_edges = build_route(net, map_data, layout)
         self.spec, self.entry, self.map, self.route, self.layout = spec, entry, map_data, route, layout
+        self._vehicle_static = {}
         self.ego_length, self.ego_width = ego_size
         self.rng = np.random.default_rng(seed)
         self._start_engine(key, layout, spec, seed)
         self.running = True
         ls = self.ls
         try:
-            for _ in range(int(WARMUP_S / 0.1)):
+            for _ in range(int(WARMUP_S / STEP_S)):
                 ls.simulationStep()
+            self._remove_demand_file()  # read by now; a worker killed later leaves nothing in /tmp
             self.t0 = ls.simulation.getTime()
             ls.route.add("ego.route", ego_edges)
             ls.vehicle.add("ego", "ego.route", typeID="ego", depart="now", departPos="0", departSpeed="0")
@@ -139,6 +150,11 @@ class SumoBackend:
         except Exception as e:  # libsumo raises its own exception types
             raise EngineError(f"SUMO failed to start: {e}") from e
         self._shift_signal_cycles(seed)
+
+    def _remove_demand_file(self) -> None:
+        if self.tmp is not None:
+            shutil.rmtree(self.tmp, ignore_errors=True)
+            self.tmp = None
 
     def _shift_signal_cycles(self, seed: int) -> None:
         """Start every light at a seeded point of its cycle: a CARLA town's lights are wherever their
@@ -211,43 +227,38 @@ class SumoBackend:
         self.step_count += 1
         return self._scene(ego, tuple(events))
 
-    def _blackboard(self, time: float) -> dict:
+    def _scenario_state(self) -> ScenarioState:
         flags = self.spec.flags
         started = self.triggered_at is not None
         end_after = flags.get("end_after_trigger_m")
         ended = started and end_after is not None and self.progress >= self.entry.trigger_at_m + float(end_after)
         running = started and not ended
-        board = {
-            "scenario_started_at": self.triggered_at,
-            "scenario_running": running,
-            "actor_blocked_test": not (running and flags.get("timeout_scenario", False)),
-            "wrong_direction_test": not (running and flags.get("opposite_lane_allowed", False)),
-            "emergency_vehicle": "",
-        }
+        updates = {}
         for a in self.actors:
-            board.update(a.blackboard())
-        return board
+            updates.update(a.scenario_state())
+        return ScenarioState(started_at=self.triggered_at, running=running,
+                             actor_blocked_test=not (running and flags.get("timeout_scenario", False)),
+                             wrong_direction_test=not (running and flags.get("opposite_lane_allowed", False)),
+                             **updates)
 
     def _scene(self, ego: EgoState, events) -> Scene:
         ls = self.ls
         rows = []
-        for vid in ls.vehicle.getIDList():
-            if vid == "ego":
-                continue
+        ids = [vid for vid in ls.vehicle.getIDList() if vid != "ego"]
+        # What does not change while a vehicle lives (kind, type, size) is read once; ids are never
+        # reused within an episode, and a vehicle that leaves is forgotten.
+        known = self._vehicle_static
+        self._vehicle_static = static = {vid: known.get(vid) or self._read_static(vid) for vid in ids}
+        for vid in ids:
+            kind, type_id, role, length, width, emergency = static[vid]
             fx, fy = ls.vehicle.getPosition(vid)
             angle = math.radians(ls.vehicle.getAngle(vid))
-            length, width = ls.vehicle.getLength(vid), ls.vehicle.getWidth(vid)
-            vclass = ls.vehicle.getVehicleClass(vid)
-            role = ROLE_OF_PREFIX.get(vid[:3], "scenario")
-            vtype = ls.vehicle.getTypeID(vid).split("@")[0]
-            static = vid.startswith("st.")
             rows.append({
-                "id": vid, "kind": "static" if static else KIND_OF_CLASS.get(vclass, "car"),
-                "type_id": f"static.prop.{vtype}" if static else f"vehicle.{vtype}",
+                "id": vid, "kind": kind, "type_id": type_id,
                 "role": role, "x": fx - 0.5 * length * math.sin(angle), "y": fy - 0.5 * length * math.cos(angle),
                 "yaw": math.radians(90.0) - angle, "speed": ls.vehicle.getSpeed(vid), "length": length, "width": width,
                 # the blue-light bit blinks; an emergency vehicle with its device on counts as lit throughout
-                "emergency_lights": vclass == "emergency" or bool(ls.vehicle.getSignals(vid) & BLUE_LIGHT_BIT),
+                "emergency_lights": emergency or bool(ls.vehicle.getSignals(vid) & BLUE_LIGHT_BIT),
                 "door_open": False,
             })
         for pid in ls.person.getIDList():
@@ -273,9 +284,19 @@ class SumoBackend:
         for via, (tls, i) in self.tls_via.items():
             if tls in tls_state and i < len(tls_state[tls]):
                 link_states[via] = tls_state[tls][i]
-        time = round(self.step_count * 0.1, 6)
+        time = round(self.step_count * STEP_S, 6)
         return Scene(step=self.step_count, time=time, ego=ego, agents=Agents.from_rows(rows), signals=signals,
-                     blackboard={**self._blackboard(time), "link_states": link_states}, scenario_events=events)
+                     scenario=self._scenario_state(), link_states=link_states, scenario_events=events)
+
+    def _read_static(self, vid: str) -> tuple:
+        """(kind, CARLA-style type id, role, length, width, emergency class) of a vehicle."""
+        ls = self.ls
+        vclass = ls.vehicle.getVehicleClass(vid)
+        vtype = ls.vehicle.getTypeID(vid).split("@")[0]
+        static = vid.startswith("st.")
+        return ("static" if static else KIND_OF_CLASS.get(vclass, "car"),
+                f"static.prop.{vtype}" if static else f"vehicle.{vtype}", ROLE_OF_PREFIX.get(vid[:3], "scenario"),
+                ls.vehicle.getLength(vid), ls.vehicle.getWidth(vid), vclass == "emergency")
 
     def close(self):
         if self.running and self.ls is not None:
@@ -284,6 +305,4 @@ class SumoBackend:
             except Exception:
                 pass
         self.running = False
-        if self.tmp is not None:
-            shutil.rmtree(self.tmp, ignore_errors=True)
-            self.tmp = None
+        self._remove_demand_file()

@@ -9,6 +9,8 @@ import tempfile
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
+import platformdirs
+
 from caad_sim.scenario.roads import RoadLayout
 
 NETCONVERT_OPTIONS = (
@@ -26,7 +28,9 @@ NETCONVERT_OPTIONS = (
 
 
 def cache_dir() -> Path:
-    root = os.environ.get("CAAD_SIM_CACHE") or os.path.join(os.path.expanduser("~"), ".cache", "caad-sim")
+    """Where generated networks are kept: CAAD_SIM_CACHE, else the platform's user cache folder
+    (~/.cache/caad-sim on Linux, honouring XDG_CACHE_HOME)."""
+    root = os.environ.get("CAAD_SIM_CACHE") or platformdirs.user_cache_dir("caad-sim", appauthor=False)
     path = Path(root) / "nets"
     path.mkdir(parents=True, exist_ok=True)
     return path

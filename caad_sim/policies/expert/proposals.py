@@ -7,11 +7,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from caad_sim import STEP_S
+from caad_sim.geometry.polyline import project
 from caad_sim.policies.idm import IDMParams, idm_accel
 from caad_sim.vehicle.bicycle import BicycleModel, BicycleState
 
 HORIZON_STEPS = 40  # 4 s at 0.1 s, as PDM-Closed
-DT = 0.1
+DT = STEP_S
 SPEED_FRACTIONS = (1.0, 0.8, 0.6, 0.4, 0.2)
 NUDGE = 1.0  # m, PDM-Closed's lateral offsets
 
@@ -50,22 +52,6 @@ def _interp_path(paths: PathSet, k: np.ndarray, u: np.ndarray) -> np.ndarray:
     return paths.points[k, j] * (1 - t) + paths.points[k, j + 1] * t
 
 
-def project_on_grid(ref_xy, s_grid, xy):
-    """Route coordinate and signed lateral offset of points (M, 2) against the reference polyline."""
-    a, b = ref_xy[:-1], ref_xy[1:]
-    d = b - a
-    len2 = np.maximum(np.einsum("ij,ij->i", d, d), 1e-12)
-    rel = xy[:, None, :] - a[None]
-    t = np.clip(np.einsum("mij,ij->mi", rel, d) / len2, 0.0, 1.0)
-    close = a[None] + t[..., None] * d[None]
-    dist2 = np.sum((xy[:, None, :] - close) ** 2, axis=-1)
-    k = np.argmin(dist2, axis=1)
-    rows = np.arange(len(xy))
-    u = s_grid[k] + t[rows, k] * np.sqrt(len2[k])
-    cross = d[k, 0] * rel[rows, k, 1] - d[k, 1] * rel[rows, k, 0]
-    return u, np.sign(cross) * np.sqrt(dist2[rows, k])
-
-
 @dataclass
 class Rollout:
     x: np.ndarray  # (P, T+1)
@@ -87,7 +73,7 @@ def rollout(model: BicycleModel, state0: BicycleState, paths: PathSet, path_of: 
     st = BicycleState(*(np.full(P, float(getattr(state0, f))) for f in ("x", "y", "yaw", "speed", "steer", "accel")))
     T = HORIZON_STEPS
     out = {k: np.zeros((P, T + 1)) for k in ("x", "y", "yaw", "v", "accel", "u")}
-    u, _ = project_on_grid(ref_xy, paths.s, np.stack([st.x, st.y], -1))
+    u, _ = project(ref_xy, paths.s, np.stack([st.x, st.y], -1))
     ref_heading = np.unwrap(np.arctan2(np.gradient(ref_xy[:, 1]), np.gradient(ref_xy[:, 0])))
     first_a = first_s = None
     L = model.params.wheelbase

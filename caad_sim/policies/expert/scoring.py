@@ -3,13 +3,15 @@ drivable-area terms, weighted progress, time-to-collision, lane keeping and comf
 
 from __future__ import annotations
 
+from enum import IntEnum
+
 import numpy as np
 import shapely
 
+from caad_sim import STEP_S
 from caad_sim.geometry.boxes import box_corners, boxes_overlap
 
 EGO_MARGIN = (0.4, 0.2)  # m added to the ego's length and width: room for tracking error
-WEIGHTS = {"progress": 5.0, "ttc": 5.0, "lane": 2.0, "comfort": 2.0}
 TTC_HORIZONS = (5, 10)  # steps: 0.5 s and 1.0 s
 
 
@@ -40,12 +42,40 @@ def drivable(ex, ey, eyaw, ego_len, ego_wid, area, every: int = 5) -> np.ndarray
     return inside.all(axis=(1, 2))
 
 
-def score(roll, agents, ego_len, ego_wid, area, path_targets, preferred_target, ignore, opposite_target=None, make_way=False,
-          opposite_committed=False, static=None):
-    """Scores (P,), the multiplicative mask (P,) and the first collision step (P,). `static` marks
-    the parked cars and props: once we are committed to passing them through the oncoming lane,
-    they are left out of the time-to-collision term, whose straight-ahead projection would
-    otherwise freeze us beside them (the rollouts' own collision check still covers them)."""
+class Term(IntEnum):
+    """The weighted terms of a proposal's score, in PDM-Closed's order."""
+
+    PROGRESS = 0  # ego progress, normalised by the best collision-free proposal
+    TTC = 1  # no collision within TTC_HORIZONS at constant velocity
+    LANE = 2  # lane preference (lane_preference)
+    COMFORT = 3  # acceleration within Bench2Drive's comfort bounds throughout
+
+
+WEIGHTS = np.array([5.0, 5.0, 2.0, 2.0])  # indexed by Term
+
+
+def lane_preference(path_targets, preferred_target: float, opposite_target: float | None = None,
+                    opposite_committed: bool = False, make_way: bool = False) -> np.ndarray:
+    """(P,) in [0, 1]: our lane best, nudges and neighbour lanes less; the oncoming lane only to
+    get round a blocked lane (low to enter it, high to finish the pass once beside the obstacle);
+    a bonus for keeping the last choice; and any lane but ours while an emergency vehicle comes
+    up behind."""
+    off = np.abs(path_targets)
+    lane = np.select([off < 0.25, off < 0.75, off < 1.5], [1.0, 0.8, 0.6], 0.4)
+    if opposite_target is not None:
+        lane = np.where(np.abs(path_targets - opposite_target) < 0.25, 0.9 if opposite_committed else 0.1, lane)
+    lane = np.where(np.abs(path_targets - preferred_target) < 0.25, np.minimum(lane + 0.3, 1.0), lane)
+    if make_way:
+        lane = np.where(np.abs(path_targets) < 1.5, 0.0, 1.0)
+    return lane
+
+
+def score(roll, agents, ego_len, ego_wid, area, lane, ignore, ttc_ignore):
+    """Scores (P,), the multiplicative mask (P,) and the first collision step (P,).
+    lane: lane_preference of each proposal; ignore: (A,) agents left out of the collision check
+    (those we already overlap); ttc_ignore: (A,) left out of the time-to-collision term too (once
+    we are committed to passing parked cars through the oncoming lane, the straight-ahead
+    projection would otherwise freeze us beside them; the collision check still covers them)."""
     ax, ay, ayaw, alen, awid = agents
     T1 = roll.x.shape[1]
     coll = first_collision(roll.x, roll.y, roll.yaw, roll.v, ego_len, ego_wid, ax, ay, ayaw, alen, awid, ignore)
@@ -56,25 +86,17 @@ def score(roll, agents, ego_len, ego_wid, area, path_targets, preferred_target, 
         multi = nc
     progress = roll.u[:, -1] - roll.u[:, 0]
     best = progress[multi].max() if np.any(multi) else progress.max()
-    ep = np.clip(progress / best, 0.0, 1.0) if best > 5.0 else np.ones_like(progress)
-    ttc = np.ones(len(progress))
-    ttc_ignore = ignore | static if (opposite_committed and static is not None) else ignore
+    terms = np.zeros((len(Term), len(progress)))
+    terms[Term.PROGRESS] = np.clip(progress / best, 0.0, 1.0) if best > 5.0 else np.ones_like(progress)
+    terms[Term.TTC] = 1.0
     for h in TTC_HORIZONS:
-        fx = roll.x[:, :-h] + roll.v[:, :-h] * h * 0.1 * np.cos(roll.yaw[:, :-h])
-        fy = roll.y[:, :-h] + roll.v[:, :-h] * h * 0.1 * np.sin(roll.yaw[:, :-h])
+        fx = roll.x[:, :-h] + roll.v[:, :-h] * h * STEP_S * np.cos(roll.yaw[:, :-h])
+        fy = roll.y[:, :-h] + roll.v[:, :-h] * h * STEP_S * np.sin(roll.yaw[:, :-h])
         if ax.shape[0]:
             c = first_collision(fx[:, ::2], fy[:, ::2], roll.yaw[:, :-h:2], roll.v[:, :-h:2], ego_len, ego_wid,
                                 ax[:, h::2], ay[:, h::2], ayaw[:, h::2], alen, awid, ttc_ignore)
-            ttc = np.where(c < fx[:, ::2].shape[1], 0.0, ttc)
-    off = np.abs(path_targets)
-    lane = np.select([off < 0.25, off < 0.75, off < 1.5], [1.0, 0.8, 0.6], 0.4)
-    if opposite_target is not None:  # the oncoming lane only to get round a blocked lane
-        # low to enter it, high to finish the overtake once we are in it and still beside the obstacle
-        lane = np.where(np.abs(path_targets - opposite_target) < 0.25, 0.9 if opposite_committed else 0.1, lane)
-    lane = np.where(np.abs(path_targets - preferred_target) < 0.25, np.minimum(lane + 0.3, 1.0), lane)
-    if make_way:  # an emergency vehicle behind us: leave our lane
-        lane = np.where(np.abs(path_targets) < 1.5, 0.0, 1.0)
-    comfort = ((roll.accel > -4.05) & (roll.accel < 2.4)).all(axis=1).astype(float)
-    w = WEIGHTS
-    weighted = (w["progress"] * ep + w["ttc"] * ttc + w["lane"] * lane + w["comfort"] * comfort) / sum(w.values())
+            terms[Term.TTC] = np.where(c < fx[:, ::2].shape[1], 0.0, terms[Term.TTC])
+    terms[Term.LANE] = lane
+    terms[Term.COMFORT] = ((roll.accel > -4.05) & (roll.accel < 2.4)).all(axis=1)
+    weighted = sum(WEIGHTS[t] * terms[t] for t in Term) / WEIGHTS.sum()  # summed in Term order
     return multi * weighted, multi, coll

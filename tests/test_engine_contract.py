@@ -1,0 +1,71 @@
+"""The TraCI subset named in backends/base.py is the real contract: the actors call nothing else,
+libsumo answers all of it, and the highway-env engine answers the part its scenario types use."""
+
+import inspect
+import re
+import typing
+from pathlib import Path
+
+import libsumo
+import pytest
+
+import caad_sim.backends.base as base
+from caad_sim.backends.highway.traci import HighwayTraci
+
+SUMO_DIR = Path(base.__file__).parent / "sumo"
+
+
+def calls_of(protocol) -> dict[str, set[str]]:
+    """domain -> method names declared for it (simulationStep and close under '')."""
+    out = {"": {n for n in ("simulationStep", "close") if hasattr(protocol, n)}}
+    for domain, proto in typing.get_type_hints(protocol).items():
+        out[domain] = {n for klass in proto.__mro__ if klass.__module__ == base.__name__
+                       for n, v in vars(klass).items() if callable(v) and not n.startswith("_")}
+    return out
+
+
+def used_calls() -> set[tuple[str, str]]:
+    """Every TraCI call written in the SUMO backend's actors and engine."""
+    used = set()
+    for path in SUMO_DIR.glob("*.py"):
+        src = path.read_text()
+        used |= set(re.findall(r"\bls\.(vehicle|route|vehicletype|lane|simulation|person|edge|trafficlight)\.(\w+)\(", src))
+        used |= {("trafficlight", m) for m in re.findall(r"\btl\.(\w+)\(", src)}  # tl = ls.trafficlight
+        used |= {("", m) for m in re.findall(r"\bls\.(simulationStep|close)\(", src)}
+    return used
+
+
+def test_the_actors_call_only_what_the_contract_names():
+    declared = calls_of(base.JunctionTraci)
+    missing = sorted(f"{d}.{m}" for d, m in used_calls() if m not in declared.get(d, set()))
+    assert len(used_calls()) > 30  # the scan found the calls
+    assert not missing, f"called but not declared in backends/base.py: {missing}"
+
+
+def test_libsumo_answers_the_whole_contract():
+    for domain, names in calls_of(base.JunctionTraci).items():
+        target = getattr(libsumo, domain) if domain else libsumo
+        assert all(callable(getattr(target, n, None)) for n in names), (domain, names)
+
+
+@pytest.mark.parametrize("domain", sorted(calls_of(base.TraciEngine)))
+def test_the_highway_engine_answers_the_core_contract(domain):
+    sim = HighwayTraci.__new__(HighwayTraci)  # the domains are attributes set in __init__; read them off the class
+    domains = {"vehicle": "_VehicleDomain", "route": "_RouteDomain", "vehicletype": "_VTypeDomain",
+               "lane": "_LaneDomain", "simulation": "_SimulationDomain", "person": "_PersonDomain"}
+    import caad_sim.backends.highway.traci as hw
+
+    target = getattr(hw, domains[domain]) if domain else type(sim)
+    proto = typing.get_type_hints(base.TraciEngine).get(domain)
+    for name in calls_of(base.TraciEngine)[domain]:
+        impl = getattr(target, name, None)
+        assert callable(impl), f"highway engine lacks {domain}.{name}"
+        if proto is None:
+            continue
+        # every positional argument the contract passes has a place in the implementation
+        want = [p for p in inspect.signature(getattr(proto, name)).parameters.values()
+                if p.default is inspect.Parameter.empty and p.name != "self"]
+        got = inspect.signature(impl).parameters.values()
+        takes_more = any(p.kind is inspect.Parameter.VAR_POSITIONAL for p in got)
+        positional = [p for p in got if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD) and p.name != "self"]
+        assert takes_more or len(positional) >= len(want), f"{domain}.{name}: {len(positional)} < {len(want)} arguments"

@@ -25,6 +25,7 @@ from caad_sim.policies.caad import CaADPolicy
 from caad_sim.policies.observation import ObservationBuilder
 from caad_sim.runner.episode import episode_seed
 from caad_sim.runner.executor import make_backend
+from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.spec import load_route_set
 from caad_sim.vehicle import BicycleModel, BicycleParams, BicycleState, PlanController
 from caad_sim.world.types import EgoState
@@ -45,7 +46,7 @@ def observations(entry, policy, steps: int):
     """Observations of the route as the policy drives it, and the cost of building each."""
     backend = make_backend("sumo")
     p = BicycleParams()
-    map_data, route, scene = backend.reset(entry, episode_seed(entry.seed, 0))
+    map_data, route, scene = backend.reset(build_scenario(entry), episode_seed(entry.seed, 0))
     builder, ctrl, model = ObservationBuilder(map_data, route), PlanController(), BicycleModel(p)
     st = BicycleState(scene.ego.x, scene.ego.y, scene.ego.yaw, 0.0, 0.0, 0.0)
     obs_list, build = [], []

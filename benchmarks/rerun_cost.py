@@ -25,6 +25,7 @@ from pathlib import Path
 from caad_sim.backends.sumo import SumoBackend
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.episode import run_episode
+from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.spec import load_route_set
 from caad_sim.viz.recorder import RerunRecorder
 
@@ -53,7 +54,7 @@ def logging_cost(route_set: str, policy: str, route_ids: list[str] | None) -> di
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         # the first recording of a process pays for importing rerun and building the blueprint
-        state = backend.reset(entries[0], 0)
+        state = backend.reset(build_scenario(entries[0]), 0)
         t = time.perf_counter()
         warm = RerunRecorder(Path(tmp) / "warm-up.rrd")
         warm.on_reset(entries[0], *state)

@@ -25,6 +25,7 @@ from caad_sim.policies.observation import ObservationBuilder
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.episode import episode_seed
 from caad_sim.runner.executor import make_backend
+from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.spec import load_route_set
 from caad_sim.vehicle import BicycleModel, BicycleParams, BicycleState, PlanController
 from caad_sim.world.types import EgoState
@@ -35,7 +36,7 @@ STAGES = ("observation", "policy", "controller", "criteria", "backend")
 def harness_pass(entry, policy_name, steps, seed, engine):
     backend = make_backend(engine)
     p = BicycleParams()
-    map_data, route, scene = backend.reset(entry, seed)
+    map_data, route, scene = backend.reset(build_scenario(entry), seed)
     crit, obs_b = CriteriaSet(map_data, route), ObservationBuilder(map_data, route)
     model, ctrl, policy = BicycleModel(p), PlanController(), make_policy(policy_name)
     policy.reset(EpisodeInfo(entry.id, entry.scenario_type, seed))
@@ -70,7 +71,7 @@ def harness_pass(entry, policy_name, steps, seed, engine):
 def raw_pass(entry, poses, seed, engine):
     """The same scene with the same ego motion; only the engine's own step is timed."""
     backend = make_backend(engine)
-    backend.reset(entry, seed)
+    backend.reset(build_scenario(entry), seed)
     ls = backend.ls
     if engine == "highway":
         def engine_step():

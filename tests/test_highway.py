@@ -16,6 +16,7 @@ from caad_sim.policies.base import EpisodeInfo
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.episode import run_episode
 from caad_sim.runner.executor import run_routes
+from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.spec import load_route_set
 
@@ -70,7 +71,7 @@ def test_cross_engine_report_pairs_each_route(highway_mini, tmp_path, capsys):
 def test_a_junction_type_is_refused_with_the_engine_that_plays_it():
     entry = next(e for e in MINI.routes if e.scenario_type == "SignalizedJunctionLeftTurn")
     with pytest.raises(SpecError, match="--backend sumo"):
-        HighwayBackend().reset(entry, 0)
+        HighwayBackend().reset(build_scenario(entry), 0)
 
 
 def test_global_idm_mutation_does_not_change_our_traffic():

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from caad_sim.backends.sumo import SumoBackend
 from caad_sim.metrics.abilities import SCENARIO_TYPES
+from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.spec import available_scenarios, load_route_set
 from caad_sim.world.types import EgoState
 
@@ -62,7 +63,7 @@ def test_route_sets_carry_the_reference_values():
 def test_every_bench220_route_builds_and_runs_in_sumo():
     backend = SumoBackend()
     for e in load_route_set("bench220").routes:
-        map_data, route, scene = backend.reset(e, e.seed)
+        map_data, route, scene = backend.reset(build_scenario(e), e.seed)
         assert route.length > 0.95 * e.length_m - 1.0, e.id
         for k in range(1, 16):  # drive the route's first metres, the actors set up and the traffic running
             x, y = route.points[min(k, len(route.points) - 1)]

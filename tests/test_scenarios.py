@@ -9,6 +9,7 @@ from caad_sim.backends.sumo import SumoBackend
 from caad_sim.metrics.record import build_record, is_success
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.episode import EpisodeObserver, run_episode
+from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.spec import load_route_set, load_scenario
 
 MINI = {e.id: e for e in load_route_set("mini54").routes}
@@ -177,7 +178,7 @@ def test_each_approach_gets_its_own_green_and_the_cycle_start_follows_the_seed()
     starts = {}
     for seed in (1, 2, 3, 1):
         backend = SumoBackend()
-        map_data, _, scene = backend.reset(entry, seed)
+        map_data, _, scene = backend.reset(build_scenario(entry), seed)
         tl = backend.ls.trafficlight
         (tls,) = tl.getIDList()
         edge_of = {lk.link_index: map_data.lanes[lk.from_lane].road_id for lk in map_data.links if lk.tls_id == tls}
@@ -449,24 +450,19 @@ def test_parking_exit_starts_between_two_parked_cars():
     assert_expert_passes(record)
 
 
-def test_a_green_with_edge_not_on_the_road_is_a_clear_setup_error(monkeypatch):
+def test_a_green_with_edge_not_on_the_road_is_a_clear_setup_error():
     import copy
 
-    import caad_sim.backends.sumo.engine as engine
     from caad_sim.backends.base import EngineError
+    from caad_sim.scenario.builder import Scenario
 
-    real = engine.load_scenario
-
-    def with_bad_edge(scenario_type, source=""):
-        spec = copy.deepcopy(real(scenario_type, source))
-        next(a for a in spec.actors if a["behaviour"] == "traffic_light")["green_with"] = ["X_in"]
-        return spec
-
-    monkeypatch.setattr(engine, "load_scenario", with_bad_edge)
+    built = build_scenario(MINI["3936"])
+    spec = copy.deepcopy(built.spec)
+    next(a for a in spec.actors if a["behaviour"] == "traffic_light")["green_with"] = ["X_in"]
     backend = SumoBackend()
     try:
         with pytest.raises(EngineError, match=r"green_with: expected edges of this road \(E_in, .*got \['X_in'\]"):
-            backend.reset(MINI["3936"], 1)
+            backend.reset(Scenario(built.entry, spec, built.layout), 1)
     finally:
         backend.close()
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any, Protocol
 
-from caad_sim.scenario.spec import RouteEntry
+from caad_sim.scenario.builder import Scenario
 from caad_sim.world.types import EgoState, MapData, Route, Scene
 
 
@@ -24,8 +24,9 @@ class EngineError(RuntimeError):
 class Backend(Protocol):
     name: str
 
-    def reset(self, entry: RouteEntry, seed: int, ego_size: tuple[float, float] = ...) -> tuple[MapData, Route, Scene]:
-        """Build the route's world and start the traffic; ego_size is the ego's (length, width), m."""
+    def reset(self, scenario: Scenario, seed: int, ego_size: tuple[float, float] = ...) -> tuple[MapData, Route, Scene]:
+        """Build the route's world from the scenario built for it and start the traffic; ego_size is
+        the ego's (length, width), m."""
 
     def step(self, ego: EgoState) -> Scene:
         """Place the ego where the bicycle model put it, advance the traffic 0.1 s, read the Scene."""

@@ -460,14 +460,14 @@ class CriteriaSet:
     """All criteria of a route, updated together; the route completion one is kept at hand."""
 
     def __init__(self, map_data: MapData, route: Route):
-        self.criteria = [cls() for cls in CRITERIA.values()]
-        for c in self.criteria:
+        self.by_name = {name: cls() for name, cls in CRITERIA.items()}
+        for c in self.by_name.values():
             c.reset(map_data, route)
-        self.completion: RouteCompletion = self.criteria[0]
-        self.outside: OutsideRouteLanes = self.criteria[1]
+        self.completion: RouteCompletion = self.by_name[RouteCompletion.name]
+        self.outside: OutsideRouteLanes = self.by_name[OutsideRouteLanes.name]
 
     def update(self, scene: Scene) -> list[ev.Event]:
-        return [e for c in self.criteria for e in c.update(scene)]
+        return [e for c in self.by_name.values() for e in c.update(scene)]
 
     def terminate(self, scene: Scene) -> list[ev.Event]:
-        return [e for c in self.criteria for e in c.terminate(scene)]
+        return [e for c in self.by_name.values() for e in c.terminate(scene)]

@@ -18,6 +18,7 @@ from caad_sim.metrics.record import score_penalty
 from caad_sim.policies.base import Control, EpisodeInfo, Plan, WorldView
 from caad_sim.policies.observation import ObservationBuilder
 from caad_sim.runner.pool import WorkerStop
+from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.spec import RouteEntry
 from caad_sim.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
 from caad_sim.vehicle.controller import PlanController
@@ -109,7 +110,7 @@ class Episode:
         """Reset the engine; the first Observation (None when the engine failed: done is then True,
         or when build_observations is off)."""
         try:
-            self.map, self.route, self.scene = self.backend.reset(self.entry, self.seed,
+            self.map, self.route, self.scene = self.backend.reset(build_scenario(self.entry), self.seed,
                                                                   ego_size=(self.params.length, self.params.width))
         except EngineError as e:
             self.failure, self.error, self.done = ev.SIMULATION_CRASHED, str(e), True

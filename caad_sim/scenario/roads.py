@@ -63,6 +63,14 @@ class Leg:
     change_length: float = 30.0  # m over which the change to the next leg's lane is blended
 
 
+class RoadError(ValueError):
+    """A road block a template cannot lay out (the scenario file is named by build_layout)."""
+
+    def __init__(self, field: str, expected: str, got):
+        super().__init__(f"road.{field}: expected {expected}, got {got!r}")
+        self.field, self.expected, self.got = field, expected, got
+
+
 @dataclass
 class RoadLayout:
     template: str
@@ -170,7 +178,7 @@ def junction_template(block: dict, entry) -> RoadLayout:
     """A four-way junction; the major road runs W-E (for priority control)."""
     control = block.get("control", "priority")
     if control not in CONTROLS:
-        raise SpecError(block.get("_file", "?"), "road.control", f"one of {sorted(CONTROLS)}", control)
+        raise RoadError("control", f"one of {sorted(CONTROLS)}", control)
     width = float(block.get("lane_width", DEFAULT_LANE_WIDTH))
     n = int(block.get("lanes", 1))
     speed = float(block.get("speed_limit", 13.9))
@@ -183,7 +191,7 @@ def junction_template(block: dict, entry) -> RoadLayout:
     arms = [a for a in ARMS if a in block.get("arms", list(ARMS))]
     for needed in (ego_from, ego_to):
         if needed not in arms:
-            raise SpecError(block.get("_file", "?"), "road.arms", f"arms that include the ego's approach and exit ({ego_from}, {ego_to})", arms)
+            raise RoadError("arms", f"arms that include the ego's approach and exit ({ego_from}, {ego_to})", arms)
     nodes = [{"id": "C", "x": 0.0, "y": 0.0, "type": CONTROLS[control]}]
     edges = {}
     for a in arms:
@@ -296,3 +304,11 @@ def highway_exit_template(block: dict, entry) -> RoadLayout:
 
 TEMPLATES = {"road": road_template, "junction": junction_template, "highway": highway_template,
              "highway_exit": highway_exit_template}
+
+
+def build_layout(spec, entry) -> RoadLayout:
+    """The road a scenario file's `road` block lays out for a route entry."""
+    try:
+        return TEMPLATES[spec.road["template"]](spec.road, entry)
+    except RoadError as e:
+        raise SpecError(spec.path, f"road.{e.field}", e.expected, e.got) from None

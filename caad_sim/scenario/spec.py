@@ -195,7 +195,7 @@ def load_scenario(scenario_type: str, source: str = "") -> ScenarioSpec:
     if model.type != scenario_type:
         raise SpecError(path, "type", f"'{scenario_type}' (the file's name)", model.type)
     return ScenarioSpec(
-        type=model.type, summary=model.summary, road={**doc["road"], "_file": str(path)},
+        type=model.type, summary=model.summary, road=dict(doc["road"]),
         ego=doc.get("ego", {}) or {}, background=doc.get("background", {}) or {}, actors=tuple(doc.get("actors") or ()),
         signal=doc.get("signal", {}) or {}, flags=doc.get("flags", {}) or {}, engines=tuple(model.engines),
         path=str(path),
@@ -206,13 +206,13 @@ def check_entry(entry: RouteEntry, spec: ScenarioSpec, where: str) -> None:
     """What only the pair (route entry, scenario file) can show, before the route runs: every
     '$param' the scenario reads is in the entry, and every edge it names is on its road."""
     from caad_sim.scenario.models import param_refs
-    from caad_sim.scenario.roads import TEMPLATES
+    from caad_sim.scenario.roads import build_layout
 
     for name, field_path in param_refs({"road": spec.road, "actors": list(spec.actors)}):
         if name not in entry.params:
             raise SpecError(entry.source, f"{where}.params.{name}",
                             f"a value: {Path(spec.path).name} reads ${name} at {field_path}")
-    layout = TEMPLATES[spec.road["template"]](spec.road, entry)
+    layout = build_layout(spec, entry)
     for i, a in enumerate(spec.actors):
         named = [("edges", e) for e in a.get("edges") or []] + [("green_with", e) for e in a.get("green_with") or []]
         if a.get("behaviour") == "invading_flow":

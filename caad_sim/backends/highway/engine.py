@@ -41,12 +41,13 @@ def refuse(scenario_type: str) -> str | None:
 class HighwayBackend(SumoBackend):
     name = "highway"
 
-    def reset(self, entry, seed, ego_size=(EGO_LENGTH, EGO_WIDTH)):
+    def reset(self, scenario, seed, ego_size=(EGO_LENGTH, EGO_WIDTH)):
+        entry = scenario.entry
         why = refuse(entry.scenario_type)
         if why:
             raise SpecError(entry.source or "route entry", "scenario_type", f"a type the highway engine plays ({why})",
                             entry.scenario_type)
-        return super().reset(entry, seed, ego_size)
+        return super().reset(scenario, seed, ego_size)
 
     def _start_engine(self, net_path, layout, spec, seed):
         from caad_sim.backends.highway.traci import HighwayTraci, vtype_table

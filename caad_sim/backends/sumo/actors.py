@@ -24,6 +24,7 @@ class SumoContext:
     entry: RouteEntry
     rng: np.random.Generator
     ego_edges: list[str]
+    road: dict  # what the road template says of the road it laid out (RoadLayout.meta: turn, approaches, ...)
 
 
 def sumo_pose(x, y, yaw, length):
@@ -878,7 +879,7 @@ class PriorityRunner(Actor):
         from caad_sim.scenario.roads import LEFT_OF, OPPOSITE, RIGHT_OF
 
         ctx = self.ctx
-        meta = self.spec.get("_meta", {})
+        meta = self.ctx.road
         ego_from = meta.get("ego_from", "S")
         direction = self.get("direction", "right")
         # upstream: it enters from the approach `direction` names and goes straight across

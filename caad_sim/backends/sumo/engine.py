@@ -15,8 +15,7 @@ from caad_sim.backends.base import EngineError
 from caad_sim.backends.sumo.actors import BEHAVIOURS, BLIND_PREFIX, SumoContext, sumo_pose
 from caad_sim.backends.sumo.mapdata import build_map, build_route
 from caad_sim.backends.sumo.netgen import build_network
-from caad_sim.scenario.roads import TEMPLATES
-from caad_sim.scenario.spec import RouteEntry, load_scenario
+from caad_sim.scenario.builder import Scenario
 from caad_sim.world.progress import RouteTracker
 from caad_sim.world.types import Agents, EgoState, ScenarioState, Scene
 
@@ -94,10 +93,9 @@ class SumoBackend:
         self._vehicle_static: dict[str, tuple] = {}
 
     # -- reset -----------------------------------------------------------------------------------
-    def reset(self, entry: RouteEntry, seed: int, ego_size=(EGO_LENGTH, EGO_WIDTH)):
+    def reset(self, scenario: Scenario, seed: int, ego_size=(EGO_LENGTH, EGO_WIDTH)):
         self.close()
-        spec = load_scenario(entry.scenario_type, entry.source)
-        layout = TEMPLATES[spec.road["template"]](spec.road, entry)
+        entry, spec, layout = scenario.entry, scenario.spec, scenario.layout
         net_path = build_network(layout)
         key = str(net_path)
         net, map_data = load_network(key)
@@ -118,8 +116,8 @@ class SumoBackend:
             ls.vehicle.add("ego", "ego.route", typeID="ego", depart="now", departPos="0", departSpeed="0")
             ls.vehicle.setSpeedMode("ego", 0)
             ls.vehicle.setLaneChangeMode("ego", 0)
-            self.ctx = SumoContext(ls, map_data, route, entry, self.rng, ego_edges)
-            self.actors = [BEHAVIOURS[a["behaviour"]]({**a, "_meta": layout.meta}, self.ctx, i)
+            self.ctx = SumoContext(ls, map_data, route, entry, self.rng, ego_edges, layout.meta)
+            self.actors = [BEHAVIOURS[a["behaviour"]](a, self.ctx, i)
                            for i, a in enumerate(spec.actors)]
             setup_events = [m for a in self.actors for m in a.setup()]
             self._clear_start(route.points[0], [p for a in self.actors for p in a.protected_points()])

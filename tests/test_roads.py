@@ -1,0 +1,87 @@
+"""The road templates, without an engine: every route entry of bench220 lays out a road whose
+ego path exists, is connected, is long enough for the route, and bends or turns the way the
+scenario says; and a road block a template cannot lay out names the scenario file."""
+
+import math
+
+import numpy as np
+import pytest
+
+from caad_sim.scenario import roads
+from caad_sim.scenario.builder import build_scenario
+from caad_sim.scenario.errors import SpecError
+from caad_sim.scenario.spec import load_route_set
+
+BENCH = load_route_set("bench220")
+BUILT = {e.id: build_scenario(e) for e in BENCH.routes}
+
+
+def edge_length(edge) -> float:
+    return float(np.sum(np.hypot(*np.diff(edge.shape, axis=0).T)))
+
+
+@pytest.mark.parametrize("template", sorted(roads.TEMPLATES))
+def test_every_layout_has_a_connected_ego_path_long_enough_for_its_route(template):
+    built = [b for b in BUILT.values() if b.layout.template == template]
+    assert built, f"no bench220 route uses the {template} template"
+    for b in built:
+        lay = b.layout
+        legs = lay.ego_legs
+        assert legs and all(leg.edge in lay.edges for leg in legs), b.entry.id
+        for leg in legs:
+            assert 0 <= leg.lane < len(lay.edges[leg.edge].lanes), (b.entry.id, leg)
+        for prev, nxt in zip(legs, legs[1:]):  # consecutive legs: a lane change on one edge, or edge to edge
+            assert prev.edge == nxt.edge or lay.edges[prev.edge].to_node == lay.edges[nxt.edge].from_node, b.entry.id
+        # the ego's edges, from its start, hold the whole route
+        edges = list(dict.fromkeys(leg.edge for leg in legs))
+        start = lay.ego_start if lay.ego_start >= 0 else edge_length(lay.edges[edges[0]]) + lay.ego_start
+        room = sum(edge_length(lay.edges[e]) for e in edges) - start
+        assert room >= b.entry.length_m - 1.0, (b.entry.id, room, b.entry.length_m)
+        assert all(e in lay.edges for flow in lay.traffic_edges for e in flow)
+
+
+def test_a_bent_road_turns_by_the_routes_angle():
+    checked = 0
+    for b in BUILT.values():
+        lay = b.layout
+        if lay.template != "road" or b.spec.road.get("curve", "route") != "route":
+            continue
+        shape = lay.edges["road_fwd"].shape
+        d = np.diff(shape, axis=0)
+        turned = math.degrees(np.unwrap(np.arctan2(d[:, 1], d[:, 0]))[-1] - math.atan2(d[0, 1], d[0, 0]))
+        # the arc is laid in 2 m steps, so it may overshoot by one step's turn (2 m / radius)
+        radius, theta = float(b.spec.road.get("curve_radius", 40.0)), math.radians(abs(b.entry.turn_deg))
+        if theta * radius > 0.6 * b.entry.length_m:  # the template tightens a bend that would not fit
+            radius = max(0.6 * b.entry.length_m / theta, 12.0)
+        step_turn = math.degrees(2.0 / radius)
+        assert abs(turned - b.entry.turn_deg) <= step_turn + 1e-6, (b.entry.id, turned)
+        if abs(b.entry.turn_deg) > step_turn:
+            assert np.sign(turned) == np.sign(b.entry.turn_deg), b.entry.id
+        checked += 1
+    assert checked > 50
+
+
+def test_a_junction_exit_follows_the_turn():
+    for b in BUILT.values():
+        lay = b.layout
+        if lay.template != "junction":
+            continue
+        m = lay.meta
+        want = {"left": roads.LEFT_OF, "right": roads.RIGHT_OF, "straight": roads.OPPOSITE}[m["turn"]][m["ego_from"]]
+        assert m["ego_to"] == want and lay.ego_legs[-1].edge == f"{want}_out", b.entry.id
+        # arms point outwards from the centre: the exit arm's direction, seen from the approach
+        (ix, iy), (ox, oy) = roads.ARMS[m["ego_from"]], roads.ARMS[m["ego_to"]]
+        heading_in, heading_out = math.atan2(-iy, -ix), math.atan2(oy, ox)
+        turn = math.degrees((heading_out - heading_in + math.pi) % (2 * math.pi) - math.pi)
+        assert {"left": 90.0, "right": -90.0, "straight": 0.0}[m["turn"]] == pytest.approx(turn), b.entry.id
+
+
+def test_a_road_block_a_template_cannot_lay_out_names_the_scenario_file():
+    import copy
+
+    b = next(b for b in BUILT.values() if b.layout.template == "junction")
+    spec = copy.deepcopy(b.spec)
+    spec.road["arms"] = ["N", "S"] if b.layout.meta["ego_from"] not in ("N", "S") else ["E", "W"]
+    with pytest.raises(SpecError) as e:
+        roads.build_layout(spec, b.entry)
+    assert str(e.value).startswith(spec.path) and "road.arms" in str(e.value)

@@ -65,14 +65,24 @@ def _quaternions(yaw: np.ndarray) -> np.ndarray:
     return q
 
 
-def blueprint(play_state: str = "paused"):
-    """The stored layout; "following" puts the time cursor at the last step (for screenshots)."""
+# The top-down camera frames what it tracks: an invisible square this many metres either side of
+# the ego, so that the ego and its neighbours fill the view (about 30 m of road top to bottom).
+VIEW_HALF_SIZE = 7.0
+# Logical pixels on the right kept free for the viewer's notifications (a software-renderer
+# warning, the graphics adapter), which a screenshot cannot turn off: replay crops them away.
+NOTIFICATION_STRIP = 380
+
+
+def blueprint(play_state: str = "paused", screenshot_width: int | None = None):
+    """The stored layout. For a screenshot `screenshot_width` logical pixels wide (the spare strip
+    not counted), the time cursor follows the last step, the time panel is hidden, and a spare
+    column on the right takes the notifications."""
     import rerun.blueprint as rrb
 
     top_down = rrb.Spatial3DView(
         origin="/world", name="top-down (follows the ego)",
-        eye_controls=rrb.EyeControls3D(tracking_entity="/world/view", position=[-4.0, 0.0, 70.0],
-                                       look_target=[0.0, 0.0, 0.0], eye_up=[1.0, 0.0, 0.0]),
+        eye_controls=rrb.EyeControls3D(tracking_entity="/world/view", position=[-4.0, 0.0, 70.0], look_target=[0.0, 0.0, 0.0],
+                                       eye_up=[1.0, 0.0, 0.0]),
         line_grid=False, background=(25, 25, 30))
     plots = rrb.Vertical(
         rrb.TimeSeriesView(origin="/metrics/speed", name="speed (m/s)"),
@@ -82,8 +92,14 @@ def blueprint(play_state: str = "paused"):
         rrb.TimeSeriesView(origin="/metrics/penalty", name="infraction penalty"),
         rrb.TextLogView(origin="/events", name="events"),
     )
-    return rrb.Blueprint(rrb.Horizontal(top_down, plots, column_shares=[3, 2]),
-                         rrb.TimePanel(state="expanded", timeline="step", play_state=play_state),
+    if screenshot_width is None:
+        return rrb.Blueprint(rrb.Horizontal(top_down, plots, column_shares=[3, 2]),
+                             rrb.TimePanel(state="expanded", timeline="step", play_state=play_state),
+                             collapse_panels=True)
+    spare = rrb.TextDocumentView(origin="/screenshot_strip", name=" ")
+    return rrb.Blueprint(rrb.Horizontal(top_down, plots, spare, column_shares=[0.6 * screenshot_width, 0.4 * screenshot_width,
+                                                                      NOTIFICATION_STRIP]),
+                         rrb.TimePanel(state="hidden", timeline="step", play_state="following"),
                          collapse_panels=True)
 
 
@@ -161,8 +177,8 @@ class RerunRecorder(EpisodeObserver):
                                   half_sizes=np.column_stack([a.length / 2, a.width / 2, np.full(len(a), 0.8)]
                                                              ).astype(np.float32),
                                   quaternions=_quaternions(a.yaw), colors=colours, labels=[str(i) for i in a.ids])
-        # the camera frames what it tracks: an invisible 30 x 30 m square around the ego, not the 5 m car
-        cols["/world/view"].add(step, 2, positions=np.array([[ego.x - 15, ego.y - 15, 0.0], [ego.x + 15, ego.y + 15, 0.0]],
+        h = VIEW_HALF_SIZE  # the camera frames this square around the ego, not the 5 m car
+        cols["/world/view"].add(step, 2, positions=np.array([[ego.x - h, ego.y - h, 0.0], [ego.x + h, ego.y + h, 0.0]],
                                                             dtype=np.float32))
         frame = metric_frame(ego)  # the very numbers metric_info.json holds
         for k, v in (("speed", frame["speed"]), ("acceleration", round(float(ego.acc_lon), 6)),

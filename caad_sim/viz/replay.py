@@ -12,7 +12,7 @@ import tempfile
 from pathlib import Path
 
 from caad_sim.scenario.errors import SpecError
-from caad_sim.viz.recorder import APP_ID, blueprint, rrd_name
+from caad_sim.viz.recorder import APP_ID, NOTIFICATION_STRIP, blueprint, rrd_name
 
 SUMMARY_RRD = "summary.rrd"  # the run recording: scores, abilities, per-route table
 
@@ -165,7 +165,7 @@ def last_step(path: Path) -> int:
     return int(last)
 
 
-def _cut_at(path: Path, step: int, out: Path) -> None:
+def _cut_at(path: Path, step: int, out: Path, width: int) -> None:
     """A copy of the recording up to `step`, with a blueprint whose time cursor follows the end:
     the viewer then shows that very step."""
     import pyarrow.compute as pc
@@ -183,9 +183,19 @@ def _cut_at(path: Path, step: int, out: Path) -> None:
 
     rec = rr.RecordingStream(APP_ID, recording_id=f"screenshot_{path.stem}", send_properties=False)
     rec.set_log_time_enabled(False)
-    rec.save(str(out), default_blueprint=blueprint(play_state="following"))
+    rec.save(str(out), default_blueprint=blueprint(screenshot_width=width))
     rec.send_chunks(c for chunk in rr.chunk.RrdReader(path).stream().to_chunks() for c in cut(chunk))
     rec.disconnect()
+
+
+def _crop_strip(raw: Path, png: Path, logical_width: int) -> None:
+    """Cut the notification strip off the right of a rendered frame (the viewer renders at its
+    own pixel scale, 2x here)."""
+    from PIL import Image
+
+    with Image.open(raw) as img:
+        keep = round(img.width * (logical_width - NOTIFICATION_STRIP) / logical_width)
+        img.crop((0, 0, keep, img.height)).save(png)
 
 
 def screenshot(path: Path, png: str | Path, step: int | None = None, size: str = "1280x720") -> int:
@@ -200,17 +210,20 @@ def screenshot(path: Path, png: str | Path, step: int | None = None, size: str =
     if vulkan_driver() is None:  # the viewer would fail after seconds with a wgpu trace
         raise SpecError(png, "--screenshot", f"a machine that can render ({VULKAN_HINT})")
     png.parent.mkdir(parents=True, exist_ok=True)
+    width, height = (int(v) for v in size.lower().split("x"))
     with tempfile.TemporaryDirectory(prefix="caad-sim-shot-") as tmp:
-        cut = Path(tmp) / "frame.rrd"
-        _cut_at(path, step, cut)
+        cut, raw = Path(tmp) / "frame.rrd", Path(tmp) / "frame.png"
+        _cut_at(path, step, cut, width)
         # fed on stdin: a file argument is loaded lazily and the frame would be taken before the data
         with open(cut, "rb") as f:
-            proc = subprocess.run([viewer_binary(), "--headless", "--screenshot-to", str(png), "--window-size", size, "-"],
+            proc = subprocess.run([viewer_binary(), "--headless", "--screenshot-to", str(raw), "--window-size",
+                                   f"{width + NOTIFICATION_STRIP}x{height}", "-"],
                                   stdin=f, capture_output=True, text=True, timeout=120)
-    if proc.returncode != 0 or not png.exists():
-        tail = (proc.stderr or proc.stdout).strip().splitlines()[-1:] or [""]
-        hint = f" ({VULKAN_HINT})" \
-            if "render context" in (proc.stderr + proc.stdout) or proc.returncode == 102 else ""
-        raise SpecError(png, "--screenshot", f"a frame rendered by the Rerun viewer{hint}", tail[0][-200:])
+        if proc.returncode != 0 or not raw.exists():
+            tail = (proc.stderr or proc.stdout).strip().splitlines()[-1:] or [""]
+            hint = f" ({VULKAN_HINT})" \
+                if "render context" in (proc.stderr + proc.stdout) or proc.returncode == 102 else ""
+            raise SpecError(png, "--screenshot", f"a frame rendered by the Rerun viewer{hint}", tail[0][-200:])
+        _crop_strip(raw, png, width + NOTIFICATION_STRIP)
     print(f"caad-sim: {png} ({path.name}, step {step})", file=sys.stderr)
     return 0

@@ -24,13 +24,6 @@ def box_polygons(x, y, yaw, length, width) -> np.ndarray:
     return polys.reshape(corners.shape[:-2])
 
 
-def boxes_intersect(ego_box, x, y, yaw, length, width) -> np.ndarray:
-    """Which of the boxes (x, y, yaw, length, width arrays) intersect one ego box (a shapely polygon)."""
-    if np.size(x) == 0:
-        return np.zeros(0, dtype=bool)
-    return shapely.intersects(ego_box, box_polygons(x, y, yaw, length, width))
-
-
 def boxes_overlap(x1, y1, yaw1, len1, wid1, x2, y2, yaw2, len2, wid2) -> np.ndarray:
     """Whether oriented boxes overlap, elementwise over broadcast arrays: the separating axis test
     on the four box axes (exact for rectangles, and no shapely objects on the hot path)."""

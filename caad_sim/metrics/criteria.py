@@ -11,11 +11,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import shapely
 from shapely.geometry import LineString
 
 from caad_sim import STEP_S
-from caad_sim.geometry.boxes import box_polygons
+from caad_sim.geometry.boxes import boxes_overlap
 from caad_sim.geometry.frames import wrap_angle
 from caad_sim.metrics import events as ev
 from caad_sim.world.types import MapData, Route, Scene
@@ -145,10 +144,10 @@ class Collision(Criterion):
         if not np.any(near):
             return []
         idx = np.flatnonzero(near)
-        ego_box = box_polygons(ego.x, ego.y, ego.yaw, ego.length, ego.width)
-        boxes = box_polygons(agents.x[idx], agents.y[idx], agents.yaw[idx], agents.length[idx], agents.width[idx])
+        hit = boxes_overlap(ego.x, ego.y, ego.yaw, ego.length, ego.width, agents.x[idx], agents.y[idx],
+                            agents.yaw[idx], agents.length[idx], agents.width[idx])
         out = []
-        for i in idx[shapely.intersects(ego_box, boxes)]:
+        for i in idx[hit]:
             other = str(agents.ids[i])
             if other == self.last_id and scene.time - self.last_time < self.MAX_ID_TIME:
                 continue

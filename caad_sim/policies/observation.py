@@ -3,6 +3,7 @@ history, which is all a learned policy may read."""
 
 from __future__ import annotations
 
+import math
 from collections import deque
 from dataclasses import dataclass
 
@@ -86,15 +87,17 @@ class ObservationBuilder:
         # route ahead
         s_pts = s_ego + np.arange(ROUTE_POINTS) * ROUTE_STEP
         mask = s_pts <= route.length
-        xy = np.stack([np.interp(s_pts, route.s, route.points[:, 0]), np.interp(s_pts, route.s, route.points[:, 1])], -1)
-        route_pts = np.where(mask[:, None], to_ego_frame(xy, ego.x, ego.y, ego.yaw), 0.0)
+        xy = np.empty((ROUTE_POINTS, 2))
+        xy[:, 0], xy[:, 1] = np.interp(s_pts, route.s, route.points[:, 0]), np.interp(s_pts, route.s, route.points[:, 1])
+        c, s = math.cos(ego.yaw), math.sin(ego.yaw)  # the ego frame's rotation, shared by every feature
+        route_pts = np.where(mask[:, None], to_ego_frame(xy, ego.x, ego.y, ego.yaw, c, s), 0.0)
         # target point: the first sparse target at least 5 m ahead along the route
         ahead = np.flatnonzero(self._target_s > s_ego + 5.0)
         k = int(ahead[0]) if len(ahead) else len(self._target_s) - 1
-        target = to_ego_frame(route.target_points[k], ego.x, ego.y, ego.yaw)
+        target = to_ego_frame(route.target_points[k], ego.x, ego.y, ego.yaw, c, s)
         command = int(route.command[self.tracker.index])
-        agents, agents_mask, agents_kind = self._agents(scene)
-        polylines, map_mask, map_kind = self._map(ego)
+        agents, agents_mask, agents_kind = self._agents(scene, c, s)
+        polylines, map_mask, map_kind = self._map(ego, c, s)
         light, kind, dist = 0, 0, -1.0
         for s_line, sl in self.stops:
             if s_line - s_ego > -1.0 and s_line - s_ego < STOP_LOOKAHEAD:
@@ -114,10 +117,12 @@ class ObservationBuilder:
             if aid not in codes:
                 codes[aid] = len(self._ids)
                 self._ids.append(aid)
-        self.history.append((np.array([codes[a] for a in agents.ids], dtype=np.intp),
-                             np.stack([agents.x, agents.y, agents.yaw, agents.speed, agents.length, agents.width], -1)))
+        rows = np.empty((len(agents), 6))
+        for k, column in enumerate((agents.x, agents.y, agents.yaw, agents.speed, agents.length, agents.width)):
+            rows[:, k] = column
+        self.history.append((np.array([codes[a] for a in agents.ids], dtype=np.intp), rows))
 
-    def _agents(self, scene: Scene):
+    def _agents(self, scene: Scene, c: float, s: float):
         ego = scene.ego
         now = scene.agents
         out = np.zeros((MAX_AGENTS, HISTORY_STEPS, len(AGENT_FEATURES)))
@@ -142,13 +147,15 @@ class ObservationBuilder:
         slots = slot_of[codes]
         ok = slots >= 0
         j, t, f = slots[ok], when[ok], rows[ok]
-        xy = to_ego_frame(f[:, :2], ego.x, ego.y, ego.yaw)
+        feats = np.empty((len(f), len(AGENT_FEATURES)))
+        feats[:, :2] = to_ego_frame(f[:, :2], ego.x, ego.y, ego.yaw, c, s)
         yaw = wrap_angle(f[:, 2] - ego.yaw)
-        out[j, t] = np.stack([xy[:, 0], xy[:, 1], np.cos(yaw), np.sin(yaw), f[:, 3], f[:, 4], f[:, 5]], -1)
+        feats[:, 2], feats[:, 3], feats[:, 4:] = np.cos(yaw), np.sin(yaw), f[:, 3:]
+        out[j, t] = feats
         mask[j, t] = True
         return out, mask, kinds
 
-    def _map(self, ego):
+    def _map(self, ego, c: float, s: float):
         polylines = np.zeros((MAX_POLYLINES, POLYLINE_POINTS, 2))
         mask = np.zeros((MAX_POLYLINES, POLYLINE_POINTS), dtype=bool)
         kinds = np.full(MAX_POLYLINES, -1, dtype=int)
@@ -157,7 +164,7 @@ class ObservationBuilder:
         near = np.flatnonzero(d <= MAP_RADIUS)
         near = near[np.argsort(d[near], kind="stable")][:MAX_POLYLINES]  # nearest first, ties by lane order
         n = len(near)
-        polylines[:n] = to_ego_frame(pts[near], ego.x, ego.y, ego.yaw)
+        polylines[:n] = to_ego_frame(pts[near], ego.x, ego.y, ego.yaw, c, s)
         mask[:n] = True
         kinds[:n] = self._lane_kind[near]
         return polylines, mask, kinds

@@ -15,6 +15,7 @@ class RouteTracker:
     def update(self, xy) -> float:
         lo = self.index
         hi = min(lo + self.WINDOW, len(self.route.points))
-        d = np.linalg.norm(self.route.points[lo:hi] - np.asarray(xy, dtype=float), axis=1)
-        self.index = lo + int(np.argmin(d))
+        pts = self.route.points[lo:hi]
+        dx, dy = pts[:, 0] - float(xy[0]), pts[:, 1] - float(xy[1])
+        self.index = lo + int(np.argmin(dx * dx + dy * dy))  # the nearest point of the window
         return float(self.route.s[self.index])

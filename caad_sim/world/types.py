@@ -217,6 +217,9 @@ class EgoState:
         return np.array([self.x, self.y])
 
 
+ROW_KEY = {"ids": "id"}  # an agent row's key for a field, where it differs from the field's name
+
+
 @dataclass(frozen=True)
 class Agents:
     """Struct of arrays, one row per agent."""
@@ -246,14 +249,18 @@ class Agents:
 
     @staticmethod
     def from_rows(rows: list[dict]) -> Agents:
-        if not rows:
+        """From one dict per agent, keyed as the fields but for "id"."""
+        return Agents.from_columns({f: [r[ROW_KEY.get(f, f)] for r in rows] for f in Agents.__dataclass_fields__})
+
+    @staticmethod
+    def from_columns(columns: dict[str, list]) -> Agents:
+        """From one list per field (the fields' names), as a backend reads them."""
+        if not columns["ids"]:
             return Agents.empty()
-        col = lambda k, dt=float: np.array([r[k] for r in rows], dtype=dt)  # noqa: E731
-        return Agents(
-            ids=col("id", str), kind=col("kind", str), type_id=col("type_id", str), role=col("role", str),
-            x=col("x"), y=col("y"), yaw=col("yaw"), speed=col("speed"), length=col("length"), width=col("width"),
-            emergency_lights=col("emergency_lights", bool), door_open=col("door_open", bool),
-        )
+        text = ("ids", "kind", "type_id", "role")
+        flags = ("emergency_lights", "door_open")
+        return Agents(**{k: np.array(v, dtype=str if k in text else bool if k in flags else float)
+                         for k, v in columns.items()})
 
     def select(self, mask) -> Agents:
         return Agents(**{k: getattr(self, k)[mask] for k in self.__dataclass_fields__})

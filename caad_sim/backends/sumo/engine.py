@@ -17,7 +17,7 @@ from caad_sim.backends.sumo.mapdata import build_map, build_route
 from caad_sim.backends.sumo.netgen import build_network
 from caad_sim.scenario.builder import Scenario
 from caad_sim.world.progress import RouteTracker
-from caad_sim.world.types import Agents, EgoState, ScenarioState, Scene
+from caad_sim.world.types import ROW_KEY, Agents, EgoState, ScenarioState, Scene
 
 WARMUP_S = 40.0
 SUMO_OPTIONS = [
@@ -29,6 +29,7 @@ SUMO_OPTIONS = [
 KIND_OF_CLASS = {"passenger": "car", "truck": "truck", "trailer": "truck", "bus": "bus", "coach": "bus",
                  "bicycle": "bicycle", "emergency": "emergency", "delivery": "car", "motorcycle": "car"}
 BLUE_LIGHT_BIT = 1 << 11
+
 ROLE_OF_PREFIX = {"bg.": "background", "pk.": "parked", "st.": "parked", BLIND_PREFIX: "flow"}
 VTYPES = """
   <vType id="ego" vClass="passenger" length="{length}" width="{width}" accel="3.0" decel="8.0" emergencyDecel="9.0" minGap="0.5" maxSpeed="40"/>
@@ -240,35 +241,43 @@ class SumoBackend:
                              **updates)
 
     def _scene(self, ego: EgoState, events) -> Scene:
-        ls = self.ls
-        rows = []
-        ids = [vid for vid in ls.vehicle.getIDList() if vid != "ego"]
+        ls, v = self.ls, self.ls.vehicle
+        ids = [vid for vid in v.getIDList() if vid != "ego"]
         # What does not change while a vehicle lives (kind, type, size) is read once; ids are never
         # reused within an episode, and a vehicle that leaves is forgotten.
         known = self._vehicle_static
         self._vehicle_static = static = {vid: known.get(vid) or self._read_static(vid) for vid in ids}
+        cols = {k: [] for k in Agents.__dataclass_fields__}
         for vid in ids:
             kind, type_id, role, length, width, emergency = static[vid]
-            fx, fy = ls.vehicle.getPosition(vid)
-            angle = math.radians(ls.vehicle.getAngle(vid))
-            rows.append({
-                "id": vid, "kind": kind, "type_id": type_id,
-                "role": role, "x": fx - 0.5 * length * math.sin(angle), "y": fy - 0.5 * length * math.cos(angle),
-                "yaw": math.radians(90.0) - angle, "speed": ls.vehicle.getSpeed(vid), "length": length, "width": width,
-                # the blue-light bit blinks; an emergency vehicle with its device on counts as lit throughout
-                "emergency_lights": emergency or bool(ls.vehicle.getSignals(vid) & BLUE_LIGHT_BIT),
-                "door_open": False,
-            })
-        for pid in ls.person.getIDList():
-            x, y = ls.person.getPosition(pid)
-            rows.append({
-                "id": pid, "kind": "pedestrian", "type_id": "walker.pedestrian", "role": "scenario" if pid.startswith("sc.") else "background",
-                "x": x, "y": y, "yaw": math.radians(90.0 - ls.person.getAngle(pid)), "speed": ls.person.getSpeed(pid),
-                "length": ls.person.getLength(pid), "width": ls.person.getWidth(pid),
-                "emergency_lights": False, "door_open": False,
-            })
+            fx, fy = v.getPosition(vid)
+            angle = math.radians(v.getAngle(vid))
+            cols["ids"].append(vid)
+            cols["kind"].append(kind)
+            cols["type_id"].append(type_id)
+            cols["role"].append(role)
+            cols["x"].append(fx - 0.5 * length * math.sin(angle))
+            cols["y"].append(fy - 0.5 * length * math.cos(angle))
+            cols["yaw"].append(math.radians(90.0) - angle)
+            cols["speed"].append(v.getSpeed(vid))
+            cols["length"].append(length)
+            cols["width"].append(width)
+            # the blue-light bit blinks; an emergency vehicle with its device on counts as lit throughout
+            cols["emergency_lights"].append(emergency or bool(v.getSignals(vid) & BLUE_LIGHT_BIT))
+            cols["door_open"].append(False)
+        p = ls.person
+        for pid in p.getIDList():
+            x, y = p.getPosition(pid)
+            for k, val in (("ids", pid), ("kind", "pedestrian"), ("type_id", "walker.pedestrian"),
+                           ("role", "scenario" if pid.startswith("sc.") else "background"), ("x", x), ("y", y),
+                           ("yaw", math.radians(90.0 - p.getAngle(pid))), ("speed", p.getSpeed(pid)),
+                           ("length", p.getLength(pid)), ("width", p.getWidth(pid)), ("emergency_lights", False),
+                           ("door_open", False)):
+                cols[k].append(val)
         for a in self.actors:
-            rows.extend(a.agent_rows())
+            for row in a.agent_rows():
+                for k in cols:
+                    cols[k].append(row[ROW_KEY.get(k, k)])
         signals, link_states, tls_state = {}, {}, {}
         for sl in self.map.stop_lines:
             if sl.kind == "stop_sign":
@@ -283,7 +292,7 @@ class SumoBackend:
             if tls in tls_state and i < len(tls_state[tls]):
                 link_states[via] = tls_state[tls][i]
         time = round(self.step_count * STEP_S, 6)
-        return Scene(step=self.step_count, time=time, ego=ego, agents=Agents.from_rows(rows), signals=signals,
+        return Scene(step=self.step_count, time=time, ego=ego, agents=Agents.from_columns(cols), signals=signals,
                      scenario=self._scenario_state(), link_states=link_states, scenario_events=events)
 
     def _read_static(self, vid: str) -> tuple:

@@ -55,6 +55,14 @@ def workers_started(pid: int, n: int, timeout: float = 60.0) -> list[int]:
     return found()
 
 
+def without_clock(record: dict) -> dict:
+    """A leaderboard record without its wall-clock fields (duration_system, the stamp in save_name)."""
+    r = json.loads(json.dumps(record))
+    r["meta"].pop("duration_system")
+    r["save_name"] = r["save_name"].rsplit("_", 5)[0]
+    return r
+
+
 def records(out: Path) -> dict[str, dict]:
     doc = json.loads((Path(out) / "checkpoint.json").read_text())
     return {route_id_of(r["route_id"]): r for r in doc["_checkpoint"]["records"]}

@@ -7,6 +7,8 @@ from caad_sim.metrics.abilities import ABILITIES
 from caad_sim.runner.executor import run_routes
 from caad_sim.scenario.spec import load_route_set
 
+pytestmark = [pytest.mark.slow, pytest.mark.engine]  # tiers: docs/testing.md
+
 MINI = load_route_set("mini54")
 
 

@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+from recordings import rows
 from safetensors.torch import load_file, save_file
 
 from caad_sim.cli.main import main
@@ -31,7 +32,8 @@ from caad_sim.train.collect import CollectSettings, collect
 from caad_sim.train.data import load_dataset
 from caad_sim.train.imitation import build_tensors, train
 from caad_sim.viz.recorder import rrd_name
-from tests.test_rerun import rows
+
+pytestmark = [pytest.mark.slow, pytest.mark.engine]  # tiers: docs/testing.md
 
 REPO = Path(__file__).resolve().parents[1]
 SMOKE = load_route_set("smoke")

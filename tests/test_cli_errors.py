@@ -5,6 +5,9 @@ import subprocess
 import sys
 
 import pytest
+from procs import one_error_line
+
+pytestmark = [pytest.mark.slow, pytest.mark.engine]  # tiers: docs/testing.md
 
 
 def cli(*args, cwd=None):
@@ -13,10 +16,9 @@ def cli(*args, cwd=None):
 
 
 def one_line(stderr: str) -> str:
-    lines = [ln for ln in stderr.splitlines() if ln.strip()]
-    assert len(lines) == 1, stderr
-    assert lines[0].startswith("caad-sim: error: ")
-    return lines[0]
+    line = one_error_line(stderr)
+    assert line.startswith("caad-sim: error: ")
+    return line
 
 
 def test_unknown_route_set():

@@ -22,6 +22,8 @@ from caad_sim.runner.episode import run_episode
 from caad_sim.runner.executor import run_routes
 from caad_sim.scenario.spec import load_route_set
 
+pytestmark = [pytest.mark.slow, pytest.mark.engine]  # tiers: docs/testing.md
+
 SMOKE = load_route_set("smoke")
 
 

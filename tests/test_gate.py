@@ -6,9 +6,11 @@ import shutil
 from xml.etree import ElementTree as ET
 
 import pytest
-from procs import cli, one_error_line
+from procs import cli, one_error_line, without_clock
 
 from caad_sim.runner.gate import GateConfig, bootstrap_mean_ci, gate, sign_test_drop
+
+pytestmark = [pytest.mark.slow, pytest.mark.engine]  # tiers: docs/testing.md
 
 ROUTES = ["2273", "2373", "2084"]  # in the set's order; idm completes all three, the blind cruise policy hits a car on 2084
 REPS = 2
@@ -25,15 +27,8 @@ def checkpoint(folder):
     return json.loads((folder / "checkpoint.json").read_text())
 
 
-def without_clock(doc):
-    """A checkpoint's records without the wall-clock fields (duration_system, the stamp in save_name)."""
-    recs = []
-    for r in doc["_checkpoint"]["records"]:
-        r = json.loads(json.dumps(r))
-        r["meta"].pop("duration_system")
-        r["save_name"] = r["save_name"].rsplit("_", 5)[0]
-        recs.append(r)
-    return recs
+def records_without_clock(doc):
+    return [without_clock(r) for r in doc["_checkpoint"]["records"]]
 
 
 @pytest.fixture(scope="module")
@@ -88,7 +83,7 @@ def test_a_multi_rep_run_resumes_where_it_stopped(base, tmp_path):
             "--out", out, "--quiet", "--resume", "--rerun")
     assert p.returncode == 0, p.stderr
     assert "caad-sim: resuming: 3 of 6" in p.stderr
-    assert without_clock(checkpoint(out)) == without_clock(checkpoint(base))
+    assert records_without_clock(checkpoint(out)) == records_without_clock(checkpoint(base))
     p = cli("run", "--routes", "smoke", "--route-ids", *ROUTES, "--policy", "idm", "--reps", "3", "--out", out,
             "--quiet", "--resume")
     assert p.returncode == 2 and "reps" in one_error_line(p.stderr)

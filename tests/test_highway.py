@@ -20,6 +20,8 @@ from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.spec import load_route_set
 
+pytestmark = [pytest.mark.slow, pytest.mark.engine]  # tiers: docs/testing.md
+
 MINI = load_route_set("mini54")
 ENV = "caad_sim.envs:caad_sim/Route-v0"
 

@@ -16,6 +16,8 @@ from procs import one_error_line
 from caad_sim.cli.main import main
 from caad_sim.paths import data_dir
 
+pytestmark = pytest.mark.engine  # tiers: docs/testing.md
+
 GOOD = {"id": "1773", "scenario_type": "ParkedObstacle", "town": "Town12", "weather_id": 25, "length_m": 134.0,
         "turn_deg": 0.0, "trigger_at_m": 10.0, "params": {"direction": "right", "distance": "40", "speed": "43"},
         "seed": 1773}

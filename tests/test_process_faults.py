@@ -14,7 +14,8 @@ from procs import alive, children, cli, one_error_line, records, start, wait_for
 
 from caad_sim.scenario.errors import SpecError
 
-pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc for the process tree")
+pytestmark = [pytest.mark.slow, pytest.mark.engine,  # tiers: docs/testing.md
+              pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc for the process tree")]
 
 ROUTES = ["2273", "3540", "2373", "2416", "2084", "2790"]  # idm drives each in about a second
 VICTIM = "2373"  # the route a hostile policy misbehaves on

@@ -7,7 +7,9 @@ import os
 import sys
 
 import pytest
-from procs import cli, one_error_line, wait_for
+from procs import cli, one_error_line, wait_for, without_clock
+
+pytestmark = [pytest.mark.slow, pytest.mark.engine]  # tiers: docs/testing.md
 
 ROUTES = ["2273", "3540", "2373", "2084"]
 
@@ -22,11 +24,8 @@ def route_files(folder):
     doc = json.loads((folder / "checkpoint.json").read_text())
     out = {}
     for r in doc["_checkpoint"]["records"]:
-        rec = json.loads(json.dumps(r))
-        rec["meta"].pop("duration_system")
-        rec["save_name"] = rec["save_name"].rsplit("_", 5)[0]
         out[r["route_id"]] = ((folder / r["save_name"] / "metric_info.json").read_bytes(),
-                              (folder / r["save_name"] / "route_info.json").read_bytes(), rec)
+                              (folder / r["save_name"] / "route_info.json").read_bytes(), without_clock(r))
     return out
 
 

@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import rerun as rr
+from recordings import column, rows
 
 from caad_sim.backends.sumo import SumoBackend
 from caad_sim.cli.main import main
@@ -23,22 +24,10 @@ from caad_sim.scenario.spec import load_route_set
 from caad_sim.viz.recorder import RerunRecorder, rrd_name
 from caad_sim.viz.replay import vulkan_driver
 
+pytestmark = pytest.mark.engine  # tiers: docs/testing.md
+
 SMOKE = load_route_set("smoke")
 ROUTES = ["1773", "2084", "2416"]  # cruise collides, runs a red light, ...
-
-
-def rows(path, entity):
-    """(step, record batch) of every temporal chunk of `entity`, read with the footer (store())."""
-    out = []
-    for chunk in rr.chunk.RrdReader(path).store().stream():
-        if chunk.entity_path == entity and not chunk.is_static:
-            out.append(chunk.to_record_batch())
-    return out
-
-
-def column(batches, name):
-    """One value per row: a cell is a list of one instance (Scalars, TextLog) or a scalar (index)."""
-    return [v[0] if isinstance(v, list) and len(v) == 1 else v for b in batches for v in b.column(name).to_pylist()]
 
 
 @pytest.fixture(scope="module")

@@ -5,11 +5,15 @@ import csv
 import json
 from pathlib import Path
 
+import pytest
+
 from caad_sim.backends.sumo import SumoBackend
 from caad_sim.metrics.abilities import SCENARIO_TYPES
 from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.spec import available_scenarios, load_route_set
 from caad_sim.world.types import EgoState
+
+pytestmark = pytest.mark.engine  # tiers: docs/testing.md
 
 REFERENCE = Path(__file__).resolve().parents[2] / "shared" / "reference" / "bench2drive220_routes.csv"
 

@@ -12,6 +12,8 @@ from caad_sim.runner.episode import EpisodeObserver, run_episode
 from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.spec import load_route_set, load_scenario
 
+pytestmark = [pytest.mark.slow, pytest.mark.engine]  # tiers: docs/testing.md
+
 MINI = {e.id: e for e in load_route_set("mini54").routes}
 BENCH = {e.id: e for e in load_route_set("bench220").routes}
 ENGINES = {"sumo": SumoBackend, "highway": HighwayBackend}

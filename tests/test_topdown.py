@@ -1,10 +1,14 @@
 """The top-down pictures of docs/scenarios.md, drawn from a real episode."""
 
+import pytest
+
 from caad_sim.backends.sumo import SumoBackend
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.episode import run_episode
 from caad_sim.scenario.spec import load_route_set
 from caad_sim.viz.topdown import TrackRecorder, draw
+
+pytestmark = pytest.mark.engine  # tiers: docs/testing.md
 
 
 def test_picture_holds_each_step_and_each_event_once(tmp_path):

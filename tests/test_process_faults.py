@@ -44,7 +44,7 @@ def same_scores(got: dict, want: dict, but=()):
 def test_a_worker_that_kills_itself_is_charged_to_its_own_route_after_one_retry(tmp_path, clean):
     p = run(tmp_path / "res", "hostile_policies:self_killer", CAAD_SIM_HOSTILE_ROUTE=VICTIM)
     assert p.returncode == 0, p.stderr
-    assert f"route {VICTIM}: the worker process died (killed by SIGKILL); retrying" in p.stdout
+    assert f"caad-sim: route {VICTIM}: the worker process died (killed by SIGKILL); retrying" in p.stderr
     got = records(tmp_path / "res")
     assert sorted(got) == sorted(ROUTES)
     assert got[VICTIM]["status"] == "Failed - Simulation crashed"
@@ -61,17 +61,18 @@ def test_a_worker_killed_from_outside_is_retried_and_the_results_do_not_change(t
         victim = workers_started(proc.pid, 2)[0]
         time.sleep(1.5)
         os.kill(victim, signal.SIGKILL)
-        out, err = proc.communicate(timeout=120)
+        _, err = proc.communicate(timeout=120)
     finally:
         proc.kill()
     assert proc.returncode == 0, err
-    assert "retrying it once in a fresh worker" in out
+    assert "retrying it once in a fresh worker" in err
     same_scores(records(tmp_path / "res"), clean)
 
 
 def test_a_hanging_policy_times_out_its_route_and_the_run_goes_on(tmp_path, clean):
     t0 = time.monotonic()
-    p = run(tmp_path / "res", "hostile_policies:sleeper", "--route-timeout", "10", CAAD_SIM_HOSTILE_ROUTE=VICTIM)
+    # long enough for an ordinary route on a loaded machine (tests run two at a time), far short of never
+    p = run(tmp_path / "res", "hostile_policies:sleeper", "--route-timeout", "30", CAAD_SIM_HOSTILE_ROUTE=VICTIM)
     assert p.returncode == 0, p.stderr
     assert time.monotonic() - t0 < 120
     got = records(tmp_path / "res")
@@ -98,7 +99,7 @@ def test_sys_exit_keyboard_interrupt_or_a_failing_reset_is_that_routes_agent_cra
 def test_os_exit_in_a_policy_is_retried_then_recorded(tmp_path, clean):
     p = run(tmp_path / "res", "hostile_policies:hard_exiter", CAAD_SIM_HOSTILE_ROUTE=VICTIM)
     assert p.returncode == 0, p.stderr
-    assert "died (exit status 3); retrying" in p.stdout
+    assert "died (exit status 3); retrying" in p.stderr
     got = records(tmp_path / "res")
     assert got[VICTIM]["status"] == "Failed - Simulation crashed"
     same_scores(got, clean, but=[VICTIM])

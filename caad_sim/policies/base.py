@@ -82,7 +82,7 @@ class Policy(Protocol):
     name: str
     privileged: bool  # True: act() also receives a WorldView
     # Optional `uses_observation = False`: act() gets obs=None, for a privileged policy that plans
-    # from the WorldView alone (building the Observation costs about 1 ms a step).
+    # from the WorldView alone (building the Observation is a third of the harness step).
 
     def reset(self, episode: EpisodeInfo) -> None: ...
 

@@ -69,3 +69,25 @@ def test_the_highway_engine_answers_the_core_contract(domain):
         takes_more = any(p.kind is inspect.Parameter.VAR_POSITIONAL for p in got)
         positional = [p for p in got if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD) and p.name != "self"]
         assert takes_more or len(positional) >= len(want), f"{domain}.{name}: {len(positional)} < {len(want)} arguments"
+
+
+@pytest.mark.engine
+def test_sumo_keeps_no_demand_file_once_it_has_read_it(tmp_path, monkeypatch):
+    """A worker that is killed mid-route (a timeout, a crash) must not leave its files in /tmp."""
+    import tempfile
+
+    from caad_sim.backends.sumo import SumoBackend
+    from caad_sim.scenario.builder import build_scenario
+    from caad_sim.scenario.spec import load_route_set
+
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
+    entry = next(e for e in load_route_set("smoke").routes if e.id == "2084")
+    backend = SumoBackend()
+    try:
+        _, _, scene = backend.reset(build_scenario(entry), 0)
+        assert not list(tmp_path.iterdir())
+        for _ in range(50):  # the traffic flows on without the file
+            scene = backend.step(scene.ego)
+        assert len(scene.agents) > 0 and not list(tmp_path.iterdir())
+    finally:
+        backend.close()

@@ -1,6 +1,6 @@
 """caad-sim: closed-loop Bench2Drive-protocol evaluation on SUMO and highway-env."""
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 STEP_S = 0.1  # fixed simulation, policy and metric step (10 Hz)
 # The ego: a Lincoln MKZ 2020, Bench2Drive's ego vehicle (bounding box, m)

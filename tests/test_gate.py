@@ -87,6 +87,13 @@ def test_a_multi_rep_run_resumes_where_it_stopped(base, tmp_path):
     p = cli("run", "--routes", "smoke", "--route-ids", *ROUTES, "--policy", "idm", "--reps", "3", "--out", out,
             "--quiet", "--resume")
     assert p.returncode == 2 and "reps" in one_error_line(p.stderr)
+    # a folder written before route_info.json kept the events' numbers is not continued
+    run = json.loads((out / "run.json").read_text())
+    del run["results_format"]
+    (out / "run.json").write_text(json.dumps(run))
+    p = cli("run", "--routes", "smoke", "--route-ids", *ROUTES, "--policy", "idm", "--reps", str(REPS), "--out", out,
+            "--quiet", "--resume")
+    assert p.returncode == 2 and "'results_format'" in one_error_line(p.stderr)
 
 
 # -------------------------------------------------------------------------------------- statistics

@@ -14,7 +14,7 @@ from caad_sim.metrics.record import build_record, record_name
 from caad_sim.metrics.summary import route_comfort, summarize, summarize_reps
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.pool import Outcome, WorkerPool
-from caad_sim.runner.results import ResultsFolder, summary_markdown
+from caad_sim.runner.results import RESULTS_FORMAT, ResultsFolder, summary_markdown
 from caad_sim.runner.signals import deferred_signals
 from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.spec import RouteEntry, RouteSet, check_entry, load_scenario
@@ -160,7 +160,7 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
     folder = ResultsFolder(out)
     run = {"caad_sim": __version__, "route_set": route_set.name, "route_set_file": route_set.path,
            "route_ids": [e.id for e in entries], "policy": policy_name, "seed": seed, "backend": backend,
-           "checkpoint": checkpoint_identity(checkpoint), "reps": reps,
+           "checkpoint": checkpoint_identity(checkpoint), "reps": reps, "results_format": RESULTS_FORMAT,
            "started": time.strftime("%m_%d_%H_%M_%S"), "left_out": left_out}
     run, records = folder.open(run, resume)  # takes the folder's lock; released by folder.close()
     # the leaderboard's RouteIndexer order: every repetition of route i before route i+1

@@ -17,8 +17,11 @@ CHECKPOINT = "checkpoint.json"
 RUN = "run.json"
 LOCK = ".lock"  # held (flock) by the one run writing the folder; the OS drops it when that run dies
 # Run settings that must match for --resume to continue a folder.
-RUN_KEYS = ("route_set", "route_ids", "policy", "checkpoint", "seed", "backend", "reps")
-RUN_DEFAULTS = {"reps": 1}  # what a run.json written before the key existed meant
+# 2: route_info.json keeps the numbers of the events (min-speed percentages, metres outside the
+# route lanes), which the summary and the global record are computed from.
+RESULTS_FORMAT = 2
+RUN_KEYS = ("route_set", "route_ids", "policy", "checkpoint", "seed", "backend", "reps", "results_format")
+RUN_DEFAULTS = {"reps": 1, "results_format": 1}  # what a run.json written before the key existed meant
 
 
 def write_json_atomic(path: Path, obj) -> None:

@@ -2,9 +2,11 @@
 
 Pass 1 runs the route closed-loop and times each stage of every step (observation, policy,
 controller + bicycle, criteria, backend step). Pass 2 resets the same route and seed and replays the
-recorded ego poses, timing only the engine: libsumo.simulationStep() for SUMO, highway-env's own
-`road.act(); road.step(0.1)` loop for highway-env. The ratio is per-step harness time over
-per-step raw engine time; medians over the steps, so a noisy neighbour moves both passes alike.
+recorded ego poses through the backend, scenario actors included, timing only the engine's own
+step: libsumo.simulationStep() for SUMO, highway-env's `road.act(); road.step(0.1)` for highway-env.
+"harness" is every stage but the policy; "ours" is that less the engine's own step, which the
+backend stage contains. The ratio is harness over raw engine time; medians over the steps, so a
+noisy neighbour moves both passes alike.
 
     python benchmarks/step_cost.py --route 2084 --policies cruise idm expert
     python benchmarks/step_cost.py --backend highway --routes mini54 --route 2273
@@ -25,7 +27,12 @@ from caad_sim.policies.observation import ObservationBuilder
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.episode import episode_seed
 from caad_sim.runner.executor import make_backend
-from caad_sim.scenario.builder import build_scenario
+
+try:
+    from caad_sim.scenario.builder import build_scenario
+except ImportError:  # caad-sim before 0.2, whose backends took the route entry: to compare against it
+    def build_scenario(entry):
+        return entry
 from caad_sim.scenario.spec import load_route_set
 from caad_sim.vehicle import BicycleModel, BicycleParams, BicycleState, PlanController
 from caad_sim.world.types import EgoState
@@ -69,24 +76,37 @@ def harness_pass(entry, policy_name, steps, seed, engine):
 
 
 def raw_pass(entry, poses, seed, engine):
-    """The same scene with the same ego motion; only the engine's own step is timed."""
+    """The same scene with the same ego motion: the backend steps as in pass 1, scenario actors
+    included (a flow that spawns cars makes the engine's step dearer), but only the engine's own
+    step is timed."""
     backend = make_backend(engine)
     backend.reset(build_scenario(entry), seed)
-    ls = backend.ls
-    if engine == "highway":
-        def engine_step():
-            ls.road.act()
-            ls.road.step(0.1)
-    else:
-        engine_step = ls.simulationStep
     raw = []
-    for ego in poses:
-        backend._place_ego(ego)
-        t0 = time.perf_counter()
-        engine_step()
-        raw.append(time.perf_counter() - t0)
-    n_vehicles = len(ls.vehicle.getIDList())
-    backend.close()
+
+    def timed(f):
+        def g(*args, **kwargs):
+            t0 = time.perf_counter()
+            out = f(*args, **kwargs)
+            raw[-1] += time.perf_counter() - t0
+            return out
+        return g
+
+    ls = backend.ls
+    if engine == "highway":  # the engine is highway-env's road; the TraCI layer above it is ours
+        road = ls.road
+        road.act, road.step = timed(road.act), timed(road.step)
+    else:
+        real_step = ls.simulationStep
+        ls.simulationStep = timed(real_step)  # libsumo is a module: restored below
+    try:
+        for ego in poses:
+            raw.append(0.0)
+            backend.step(ego)
+        n_vehicles = len(ls.vehicle.getIDList())
+    finally:
+        if engine != "highway":
+            ls.simulationStep = real_step
+        backend.close()
     return raw, n_vehicles
 
 
@@ -103,24 +123,26 @@ def main():
     entry = next(e for e in load_route_set(args.routes).routes if e.id == args.route)
     seed = episode_seed(entry.seed, args.seed)
     rows = []
+    harness_stages = [k for k in STAGES if k != "policy"]
     for name in args.policies:
         times, poses = harness_pass(entry, name, args.steps, seed, args.backend)
         raw, n_veh = raw_pass(entry, poses, seed, args.backend)
         med = {k: float(np.median(v)) * 1e3 for k, v in times.items()}
-        harness = float(np.median(np.sum([times[k] for k in STAGES], axis=0))) * 1e3
+        step = float(np.median(np.sum([times[k] for k in STAGES], axis=0))) * 1e3
+        harness = float(np.median(np.sum([times[k] for k in harness_stages], axis=0))) * 1e3
         raw_ms = float(np.median(raw)) * 1e3
         rows.append({"policy": name, "backend": args.backend, "route": entry.id, "steps": args.steps,
-                     "vehicles_at_end": n_veh, "harness_step_ms": round(harness, 4), "raw_engine_step_ms": round(raw_ms, 4),
-                     "harness_steps_per_s": round(1e3 / harness, 1), "raw_engine_steps_per_s": round(1e3 / raw_ms, 1),
+                     "vehicles_at_end": n_veh, "step_ms": round(step, 4), "harness_step_ms": round(harness, 4),
+                     "raw_engine_step_ms": round(raw_ms, 4), "ours_ms": round(harness - raw_ms, 4),
                      "ratio": round(harness / raw_ms, 2), **{f"{k}_ms": round(v, 4) for k, v in med.items()}})
-    hdr = (f"{'policy':<8} {'harness ms':>10} {'raw engine ms':>13} {'steps/s':>8} {'raw steps/s':>11} {'ratio':>7}  "
+    hdr = (f"{'policy':<8} {'step ms':>8} {'harness ms':>10} {'raw engine ms':>13} {'ours ms':>8} {'ratio':>6}  "
            + "  ".join(f"{k:>11}" for k in STAGES))
     print(f"route {entry.id} ({entry.scenario_type}) on {args.backend}, {args.steps} steps, medians per step")
+    print("(harness: every stage but the policy; ours: the harness less the engine's own step)")
     print(hdr)
     for r in rows:
-        print(f"{r['policy']:<8} {r['harness_step_ms']:>10.3f} {r['raw_engine_step_ms']:>13.3f} "
-              f"{r['harness_steps_per_s']:>8.0f} {r['raw_engine_steps_per_s']:>11.0f} {r['ratio']:>7.1f}  "
-              + "  ".join(f"{r[k + '_ms']:>11.3f}" for k in STAGES))
+        print(f"{r['policy']:<8} {r['step_ms']:>8.3f} {r['harness_step_ms']:>10.3f} {r['raw_engine_step_ms']:>13.3f} "
+              f"{r['ours_ms']:>8.3f} {r['ratio']:>6.1f}  " + "  ".join(f"{r[k + '_ms']:>11.3f}" for k in STAGES))
     if args.json:
         with open(args.json, "w") as f:
             json.dump(rows, f, indent=2)

@@ -19,9 +19,6 @@ ROOT = "caad_sim"
 class _StderrHandler(logging.StreamHandler):
     """Writes to whatever sys.stderr is at the time of the message (pytest swaps it per test)."""
 
-    def __init__(self):
-        super().__init__()
-
     @property
     def stream(self):
         return sys.stderr

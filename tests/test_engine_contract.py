@@ -50,12 +50,12 @@ def test_libsumo_answers_the_whole_contract():
 
 @pytest.mark.parametrize("domain", sorted(calls_of(base.TraciEngine)))
 def test_the_highway_engine_answers_the_core_contract(domain):
-    sim = HighwayTraci.__new__(HighwayTraci)  # the domains are attributes set in __init__; read them off the class
+    # the domains are attributes set in __init__; their classes are read off the module
     domains = {"vehicle": "_VehicleDomain", "route": "_RouteDomain", "vehicletype": "_VTypeDomain",
                "lane": "_LaneDomain", "simulation": "_SimulationDomain", "person": "_PersonDomain"}
     import caad_sim.backends.highway.traci as hw
 
-    target = getattr(hw, domains[domain]) if domain else type(sim)
+    target = getattr(hw, domains[domain]) if domain else HighwayTraci
     proto = typing.get_type_hints(base.TraciEngine).get(domain)
     for name in calls_of(base.TraciEngine)[domain]:
         impl = getattr(target, name, None)

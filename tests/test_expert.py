@@ -67,7 +67,7 @@ def test_the_rollout_follows_a_slower_leader_without_touching_it():
     roll = roll_straight(10.0, 12.0, agent=(25.0, 5.0))
     leader = 25.0 + 5.0 * np.arange(roll.x.shape[1]) * 0.1
     gap = leader - 0.5 * 4.6 - (roll.x[0] + 0.5 * 4.89)
-    assert gap.min() > 1.0 and roll.v[0, -1] == np.clip(roll.v[0, -1], 4.0, 6.5)  # settles near its speed
+    assert gap.min() > 1.0 and 4.0 <= roll.v[0, -1] <= 6.5  # settles near its speed
 
 
 def test_a_car_running_into_us_from_behind_is_its_fault_not_ours():

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from caad_sim.geometry.frames import to_ego_frame, wrap_angle
-from caad_sim.world.progress import RouteTracker
+from caad_sim.world.progress import RouteTracker, stop_lines_on
 from caad_sim.world.types import AGENT_KINDS, LANE_KINDS, MapData, Route, Scene
 
 OBSERVATION_VERSION = "caad-obs-1"
@@ -62,13 +62,7 @@ class ObservationBuilder:
         self._ids: list[str] = []  # code -> agent id
         self.tracker = RouteTracker(route)
         self.slot_ids: list[str] = []  # the agent id in each filled slot (training labels; not in the Observation)
-        route_lanes = {lid: i for i, lid in enumerate(route.lane_ids)}
-        self.stops = []  # (route s of the line, stop line)
-        for sl in map_data.stop_lines:
-            if sl.lane_id in route_lanes:
-                s, _ = route.polyline.project(sl.position)
-                self.stops.append((float(s), sl))
-        self.stops.sort(key=lambda t: t[0])
+        self.stops = stop_lines_on(map_data, route)  # (route s of the line, stop line)
         self._target_s = np.array([route.polyline.project(t)[0] for t in route.target_points])
         lanes = list(map_data.lanes.values())
         self._lane_pts = np.stack([lane.polyline.interpolate(np.linspace(0.0, lane.polyline.length, POLYLINE_POINTS))[0]
@@ -141,9 +135,9 @@ class ObservationBuilder:
         slot_of[self.history[-1][0][chosen]] = np.arange(len(chosen))
         # every kept step at once: which slot each past row fills, at which time index
         offset = HISTORY_STEPS - len(self.history)
-        codes = np.concatenate([c for c, _ in self.history])
-        rows = np.concatenate([f for _, f in self.history])
-        when = np.repeat(np.arange(offset, HISTORY_STEPS), [len(c) for c, _ in self.history])
+        codes = np.concatenate([step_codes for step_codes, _ in self.history])
+        rows = np.concatenate([step_rows for _, step_rows in self.history])
+        when = np.repeat(np.arange(offset, HISTORY_STEPS), [len(step_codes) for step_codes, _ in self.history])
         slots = slot_of[codes]
         ok = slots >= 0
         j, t, f = slots[ok], when[ok], rows[ok]

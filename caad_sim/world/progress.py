@@ -2,7 +2,14 @@
 
 import numpy as np
 
-from caad_sim.world.types import Route
+from caad_sim.world.types import MapData, Route, StopLine
+
+
+def stop_lines_on(map_data: MapData, route: Route) -> list[tuple[float, StopLine]]:
+    """(route s, stop line) of every stop line on a lane of the route, in route order."""
+    on_route = set(route.lane_ids)
+    lines = [(float(route.polyline.project(sl.position)[0]), sl) for sl in map_data.stop_lines if sl.lane_id in on_route]
+    return sorted(lines, key=lambda t: t[0])
 
 
 class RouteTracker:

@@ -108,18 +108,18 @@ class MapData:
             d.append(pts[1:] - pts[:-1])
             width.extend([lane.width] * (len(pts) - 1))
             kinds.extend([lane.kind] * (len(pts) - 1))
+        a, d = np.concatenate(a), np.concatenate(d)
         self._seg.update(
-            lane_of=np.asarray(ids, dtype=int), a=np.concatenate(a), d=np.concatenate(d),
-            width=np.asarray(width), kind=np.asarray(kinds), lane_ids=list(self.lanes.keys()),
+            lane_of=np.asarray(ids, dtype=int), a=a, d=d, width=np.asarray(width), kind=np.asarray(kinds),
+            lane_ids=list(self.lanes.keys()),
+            # the columns apart and contiguous, for the per-step distance query
+            ax=a[:, 0].copy(), ay=a[:, 1].copy(), dx=d[:, 0].copy(), dy=d[:, 1].copy(),
+            len2=np.maximum(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1], 1e-12),
         )
 
     def _segment_distances(self, xy, kinds) -> np.ndarray:
         """Distance from one point to every centreline segment (inf for lanes of other kinds)."""
         seg = self._seg
-        if "len2" not in seg:  # static per map: the columns apart, contiguous
-            a, d = seg["a"], seg["d"]
-            seg.update(ax=a[:, 0].copy(), ay=a[:, 1].copy(), dx=d[:, 0].copy(), dy=d[:, 1].copy(),
-                       len2=np.maximum(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1], 1e-12))
         mask = seg.get(("kinds", kinds))
         if mask is None:
             mask = seg[("kinds", kinds)] = np.isin(seg["kind"], kinds)

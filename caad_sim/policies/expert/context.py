@@ -10,6 +10,7 @@ import shapely
 
 from caad_sim.policies.base import WorldView
 from caad_sim.policies.expert.prediction import LanePredictor
+from caad_sim.world.progress import stop_lines_on
 from caad_sim.world.types import LaneLink, MapData, Route, StopLine
 
 LOOK_BEHIND = 4.0  # m of reference path behind the ego
@@ -46,13 +47,7 @@ def route_context(world: WorldView) -> RouteContext:
     curv = np.abs(np.gradient(hd, route.s)) if len(route.s) > 2 else np.zeros(len(route.s))
     # smooth curvature over +-3 m so corners of the 1 m polyline do not spike
     curvature = np.convolve(curv, np.ones(7) / 7.0, mode="same")
-    lane_of = {lid: i for i, lid in enumerate(route.lane_ids)}
-    stop_lines = []
-    for sl in m.stop_lines:
-        if sl.lane_id in lane_of:
-            s, _ = route.polyline.project(sl.position)
-            stop_lines.append((float(s), sl))
-    stop_lines.sort(key=lambda t: t[0])
+    stop_lines = stop_lines_on(m, route)
     junctions = []
     inj = route.in_junction
     i = 0

@@ -7,5 +7,5 @@ road: {template: junction, control: traffic_light, lanes: 1, ego_major: true, eg
 background: {vehicles_per_hour: 60}
 actors:
   - {behaviour: traffic_light, state: green, green_with: [E_in], red_s: 5}
-  - {behaviour: actor_flow, edges: [E_in, W_out], lane: 0, vtype: sc_bicycle, speed: $flow_speed, gap: $source_dist_interval}
+  - {behaviour: actor_flow, edges: [E_in, W_out], lane: 0, vtype: sc_bicycle, speed: $flow_speed, gap: $source_dist_interval, blind: true}
 flags: {timeout_scenario: true}

@@ -9,4 +9,5 @@ actors:
     lanes: [0, 1, 0]
     speed: $flow_speed
     gap: $source_dist_interval
+    blind: true
 flags: {timeout_scenario: true}

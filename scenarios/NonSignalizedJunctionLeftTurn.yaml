@@ -10,4 +10,5 @@ actors:
     lane: 0
     speed: $flow_speed
     gap: $source_dist_interval
+    blind: true
 flags: {timeout_scenario: true}

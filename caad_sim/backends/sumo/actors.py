@@ -171,9 +171,9 @@ class ActorFlow(Actor):
 
     Its drivers follow SUMO's car-following and right-of-way rules. With `blind` they drive as
     Bench2Drive's ActorFlow and BicycleFlow do instead: constant speed, no car-following, no
-    right of way, no lights (SUMO speed mode 32), until a vehicle's first collision with the ego;
-    from then on that one drives as SUMO's drivers do (docs/scenarios.md says why no shipped
-    scenario sets it yet). With `brake_for_ego` (OppositeActorFlow, the TwoWays types) its
+    right of way, no lights (SUMO speed mode 32), until one of them first hits the ego; from then
+    on the whole flow, and every vehicle it spawns later, drives as SUMO's drivers do (upstream's
+    collision sensor calls `stop_constant_velocity`, which wakes every actor of the flow). With `brake_for_ego` (OppositeActorFlow, the TwoWays types) its
     drivers brake for an ego that reaches into their lane ahead of them, head-on included, as
     CARLA's traffic manager does for anything on its path; SUMO's own drivers only see vehicles
     going their way."""
@@ -182,7 +182,7 @@ class ActorFlow(Actor):
         ls, ctx = self.ctx.ls, self.ctx
         self.edges = list(self.spec["edges"])
         self.blind = bool(self.spec.get("blind", False))
-        self.crashed: set[str] = set()  # blind vehicles that hit the ego: they drive normally since
+        self.awake = False  # a blind flow wakes up (drives as SUMO's drivers do) when one of it hits the ego
         self.braking: set[str] = set()
         self._lane_lines: dict[str, Polyline] = {}
         self.lane = int(self.spec.get("lane", 0))
@@ -226,7 +226,7 @@ class ActorFlow(Actor):
                        departPos=f"{max(pos, 0.0):.2f}", departSpeed=f"{speed:.2f}")
         ls.vehicle.setMaxSpeed(vid, speed)
         ls.vehicle.setLaneChangeMode(vid, 0)
-        if self.blind:
+        if self.blind and not self.awake:
             ls.vehicle.setSpeedMode(vid, IGNORE_EVERYONE)  # no safe speed, no right of way, no red lights
             ls.vehicle.setSpeed(vid, speed)
         if k == 0:
@@ -258,19 +258,20 @@ class ActorFlow(Actor):
         return []
 
     def _wake_on_collision(self, ids):
-        """A blind vehicle whose box touches the ego's stops being blind (upstream: its collision
-        sensor fires and the traffic manager takes over): it drives by SUMO's rules from then on."""
+        """When a blind vehicle's box first touches the ego's, the whole flow stops being blind
+        (upstream: one actor's collision sensor fires and the traffic manager takes over them all)."""
         ls = self.ctx.ls
-        if "ego" not in ids:
+        if self.awake or "ego" not in ids:
             return
         ego = _box_of(ls, "ego")
-        prefix = f"{BLIND_PREFIX}flow{self.index}."
-        for vid in ids:
-            if not vid.startswith(prefix) or vid in self.crashed:
-                continue
+        mine = [vid for vid in ids if vid.startswith(f"{BLIND_PREFIX}flow{self.index}.")]
+        for vid in mine:
             box = _box_of(ls, vid)
             if np.hypot(*(box[:2] - ego[:2])) < 8.0 and bool(boxes_overlap(*box, *ego)):
-                self.crashed.add(vid)
+                self.awake = True
+                break
+        if self.awake:
+            for vid in mine:
                 ls.vehicle.setSpeedMode(vid, 31)
                 ls.vehicle.setSpeed(vid, -1)  # SUMO's car-following from here on
 

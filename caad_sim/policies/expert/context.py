@@ -3,7 +3,7 @@ and what it remembers from one step to the next (`ExpertMemory`, passed in and r
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import shapely
@@ -29,6 +29,7 @@ class RouteContext:
     junctions: tuple[tuple[int, int, LaneLink | None], ...]  # (entry index, exit index, link) in route order
     drivable: shapely.Geometry  # the drivable area with the tolerance, prepared
     predictor: LanePredictor  # stateful: it keeps the agents' last positions (observe each step)
+    target_speeds: np.ndarray = None  # (N,) target_speed at each route point: what the expert will drive at
 
 
 @dataclass(frozen=True)
@@ -63,8 +64,9 @@ def route_context(world: WorldView) -> RouteContext:
     drivable = m.drivable_area.buffer(DRIVABLE_TOLERANCE)
     shapely.prepare(drivable)
     speed_limits = np.array([m.lanes[lid].speed_limit if lid in m.lanes else 13.9 for lid in route.lane_ids])
-    return RouteContext(route, m, curvature, speed_limits, tuple(stop_lines), tuple(junctions), drivable,
-                        LanePredictor(m))
+    ctx = RouteContext(route, m, curvature, speed_limits, tuple(stop_lines), tuple(junctions), drivable,
+                       LanePredictor(m))
+    return replace(ctx, target_speeds=np.array([target_speed(ctx, i, s) for i, s in enumerate(route.s)]))
 
 
 def reference(ctx: RouteContext, s_ego: float):

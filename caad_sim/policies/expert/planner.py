@@ -27,16 +27,21 @@ from caad_sim.geometry.polyline import Polyline, project
 from caad_sim.policies.base import TEMPORAL_DT, TEMPORAL_STEPS, Control, EpisodeInfo, Plan, WorldView, spatial_points
 from caad_sim.policies.expert import proposals as pr
 from caad_sim.policies.expert.context import ExpertMemory, reference, route_context, target_speed
+from caad_sim.policies.expert.gaps import blind_gap
 from caad_sim.policies.expert.passing import lane_options
 from caad_sim.policies.expert.right_of_way import emergency_behind, give_way, rule_stops
 from caad_sim.policies.expert.scoring import lane_preference, score
-from caad_sim.policies.idm import IDMParams
+from caad_sim.policies.idm import IDMParams, idm_accel
 from caad_sim.vehicle.bicycle import BicycleModel, BicycleState
 from caad_sim.world.progress import RouteTracker
 
 AGENT_RANGE = 70.0  # m (plus 4 s of our travel) within which agents are forecast
 LABEL_STEPS = 8  # 4 s of modes at 0.5 s
+GAP_OVERRIDE = 0.5  # m/s^2 below the free-road acceleration: something other than the gap holds us back
 STATIC_STANDOFF = 5.0  # m of extra room kept behind parked cars and props, to steer round them
+
+
+DEBUG = {}
 
 
 class ExpertPolicy:
@@ -76,15 +81,18 @@ class ExpertPolicy:
         fr = np.array(pr.SPEED_FRACTIONS)
         path_of = np.repeat(np.arange(K), len(fr))
         v0 = np.tile(fr, K) * v_target
-        # agents near enough to matter
-        a = scene.agents
-        near = np.hypot(a.x - ego.x, a.y - ego.y) < AGENT_RANGE + 4.0 * v
-        a = a.select(near)
-        t = np.arange(pr.HORIZON_STEPS + 1) * pr.DT
-        # 3. rules
+        # 3. rules, and the gaps we take in the streams that will not yield to us
         stops, memory = rule_stops(ctx, scene, s_ego, v, ego, memory)
         yield_stops, hold, memory = give_way(ctx, scene, s_ego, v, ego, memory)
         stops += yield_stops
+        gap = blind_gap(ctx, scene, s_ego, v, ego)
+        # agents near enough to matter; the blind drivers the gap plan covers are its alone
+        a = scene.agents
+        near = np.hypot(a.x - ego.x, a.y - ego.y) < AGENT_RANGE + 4.0 * v
+        if gap is not None:
+            near &= np.array([i not in gap.handled for i in a.ids], dtype=bool)
+        a = a.select(near)
+        t = np.arange(pr.HORIZON_STEPS + 1) * pr.DT
         # 5. forecasts
         ax, ay, ayaw = ctx.predictor.predict(a, t, {**hold, **lanes.hold})
         futures = (a.ids, ax, ay)
@@ -127,6 +135,12 @@ class ExpertPolicy:
         else:  # every proposal collides: brake hard on the path that collides latest
             best = int(np.argmax(coll * 10 - path_of))
             accel, steer = -self.model.params.max_decel, float(roll.first_steer_cmd[best])
+        if gap is not None:
+            # the gap plan's start at full throttle stands unless something else holds us back (a light,
+            # other traffic): then the lower of the two
+            free = float(idm_accel(v, v_target, np.inf, 0.0, self.idm))
+            DEBUG.update(pdm=accel, free=free, stops=list(stops), v_target=v_target, valid=int(np.sum(valid)))
+            accel = gap.accel if accel >= free - GAP_OVERRIDE else min(accel, gap.accel)
         self.memory = memory
         return Control(accel=accel, steer=steer, plan=self._plan(roll, best, paths, path_of, ego, scores, futures))
 

@@ -111,7 +111,8 @@ def foes(ctx: RouteContext, scene, i0: int, i1: int, s_out: float, s_ego: float,
         return False, yielding
     t_clear = time_to_cover(s_out + 6.0 - s_ego, v)
     ts = np.arange(0.0, YIELD_HORIZON + 1e-9, STEP_S)
-    moving = (a.speed > 0.3) & (a.kind != "pedestrian") & (a.role != "parked")
+    # drivers of a blind flow never give way: the gap plan (gaps.py) times our entry between them
+    moving = (a.speed > 0.3) & (a.kind != "pedestrian") & (a.role != "parked") & (a.role != "flow")
     near = np.hypot(a.x - ego.x, a.y - ego.y) < 90.0
     idx = np.flatnonzero(moving & near)
     if not len(idx):

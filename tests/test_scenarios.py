@@ -104,25 +104,82 @@ def test_stop_sign_means_a_full_stop_at_the_line():
     assert_expert_passes(record)
 
 
-# NonSignalizedJunctionLeftTurn, then CrossingBicycleFlow, EnterActorFlow, InterurbanActorFlow,
+# one route of every type whose flow is upstream's ActorFlow or BicycleFlow, from mini54:
+# NonSignalizedJunctionLeftTurn, CrossingBicycleFlow, EnterActorFlow, InterurbanActorFlow,
 # InterurbanAdvancedActorFlow, NonSignalizedJunctionLeftTurnEnterFlow, NonSignalizedJunctionRightTurn,
-# SignalizedJunctionLeftTurn, SignalizedJunctionLeftTurnEnterFlow, SignalizedJunctionRightTurn
-@pytest.mark.parametrize("route_id", ["2084", "2086", "3086", "2201", "23901", "23695", "28087", "2115", "3936",
-                                      "28099", "2050"])
-def test_junction_flow_runs_while_the_ego_waits_to_enter(route_id):
-    rec, _, record = play(route_id)
-    i0 = rec.route.first_junction_index
-    entry = rec.route.points[i0]
-    # while the ego waited near the junction, flow vehicles drove through it
-    seen = False
+# SignalizedJunctionLeftTurn, SignalizedJunctionLeftTurnEnterFlow, SignalizedJunctionRightTurn,
+# MergerIntoSlowTraffic, MergerIntoSlowTrafficV2, HighwayExit
+BLIND_FLOW_ROUTES = ["2084", "3086", "2201", "23901", "23695", "28087", "2115", "3936", "28099", "2050", "2273",
+                     "23771", "23658"]
+# where the expert takes a gap in the flow (docs/scenarios.md lists those it cannot)
+GAP_ROUTES = ["3086", "23901", "28087", "2115", "28099", "2050"]
+
+
+def flow_passes(rec, within=2.0):
+    """(route s, time) of every step a flow vehicle's centre was within `within` m of the route."""
+    out = []
     for sc in rec.scenes:
-        a = sc.agents
-        flow = a.role == "scenario"
-        near_ego = np.hypot(sc.ego.x - entry[0], sc.ego.y - entry[1]) < 12.0
-        if near_ego and np.any(flow & (np.hypot(a.x - entry[0], a.y - entry[1]) < 15.0) & (a.speed > 2.0)):
-            seen = True
-    assert seen
+        k = np.flatnonzero(sc.agents.role == "flow")
+        if len(k):
+            s_k, lat = route_coords(rec.route, sc.agents.x[k], sc.agents.y[k])
+            inside = (np.abs(lat) < within) & (s_k > 1.0) & (s_k < rec.route.s[-1] - 1.0)
+            out += [(float(v), sc.time) for v in s_k[inside]]
+    return out
+
+
+def nearest_flow_in_time(rec):
+    """Seconds between the ego's centre passing a point of its route and the nearest flow vehicle
+    at that point: small means the ego went through a live flow, not an empty road."""
+    s_ego = np.array([float(route_coords(rec.route, sc.ego.x, sc.ego.y)[0][0]) for sc in rec.scenes])
+    t_ego = np.array([sc.time for sc in rec.scenes])
+    reach = np.maximum.accumulate(s_ego)
+    best = np.inf
+    for s_c, t_c in flow_passes(rec):
+        j = int(np.searchsorted(reach, s_c))
+        if j < len(t_ego):
+            best = min(best, abs(t_ego[j] - t_c))
+    return best
+
+
+@pytest.mark.parametrize("route_id", BLIND_FLOW_ROUTES)
+def test_the_flow_keeps_its_speed_through_the_egos_path_and_cruise_hits_it(route_id):
+    """Upstream's ActorFlow: constant speed, no yielding, no car-following, until its first
+    collision. Every flow vehicle drives at one speed until cruise hits one, and cruise does."""
+    rec, res, _ = play(route_id, policy="cruise")
+    hits = [e for e in res.events if e.key == "collisions_vehicle" and e.other_id.startswith("fl.")]
+    assert hits, "cruise got through the flow untouched"
+    speeds: dict[str, list[float]] = {}
+    for sc in rec.scenes:
+        if sc.step >= hits[0].step:
+            break
+        for k in np.flatnonzero(sc.agents.role == "flow"):
+            speeds.setdefault(str(sc.agents.ids[k]), []).append(float(sc.agents.speed[k]))
+    assert speeds
+    for vid, v in speeds.items():
+        assert max(v) - min(v) < 0.05, (vid, min(v), max(v))  # never slowed, not even for the ego
+
+
+@pytest.mark.parametrize("route_id", GAP_ROUTES)
+def test_the_expert_takes_a_gap_in_the_blind_flow(route_id):
+    """The expert goes through the live flow (a flow vehicle at the same point of its route less
+    than 4 s before or after it), without touching it."""
+    rec, _, record = play(route_id)
+    assert nearest_flow_in_time(rec) < 4.0
     assert_expert_passes(record)
+
+
+def test_the_whole_flow_wakes_when_one_of_it_hits_the_ego():
+    """Upstream's collision sensor stops the constant velocity of every actor of the flow: after
+    cruise is hit, flow vehicles slow for what is ahead of them again."""
+    rec, res, _ = play("2115", policy="cruise")
+    hit = next(e for e in res.events if e.key == "collisions_vehicle" and e.other_id.startswith("fl."))
+    after = {}
+    for sc in rec.scenes:
+        if sc.step > hit.step + 20:
+            for k in np.flatnonzero((sc.agents.role == "flow") & (sc.agents.ids != hit.other_id)):
+                after.setdefault(str(sc.agents.ids[k]), []).append(float(sc.agents.speed[k]))
+    flow_speed = float(MINI["2115"].params["flow_speed"])
+    assert any(min(v) < flow_speed - 1.0 for v in after.values())  # others than the one that hit us
 
 
 def test_invading_vehicles_cut_into_the_ego_lane():
@@ -138,8 +195,7 @@ def test_invading_vehicles_cut_into_the_ego_lane():
 @BOTH
 def test_merge_into_a_slow_flow(engine):
     rec, _, record = play("2273", engine=engine)
-    speeds = [sc.agents.speed[k] for sc in rec.scenes for k in np.flatnonzero(sc.agents.role == "scenario")]
-    assert speeds and np.median(speeds) < 10.0  # the flow is slow (9 m/s on this route)
+    assert nearest_flow_in_time(rec) < 4.0  # it merged into the live flow
     assert_expert_passes(record)
 
 
@@ -168,7 +224,8 @@ def test_signalised_turn_holds_the_ego_red_then_gives_green_with_the_flow(route_
         assert by_step[step].signals[ego_line.id] == "red"
         assert all(by_step[step].signals[sl.id] == "green" for sl in flow_lines)
     assert by_step[t0 + 52].signals[ego_line.id] == "green"
-    assert_expert_passes(record)
+    if route_id in GAP_ROUTES:  # 3936's flow leaves no gap the expert takes (docs/scenarios.md)
+        assert_expert_passes(record)
     _, _, blind = play(route_id, policy="cruise")
     assert blind["infractions"]["red_light"]
 
@@ -267,8 +324,7 @@ def test_control_loss_shakes_the_controls(engine):
 @BOTH
 def test_highway_exit_crosses_the_fast_flow(engine):
     rec, _, record = play("23658", engine=engine)
-    flow_speeds = [sc.agents.speed[k] for sc in rec.scenes for k in np.flatnonzero(sc.agents.role == "scenario")]
-    assert flow_speeds and np.median(flow_speeds) > 10.0
+    assert nearest_flow_in_time(rec) < 4.0  # it crossed the live flow
     exit_lanes = {lid for lid in rec.route.lane_ids if rec.map.lanes[lid].road_id.startswith("exit")}
     assert exit_lanes  # the route leaves the motorway
     assert_expert_passes(record)
@@ -277,8 +333,7 @@ def test_highway_exit_crosses_the_fast_flow(engine):
 @BOTH
 def test_merge_into_slow_traffic_v2(engine):
     rec, _, record = play("23771", engine=engine)
-    speeds = [sc.agents.speed[k] for sc in rec.scenes for k in np.flatnonzero(sc.agents.role == "scenario")]
-    assert speeds and np.median(speeds) < 12.0
+    assert nearest_flow_in_time(rec) < 4.0  # it merged into the live flow
     assert_expert_passes(record)
 
 
@@ -467,37 +522,6 @@ def test_a_green_with_edge_not_on_the_road_is_a_clear_setup_error():
             backend.reset(Scenario(built.entry, spec, built.layout), 1)
     finally:
         backend.close()
-
-
-def test_a_blind_flow_keeps_its_speed_through_the_ego_until_it_hits_it(tmp_path, monkeypatch):
-    """`blind: true` plays Bench2Drive's ActorFlow (constant speed, no yielding, no car-following)
-    until a car's first collision with the ego. No shipped scenario sets it yet (docs/scenarios.md
-    says why); this checks the mechanism on a copy of NonSignalizedJunctionRightTurn."""
-    import shutil
-
-    import yaml
-
-    import caad_sim.scenario.spec as spec
-    from caad_sim.paths import data_dir
-
-    copy = tmp_path / "scenarios"
-    shutil.copytree(data_dir("scenarios"), copy)
-    monkeypatch.setattr(spec, "data_dir", lambda kind: copy if kind == "scenarios" else data_dir(kind))
-    f = copy / "NonSignalizedJunctionRightTurn.yaml"
-    doc = yaml.safe_load(f.read_text())
-    doc["actors"][0]["blind"] = True
-    f.write_text(yaml.safe_dump(doc))
-    rec, res, _ = play("2115", policy="cruise")
-    hits = [e for e in res.events if e.key == "collisions_vehicle" and e.other_id.startswith("fl.")]
-    assert hits
-    hit_step, hitter = hits[0].step, hits[0].other_id
-    flow_speed = float(MINI["2115"].params["flow_speed"])
-    speeds = [float(sc.agents.speed[k]) for sc in rec.scenes if sc.step < hit_step
-              for k in np.flatnonzero(sc.agents.role == "flow")]
-    assert speeds and min(speeds) == pytest.approx(flow_speed, abs=0.05)  # never slowed, even for the ego
-    after = [float(sc.agents.speed[k]) for sc in rec.scenes if sc.step > hit_step + 20
-             for k in np.flatnonzero(sc.agents.ids == hitter)]
-    assert after and min(after) < flow_speed - 1.0  # the one that hit us drives by SUMO's rules since
 
 
 @pytest.mark.parametrize("route_id, tta", [("17752", 2.1), ("3248", 2.15)])  # DynamicObjectCrossing, ParkingCrossingPedestrian

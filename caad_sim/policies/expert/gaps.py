@@ -29,23 +29,24 @@ from caad_sim.policies.expert.context import RouteContext
 from caad_sim.policies.idm import IDMParams, idm_accel
 
 GAP_HORIZON = 10.0  # s: long enough to be past a junction, or up to the flow's speed after a merge
-GAP_DT = 0.2  # s
+GAP_DT = 0.1  # s: a fast flow's car moves 1.7 m a sample
 GO_ACCEL = 3.0  # m/s^2: full throttle (the bicycle model's limit)
 PHASE_ACCELS = np.array([-4.0, -3.0, -2.0, -1.0, 0.0, 1.0, 2.0])  # m/s^2 held before the start
 PHASE_TIMES = np.arange(0.0, 3.01, 0.5)  # s they are held for: a later start is into a gap not yet seen
 CORRIDOR_MARGIN = 0.3  # m beside our box within which a driver is on our path
-CROSS_MARGIN = 0.75  # m kept along the route from a driver crossing or joining ahead of us
-FOLLOWER_MARGIN = 2.0  # m kept ahead of a driver behind us in our lane ...
-FOLLOWER_HEADWAY = 0.4  # ... plus this many seconds of its speed
+CROSS_MARGIN = 0.5  # m kept along the route from a driver crossing or joining ahead of us
+FOLLOWER_MARGIN = 1.5  # m kept ahead of a driver behind us in our lane ...
+FOLLOWER_HEADWAY = 0.3  # ... plus this many seconds of its speed
 ALIGNED = 0.6  # rad between a driver's heading and the route's: it goes our way
 WAIT_BUFFER = 0.5  # m more than the margin, where we wait
+LINE_LOOKAHEAD = 60.0  # m ahead of our front bumper searched for the waiting line
 WAIT_IDM = IDMParams(min_gap=0.3, headway=0.5, accel=2.0, decel=3.5)  # the approach to the waiting line
 
 
 @dataclass(frozen=True)
 class GapPlan:
     accel: float  # the longitudinal command of the chosen profile (m/s^2)
-    feasible: bool  # some profile keeps every margin
+    feasible: bool  # the chosen profile keeps every margin
     waiting: bool  # the chosen profile is the stop at the waiting line
     handled: frozenset[str]  # blind drivers this step planned against: left out of the rest of the planning
 
@@ -53,10 +54,12 @@ class GapPlan:
 def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego) -> GapPlan | None:
     """The speed plan against the blind drivers near our route, or None when none comes onto it."""
     a = scene.agents
-    blind = np.flatnonzero((a.role == "flow") & (np.hypot(a.x - ego.x, a.y - ego.y) < 150.0))
-    if not len(blind):
+    near = np.hypot(a.x - ego.x, a.y - ego.y) < 150.0
+    if not np.any(near & (a.role == "flow")):
         return None
-    sub = a.select(blind)
+    # the other drivers count as leaders only: the gap must not need a start that a car ahead in our lane blocks
+    sub = a.select(near & ((a.role == "flow") | ((a.kind != "pedestrian") & (a.speed > 0.3))))
+    is_blind = sub.role == "flow"
     ts = np.arange(0.0, GAP_HORIZON + 1e-9, GAP_DT)
     px, py, pyaw = ctx.predictor.predict(sub, ts)
     r = ctx.route
@@ -70,42 +73,70 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego) -> GapPlan 
     if not np.any(in_corr):
         return None
     aligned = np.abs(theta) < ALIGNED
-    handled = frozenset(str(i) for i, c in zip(sub.ids, in_corr.any(axis=1)) if c)
+    in_corr &= is_blind[:, None] | (aligned & (s_k > s_ego))
+    if not np.any(in_corr[is_blind]):
+        return None
+    handled = frozenset(str(i) for i, c in zip(sub.ids, in_corr.any(axis=1) & is_blind) if c)
     checked = in_corr
-    v_flow = float(np.max(sub.speed[checked.any(axis=1)]))
-    s_e, v_e, a_first, wait_index = _profiles(ctx, s_ego, v, ego, s_k, along, checked, v_flow, ts)
+    v_flow = float(np.max(sub.speed[checked.any(axis=1) & is_blind]))
+    front = s_ego + 0.5 * ego.length
+    crossing = checked.any(axis=1) & is_blind
+    line = waiting_line(ctx, front, ego.width, px[crossing], py[crossing], sub.length[crossing], sub.width[crossing])
+    s_e, v_e, a_first, wait_index = _profiles(ctx, s_ego, v, ego, line, v_flow, ts)
     # margins along the route, (P, A, T): negative where a profile comes too near a driver
     d = s_k[None] - s_e[:, None, :]
     need = 0.5 * ego.length + along[None] + np.where(
         aligned[None] & (d < 0.0), FOLLOWER_MARGIN + FOLLOWER_HEADWAY * sub.speed[None, :, None], CROSS_MARGIN)
-    slack = np.where(checked[None], np.abs(d) - need, np.inf).min(axis=(1, 2))
-    # a driver behind us in our lane at the horizon must not still be closing faster than we can pull away
-    behind = checked[:, -1] & aligned[:, -1]
+    near = np.where(checked[None], np.abs(d) - need, np.inf)  # (P, A, T)
+    slack_blind, slack_other = near[:, is_blind].min(axis=(1, 2)), near[:, ~is_blind].min(axis=(1, 2), initial=np.inf)
+    # a blind driver behind us in our lane at the horizon must not still be closing faster than we pull away
+    behind = checked[:, -1] & aligned[:, -1] & is_blind
     if np.any(behind):
         gap = s_e[:, -1:] - s_k[None, behind, -1] - need[:, behind, -1]
         closing = np.maximum(sub.speed[None, behind] - v_e[:, -1:], 0.0)
-        slack = np.minimum(slack, (gap - closing**2 / (2.0 * GO_ACCEL)).min(axis=1))
-    feasible = slack >= 0.0
-    global LAST_SLACK
-    LAST_SLACK = (float(slack[:-1].max()), float(slack[-1]))
-    if np.any(feasible):
-        progress = np.where(feasible, s_e[:, -1], -np.inf)
-        best = int(np.argmax(progress))
-    else:
-        best = int(np.argmax(slack))
-    return GapPlan(float(a_first[best]), bool(feasible[best]), best == wait_index, handled)
+        slack_blind = np.minimum(slack_blind, (gap - closing**2 / (2.0 * GO_ACCEL)).min(axis=1))
+    # the most progress among the profiles that keep every margin; failing that, the blind drivers' margins
+    # come first (the others brake for us), and with none kept, the profile that comes nearest to them
+    for ok in (np.minimum(slack_blind, slack_other) >= 0.0, slack_blind >= 0.0):
+        if np.any(ok):
+            best = int(np.argmax(np.where(ok, s_e[:, -1], -np.inf)))
+            return GapPlan(float(a_first[best]), bool(slack_other[best] >= 0.0), best == wait_index, handled)
+    best = int(np.argmax(slack_blind))
+    return GapPlan(float(a_first[best]), False, best == wait_index, handled)
 
 
-def _profiles(ctx: RouteContext, s_ego: float, v: float, ego, s_k, along, checked, v_flow: float, ts):
+def waiting_line(ctx: RouteContext, front: float, ego_width: float, px, py, length, width) -> float:
+    """Route s where our front bumper waits: the margins short of the first route point ahead that
+    a blind driver's forecast path comes onto (our corridor). Measured on the paths as lines, not
+    on their samples in time, so that it stands still while car after car of a flow goes by."""
+    r = ctx.route
+    ahead = np.flatnonzero((r.s > front) & (r.s < front + LINE_LOOKAHEAD))
+    if not len(ahead) or px.shape[1] < 2:
+        return np.inf
+    pts, heading = r.points[ahead], r.heading[ahead]
+    a = np.stack([px[:, :-1], py[:, :-1]], -1)  # (A, T-1, 2) segment starts
+    d = np.stack([px[:, 1:], py[:, 1:]], -1) - a
+    rel = pts[:, None, None, :] - a[None]  # (M, A, T-1, 2)
+    t = np.clip(np.einsum("makj,akj->mak", rel, d) / np.maximum(np.einsum("akj,akj->ak", d, d), 1e-9), 0.0, 1.0)
+    dist = np.linalg.norm(rel - t[..., None] * d[None], axis=-1)
+    theta = wrap_angle(np.arctan2(d[..., 1], d[..., 0])[None] - heading[:, None, None])
+    across = np.abs(np.sin(theta)) * length[None, :, None] / 2 + np.abs(np.cos(theta)) * width[None, :, None] / 2
+    along = np.abs(np.cos(theta)) * length[None, :, None] / 2 + np.abs(np.sin(theta)) * width[None, :, None] / 2
+    hit = dist < 0.5 * ego_width + across + CORRIDOR_MARGIN
+    first = np.flatnonzero(hit.any(axis=(1, 2)))
+    if not len(first):
+        return np.inf
+    m = first[0]
+    return float(r.s[ahead[m]] - along[m][hit[m]].max()) - CROSS_MARGIN - WAIT_BUFFER
+
+
+def _profiles(ctx: RouteContext, s_ego: float, v: float, ego, line: float, v_flow: float, ts):
     """(s (P, T), v (P, T), first acceleration (P,), index of the waiting profile) of the candidates:
     every (a1, tau) pair, then "stop at the waiting line" (IDM towards a car standing there)."""
     r = ctx.route
     v_limit = np.minimum(ctx.target_speeds, max(v_flow, 2.0))  # the speeds the expert will drive at, at most the flow's
     a1 = np.append(np.repeat(PHASE_ACCELS, len(PHASE_TIMES)), 0.0)
     tau = np.append(np.tile(PHASE_TIMES, len(PHASE_ACCELS)), 0.0)
-    ahead = checked & (s_k - along > s_ego + 0.5 * ego.length)
-    # where our front bumper stops to wait: the margin short of the first place a driver comes onto our path
-    line = float(np.min((s_k - along)[ahead])) - CROSS_MARGIN - WAIT_BUFFER if np.any(ahead) else np.inf
     P, T = len(a1), len(ts)
     s, vel = np.full(P, s_ego), np.full(P, max(v, 0.0))
     s_out, v_out, acc0 = np.zeros((P, T)), np.zeros((P, T)), np.zeros(P)
@@ -114,7 +145,8 @@ def _profiles(ctx: RouteContext, s_ego: float, v: float, ego, s_k, along, checke
         cap = np.interp(s, r.s, v_limit)
         acc = np.where(t < tau - 1e-9, a1, GO_ACCEL)
         room = line - s[-1] - 0.5 * ego.length
-        acc[-1] = float(idm_accel(vel[-1], cap[-1], room, vel[-1], WAIT_IDM)) if room > -0.5 else -8.0
+        # at the line, stand: IDM's floor on the gap would let us creep on into their path
+        acc[-1] = float(idm_accel(vel[-1], cap[-1], room, vel[-1], WAIT_IDM)) if room > WAIT_IDM.min_gap else -8.0
         new = np.clip(vel + acc * GAP_DT, 0.0, np.maximum(cap, vel - 8.0 * GAP_DT))
         if k == 0:
             acc0 = (new - vel) / GAP_DT  # what the profile does, the speed cap included

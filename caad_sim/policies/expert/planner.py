@@ -41,9 +41,6 @@ GAP_OVERRIDE = 0.5  # m/s^2 below the free-road acceleration: something other th
 STATIC_STANDOFF = 5.0  # m of extra room kept behind parked cars and props, to steer round them
 
 
-DEBUG = {}
-
-
 class ExpertPolicy:
     name = "expert"
     privileged = True
@@ -136,11 +133,12 @@ class ExpertPolicy:
             best = int(np.argmax(coll * 10 - path_of))
             accel, steer = -self.model.params.max_decel, float(roll.first_steer_cmd[best])
         if gap is not None:
-            # the gap plan's start at full throttle stands unless something else holds us back (a light,
-            # other traffic): then the lower of the two
+            # the gap plan's start at full throttle stands if the full-speed proposal on the chosen path is
+            # free (no light, stop or other traffic slows it) and collides with nothing; else the lower of the two
+            full = int(path_of[best]) * len(fr)
             free = float(idm_accel(v, v_target, np.inf, 0.0, self.idm))
-            DEBUG.update(pdm=accel, free=free, stops=list(stops), v_target=v_target, valid=int(np.sum(valid)))
-            accel = gap.accel if accel >= free - GAP_OVERRIDE else min(accel, gap.accel)
+            unhindered = bool(valid[full]) and float(roll.first_accel_cmd[full]) >= free - GAP_OVERRIDE
+            accel = gap.accel if unhindered else min(accel, gap.accel)
         self.memory = memory
         return Control(accel=accel, steer=steer, plan=self._plan(roll, best, paths, path_of, ego, scores, futures))
 

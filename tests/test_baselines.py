@@ -17,11 +17,12 @@ def routes_of(*abilities):
     return [e.id for e in MINI.routes if e.scenario_type in types]
 
 
-@pytest.mark.parametrize("policy, abilities", [
-    ("cruise", ("Traffic_Signs", "Emergency_Brake")),  # runs red lights, hits what crosses or cuts in
-    ("idm", ("Overtaking",)),  # never leaves its lane
+@pytest.mark.parametrize("policy, limits", [
+    # runs red lights, hits what crosses or cuts in, drives into the flows that never yield
+    ("cruise", {"Traffic_Signs": 50.0, "Emergency_Brake": 50.0, "Merging": 30.0}),
+    ("idm", {"Overtaking": 50.0, "Merging": 50.0}),  # never leaves its lane, never yields
 ])
-def test_a_blind_baseline_loses_most_of_the_abilities_it_lacks(tmp_path, policy, abilities):
-    summary = run_routes(MINI, policy, str(tmp_path / "res"), jobs=2, progress=False, route_ids=routes_of(*abilities))
-    for a in abilities:
-        assert summary["abilities"][a] < 50.0, (a, summary["abilities"][a])
+def test_a_blind_baseline_loses_most_of_the_abilities_it_lacks(tmp_path, policy, limits):
+    summary = run_routes(MINI, policy, str(tmp_path / "res"), jobs=2, progress=False, route_ids=routes_of(*limits))
+    for a, limit in limits.items():
+        assert summary["abilities"][a] < limit, (a, summary["abilities"][a])

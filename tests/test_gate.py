@@ -12,7 +12,8 @@ from caad_sim.runner.gate import GateConfig, bootstrap_mean_ci, gate, sign_test_
 
 pytestmark = [pytest.mark.slow, pytest.mark.engine]  # tiers: docs/testing.md
 
-ROUTES = ["2273", "2373", "2084"]  # in the set's order; idm completes all three, the blind cruise policy hits a car on 2084
+ROUTES = ["2273", "2373", "2084"]  # in the set's order; idm completes all three (hit by the blind flows of 2273
+# and 2084, as cruise is), and cruise also runs the red light on 2373
 REPS = 2
 
 
@@ -120,12 +121,12 @@ def test_a_worse_policy_fails_the_gate_and_is_named_route_by_route(base, worse, 
     g = json.loads(report.read_text())
     assert g["verdict"] == "regression" and g["driving_score"]["ci_low"] < -GateConfig().ds_margin
     worse_routes = {w["route_id"] for w in g["worse"]}
-    assert "2084" in worse_routes
+    assert "2373" in worse_routes
     for w in g["worse"]:
         assert w["status_new"] != w["status_base"] or w["ds_new"] < w["ds_base"]
         assert w["infractions_new"] and w["recording_new"].endswith(f"RouteScenario_{w['route_id']}_rep{w['rep']}.rrd")
     md = (tmp_path / "gate.md").read_text()
-    assert "❌ regression" in md and "| 2084 |" in md and p.stdout.strip() == md.strip()
+    assert "❌ regression" in md and "| 2373 |" in md and p.stdout.strip() == md.strip()
     suite = ET.parse(junit).getroot()
     cases = {(c.get("classname"), c.get("name")): c for c in suite.iter("testcase")}
     assert ("caad_sim.gate", "driving_score") in cases

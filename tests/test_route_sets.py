@@ -15,7 +15,9 @@ from caad_sim.world.types import EgoState
 
 pytestmark = pytest.mark.engine  # tiers: docs/testing.md
 
-REFERENCE = Path(__file__).resolve().parents[2] / "shared" / "reference" / "bench2drive220_routes.csv"
+# Bench2Drive-220's route table (type, length, turn, trigger and parameters of every route), kept with the
+# tests so that every checkout, CI's included, checks the shipped route sets against it
+REFERENCE = Path(__file__).resolve().parent / "data" / "bench2drive220_routes.csv"
 
 
 def test_every_type_has_a_scenario_file():
@@ -47,12 +49,9 @@ def test_mini54_entries_equal_their_bench220_entries():
 
 
 def test_route_sets_carry_the_reference_values():
-    """Against the Bench2Drive-220 table where it lies beside the checkout (as in CI); a user's
-    machine without it still gets the check that mini54's order is the paper's (table A1)."""
+    """Against the Bench2Drive-220 table, and mini54's order against the paper's (table A1)."""
     first = ["1711", "1773", "1790", "1825", "1852", "1956", "2050", "2082", "2084", "2115"]
     assert [e.id for e in load_route_set("mini54").routes][:10] == first
-    if not REFERENCE.exists():
-        return
     rows = {r["route_id"]: r for r in csv.DictReader(REFERENCE.open())}
     mini = load_route_set("mini54")
     order = sorted((r for r in rows.values() if r["in_mini54"] == "True"), key=lambda r: int(r["mini54_order"]))

@@ -1,0 +1,87 @@
+"""The expert's gap acceptance against drivers who never yield (policies/expert/gaps.py), on a
+hand-built crossing: our eastbound lane on y=0, a northbound lane on x=60 with a blind flow."""
+
+import numpy as np
+import shapely
+from scenes import LANE_W, scene, straight_map, straight_route
+from shapely.geometry import LineString
+
+from caad_sim.policies.base import WorldView
+from caad_sim.policies.expert.context import route_context
+from caad_sim.policies.expert.gaps import blind_gap
+from caad_sim.world.types import Lane, MapData
+
+CROSS_X = 60.0
+
+
+def crossing_context():
+    m = straight_map()
+    north = Lane("n_0", "n", 0, np.array([[CROSS_X, -150.0], [CROSS_X, 150.0]]), LANE_W, "driving", False, 13.9)
+    lanes = {**m.lanes, "n_0": north}
+    area = shapely.union_all([m.drivable_area, LineString(north.centreline).buffer(LANE_W / 2, cap_style="flat")])
+    m = MapData(lanes=lanes, links=(), stop_lines=(), junctions={}, drivable_area=area)
+    route = straight_route()
+    return route_context(WorldView(scene(0, 0.0), m, route))
+
+
+def flow_cars(ys, speed=10.0):
+    return [{"id": f"fl.{k}", "role": "flow", "x": CROSS_X, "y": y, "yaw": np.pi / 2, "speed": speed}
+            for k, y in enumerate(ys)]
+
+
+def plan(ctx, ego_x, ego_v, ys, speed=10.0):
+    sc = scene(0, ego_x, speed=ego_v, agent_rows=flow_cars(ys, speed))
+    return blind_gap(ctx, sc, ego_x, ego_v, sc.ego)
+
+
+def test_no_blind_driver_on_our_path_means_no_gap_plan():
+    ctx = crossing_context()
+    sc = scene(0, 20.0, speed=5.0, agent_rows=[{"id": "bg.0", "role": "background", "x": CROSS_X, "y": -30.0,
+                                                "yaw": np.pi / 2, "speed": 10.0}])
+    assert blind_gap(ctx, sc, 20.0, 5.0, sc.ego) is None
+
+
+STREAM = [45.0 - 10.0 * k for k in range(30)]  # 10 m apart at 10 m/s: 0.3 s between one car and the next
+
+
+def test_a_dense_stream_makes_us_wait_at_the_line():
+    """No gap to cross in: from 8 m short of the line at 8 m/s we brake for the waiting line."""
+    ctx = crossing_context()
+    g = plan(ctx, 44.0, 8.0, STREAM)
+    assert g.waiting and g.accel < -2.0
+    assert "fl.5" in g.handled and "fl.0" not in g.handled  # those still to cross, not those gone by
+
+
+def test_a_wide_gap_is_taken_at_full_throttle():
+    """The last car has just crossed, the next is 80 m away: we go."""
+    ctx = crossing_context()
+    g = plan(ctx, 40.0, 5.0, [5.0, -80.0])
+    assert g.feasible and not g.waiting and g.accel > 2.0
+
+
+def test_in_closed_loop_we_stop_short_of_the_stream_and_stay_there():
+    """Following its own plan for 8 s while car after car goes by, the ego stops before the crossing
+    lane and does not creep on into it (the waiting line is measured on the drivers' path, so it
+    stands still between samples)."""
+    ctx = crossing_context()
+    x, v, stream = 30.0, 6.0, np.array(STREAM)
+    fronts = []
+    for _ in range(80):
+        g = plan(ctx, x, v, list(stream))
+        assert g is not None  # the stream is still coming
+        v = max(v + g.accel * 0.1, 0.0)
+        x += v * 0.1
+        stream = stream + 1.0  # 10 m/s
+        fronts.append(x + 2.45)
+    assert max(fronts) < CROSS_X - 0.5 * LANE_W - 0.9  # never into the lane the stream crosses on
+    assert v < 0.05 and fronts[-1] - fronts[-20] < 0.05  # standing, not creeping
+
+
+def test_a_driver_behind_us_in_our_lane_forbids_a_slow_merge():
+    """A blind driver coming up behind in our own lane at 14 m/s: creeping on at 2 m/s would be
+    rear-ended, so the plan accelerates (it will not brake in front of it)."""
+    ctx = crossing_context()
+    sc = scene(0, 50.0, speed=8.0, agent_rows=[{"id": "fl.b", "role": "flow", "x": 30.0, "y": 0.0, "yaw": 0.0,
+                                                "speed": 14.0}])
+    g = blind_gap(ctx, sc, 50.0, 8.0, sc.ego)
+    assert g is not None and g.accel > 0.0

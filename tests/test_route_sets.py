@@ -17,7 +17,7 @@ pytestmark = pytest.mark.engine  # tiers: docs/testing.md
 
 # Bench2Drive-220's route table (type, length, turn, trigger and parameters of every route), kept with the
 # tests so that every checkout, CI's included, checks the shipped route sets against it
-REFERENCE = Path(__file__).resolve().parent / "data" / "bench2drive220_routes.csv"
+REFERENCE = Path(__file__).resolve().parent / "reference" / "bench2drive220_routes.csv"
 
 
 def test_every_type_has_a_scenario_file():

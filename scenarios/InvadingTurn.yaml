@@ -2,7 +2,7 @@ type: InvadingTurn
 summary: >
   In a bend of a two-lane road, oncoming vehicles cut the corner into the ego's lane; the ego must
   keep to the right edge of its lane to let them by.
-road: {template: road, lanes: 1, opposite_lanes: 1, speed_limit: 11.1, curve: 60, curve_radius: 45}
+road: {template: road, lanes: 1, opposite_lanes: 1, speed_limit: 11.1, curve_radius: 45}
 background: {vehicles_per_hour: 0}
 actors:
   - behaviour: invading_flow

@@ -2,9 +2,9 @@ type: SignalizedJunctionLeftTurnEnterFlow
 summary: >
   A left turn at a signalised junction that must merge into a flow on the road it turns onto; the
   flow has green, the ego's light is red for 5 s after the trigger, then a permissive green.
-road: {template: junction, control: traffic_light, lanes: 1, ego_turn: left, speed_limit: 13.9}
+road: {template: junction, control: traffic_light, lanes: 1, ego_turn: route, speed_limit: 13.9}
 background: {vehicles_per_hour: 60}
 actors:
-  - {behaviour: traffic_light, state: green, green_with: [E_in], ego_green: G, red_s: 5}
-  - {behaviour: actor_flow, edges: [E_in, W_out], lane: 0, speed: $flow_speed, gap: $source_dist_interval, blind: true}
+  - {behaviour: traffic_light, state: green, green_with: [feeder_in], ego_green: G, red_s: 5}
+  - {behaviour: actor_flow, edges: [feeder_in, exit_out], lane: 0, speed: $flow_speed, gap: $source_dist_interval, blind: true}
 flags: {timeout_scenario: true}

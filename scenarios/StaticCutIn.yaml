@@ -6,19 +6,23 @@ road: {template: road, lanes: 2, opposite_lanes: 1, speed_limit: 13.9, curve: ro
        ego_lane: {param: direction, right: 1, left: 0, default: 1}}
 background: {vehicles_per_hour: 60}
 actors:
+  # upstream: two parked cars 11 m apart, the cut-in car 11 m on, three more beyond it
   - behaviour: obstacle
     distance: $distance
     direction: $direction
     items:
-      - {kind: car, ahead: -14, lateral: 3.5}
-      - {kind: car, ahead: -7, lateral: 3.5}
-      - {kind: car, ahead: 7, lateral: 3.5}
-      - {kind: truck, ahead: 15, lateral: 3.5}
+      - {kind: car, ahead: 0, lateral: 3.5}
+      - {kind: car, ahead: 11, lateral: 3.5}
+      - {kind: car, ahead: 33, lateral: 3.5}
+      - {kind: car, ahead: 44, lateral: 3.5}
+      - {kind: car, ahead: 55, lateral: 3.5}
   - behaviour: cut_in
     direction: $direction
     lateral: 3.5
     distance: $distance
-    start_gap: 22
-    speed: 5.0
-    duration: 2.5
+    ahead: 22
+    start_tta_s: 2.7  # upstream's reaction time, or within 15 m
+    start_within_m: 15
+    speed: 16.7  # then on at 60 km/h
+    duration: 3.0
 flags: {timeout_scenario: true}

@@ -1,14 +1,15 @@
 type: VehicleOpensDoorTwoWays
 summary: >
-  A car parked at the right edge of the ego's lane opens its door into the lane as the ego comes
+  A car parked beside the ego's lane opens its door into the lane as the ego comes
   near; the ego must pass through the oncoming lane, between oncoming vehicles.
-road: {template: road, front_margin: 160, lanes: 1, opposite_lanes: 1, speed_limit: 13.9, curve: route}
+road: {template: road, front_margin: 160, lanes: 1, opposite_lanes: 1, speed_limit: 13.9, curve: route,
+       parking_lane: true}
 background: {vehicles_per_hour: 0}
 actors:
   - behaviour: obstacle
     distance: $distance
     direction: right
     door_gap: 25
-    items: [{kind: car, ahead: 0, lateral: 1.1, door: true}]
+    items: [{kind: car, ahead: 0, lateral: 3.0, door: true}]  # in the parking lane: only the door enters ours
   - {behaviour: actor_flow, edges: [road_back], lane: 0, speed: 10.0, gap: $frequency, brake_for_ego: true}
 flags: {timeout_scenario: true, opposite_lane_allowed: true, end_after_trigger_m: 70}

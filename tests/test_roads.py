@@ -1,6 +1,6 @@
 """The road templates, without an engine: every route entry of bench220 lays out a road whose
-ego path exists, is connected, is long enough for the route, and bends or turns the way the
-scenario says; and a road block a template cannot lay out names the scenario file."""
+ego path exists, is connected, is long enough for the route, and turns the way and by the
+angle its route entry says; and a road block a template cannot lay out names the scenario file."""
 
 import math
 
@@ -61,7 +61,13 @@ def test_a_bent_road_turns_by_the_routes_angle():
     assert checked > 50
 
 
-def test_a_junction_exit_follows_the_turn():
+def _heading(shape, end: int) -> float:
+    d = shape[1] - shape[0] if end == 0 else shape[-1] - shape[-2]
+    return math.atan2(d[1], d[0])
+
+
+def test_a_junction_exit_follows_the_turn_and_its_angle():
+    checked = 0
     for b in BUILT.values():
         lay = b.layout
         if lay.template != "junction":
@@ -69,11 +75,36 @@ def test_a_junction_exit_follows_the_turn():
         m = lay.meta
         want = {"left": roads.LEFT_OF, "right": roads.RIGHT_OF, "straight": roads.OPPOSITE}[m["turn"]][m["ego_from"]]
         assert m["ego_to"] == want and lay.ego_legs[-1].edge == f"{want}_out", b.entry.id
-        # arms point outwards from the centre: the exit arm's direction, seen from the approach
-        (ix, iy), (ox, oy) = roads.ARMS[m["ego_from"]], roads.ARMS[m["ego_to"]]
-        heading_in, heading_out = math.atan2(-iy, -ix), math.atan2(oy, ox)
-        turn = math.degrees((heading_out - heading_in + math.pi) % (2 * math.pi) - math.pi)
-        assert {"left": 90.0, "right": -90.0, "straight": 0.0}[m["turn"]] == pytest.approx(turn), b.entry.id
+        # the ego's road, from its approach arm's far end to its exit arm's, turns by the route's angle
+        first, last = lay.edges[lay.ego_legs[0].edge].shape, lay.edges[lay.ego_legs[-1].edge].shape
+        turned = math.degrees((_heading(last, -1) - _heading(first, 0) + math.pi) % (2 * math.pi) - math.pi)
+        assert turned == pytest.approx(b.entry.turn_deg, abs=0.5), b.entry.id
+        # and the turn at the junction itself has the sign of its kind (a left turn goes left)
+        at = math.degrees((_heading(last, 0) - _heading(first, -1) + math.pi) % (2 * math.pi) - math.pi)
+        assert {"left": at >= 59, "right": at <= -59, "straight": abs(at) <= 31}[m["turn"]], (b.entry.id, at)
+        checked += 1
+    assert checked > 80
+
+
+def test_role_named_arms_become_the_arms_of_the_egos_turn():
+    """`exit_out`, `opposite_in`, ... name an arm as the ego sees it; each route resolves them to the
+    compass arms of its own turn, so a flow that must cross or join the ego's path does on every route."""
+    by_type = {}
+    for b in BUILT.values():
+        by_type.setdefault(b.entry.scenario_type, []).append(b)
+    for b in by_type["EnterActorFlow"]:  # left, straight and right: the flow always ends in the ego's exit
+        flow = next(a for a in b.spec.actors if a["behaviour"] == "actor_flow")
+        assert flow["edges"][-1] == lay_exit(b) and flow["edges"][0] != f"{b.layout.meta['ego_from']}_in", b.entry.id
+    for b in by_type["SignalizedJunctionLeftTurn"] + by_type["CrossingBicycleFlow"]:  # oncoming: across the turn
+        flow = next(a for a in b.spec.actors if a["behaviour"] == "actor_flow")
+        m = b.layout.meta
+        assert flow["edges"] == [f"{roads.OPPOSITE[m['ego_from']]}_in", f"{m['ego_from']}_out"], b.entry.id
+    layout = next(iter(by_type["T_Junction"])).layout
+    assert roads.resolve_edge("W_in", layout) == "W_in" and roads.resolve_edge("nothing_in", layout) == "nothing_in"
+
+
+def lay_exit(b) -> str:
+    return f"{b.layout.meta['ego_to']}_out"
 
 
 def test_a_road_block_a_template_cannot_lay_out_names_the_scenario_file():

@@ -5,6 +5,7 @@ import csv
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from caad_sim.backends.sumo import SumoBackend
@@ -63,11 +64,16 @@ def test_route_sets_carry_the_reference_values():
         assert e.params == json.loads(r["params"])
 
 
-def test_every_bench220_route_builds_and_runs_in_sumo():
+def test_every_bench220_route_builds_turns_as_its_entry_says_and_runs_in_sumo():
     backend = SumoBackend()
     for e in load_route_set("bench220").routes:
         map_data, route, scene = backend.reset(build_scenario(e), e.seed)
         assert route.length > 0.95 * e.length_m - 1.0, e.id
+        # the ego's lane-level route, as SUMO built it, turns the way and by the angle (15 degrees)
+        # of the Bench2Drive route over the route's length
+        end = min(int(np.searchsorted(route.s, e.length_m)), len(route.s) - 1)
+        turned = float(np.degrees(np.unwrap(route.heading[: end + 1])[-1] - route.heading[0]))
+        assert abs(turned - e.turn_deg) <= 15.0, (e.id, e.scenario_type, turned, e.turn_deg)
         for k in range(1, 16):  # drive the route's first metres, the actors set up and the traffic running
             x, y = route.points[min(k, len(route.points) - 1)]
             scene = backend.step(EgoState(x, y, float(route.heading[min(k, len(route.points) - 1)]), 5.0))

@@ -58,12 +58,19 @@ def assert_expert_passes(record):
 @BOTH
 def test_hard_brake_leader_stops_just_ahead_of_the_ego(engine):
     rec, _, record = play("3540", engine=engine)
-    gaps = []
-    for sc, _, s_a, lat in scenario_agents(rec, lambda a: (a.role == "scenario") & (a.speed < 0.1)):
+    track = {}  # the leader in our lane ahead: time -> (speed, gap from the ego)
+    for sc, k, s_a, lat in scenario_agents(rec):
         s_e = route_coords(rec.route, sc.ego.x, sc.ego.y)[0][0]
         if abs(lat) < 1.0 and s_a > s_e:
-            gaps.append(s_a - s_e)
-    assert gaps and min(gaps) < 30.0  # the leader stood still in our lane, close ahead
+            track[sc.time] = (float(sc.agents.speed[k]), s_a - s_e)
+    t = np.array(sorted(track))
+    v = np.array([track[x][0] for x in t])
+    stop = int(np.argmax(v < 0.1))
+    assert v[stop] < 0.1 and track[t[stop]][1] < 30.0  # it came to a standstill close ahead of the ego...
+    was_fast = np.flatnonzero((v[:stop] > 5.0) & (t[:stop] > t[stop] - 5.0))
+    assert len(was_fast)  # ...from driving speed within 5 s: a hard brake, not a parked car the ego met
+    decel = (v[was_fast[-1]] - v[stop]) / (t[stop] - t[was_fast[-1]])
+    assert decel > 2.0, decel
     assert_expert_passes(record)
 
 
@@ -285,6 +292,20 @@ def test_cut_in_enters_the_ego_lane_close_ahead(route_id, engine):
     assert_expert_passes(record)
 
 
+@pytest.mark.parametrize("route_id, tta, within", [("1711", 2.35, 10.0), ("2709", 2.7, 15.0)])  # ParkingCutIn, StaticCutIn
+def test_the_cut_in_starts_on_time_to_arrival(route_id, tta, within):
+    """Upstream's InTimeToArrivalToLocation on the cut-in car's spot: it pulls out when the ego,
+    at its present speed, is `tta` s from it, or `within` m, for a fast and a slow ego alike."""
+    for policy in ("cruise", "expert"):
+        rec, _, _ = play(route_id, policy=policy)
+        rows = list(scenario_agents(rec, lambda a: np.char.startswith(a.ids.astype(str), "sc.cut")))
+        lat0 = abs(rows[0][3])
+        start = next(sc for sc, _, _, lat in rows if abs(lat) < lat0 - 0.05)  # the first Scene it has moved in
+        before = rec.scenes[start.step - 1]
+        gap = rows[0][2] - route_coords(rec.route, before.ego.x, before.ego.y)[0][0]
+        assert gap / max(before.ego.speed, 1e-3) == pytest.approx(tta, abs=0.25) or gap <= within + 1.0, (policy, gap)
+
+
 @BOTH
 def test_cruise_hits_the_parked_car_that_cuts_in(engine):
     _, _, record = play("1711", policy="cruise", engine=engine)
@@ -298,13 +319,18 @@ def test_cyclists_ride_in_the_ego_lane_and_are_passed(engine):
                      scenario_agents(rec, lambda a: (a.kind == "bicycle") & (a.role == "scenario"))
                      if abs(lat) < 1.75 and sc.agents.speed[k] > 0.5]
     assert bikes_in_lane and max(bikes_in_lane) < 4.0  # slow riders inside the ego's lane
-    last = rec.scenes[-1]
-    bikes = last.agents.select(last.agents.kind == "bicycle")
-    s_last, _ = route_coords(rec.route, last.ego.x, last.ego.y)
-    if len(bikes):
-        s_b, _ = route_coords(rec.route, bikes.x, bikes.y)
-        assert s_last[0] > s_b.max()  # the ego got past them
+    assert got_past_every(rec, lambda a: (a.kind == "bicycle") & (a.role == "scenario"))
     assert_expert_passes(record)
+
+
+def got_past_every(rec, select) -> bool:
+    """The ego's centre was ahead (along its route) of every selected agent in some Scene that shows them."""
+    for sc in rec.scenes:
+        k = np.flatnonzero(select(sc.agents))
+        if len(k) and route_coords(rec.route, sc.ego.x, sc.ego.y)[0][0] > \
+                route_coords(rec.route, sc.agents.x[k], sc.agents.y[k])[0].max():
+            return True
+    return False
 
 
 @BOTH
@@ -355,10 +381,7 @@ def test_two_ways_pass_through_the_oncoming_lane_between_oncoming_cars(route_id)
     rec, _, record = play(route_id)
     lane_w = 3.5
     if route_id == "3436":  # cyclists at the lane edge: the ego gets past them, in or out of its lane
-        last = rec.scenes[-1]
-        bikes = last.agents.select((last.agents.kind == "bicycle") & (last.agents.role == "scenario"))
-        s_b = route_coords(rec.route, bikes.x, bikes.y)[0] if len(bikes) else np.array([-1.0])
-        assert route_coords(rec.route, last.ego.x, last.ego.y)[0][0] > s_b.max()
+        assert got_past_every(rec, lambda a: (a.kind == "bicycle") & (a.role == "scenario"))
     else:  # the ego's centre crossed into the oncoming lane
         assert max(lat for _, lat in ego_lateral(rec)) > 0.5 * lane_w
     oncoming = sum(1 for sc, k, _, lat in scenario_agents(rec, lambda a: (a.role == "scenario") & (a.speed > 3.0))
@@ -485,16 +508,21 @@ def test_the_route_turns_through_a_junction(route_id):
 
 def test_emergency_vehicle_comes_close_behind_and_passes():
     rec, res, record = play("3364")
-    closest = np.inf
+    behind = []  # (gap behind the ego, EV speed - ego speed) while it is behind
+    passed = False
     for sc in rec.scenes:
         a = sc.agents
         for k in np.flatnonzero(a.emergency_lights):
-            s_a, _ = route_coords(rec.route, a.x[k], a.y[k])
-            s_e, _ = route_coords(rec.route, sc.ego.x, sc.ego.y)
-            if s_a[0] < s_e[0]:
-                closest = min(closest, s_e[0] - s_a[0])
-    assert closest < 30.0
-    assert any("passed the ego" in m["message"] for m in res.route_info["events"] if m["key"] == "scenario")
+            s_a = route_coords(rec.route, a.x[k], a.y[k])[0][0]
+            s_e = route_coords(rec.route, sc.ego.x, sc.ego.y)[0][0]
+            if s_a < s_e:
+                behind.append((s_e - s_a, float(a.speed[k]) - sc.ego.speed))
+            elif behind:
+                passed = True  # it was behind, and is now ahead: it overtook the ego
+    gaps = np.array(behind)
+    assert len(gaps) and gaps[:, 0].min() < 0.5 * gaps[0, 0]  # it closed in on the ego...
+    assert gaps[:, 1].max() > 2.0  # ...driving faster than it
+    assert passed
     assert_expert_passes(record)
 
 
@@ -531,13 +559,15 @@ def test_a_green_with_edge_not_on_the_road_is_a_clear_setup_error():
         backend.close()
 
 
-@pytest.mark.parametrize("route_id, tta", [("17752", 2.1), ("3248", 2.15)])  # DynamicObjectCrossing, ParkingCrossingPedestrian
-def test_the_walker_starts_on_time_to_arrival_whatever_the_egos_speed(route_id, tta):
-    """Upstream's InTimeToArrivalToLocation: the walker starts when the ego, at its present speed,
-    is `tta` s from the crossing point, so a slower ego meets it nearer; blind cruise hits it."""
+# DynamicObjectCrossing, ParkingCrossingPedestrian, VehicleTurningRoute, VehicleTurningRoutePedestrian
+@pytest.mark.parametrize("route_id, tta, kind", [("17752", 2.1, "pedestrian"), ("3248", 2.15, "pedestrian"),
+                                                 ("2144", 1.8, "bicycle"), ("2164", 2.2, "pedestrian")])
+def test_the_walker_starts_on_time_to_arrival_whatever_the_egos_speed(route_id, tta, kind):
+    """Upstream's InTimeToArrivalToLocation: the walker (or cyclist) starts when the ego, at its
+    present speed, is `tta` s from the crossing point (or 6 m), so a slower ego meets it nearer."""
     angle = float(BENCH[route_id].params.get("crossing_angle", 0) or 0)
     tta += 0.1 * np.floor(angle / 5.0)
-    walker = lambda a: (a.role == "scenario") & (a.kind == "pedestrian")  # noqa: E731
+    walker = lambda a: (a.role == "scenario") & (a.kind == kind)  # noqa: E731
     gaps = {}
     for policy in ("cruise", "expert"):
         rec, res, record = play(route_id, policy=policy)
@@ -549,9 +579,9 @@ def test_the_walker_starts_on_time_to_arrival_whatever_the_egos_speed(route_id, 
         gap = s_cross - s_ego
         assert gap / max(start.ego.speed, 1e-3) == pytest.approx(tta, abs=0.25) or gap <= 6.5, (policy, gap)
         gaps[policy] = (gap, start.ego.speed)
-        if policy == "cruise":
+        if policy == "cruise" and route_id in ("17752", "3248"):  # on a straight road blind cruise hits it
             assert any(e.key == "collisions_pedestrian" for e in res.events)
-        else:
+        elif policy == "expert":
             assert_expert_passes(record)
     assert gaps["cruise"][1] != pytest.approx(gaps["expert"][1], abs=0.5)  # two speeds...
     assert gaps["cruise"][0] / gaps["cruise"][1] == pytest.approx(gaps["expert"][0] / gaps["expert"][1], abs=0.3)  # ...one time

@@ -4,9 +4,9 @@ highway-env: the same network read into its road graph)."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
-from caad_sim.scenario.roads import RoadLayout, build_layout
+from caad_sim.scenario.roads import RoadLayout, build_layout, resolve_actors
 from caad_sim.scenario.spec import RouteEntry, ScenarioSpec, load_scenario
 
 
@@ -19,4 +19,6 @@ class Scenario:
 
 def build_scenario(entry: RouteEntry) -> Scenario:
     spec = load_scenario(entry.scenario_type, entry.source)
-    return Scenario(entry, spec, build_layout(spec, entry))
+    layout = build_layout(spec, entry)
+    # role-named junction arms (`exit_out`) become this layout's compass names (`W_out`)
+    return Scenario(entry, replace(spec, actors=resolve_actors(spec.actors, layout)), layout)

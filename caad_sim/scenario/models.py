@@ -173,6 +173,7 @@ class RoadBlock(Strict):
     lane_changes: Annotated[list[LaneChange], Field(max_length=8)] | None = None
     sidewalk: bool | None = None
     parking_lane: bool | None = None
+    left_parking_lane: bool | None = None
     opposite_parking_lane: bool | None = None
     bike_lane: bool | None = None
 
@@ -213,8 +214,9 @@ class CrossingSpec(Strict):
     behaviour: Literal["crossing"]
     kind: Literal["pedestrian", "bicycle"] = "pedestrian"
     after_junction: _num(-100.0, 200.0) | None = None
+    before_junction: _num(0.0, 200.0) | None = None  # m before the route's first junction (a crosswalk at its entry)
     distance: _numref(0.0, 500.0) = 40.0
-    direction: Side = "right"
+    direction: Side | Literal["outside_of_turn"] = "right"  # outside_of_turn: a right turn's walker comes from the left
     crossing_angle: _numref(-90.0, 90.0) = 0.0
     speed: _numref(0.1, 15.0) | None = None
     start_gap: _numref(0.0, 200.0) = 22.0
@@ -236,6 +238,9 @@ class CutInSpec(Strict):
     speed: _numref(0.0, 45.0) = 6.0
     duration: _num(0.5, 20.0) = 2.5
     start_gap: _numref(0.0, 200.0) = 16.0
+    ahead: _num(-200.0, 500.0) = 0.0  # m beyond `distance` where it stands (StaticCutIn: behind two parked cars)
+    start_tta_s: _num(0.0, 20.0) | None = None  # time-to-arrival trigger, as the crossing's
+    start_within_m: _num(0.0, 100.0) = 10.0
 
 
 class SideRidersSpec(Strict):

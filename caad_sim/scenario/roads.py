@@ -95,23 +95,31 @@ def _lanes(block: dict, n_driving: int, width: float, with_extras: bool) -> list
     if with_extras and block.get("bike_lane"):
         lanes.append(LaneSpec("bike", BIKE_WIDTH))
     lanes += [LaneSpec("driving", width) for _ in range(n_driving)]
+    if with_extras and block.get("left_parking_lane"):  # a parking lane on the left of the ego's lanes
+        lanes.append(LaneSpec("parking", PARKING_WIDTH))
     return lanes
 
 
-def _bend_polyline(total: float, bend_start: float, turn_deg: float, radius: float, step: float = 2.0) -> np.ndarray:
-    """Straight, circular arc of `turn_deg`, straight; starting at the origin heading +x."""
-    theta = np.deg2rad(turn_deg)
-    arc = abs(theta) * radius
-    pts = [np.array([0.0, 0.0])]
-    heading, pos, s = 0.0, np.array([0.0, 0.0]), 0.0
+def _polyline(total: float, bends, start=(0.0, 0.0), heading_deg: float = 0.0, step: float = 2.0) -> np.ndarray:
+    """A road's reference line from `start`, heading `heading_deg`: straight, except for circular
+    arcs `bends` = [(at_m, turn_deg, radius), ...] (left positive), laid in `step` m pieces."""
+    heading, pos, s = np.deg2rad(heading_deg), np.asarray(start, dtype=float), 0.0
+    arcs = [(at, at + abs(np.deg2rad(t)) * r, np.sign(t) / r) for at, t, r in bends if t and r > 0]
+    pts = [pos.copy()]
+    ends = sorted({e for lo, hi, _ in arcs for e in (lo, hi)})
     while s < total - 1e-9:
-        ds = min(step, total - s)
-        if bend_start <= s < bend_start + arc and arc > 0:
-            heading += np.sign(theta) * ds / radius
+        ds = min([step, total - s] + [e - s for e in ends if e > s + 1e-9])  # arcs end exactly
+        heading += sum(k * ds for lo, hi, k in arcs if lo <= s + 1e-9 < hi)
         pos = pos + ds * np.array([np.cos(heading), np.sin(heading)])
         s += ds
         pts.append(pos.copy())
     return np.array(pts)
+
+
+def _bend_fitting(turn_deg: float, room: float, radius: float = 40.0, min_radius: float = 10.0) -> float:
+    """The radius of a bend of `turn_deg` that fits in `room` m of road (tighter if it must be)."""
+    theta = abs(np.deg2rad(turn_deg))
+    return radius if theta * radius <= room else max(room / max(theta, 1e-6), min_radius)
 
 
 def road_template(block: dict, entry) -> RoadLayout:
@@ -126,17 +134,15 @@ def road_template(block: dict, entry) -> RoadLayout:
     # `front_margin`: road beyond the route's end, where oncoming flows start; the TwoWays types
     # need it long, so that an oncoming car is seen as far ahead as the gap the ego has to judge
     total = BACK_MARGIN + length + float(block.get("front_margin", FRONT_MARGIN))
-    radius = float(block.get("curve_radius", 40.0))
-    if abs(np.deg2rad(turn)) * radius > 0.6 * length:
-        radius = max(0.6 * length / max(abs(np.deg2rad(turn)), 1e-6), 12.0)
+    radius = _bend_fitting(turn, 0.6 * length, float(block.get("curve_radius", 40.0)), 12.0)
     arc = abs(np.deg2rad(turn)) * radius
     bend_start = BACK_MARGIN + max(0.5 * (length - arc), 0.0)
-    shape = _bend_polyline(total, bend_start, turn, radius)
+    shape = _polyline(total, [(bend_start, turn, radius)])
     # The reference line is the road's centre: forward lanes lie to its right, opposite lanes to its left.
     fwd = EdgeSpec("road_fwd", "A", "B", shape, _lanes(block, n_fwd, width, True), speed, 2)
     edges = {fwd.id: fwd}
     if n_back > 0:
-        back_block = {**block, "parking_lane": block.get("opposite_parking_lane", False)}
+        back_block = {**block, "parking_lane": block.get("opposite_parking_lane", False), "left_parking_lane": False}
         edges["road_back"] = EdgeSpec("road_back", "B", "A", shape[::-1].copy(), _lanes(back_block, n_back, width, True), speed, 2)
     nodes = [{"id": "A", "x": shape[0, 0], "y": shape[0, 1], "type": "dead_end"},
              {"id": "B", "x": shape[-1, 0], "y": shape[-1, 1], "type": "dead_end"}]
@@ -159,11 +165,19 @@ def road_template(block: dict, entry) -> RoadLayout:
 
 
 ARMS = {"N": (0.0, 1.0), "E": (1.0, 0.0), "S": (0.0, -1.0), "W": (-1.0, 0.0)}
+ARM_ANGLE = {"E": 0.0, "N": 90.0, "W": 180.0, "S": 270.0}  # degrees, counter-clockwise from +x
 LEFT_OF = {"S": "W", "W": "N", "N": "E", "E": "S"}  # arriving from S (heading north), a left turn exits W
 RIGHT_OF = {v: k for k, v in LEFT_OF.items()}
 OPPOSITE = {"N": "S", "S": "N", "E": "W", "W": "E"}
 CONTROLS = {"traffic_light": "traffic_light", "priority": "priority", "allway_stop": "allway_stop",
             "priority_stop": "priority_stop", "right_before_left": "right_before_left"}
+# The junction's turn takes the route's angle where a clean four-way junction can. An exit arm
+# closer than 60 degrees to its neighbour makes one long, skewed junction area, and makes "straight
+# on" ambiguous for the traffic that crosses it (two exits turning 45 degrees either way).
+JUNCTION_TURN = {"left": (60.0, 120.0), "right": (-120.0, -60.0), "straight": (-30.0, 30.0)}
+# Arms named from the ego's point of view, so a scenario file says which approach its actors
+# use whatever way the route turns: `exit_out`, `opposite_in`, `left_in`, ... (see junction_roles)
+ROLES = ("approach", "exit", "opposite", "left", "right", "feeder")
 
 
 def turn_of(block: dict, entry) -> str:
@@ -174,8 +188,38 @@ def turn_of(block: dict, entry) -> str:
     return str(turn)
 
 
+def junction_roles(ego_from: str, ego_to: str) -> dict[str, str]:
+    """The compass arm of each role. `feeder`: the approach whose straight-on traffic ends in the
+    ego's exit (EnterActorFlow's flow); when the ego goes straight, the approach on its right."""
+    feeder = OPPOSITE[ego_to] if OPPOSITE[ego_to] != ego_from else RIGHT_OF[ego_from]
+    return {"approach": ego_from, "exit": ego_to, "opposite": OPPOSITE[ego_from], "left": LEFT_OF[ego_from],
+            "right": RIGHT_OF[ego_from], "feeder": feeder}
+
+
+def resolve_edge(name: str, layout: RoadLayout) -> str:
+    """`exit_out` -> `W_out` on a junction whose ego exits west; any other name as it is."""
+    role, _, rest = name.partition("_")
+    roles = layout.meta.get("roles", {})
+    return f"{roles[role]}_{rest}" if role in roles and rest else name
+
+
+def resolve_actors(actors, layout: RoadLayout) -> tuple[dict, ...]:
+    """The scenario's actors with their role-named edges (`edges`, `green_with`) made compass names."""
+    out = []
+    for a in actors:
+        a = dict(a)
+        for key in ("edges", "green_with"):
+            if a.get(key):
+                a[key] = [resolve_edge(str(e), layout) for e in a[key]]
+        out.append(a)
+    return tuple(out)
+
+
 def junction_template(block: dict, entry) -> RoadLayout:
-    """A four-way junction; the major road runs W-E (for priority control)."""
+    """A four-way junction; the major road runs W-E (for priority control). The ego's exit arm
+    leaves at the route's turn angle (kept within JUNCTION_TURN of its kind); what of the route's
+    turn the junction cannot take is laid as bends of the approach and exit arms, half each, so the
+    ego's heading changes over the route by the route's `turn_deg`."""
     control = block.get("control", "priority")
     if control not in CONTROLS:
         raise RoadError("control", f"one of {sorted(CONTROLS)}", control)
@@ -192,15 +236,29 @@ def junction_template(block: dict, entry) -> RoadLayout:
     for needed in (ego_from, ego_to):
         if needed not in arms:
             raise RoadError("arms", f"arms that include the ego's approach and exit ({ego_from}, {ego_to})", arms)
+    nominal = {"left": 90.0, "right": -90.0, "straight": 0.0}[turn]
+    route_turn = float(entry.turn_deg) if block.get("ego_turn", "route") == "route" or abs(entry.turn_deg) > 1 else nominal
+    at_junction = float(np.clip(route_turn, *JUNCTION_TURN[turn]))
+    rest = route_turn - at_junction
+    heading_in = ARM_ANGLE[ego_from] + 180.0
+    angle = {a: ARM_ANGLE[a] for a in arms}
+    angle[ego_to] = heading_in + at_junction
+    # outward bends (at m from the centre, turn, radius); the ego drives the approach inwards, so
+    # its arm bends the other way
+    bends = {a: [] for a in arms}
+    if abs(rest) >= 1.0:
+        d0 = 12.0
+        bends[ego_from] = [(d0, -rest / 2, _bend_fitting(rest / 2, approach - d0 - 5.0))]
+        bends[ego_to] = [(d0, rest / 2, _bend_fitting(rest / 2, length - approach - d0 - 5.0))]
     nodes = [{"id": "C", "x": 0.0, "y": 0.0, "type": CONTROLS[control]}]
     edges = {}
     for a in arms:
-        dx, dy = ARMS[a]
-        far = np.array([dx, dy]) * arm
+        out = _polyline(arm, bends[a], heading_deg=angle[a])
+        far = out[-1]
         nodes.append({"id": a, "x": far[0], "y": far[1], "type": "dead_end"})
         prio = 2 if a in ("W", "E") else 1
-        edges[f"{a}_in"] = EdgeSpec(f"{a}_in", a, "C", np.array([far, [0.0, 0.0]]), _lanes(block, n, width, True), speed, prio)
-        edges[f"{a}_out"] = EdgeSpec(f"{a}_out", "C", a, np.array([[0.0, 0.0], far]), _lanes(block, n, width, True), speed, prio)
+        edges[f"{a}_in"] = EdgeSpec(f"{a}_in", a, "C", out[::-1].copy(), _lanes(block, n, width, True), speed, prio)
+        edges[f"{a}_out"] = EdgeSpec(f"{a}_out", "C", a, out, _lanes(block, n, width, True), speed, prio)
     first = edges[f"{ego_from}_in"]
     drv = first.driving_lanes
     ego_lane = drv[-1] if turn == "left" else drv[0]
@@ -210,7 +268,9 @@ def junction_template(block: dict, entry) -> RoadLayout:
     # the builder places the start relative to the lane end (negative = from the end)
     traffic = [[f"{a}_in", f"{b}_out"] for a in arms for b in arms if a != b]
     return RoadLayout("junction", nodes, edges, [], legs, -approach, length, junction="C", traffic_edges=traffic,
-                      meta={"turn": turn, "ego_from": ego_from, "ego_to": ego_to, "control": control})
+                      meta={"turn": turn, "ego_from": ego_from, "ego_to": ego_to, "control": control,
+                            "turn_deg": route_turn, "junction_turn_deg": at_junction,
+                            "roles": {k: v for k, v in junction_roles(ego_from, ego_to).items() if v in arms}})
 
 
 def highway_template(block: dict, entry) -> RoadLayout:
@@ -232,18 +292,27 @@ def highway_template(block: dict, entry) -> RoadLayout:
     run = ramp_len + BACK_MARGIN
     ramp_shape = np.array([
         [-15.0 - run * np.cos(angle), -lateral - run * np.sin(angle)], [-15.0, -lateral], [0.0, -lateral]])
+    # The route's turn is laid as one bend of the weave, after the merge has begun: the ego's
+    # heading changes by -ramp angle on the ramp (or 0 on the motorway), the bend does the rest.
+    on_ramp = block.get("ego_on", "ramp") == "ramp"
+    bend = float(entry.turn_deg) + (np.rad2deg(angle) if on_ramp else 0.0)
+    room = min(weave, length - (ramp_len if on_ramp else 0.0)) - 15.0
+    weave_shape = _polyline(weave, [(10.0, bend, _bend_fitting(bend, room))] if abs(bend) >= 1.0 else [])
+    tip = weave_shape[-1]
+    d = weave_shape[-1] - weave_shape[-2]
+    out_shape = tip + np.outer([0.0, out_len], d / np.hypot(*d))
     nodes = [
         {"id": "H0", "x": -main_len, "y": 0.0, "type": "priority"},
         {"id": "M1", "x": 0.0, "y": 0.0, "type": "priority"},
-        {"id": "M2", "x": weave, "y": 0.0, "type": "priority"},
-        {"id": "H3", "x": weave + out_len, "y": 0.0, "type": "dead_end"},
+        {"id": "M2", "x": tip[0], "y": tip[1], "type": "priority"},
+        {"id": "H3", "x": out_shape[-1, 0], "y": out_shape[-1, 1], "type": "dead_end"},
         {"id": "R0", "x": ramp_shape[0, 0], "y": ramp_shape[0, 1], "type": "dead_end"},
     ]
     main = lambda k: [LaneSpec("driving", width) for _ in range(k)]  # noqa: E731
     edges = {
         "main_in": EdgeSpec("main_in", "H0", "M1", np.array([[-main_len, 0.0], [0.0, 0.0]]), main(n), speed, 3),
-        "weave": EdgeSpec("weave", "M1", "M2", np.array([[0.0, 0.0], [weave, 0.0]]), main(n + 1), speed, 3),
-        "main_out": EdgeSpec("main_out", "M2", "H3", np.array([[weave, 0.0], [weave + out_len, 0.0]]), main(n), speed, 3),
+        "weave": EdgeSpec("weave", "M1", "M2", weave_shape, main(n + 1), speed, 3),
+        "main_out": EdgeSpec("main_out", "M2", "H3", out_shape, main(n), speed, 3),
         "ramp": EdgeSpec("ramp", "R0", "M1", ramp_shape, main(1), ramp_speed, 1),
     }
     conns = [{"from": "main_in", "to": "weave", "fromLane": i, "toLane": i + 1} for i in range(n)]
@@ -251,7 +320,7 @@ def highway_template(block: dict, entry) -> RoadLayout:
     conns += [{"from": "weave", "to": "main_out", "fromLane": i + 1, "toLane": i} for i in range(n)]
     change_at = float(block.get("merge_at", 0.45 * weave))
     # The ego starts ramp_len m before the merge: on the ramp, or on the motorway beside it.
-    if block.get("ego_on", "ramp") == "ramp":
+    if on_ramp:
         legs = [Leg("ramp", 0), Leg("weave", 0, until=change_at), Leg("weave", 1), Leg("main_out", 0)]
     else:
         k = int(block.get("ego_lane", 0))
@@ -275,17 +344,23 @@ def highway_exit_template(block: dict, entry) -> RoadLayout:
     angle = np.deg2rad(float(block.get("exit_angle_deg", 10.0)))
     exit_len = max(length - approach, 20.0) + FRONT_MARGIN
     lateral = n * width  # the exit's shape starts at the right edge of the motorway
-    exit_shape = np.array([[0.0, -lateral], [15.0, -lateral], [15.0 + exit_len * np.cos(angle), -lateral - exit_len * np.sin(angle)]])
+    # The route's turn: a bend to the right is the exit's own, after it has left the motorway; a
+    # bend to the left is the motorway's, before the exit (an exit that curves left would cross it).
+    bend = float(entry.turn_deg) + np.rad2deg(angle)
+    exit_bends = [(2.0, bend, _bend_fitting(bend, length - approach - 22.0, min_radius=20.0))] if bend <= -1.0 else []
+    main_bends = [(10.0, -bend, _bend_fitting(bend, approach - 15.0))] if bend >= 1.0 else []
+    exit_shape = np.vstack([[0.0, -lateral], _polyline(exit_len, exit_bends, (15.0, -lateral), -np.rad2deg(angle))])
+    main_shape = _polyline(main_len, main_bends, heading_deg=180.0)[::-1].copy()  # laid from X backwards
     out_len = exit_len + 40.0
     nodes = [
-        {"id": "H0", "x": -main_len, "y": 0.0, "type": "dead_end"},
+        {"id": "H0", "x": main_shape[0, 0], "y": main_shape[0, 1], "type": "dead_end"},
         {"id": "X", "x": 0.0, "y": 0.0, "type": "priority"},
         {"id": "H1", "x": out_len, "y": 0.0, "type": "dead_end"},
         {"id": "E1", "x": exit_shape[-1, 0], "y": exit_shape[-1, 1], "type": "dead_end"},
     ]
     main = lambda k: [LaneSpec("driving", width) for _ in range(k)]  # noqa: E731
     edges = {
-        "main_in": EdgeSpec("main_in", "H0", "X", np.array([[-main_len, 0.0], [0.0, 0.0]]), main(n), speed, 3),
+        "main_in": EdgeSpec("main_in", "H0", "X", main_shape, main(n), speed, 3),
         "main_out": EdgeSpec("main_out", "X", "H1", np.array([[0.0, 0.0], [out_len, 0.0]]), main(n), speed, 3),
         "exit": EdgeSpec("exit", "X", "E1", exit_shape, main(1), float(block.get("exit_speed_limit", 16.7)), 1),
     }

@@ -206,14 +206,14 @@ def check_entry(entry: RouteEntry, spec: ScenarioSpec, where: str) -> None:
     """What only the pair (route entry, scenario file) can show, before the route runs: every
     '$param' the scenario reads is in the entry, and every edge it names is on its road."""
     from caad_sim.scenario.models import param_refs
-    from caad_sim.scenario.roads import build_layout
+    from caad_sim.scenario.roads import build_layout, resolve_actors
 
     for name, field_path in param_refs({"road": spec.road, "actors": list(spec.actors)}):
         if name not in entry.params:
             raise SpecError(entry.source, f"{where}.params.{name}",
                             f"a value: {Path(spec.path).name} reads ${name} at {field_path}")
     layout = build_layout(spec, entry)
-    for i, a in enumerate(spec.actors):
+    for i, a in enumerate(resolve_actors(spec.actors, layout)):
         named = [("edges", e) for e in a.get("edges") or []] + [("green_with", e) for e in a.get("green_with") or []]
         if a.get("behaviour") == "invading_flow":
             named.append(("lane", str(a.get("lane", "road_back_0")).rsplit("_", 1)[0]))

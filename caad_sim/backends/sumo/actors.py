@@ -464,6 +464,12 @@ def _ego_state(ls):
     return ls.vehicle.getSpeed("ego")
 
 
+def arrives_within(ls, gap: float, tta_s: float, within_m: float) -> bool:
+    """Upstream's InTimeToArrivalToLocation or InTriggerDistanceToLocation, whichever comes first:
+    the ego, at its present speed, reaches a point `gap` m ahead within `tta_s`, or is `within_m` of it."""
+    return gap <= max((_ego_state(ls) or 0.0) * tta_s, within_m)
+
+
 VTYPE_OF = {"car": "parked_car", "police": "police", "cone": "cone", "sign": "sign", "barrier": "barrier",
             "advertisement": "advertisement", "bicycle": "sc_bicycle", "truck": "parked_truck"}
 STATIC_KINDS = ("cone", "sign", "barrier", "advertisement", "debris")
@@ -593,7 +599,8 @@ class Obstacle(Actor):
 
 class Crossing(Actor):
     """A pedestrian (or a group, or a cyclist) that crosses the ego's path `distance` m past the
-    trigger (or `after_junction` m past the end of the route's first junction), from the
+    trigger (or `after_junction` m past the end of the route's junction, or `before_junction` m
+    before its start), from the
     `direction` side. It starts when the ego is `start_gap` m from the crossing point or, with
     `start_tta_s`, as upstream's InTimeToArrivalToLocation: when the ego, at its present speed,
     would reach the crossing point within that time (plus `start_tta_per_5deg_s` per 5 degrees
@@ -603,13 +610,18 @@ class Crossing(Actor):
     def setup(self):
         ctx = self.ctx
         r = ctx.route
-        if "after_junction" in self.spec and r.first_junction_index is not None:
-            j = np.flatnonzero(r.in_junction)
+        j = np.flatnonzero(r.in_junction)
+        if "after_junction" in self.spec and len(j):
             s_cross = float(r.s[j[-1]]) + float(self.spec["after_junction"])
+        elif "before_junction" in self.spec and len(j):
+            s_cross = float(r.s[j[0]]) - float(self.spec["before_junction"])
         else:
             s_cross = ctx.entry.trigger_at_m + float(self.get("distance", 40))
         self.s_cross = s_cross
-        side = -1.0 if self.get("direction", "right") == "right" else 1.0
+        direction = self.get("direction", "right")
+        if direction == "outside_of_turn":  # upstream: a left turn's walker from the right, a right turn's from the left
+            direction = "left" if ctx.road.get("turn") == "right" else "right"
+        side = -1.0 if direction == "right" else 1.0
         angle = np.deg2rad(float(self.get("crossing_angle", 0.0) or 0.0))
         start_lat = float(self.spec.get("start_lateral", 5.0))
         end_lat = float(self.spec.get("end_lateral", 6.0))
@@ -636,7 +648,7 @@ class Crossing(Actor):
         gap = self.s_cross - progress
         if self.tta is None:
             return gap <= self.start_gap
-        return gap <= max((_ego_state(self.ctx.ls) or 0.0) * self.tta, self.start_within)
+        return arrives_within(self.ctx.ls, gap, self.tta, self.start_within)
 
     def update(self, progress, time):
         if self.t0 is None and self._starts(progress):
@@ -690,14 +702,15 @@ class CutIn(ScriptedVehicle):
     """A vehicle beside the ego's lane (`lateral` m, e.g. a parking spot or the next lane) that
     pulls into the ego's lane just ahead of it. `mode: static` waits standing until the ego is
     `start_gap` m behind it; `mode: sync` (HighwayCutIn) first drives `lead` m ahead of the ego at
-    its speed, then cuts in once the ego is `distance` m past the trigger."""
+    its speed, then cuts in once the ego is `distance` m past the trigger. With `start_tta_s` a
+    static one starts on the ego's time to arrival at its spot (upstream's InTimeToArrivalToLocation)."""
 
     def setup(self):
         ctx = self.ctx
         side = -1.0 if self.get("direction", "right") == "right" else 1.0
         self.lat0 = side * float(self.spec.get("lateral", 3.5))
         self.mode = self.spec.get("mode", "static")
-        self.s = ctx.entry.trigger_at_m + float(self.get("distance", 30))
+        self.s = ctx.entry.trigger_at_m + float(self.get("distance", 30)) + float(self.spec.get("ahead", 0.0))
         if self.mode == "sync":
             self.s = float(self.spec.get("lead", 8.0)) + 5.0
         self.id = f"sc.cut{self.index}"
@@ -705,6 +718,8 @@ class CutIn(ScriptedVehicle):
         self.speed_after = float(self.get("speed", 6.0))
         self.duration = float(self.get("duration", 2.5))
         self.start_gap = float(self.get("start_gap", 16.0))
+        self.tta = self.spec.get("start_tta_s")
+        self.start_within = float(self.spec.get("start_within_m", 10.0))
         self.state, self.t = "waiting", 0.0
         self.v = 0.0
         self.lat = self.lat0
@@ -724,6 +739,8 @@ class CutIn(ScriptedVehicle):
                 self.s = max(self.s, progress + float(self.spec.get("lead", 8.0)))
                 self.s += self.v * dt
                 go = progress >= self.ctx.entry.trigger_at_m + float(self.get("distance", 30))
+            elif self.tta is not None:  # upstream: time to arrival at the point where it cuts in
+                go = arrives_within(ls, self.s - progress, float(self.tta), self.start_within)
             else:
                 go = self.s - progress <= self.start_gap
             if go:

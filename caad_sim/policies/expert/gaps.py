@@ -27,10 +27,12 @@ import numpy as np
 from caad_sim.geometry.frames import wrap_angle
 from caad_sim.policies.expert.context import RouteContext
 from caad_sim.policies.idm import IDMParams, idm_accel
+from caad_sim.vehicle.bicycle import BicycleParams
 
 GAP_HORIZON = 10.0  # s: long enough to be past a junction, or up to the flow's speed after a merge
 GAP_DT = 0.1  # s: a fast flow's car moves 1.7 m a sample
 GO_ACCEL = 3.0  # m/s^2: full throttle (the bicycle model's limit)
+ACCEL_TAU = BicycleParams().accel_tau  # s: how fast the car's acceleration follows the command
 PHASE_ACCELS = np.array([-4.0, -3.0, -2.0, -1.0, 0.0, 1.0, 2.0])  # m/s^2 held before the start
 PHASE_TIMES = np.arange(0.0, 3.01, 0.5)  # s they are held for: a later start is into a gap not yet seen
 CORRIDOR_MARGIN = 0.3  # m beside our box within which a driver is on our path
@@ -140,6 +142,10 @@ def _profiles(ctx: RouteContext, s_ego: float, v: float, ego, line: float, v_flo
     P, T = len(a1), len(ts)
     s, vel = np.full(P, s_ego), np.full(P, max(v, 0.0))
     s_out, v_out, acc0 = np.zeros((P, T)), np.zeros((P, T)), np.zeros(P)
+    # the car's acceleration follows the command through its actuator lag (vehicle/bicycle.py): a
+    # plan that assumed full throttle at once would find itself short of the gap, and brake in it
+    actual = np.full(P, float(getattr(ego, "acc_lon", 0.0)))
+    follow = 1.0 - np.exp(-GAP_DT / ACCEL_TAU)
     for k, t in enumerate(ts):
         s_out[:, k], v_out[:, k] = s, vel
         cap = np.interp(s, r.s, v_limit)
@@ -147,9 +153,10 @@ def _profiles(ctx: RouteContext, s_ego: float, v: float, ego, line: float, v_flo
         room = line - s[-1] - 0.5 * ego.length
         # at the line, stand: IDM's floor on the gap would let us creep on into their path
         acc[-1] = float(idm_accel(vel[-1], cap[-1], room, vel[-1], WAIT_IDM)) if room > WAIT_IDM.min_gap else -8.0
-        new = np.clip(vel + acc * GAP_DT, 0.0, np.maximum(cap, vel - 8.0 * GAP_DT))
-        if k == 0:
-            acc0 = (new - vel) / GAP_DT  # what the profile does, the speed cap included
+        actual = actual + follow * (acc - actual)
+        new = np.clip(vel + actual * GAP_DT, 0.0, np.maximum(cap, vel - 8.0 * GAP_DT))
+        if k == 0:  # the command, or less where the speed cap holds us already
+            acc0 = np.where(vel + acc * GAP_DT > cap, np.minimum(acc, (cap - vel) / GAP_DT), acc)
         vel = new
         s = s + vel * GAP_DT
     return s_out, v_out, acc0, P - 1

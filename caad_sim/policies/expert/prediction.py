@@ -1,6 +1,7 @@
 """Agent forecasts for the expert: vehicles follow their lane at constant speed, keeping their
 lateral offset (privileged: it reads the map, never the scenario script); the rest move at
-constant velocity. At a junction a vehicle is assumed to go straight on (the least-turning link).
+constant velocity. At a junction a vehicle is assumed to go straight on (the least-turning link),
+and it keeps the chain of lanes it was forecast on while it drives along it.
 A vehicle already braking for its red (or yellow) light is forecast to stop at the line."""
 
 from __future__ import annotations
@@ -29,6 +30,7 @@ class LanePredictor:
         self._light_lines = [sl for sl in map_data.stop_lines if sl.kind == "traffic_light"]
         self._red_lanes: dict[str, np.ndarray] = {}  # lane id -> stop line position, light red or yellow
         self._line_s: dict[str, float] = {}  # lane id -> the stop line's arc length on the lane's chain
+        self._kept: dict[str, str] = {}  # agent id -> the lane whose chain it was last forecast on
 
     def observe(self, agents, time: float, signals: dict | None = None) -> None:
         """Remember where everyone is: an agent that leaves its lane (a cut-in) is forecast with the
@@ -59,9 +61,7 @@ class LanePredictor:
             best, best_d = None, np.inf
             for nid in cur.successors:
                 if nid in lanes and nid not in seen:
-                    c = lanes[nid].centreline
-                    h = np.arctan2(*(c[-1] - c[-2])[::-1])
-                    d = abs(float(wrap_angle(h - end_h)))
+                    d = abs(float(wrap_angle(self._exit_heading(nid) - end_h)))
                     if d < best_d:
                         best, best_d = nid, d
             if best is None:
@@ -73,6 +73,35 @@ class LanePredictor:
         poly = Polyline(np.vstack(pts))
         self._chains[lane_id] = poly
         return poly
+
+    def _exit_heading(self, lane_id: str) -> float:
+        """Where a link leads: the heading at the start of the first normal lane after it. SUMO splits
+        a link that crosses others into pieces, and the first piece of a left turn can point almost
+        straight on."""
+        lanes, seen = self.map.lanes, set()
+        while lanes[lane_id].in_junction and lanes[lane_id].successors and lane_id not in seen:
+            seen.add(lane_id)
+            nxt = [n for n in lanes[lane_id].successors if n in lanes]
+            if not nxt:
+                break
+            lane_id = nxt[0]
+        c = lanes[lane_id].centreline
+        if lanes[lane_id].in_junction:
+            return float(np.arctan2(*(c[-1] - c[-2])[::-1]))
+        return float(np.arctan2(*(c[1] - c[0])[::-1]))
+
+    def _kept_lane(self, aid, xy, yaw) -> str | None:
+        """The lane whose chain this vehicle was forecast on before, while it still drives on that
+        chain: in a junction its nearest lane may be another one crossing there, and a forecast
+        that jumps from link to link makes a gap appear and vanish from one step to the next."""
+        lane_id = self._kept.get(aid)
+        if lane_id is None:
+            return None
+        chain = self._chain(lane_id)
+        s0, lat = chain.project(xy)
+        _, hd = chain.interpolate(np.array([float(s0)]))
+        on = abs(float(lat)) < MAX_LANE_DIST and float(s0) < chain.length - 1.0
+        return lane_id if on and abs(float(wrap_angle(hd[0] - yaw))) < MAX_HEADING_DIFF else None
 
     def predict(self, agents, times: np.ndarray, hold: dict | None = None):
         """(x, y, yaw), each (A, T). `hold` maps agent ids to the distance (m) after which they are
@@ -89,20 +118,25 @@ class LanePredictor:
         for i in range(A):
             if agents.kind[i] == "pedestrian" or agents.speed[i] < 0.2:
                 continue
-            ids, dist, heading = self.map.lane_distances((agents.x[i], agents.y[i]), kinds=("driving",))
-            ok = (dist < MAX_LANE_DIST) & (np.abs(wrap_angle(heading - agents.yaw[i])) < MAX_HEADING_DIFF)
-            if not np.any(ok):
-                continue
-            k = int(np.argmin(np.where(ok, dist, np.inf)))
-            chain = self._chain(ids[k])
-            s0, lat = chain.project(np.array([agents.x[i], agents.y[i]]))
+            xy = np.array([agents.x[i], agents.y[i]])
+            lane_id = self._kept_lane(agents.ids[i], xy, agents.yaw[i])
+            if lane_id is None:
+                ids, dist, heading = self.map.lane_distances((agents.x[i], agents.y[i]), kinds=("driving",))
+                ok = (dist < MAX_LANE_DIST) & (np.abs(wrap_angle(heading - agents.yaw[i])) < MAX_HEADING_DIFF)
+                if not np.any(ok):
+                    self._kept.pop(agents.ids[i], None)
+                    continue
+                lane_id = ids[int(np.argmin(np.where(ok, dist, np.inf)))]
+                self._kept[agents.ids[i]] = lane_id
+            chain = self._chain(lane_id)
+            s0, lat = chain.project(xy)
             travel = agents.speed[i] * times
             if agents.ids[i] in hold:
                 travel = np.minimum(travel, max(hold[agents.ids[i]], 0.0))
-            if ids[k] in self._red_lanes:
-                if ids[k] not in self._line_s:
-                    self._line_s[ids[k]] = float(chain.project(self._red_lanes[ids[k]])[0])
-                room = self._line_s[ids[k]] - float(s0) - 0.5 * float(agents.length[i]) - 0.5
+            if lane_id in self._red_lanes:
+                if lane_id not in self._line_s:
+                    self._line_s[lane_id] = float(chain.project(self._red_lanes[lane_id])[0])
+                room = self._line_s[lane_id] - float(s0) - 0.5 * float(agents.length[i]) - 0.5
                 v = float(agents.speed[i])
                 stopping = v < SLOW or self._accel.get(agents.ids[i], 0.0) < BRAKING
                 if room > 0.0 and stopping and v * v < 2.0 * MAX_STOP_DECEL * room:

@@ -253,7 +253,9 @@ def junction_template(block: dict, entry) -> RoadLayout:
     nodes = [{"id": "C", "x": 0.0, "y": 0.0, "type": CONTROLS[control]}]
     edges = {}
     for a in arms:
-        out = _polyline(arm, bends[a], heading_deg=angle[a])
+        # a straight arm is one segment: netconvert keeps its shape points, and 2 m pieces would
+        # only make every lane's geometry longer to walk
+        out = _polyline(arm, bends[a], heading_deg=angle[a], step=arm if not bends[a] else 2.0)
         far = out[-1]
         nodes.append({"id": a, "x": far[0], "y": far[1], "type": "dead_end"})
         prio = 2 if a in ("W", "E") else 1
@@ -347,7 +349,11 @@ def highway_exit_template(block: dict, entry) -> RoadLayout:
     # The route's turn: a bend to the right is the exit's own, after it has left the motorway; a
     # bend to the left is the motorway's, before the exit (an exit that curves left would cross it).
     bend = float(entry.turn_deg) + np.rad2deg(angle)
-    exit_bends = [(2.0, bend, _bend_fitting(bend, length - approach - 22.0, min_radius=20.0))] if bend <= -1.0 else []
+    # an exit ramp's bend as wide as it may be and still come within 10 degrees of the route's turn
+    # by the route's end: a tighter one would slow the ego down in the flow's lane before the exit
+    room = length - approach - 22.0
+    radius = max(_bend_fitting(bend, room, min_radius=20.0), room / max(np.deg2rad(abs(bend) - 10.0), 1e-6))
+    exit_bends = [(2.0, bend, min(radius, 60.0))] if bend <= -1.0 else []
     main_bends = [(10.0, -bend, _bend_fitting(bend, approach - 15.0))] if bend >= 1.0 else []
     exit_shape = np.vstack([[0.0, -lateral], _polyline(exit_len, exit_bends, (15.0, -lateral), -np.rad2deg(angle))])
     main_shape = _polyline(main_len, main_bends, heading_deg=180.0)[::-1].copy()  # laid from X backwards

@@ -155,8 +155,9 @@ def _profiles(ctx: RouteContext, s_ego: float, v: float, ego, line: float, v_flo
         acc[-1] = float(idm_accel(vel[-1], cap[-1], room, vel[-1], WAIT_IDM)) if room > WAIT_IDM.min_gap else -8.0
         actual = actual + follow * (acc - actual)
         new = np.clip(vel + actual * GAP_DT, 0.0, np.maximum(cap, vel - 8.0 * GAP_DT))
-        if k == 0:  # the command, or less where the speed cap holds us already
-            acc0 = np.where(vel + acc * GAP_DT > cap, np.minimum(acc, (cap - vel) / GAP_DT), acc)
+        actual = np.where((new <= 0.0) & (actual < 0.0), 0.0, actual)  # a stopped car does not roll back
+        if k == 0:  # what the profile does at once, the speed cap and standstill included
+            acc0 = np.where(vel + acc * GAP_DT > cap, np.minimum(acc, (cap - vel) / GAP_DT), np.maximum(acc, -vel / GAP_DT))
         vel = new
         s = s + vel * GAP_DT
     return s_out, v_out, acc0, P - 1

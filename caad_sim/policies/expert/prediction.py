@@ -61,7 +61,7 @@ class LanePredictor:
             best, best_d = None, np.inf
             for nid in cur.successors:
                 if nid in lanes and nid not in seen:
-                    d = abs(float(wrap_angle(self._exit_heading(nid) - end_h)))
+                    d = self._turn_of(nid, end_h)
                     if d < best_d:
                         best, best_d = nid, d
             if best is None:
@@ -74,21 +74,24 @@ class LanePredictor:
         self._chains[lane_id] = poly
         return poly
 
-    def _exit_heading(self, lane_id: str) -> float:
-        """Where a link leads: the heading at the start of the first normal lane after it. SUMO splits
-        a link that crosses others into pieces, and the first piece of a left turn can point almost
-        straight on."""
+    def _turn_of(self, lane_id: str, end_h: float) -> float:
+        """How far a link turns from `end_h`: judged by the first normal lane it leads to, over its
+        first 20 m (SUMO splits a link that crosses others into pieces, and the first piece of a
+        left turn can point almost straight on), with that lane's end heading to break a tie (an
+        exit that runs beside the motorway before it bends away)."""
         lanes, seen = self.map.lanes, set()
-        while lanes[lane_id].in_junction and lanes[lane_id].successors and lane_id not in seen:
+        while lanes[lane_id].in_junction and lane_id not in seen:
             seen.add(lane_id)
             nxt = [n for n in lanes[lane_id].successors if n in lanes]
             if not nxt:
                 break
             lane_id = nxt[0]
         c = lanes[lane_id].centreline
-        if lanes[lane_id].in_junction:
-            return float(np.arctan2(*(c[-1] - c[-2])[::-1]))
-        return float(np.arctan2(*(c[1] - c[0])[::-1]))
+        line = Polyline(c)
+        start, _ = line.interpolate(np.array([0.0, min(20.0, line.length)]))
+        chord = float(np.arctan2(*(start[1] - start[0])[::-1]))
+        end = float(np.arctan2(*(c[-1] - c[-2])[::-1]))
+        return abs(float(wrap_angle(chord - end_h))) + 0.1 * abs(float(wrap_angle(end - end_h)))
 
     def _kept_lane(self, aid, xy, yaw) -> str | None:
         """The lane whose chain this vehicle was forecast on before, while it still drives on that

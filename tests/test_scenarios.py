@@ -119,7 +119,7 @@ def test_stop_sign_means_a_full_stop_at_the_line():
 BLIND_FLOW_ROUTES = ["2084", "3086", "2201", "23901", "23695", "28087", "2115", "3936", "28099", "2050", "2273",
                      "23771", "23658"]
 # where the expert takes a gap in the flow (docs/scenarios.md lists those it cannot)
-GAP_ROUTES = ["3086", "23901", "28087", "2115", "28099", "2050"]
+GAP_ROUTES = ["3086", "23901", "23695", "28087", "2115", "28099", "2050"]
 
 
 def flow_passes(rec, within=2.0):
@@ -306,6 +306,24 @@ def test_the_cut_in_starts_on_time_to_arrival(route_id, tta, within):
         assert gap / max(before.ego.speed, 1e-3) == pytest.approx(tta, abs=0.25) or gap <= within + 1.0, (policy, gap)
 
 
+@pytest.mark.parametrize("route_id", ["1711", "18305"])  # ParkingCutIn, direction left and right
+def test_the_parking_cut_in_waits_in_a_parking_lane_behind_a_parked_car(route_id):
+    """Upstream: the car that cuts in is parked 35 m past the trigger, on the `direction` side, and a
+    parked car 28 m past the trigger hides it; neither stands in a lane anyone drives in."""
+    rec, _, _ = play(route_id, policy="cruise")
+    first = rec.scenes[0].agents
+    side = 1.0 if BENCH[route_id].params["direction"] == "left" else -1.0
+    parked = {}
+    for k in np.flatnonzero(first.role != "background"):
+        lane, _, _ = rec.map.nearest_lane((first.x[k], first.y[k]))
+        s_k, lat = route_coords(rec.route, first.x[k], first.y[k])
+        parked[str(first.ids[k])] = (lane.kind, float(s_k[0]) - BENCH[route_id].trigger_at_m, float(lat[0]))
+    cut = next(v for k, v in parked.items() if k.startswith("sc.cut"))
+    blocker = [v for k, v in parked.items() if not k.startswith("sc.cut") and abs(v[1] - 28.0) < 1.5]
+    assert cut[0] == "parking" and abs(cut[1] - 35.0) < 1.5 and np.sign(cut[2]) == side, cut
+    assert blocker and blocker[0][0] == "parking" and np.sign(blocker[0][2]) == side, parked
+
+
 @BOTH
 def test_cruise_hits_the_parked_car_that_cuts_in(engine):
     _, _, record = play("1711", policy="cruise", engine=engine)
@@ -420,9 +438,12 @@ def test_crossing_path_crosses_the_ego_path_ahead(route_id):
     rec, _, record = play(route_id)
     walkers = lambda a: (a.role == "scenario") & np.isin(a.kind, ["pedestrian", "bicycle"]) & (a.speed > 0.3)  # noqa: E731
     # on the ego's path, ahead of it, while it drives there
-    crossed = any(abs(lat) < 1.0 and 0.0 < s_k - route_coords(rec.route, sc.ego.x, sc.ego.y)[0][0] < 60.0
-                  for sc, k, s_k, lat in scenario_agents(rec, walkers))
+    crossed = [s_k for sc, k, s_k, lat in scenario_agents(rec, walkers)
+               if abs(lat) < 1.0 and 0.0 < s_k - route_coords(rec.route, sc.ego.x, sc.ego.y)[0][0] < 60.0]
     assert crossed
+    if route_id == "14194":  # PedestrianCrossing: on the crosswalk at the junction's entry, as upstream
+        entry = float(rec.route.s[np.flatnonzero(rec.route.in_junction)[0]])
+        assert entry - 6.0 < np.median(crossed) < entry, (np.median(crossed), entry)
     assert_expert_passes(record)
 
 

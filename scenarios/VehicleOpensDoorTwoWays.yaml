@@ -10,6 +10,6 @@ actors:
     distance: $distance
     direction: right
     door_gap: 25
-    items: [{kind: car, ahead: 0, lateral: 3.0, door: true}]  # in the parking lane: only the door enters ours
+    items: [{kind: car, ahead: 0, lateral: 2.8, door: true}]  # parked at the lane's edge: only its door enters ours
   - {behaviour: actor_flow, edges: [road_back], lane: 0, speed: 10.0, gap: $frequency, brake_for_ego: true}
 flags: {timeout_scenario: true, opposite_lane_allowed: true, end_after_trigger_m: 70}

@@ -65,12 +65,13 @@ def test_hard_brake_leader_stops_just_ahead_of_the_ego(engine):
             track[sc.time] = (float(sc.agents.speed[k]), s_a - s_e)
     t = np.array(sorted(track))
     v = np.array([track[x][0] for x in t])
-    stop = int(np.argmax(v < 0.1))
-    assert v[stop] < 0.1 and track[t[stop]][1] < 30.0  # it came to a standstill close ahead of the ego...
-    was_fast = np.flatnonzero((v[:stop] > 5.0) & (t[:stop] > t[stop] - 5.0))
-    assert len(was_fast)  # ...from driving speed within 5 s: a hard brake, not a parked car the ego met
-    decel = (v[was_fast[-1]] - v[stop]) / (t[stop] - t[was_fast[-1]])
-    assert decel > 2.0, decel
+    fast = int(np.argmax(v > 5.0))
+    assert v[fast] > 5.0  # it drove ahead of the ego...
+    stop = fast + int(np.argmax(v[fast:] < 0.1))
+    assert v[stop] < 0.1 and track[t[stop]][1] < 30.0  # ...then stood still close ahead of it...
+    last_fast = fast + int(np.flatnonzero(v[fast:stop] > 5.0)[-1])
+    decel = (v[last_fast] - v[stop]) / (t[stop] - t[last_fast])
+    assert t[stop] - t[last_fast] < 5.0 and decel > 2.0, decel  # ...after a hard brake
     assert_expert_passes(record)
 
 
@@ -410,14 +411,24 @@ def test_two_ways_pass_through_the_oncoming_lane_between_oncoming_cars(route_id)
 
 
 def test_a_door_opens_into_the_ego_lane_and_the_ego_passes_it_between_oncoming_cars():
+    """Upstream's car stands in the side lane and only its door swings into the ego's lane: the car
+    stays out of the lane, the door does not, the ego's body goes round it into the oncoming lane's
+    side, and `cruise`, which keeps its lane, hits the door."""
     rec, _, record = play("3464")
     doors = [sc.agents.select(sc.agents.door_open) for sc in rec.scenes if np.any(sc.agents.door_open)]
     assert doors
     d = doors[0]
     _, lat = route_coords(rec.route, d.x, d.y)
-    assert np.min(np.abs(lat)) - 0.5 * float(d.width[0]) < 1.75  # the door reaches into the ego's lane
-    assert max(lat for _, lat in ego_lateral(rec)) > 0.5 * 3.5  # round it through the oncoming lane
+    reach = float(np.min(np.abs(lat)) - 0.5 * float(d.width[0]))  # the door's edge, from the route's centre
+    assert reach < 1.75 - 0.5  # the door reaches well into the ego's lane...
+    car = next((sc.agents.x[k], sc.agents.y[k], sc.agents.width[k]) for sc in rec.scenes[:1]
+               for k in np.flatnonzero(sc.agents.role == "parked"))
+    assert abs(route_coords(rec.route, car[0], car[1])[1][0]) - 0.5 * car[2] > 1.75  # ...the car stands outside it
+    shift = max(lat for _, lat in ego_lateral(rec))
+    assert shift - 0.5 * rec.scenes[0].ego.width > -reach  # the ego's right side cleared the door's edge
     assert_expert_passes(record)
+    _, _, blind = play("3464", policy="cruise")
+    assert blind["infractions"]["collisions_layout"]
 
 
 def test_oncoming_drivers_brake_for_the_ego_in_their_lane():

@@ -473,6 +473,7 @@ def arrives_within(ls, gap: float, tta_s: float, within_m: float) -> bool:
 VTYPE_OF = {"car": "parked_car", "police": "police", "cone": "cone", "sign": "sign", "barrier": "barrier",
             "advertisement": "advertisement", "bicycle": "sc_bicycle", "truck": "parked_truck"}
 STATIC_KINDS = ("cone", "sign", "barrier", "advertisement", "debris")
+DOOR_SWING = 1.2  # m an opened car door reaches out from the car's side
 
 
 class Obstacle(Actor):
@@ -589,10 +590,10 @@ class Obstacle(Actor):
                 continue
             h = it["heading"]
             fwd, left = np.array([np.cos(h), np.sin(h)]), np.array([-np.sin(h), np.cos(h)])
-            # the driver's door, hinged near the front, swung ~1 m out towards the traffic lane
-            xy = it["xy"] + 0.6 * fwd - it["side"] * (0.5 * it["width"] + 0.5) * left
+            # the driver's door, hinged near the front, swung out 1.2 m towards the traffic lane
+            xy = it["xy"] + 0.6 * fwd - it["side"] * (0.5 * it["width"] + 0.5 * DOOR_SWING) * left
             rows.append({"id": f"{it['id']}.door", "kind": "static", "type_id": "static.prop.door", "role": "scenario",
-                         "x": xy[0], "y": xy[1], "yaw": h, "speed": 0.0, "length": 0.9, "width": 1.0,
+                         "x": xy[0], "y": xy[1], "yaw": h, "speed": 0.0, "length": 0.9, "width": DOOR_SWING,
                          "emergency_lights": False, "door_open": True})
         return rows
 

@@ -568,7 +568,8 @@ def test_parking_exit_starts_between_two_parked_cars():
     ahead = (parked.x - ego.x) * np.cos(ego.yaw) + (parked.y - ego.y) * np.sin(ego.yaw)
     beside = -(parked.x - ego.x) * np.sin(ego.yaw) + (parked.y - ego.y) * np.cos(ego.yaw)
     in_row = np.abs(beside) < 1.0  # the same parking lane
-    assert np.any(in_row & (ahead > 0) & (ahead < 15.0)) and np.any(in_row & (ahead < 0) & (ahead > -15.0))
+    gap = float(BENCH["1956"].params["front_vehicle_distance"])  # upstream: centre to centre, about 4.3 m of kerb
+    assert np.any(in_row & (np.abs(ahead - gap) < 0.5)) and np.any(in_row & (np.abs(ahead + gap) < 0.5)), ahead
     end = rec.scenes[-1].ego
     assert rec.map.nearest_lane((end.x, end.y), kinds=("driving",))[1] < 1.0  # out on the driving lane
     assert_expert_passes(record)

@@ -175,9 +175,6 @@ CONTROLS = {"traffic_light": "traffic_light", "priority": "priority", "allway_st
 # closer than 60 degrees to its neighbour makes one long, skewed junction area, and makes "straight
 # on" ambiguous for the traffic that crosses it (two exits turning 45 degrees either way).
 JUNCTION_TURN = {"left": (60.0, 120.0), "right": (-120.0, -60.0), "straight": (-30.0, 30.0)}
-# Arms named from the ego's point of view, so a scenario file says which approach its actors
-# use whatever way the route turns: `exit_out`, `opposite_in`, `left_in`, ... (see junction_roles)
-ROLES = ("approach", "exit", "opposite", "left", "right", "feeder")
 
 
 def turn_of(block: dict, entry) -> str:
@@ -189,7 +186,9 @@ def turn_of(block: dict, entry) -> str:
 
 
 def junction_roles(ego_from: str, ego_to: str) -> dict[str, str]:
-    """The compass arm of each role. `feeder`: the approach whose straight-on traffic ends in the
+    """Arms named from the ego's point of view, so that a scenario file says which approach its
+    actors use whatever way the route turns (`exit_out`, `opposite_in`, ...): the compass arm of
+    each role. `feeder`: the approach whose straight-on traffic ends in the
     ego's exit (EnterActorFlow's flow); when the ego goes straight, the approach on its right."""
     feeder = OPPOSITE[ego_to] if OPPOSITE[ego_to] != ego_from else RIGHT_OF[ego_from]
     return {"approach": ego_from, "exit": ego_to, "opposite": OPPOSITE[ego_from], "left": LEFT_OF[ego_from],

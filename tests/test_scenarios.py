@@ -289,7 +289,9 @@ def test_cut_in_enters_the_ego_lane_close_ahead(route_id, engine):
     entries = lane_entries(rec)
     assert entries, "no vehicle cut into the ego's lane"
     step, gap, speed = min(entries, key=lambda e: e[1])
-    assert gap < 15.0 and speed > 4.0, (step, gap, speed)  # close ahead of a moving ego
+    # close ahead of a moving ego: under 2 s of its speed (upstream starts the cut-ins on 2.35-2.7 s
+    # of time to arrival, and the car takes 2.5-3 s to come across)
+    assert gap / speed < 2.0 and speed > 4.0, (step, gap, speed)
     assert_expert_passes(record)
 
 
@@ -434,7 +436,7 @@ def test_a_door_opens_into_the_ego_lane_and_the_ego_passes_it_between_oncoming_c
 def test_oncoming_drivers_brake_for_the_ego_in_their_lane():
     """TwoWays flows react to a car in their lane, as CARLA's traffic manager does: while the ego
     passes the obstacle, some oncoming car slows down for it, and none touches it."""
-    rec, _, record = play("3464")
+    rec, _, record = play("1852")  # AccidentTwoWays: the ego's centre goes into the oncoming lane
     slowed = set()
     for sc, k, _, lat in scenario_agents(rec, lambda a: (a.role == "scenario") & (a.kind == "car")):
         if 0.5 * 3.5 < lat < 1.5 * 3.5 and sc.agents.speed[k] < 5.0:  # the flow runs at 10 m/s

@@ -144,7 +144,7 @@ def _profiles(ctx: RouteContext, s_ego: float, v: float, ego, line: float, v_flo
     s_out, v_out, acc0 = np.zeros((P, T)), np.zeros((P, T)), np.zeros(P)
     # the car's acceleration follows the command through its actuator lag (vehicle/bicycle.py): a
     # plan that assumed full throttle at once would find itself short of the gap, and brake in it
-    actual = np.full(P, float(getattr(ego, "acc_lon", 0.0)))
+    actual = np.full(P, float(ego.acc_lon))
     follow = 1.0 - np.exp(-GAP_DT / ACCEL_TAU)
     for k, t in enumerate(ts):
         s_out[:, k], v_out[:, k] = s, vel

@@ -93,10 +93,11 @@ class LanePredictor:
         end = float(np.arctan2(*(c[-1] - c[-2])[::-1]))
         return abs(float(wrap_angle(chord - end_h))) + 0.1 * abs(float(wrap_angle(end - end_h)))
 
-    def _kept_lane(self, aid, xy, yaw) -> str | None:
-        """The lane whose chain this vehicle was forecast on before, while it still drives on that
-        chain: in a junction its nearest lane may be another one crossing there, and a forecast
-        that jumps from link to link makes a gap appear and vanish from one step to the next."""
+    def _kept_lane(self, aid, xy, yaw):
+        """(lane, s, lateral) of this vehicle on the chain it was forecast on before, while it still
+        drives on that chain, else None: in a junction its nearest lane may be another one crossing
+        there, and a forecast that jumps from link to link makes a gap appear and vanish from one
+        step to the next."""
         lane_id = self._kept.get(aid)
         if lane_id is None:
             return None
@@ -104,7 +105,7 @@ class LanePredictor:
         s0, lat = chain.project(xy)
         _, hd = chain.interpolate(np.array([float(s0)]))
         on = abs(float(lat)) < MAX_LANE_DIST and float(s0) < chain.length - 1.0
-        return lane_id if on and abs(float(wrap_angle(hd[0] - yaw))) < MAX_HEADING_DIFF else None
+        return (lane_id, s0, lat) if on and abs(float(wrap_angle(hd[0] - yaw))) < MAX_HEADING_DIFF else None
 
     def predict(self, agents, times: np.ndarray, hold: dict | None = None):
         """(x, y, yaw), each (A, T). `hold` maps agent ids to the distance (m) after which they are
@@ -122,8 +123,8 @@ class LanePredictor:
             if agents.kind[i] == "pedestrian" or agents.speed[i] < 0.2:
                 continue
             xy = np.array([agents.x[i], agents.y[i]])
-            lane_id = self._kept_lane(agents.ids[i], xy, agents.yaw[i])
-            if lane_id is None:
+            kept = self._kept_lane(agents.ids[i], xy, agents.yaw[i])
+            if kept is None:
                 ids, dist, heading = self.map.lane_distances((agents.x[i], agents.y[i]), kinds=("driving",))
                 ok = (dist < MAX_LANE_DIST) & (np.abs(wrap_angle(heading - agents.yaw[i])) < MAX_HEADING_DIFF)
                 if not np.any(ok):
@@ -131,8 +132,11 @@ class LanePredictor:
                     continue
                 lane_id = ids[int(np.argmin(np.where(ok, dist, np.inf)))]
                 self._kept[agents.ids[i]] = lane_id
-            chain = self._chain(lane_id)
-            s0, lat = chain.project(xy)
+                chain = self._chain(lane_id)
+                s0, lat = chain.project(xy)
+            else:
+                lane_id, s0, lat = kept
+                chain = self._chain(lane_id)
             travel = agents.speed[i] * times
             if agents.ids[i] in hold:
                 travel = np.minimum(travel, max(hold[agents.ids[i]], 0.0))

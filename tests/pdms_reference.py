@@ -7,9 +7,8 @@ import math
 
 import numpy as np
 import shapely
-from shapely.geometry import LineString, Point, Polygon
-
 from scipy.signal import savgol_filter
+from shapely.geometry import LineString, Point, Polygon
 
 from caad_sim.metrics.pdms import COMFORT_BOUNDS
 

@@ -31,7 +31,6 @@ from caad_sim.geometry.frames import wrap_angle
 from caad_sim.geometry.polyline import Polyline
 from caad_sim.vehicle.bicycle import BicycleParams
 
-
 SCAN_WINDOW = 6  # steps scored per pass of the collision and TTC loops
 
 

@@ -172,13 +172,19 @@ class PDMMap:
 
     @classmethod
     def from_world(cls, map_data, route, cell: float = 0.5) -> PDMMap:
-        """From caad-sim's MapData and Route: each driving lane (junction lanes included) is its
-        centreline widened to the lane's width; on-route lanes are those under the route."""
-        lanes = [ln for ln in map_data.lanes.values() if ln.kind == "driving"]
-        polys = [lane_polygon(ln.centreline, ln.width) for ln in lanes]
-        route_ids = set(route.lane_ids)
-        return cls.from_polygons(polys, [ln.id in route_ids for ln in lanes], map_data.drivable_area,
-                                 list(map_data.junctions.values()), route.points, cell)
+        p = map_parts(map_data, route)
+        return cls.from_polygons(p["lanes"], p["on_route"], p["drivable"], p["junctions"], p["centreline"], cell)
+
+
+def map_parts(map_data, route) -> dict:
+    """What PDMMap is built from, out of caad-sim's MapData and Route: each driving lane (junction
+    lanes included) as its centreline widened to its width, whether the route runs on it, the
+    drivable area, the junctions, and the route as the centreline."""
+    lanes = [ln for ln in map_data.lanes.values() if ln.kind == "driving"]
+    ids = set(route.lane_ids)
+    return {"lanes": [lane_polygon(ln.centreline, ln.width) for ln in lanes], "on_route": [ln.id in ids for ln in lanes],
+            "drivable": map_data.drivable_area, "junctions": list(map_data.junctions.values()),
+            "centreline": np.asarray(route.points, dtype=float)}
 
 
 def lane_polygon(centreline, width: float):
@@ -220,6 +226,7 @@ class AgentFutures:
     length: np.ndarray  # (A,)
     width: np.ndarray
     is_agent: np.ndarray  # (A,) bool: vehicle, pedestrian or bicycle (NC 0); else a static object (NC 0.5)
+    present: np.ndarray | None = None  # (A, Ta) bool: logged at that step (None: always); absent samples never hit
 
     def __len__(self) -> int:
         return len(self.length)
@@ -323,6 +330,8 @@ def _overlaps(bx, by, byaw, ego: EgoTrajectories, agents: AgentFutures, agent_st
     t = agent_step[k]
     hit = boxes_overlap(ex, ey, byaw.ravel()[ek], ego.length, ego.width,
                         gx, gy, agents.yaw[a, t], agents.length[a], agents.width[a])
+    if agents.present is not None:
+        hit &= agents.present[a, t]
     return b[hit], a[hit], k[hit]
 
 
@@ -373,8 +382,9 @@ def _ignore_rule(b, a, order, fault, skip, ignored):
 
 def _collided_at_start(ego: EgoTrajectories, agents: AgentFutures) -> np.ndarray:
     """(A,) tracks that already overlap the ego at t0 (NAVSIM ignores them throughout)."""
-    return boxes_overlap(ego.x[0, 0], ego.y[0, 0], ego.yaw[0, 0], ego.length, ego.width,
-                         agents.x[:, 0], agents.y[:, 0], agents.yaw[:, 0], agents.length, agents.width)
+    hit = boxes_overlap(ego.x[0, 0], ego.y[0, 0], ego.yaw[0, 0], ego.length, ego.width,
+                        agents.x[:, 0], agents.y[:, 0], agents.yaw[:, 0], agents.length, agents.width)
+    return hit if agents.present is None else hit & agents.present[:, 0]
 
 
 def _windows(T: int):

@@ -12,6 +12,7 @@ from caad_sim.geometry.polyline import Polyline, resample_polyline
 
 TEMPORAL_STEPS = 6  # waypoints every 0.5 s for 3 s
 TEMPORAL_DT = 0.5
+TRAJECTORY_STEPS = 8  # a 4 s trajectory at 0.5 s (NAVSIM's), the optional extra "trajectory" of a Plan
 SPATIAL_STEP = 2.0  # m between spatial points
 SPATIAL_POINTS = 10
 
@@ -22,7 +23,8 @@ class Plan:
 
     temporal: np.ndarray  # (6, 2) positions at 0.5 s, 1.0 s, ... 3.0 s
     spatial: np.ndarray  # (K, 2) points every 2 m along the path
-    # Optional, for visualisation: "modes" (M, T, 2) with T >= 6 at 0.5 s, "mode_scores" (M,), "agent_futures" (A, T, 2) ...
+    # Optional: "trajectory" (8, 2), the 4 s the temporal plan is the first 3 s of (`caad-sim pdms` scores it);
+    # for visualisation "modes" (M, T, 2) with T >= 6 at 0.5 s, "mode_scores" (M,), "agent_futures" (A, T, 2) ...
     extras: Mapping[str, Any] = field(default_factory=dict)
 
     def is_finite(self) -> bool:
@@ -31,10 +33,13 @@ class Plan:
     @staticmethod
     def along_path(path: np.ndarray, distance_at: np.ndarray, extras=None) -> Plan:
         """A plan on an ego-frame path (starting at the ego) with the distance travelled at each
-        temporal waypoint time."""
+        0.5 s waypoint time; distances past the temporal plan's 3 s make its "trajectory" extra."""
         poly = Polyline(path) if len(path) >= 2 else Polyline(np.array([[0.0, 0.0], [1e-3, 0.0]]))
-        temporal, _ = poly.interpolate(np.asarray(distance_at, dtype=float))
-        return Plan(temporal=temporal, spatial=spatial_points(poly), extras=extras or {})
+        points, _ = poly.interpolate(np.asarray(distance_at, dtype=float))
+        extras = dict(extras or {})
+        if len(points) > TEMPORAL_STEPS:
+            extras["trajectory"] = points
+        return Plan(temporal=points[:TEMPORAL_STEPS], spatial=spatial_points(poly), extras=extras)
 
 
 def spatial_points(path: Polyline) -> np.ndarray:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from caad_sim import EGO_LENGTH, STEP_S
-from caad_sim.policies.base import TEMPORAL_DT, TEMPORAL_STEPS, EpisodeInfo, Plan
+from caad_sim.policies.base import TEMPORAL_DT, TRAJECTORY_STEPS, EpisodeInfo, Plan
 from caad_sim.policies.idm import IDMParams, idm_accel
 from caad_sim.policies.observation import LIGHT_STATES, STOP_KINDS, Observation
 
@@ -33,7 +33,7 @@ class CruisePolicy:
         pass
 
     def act(self, obs: Observation, world=None) -> Plan:
-        times = np.arange(1, TEMPORAL_STEPS + 1) * TEMPORAL_DT
+        times = np.arange(1, TRAJECTORY_STEPS + 1) * TEMPORAL_DT
         return Plan.along_path(_route_path(obs), self.speed * times)
 
 
@@ -108,9 +108,9 @@ class IDMPolicy:
         stop_gap = self._stop_gap(obs, speed)
         if stop_gap < gap:
             gap, lead_speed = stop_gap, 0.0
-        # Unroll IDM for 3 s at 0.1 s with the obstacle moving at constant speed.
+        # Unroll IDM for 4 s at 0.1 s with the obstacle moving at constant speed (3 s plan, 4 s trajectory).
         s, v, dists = 0.0, speed, []
-        for k in range(1, int(TEMPORAL_STEPS * TEMPORAL_DT / STEP_S) + 1):
+        for k in range(1, round(TRAJECTORY_STEPS * TEMPORAL_DT / STEP_S) + 1):
             a = idm_accel(v, v0, gap - s + lead_speed * k * STEP_S, v - lead_speed, self.params)
             v_new = max(v + a * STEP_S, 0.0)
             s += 0.5 * (v + v_new) * STEP_S

@@ -142,13 +142,7 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
                progress: bool = True, rerun: bool = False, route_timeout: float | None = ROUTE_TIMEOUT_S,
                checkpoint: str | None = None, reps: int = 1, executor: str = "local", address: str | None = None,
                ) -> dict:
-    entries = list(route_set.routes)
-    if route_ids:
-        known = {e.id for e in entries}
-        missing = [r for r in route_ids if r not in known]
-        if missing:
-            raise SpecError(route_set.path, "--route-ids", "ids of routes in this set", ", ".join(missing))
-        entries = [e for e in entries if e.id in set(route_ids)]
+    entries = list(route_set.subset(route_ids).routes if route_ids else route_set.routes)
     validate(route_set, policy_name, checkpoint)
     entries, left_out = playable(backend, entries)  # an engine plays what it can; the rest is named
     if left_out:

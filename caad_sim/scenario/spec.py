@@ -39,6 +39,15 @@ class RouteSet:
     routes: tuple[RouteEntry, ...]
     path: str
 
+    def subset(self, ids) -> RouteSet:
+        """The routes with these ids (--route-ids), in the set's order; an unknown id is bad input."""
+        known = {e.id for e in self.routes}
+        missing = [r for r in ids if r not in known]
+        if missing:
+            raise SpecError(self.path, "--route-ids", "ids of routes in this set", ", ".join(missing))
+        keep = set(ids)
+        return RouteSet(self.name, self.description, tuple(e for e in self.routes if e.id in keep), self.path)
+
 
 @dataclass(frozen=True)
 class ScenarioSpec:

@@ -226,3 +226,12 @@ def test_batched_scorer_agrees_with_the_plain_shapely_one_on_random_scenes(seed)
     # the scenes exercise the terms: some trajectories pass each, some fail it
     for key in ("nc", "dac", "ttc"):
         assert 0 < getattr(batched, key).mean() < 1, key
+
+
+def test_an_agent_absent_from_the_log_never_collides():
+    leader = agents_of((20.0, -W / 2, 0.0, 2.0, True))  # hit at 1.9 s when present throughout
+    present = np.arange(TA)[None] < 15  # logged for 1.5 s only
+    gone = AgentFutures(leader.x, leader.y, leader.yaw, leader.speed, leader.length, leader.width, leader.is_agent,
+                        present)
+    assert pdm_score(ego_of(drive(10.0)), leader, road()).nc[0] == 0.0
+    assert pdm_score(ego_of(drive(10.0)), gone, road()).nc[0] == 1.0

@@ -1,0 +1,81 @@
+"""`caad-sim pdms`: NAVSIM-style open loop on logged expert drives (caad_sim/runner/openloop.py)."""
+
+import json
+
+import numpy as np
+import pytest
+
+from caad_sim.policies.base import Plan
+from caad_sim.runner.openloop import EGO_STEPS, RouteLog, track, trajectory_of
+from caad_sim.vehicle.bicycle import BicycleParams, BicycleState
+from procs import cli
+
+ROUTES = ("3540", "1711")  # HardBreakRoute, ParkingCutIn: short mini54 routes with a leader and a cut-in
+
+
+def test_a_plan_without_a_4s_trajectory_is_continued_at_its_last_velocity():
+    temporal = np.stack([np.arange(1, 7) * 4.0, np.zeros(6)], -1)  # 8 m/s for 3 s
+    traj = trajectory_of(Plan(temporal=temporal, spatial=np.zeros((10, 2))))
+    assert traj.shape == (8, 2)
+    np.testing.assert_allclose(traj[6:, 0], [28.0, 32.0])
+    given = np.stack([np.arange(1, 9) * 1.0, np.ones(8)], -1)
+    assert np.array_equal(trajectory_of(Plan(temporal=temporal, spatial=np.zeros((10, 2)), extras={"trajectory": given})),
+                          given)
+    with pytest.raises(ValueError):
+        trajectory_of(Plan(temporal=np.full((6, 2), np.nan), spatial=np.zeros((10, 2))))
+
+
+def test_the_tracker_follows_a_steady_trajectory():
+    p = BicycleParams()
+    traj = np.stack([np.arange(9) * 5.0, np.zeros(9)], -1)  # 10 m/s straight on, from the start
+    x, y, yaw, v, a, lat = track(traj, BicycleState(0.0, 0.0, 0.0, 10.0, 0.0, 0.0), p)
+    assert len(x) == EGO_STEPS + 1
+    assert abs(x[-1] - 40.0) < 1.5 and np.abs(y).max() < 0.05
+    assert np.abs(v - 10.0).max() < 0.5
+
+
+@pytest.mark.slow
+@pytest.mark.engine
+def test_pdms_logs_once_scores_expert_above_cruise_and_repeats_to_the_byte(tmp_path):
+    frames = tmp_path / "frames"
+    runs = {}
+    for policy in ("expert", "cruise", "expert"):
+        out = tmp_path / f"{policy}_{len(runs)}"
+        r = cli("pdms", "--routes", "mini54", "--route-ids", *ROUTES, "--policy", policy, "--frames", frames,
+                "--out", out, "--jobs", "2", "--quiet")
+        assert r.returncode == 0, r.stderr
+        runs[len(runs)] = json.loads((out / "pdms.json").read_text())
+        if len(runs) == 1:  # the frames of the first call, as they must stay
+            logged = {p.name: p.read_bytes() for p in sorted(frames.iterdir())}
+    assert set(logged) == {"manifest.json", *(f"{r}.npz" for r in ROUTES)}
+    assert {p.name: p.read_bytes() for p in sorted(frames.iterdir())} == logged  # reused, not logged again
+    expert, cruise, again = runs[0], runs[1], runs[2]
+    assert expert["overall"]["frames"] == cruise["overall"]["frames"] > 40
+    # cruise ignores the braking leader and the cut-in: it collides and keeps no time to collision
+    assert expert["overall"]["score"] > cruise["overall"]["score"] + 0.2
+    assert expert["overall"]["nc"] > cruise["overall"]["nc"] and expert["overall"]["ttc"] > cruise["overall"]["ttc"]
+    drop = lambda d: {k: v for k, v in d.items() if k != "wall_s"}  # noqa: E731
+    assert drop(expert) == drop(again)
+    # a frames folder of another route set is refused, naming the file
+    other = cli("pdms", "--routes", "bench220", "--route-ids", ROUTES[0], "--policy", "cruise", "--frames", frames,
+                "--out", tmp_path / "other", "--quiet")
+    assert other.returncode == 2 and "manifest.json" in other.stderr and "route_set" in other.stderr
+
+
+@pytest.mark.slow
+@pytest.mark.engine
+def test_logged_agents_are_absent_where_the_log_does_not_have_them(tmp_path):
+    r = cli("pdms", "--routes", "mini54", "--route-ids", ROUTES[1], "--policy", "cruise", "--frames", tmp_path,
+            "--out", tmp_path / "out", "--jobs", "1", "--quiet")
+    assert r.returncode == 0, r.stderr
+    log = RouteLog.load(tmp_path / f"{ROUTES[1]}.npz")
+    seen_absent = False
+    for i in range(len(log.steps)):
+        a = log.agents(i)
+        assert a.x.shape[1] == 51 and a.present.shape == a.x.shape
+        assert a.present.any(axis=1).all()  # only agents logged in the frame's 5 s
+        t0 = int(log.steps[i])
+        track_present = log.arrays["agent_present"][:, t0 : t0 + 51]
+        assert a.present.sum() == track_present.sum()
+        seen_absent |= not a.present.all()
+    assert seen_absent  # some agent enters or leaves during some frame's 5 s

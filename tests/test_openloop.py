@@ -4,11 +4,11 @@ import json
 
 import numpy as np
 import pytest
+from procs import cli
 
 from caad_sim.policies.base import Plan
 from caad_sim.runner.openloop import EGO_STEPS, RouteLog, track, trajectory_of
 from caad_sim.vehicle.bicycle import BicycleParams, BicycleState
-from procs import cli
 
 ROUTES = ("3540", "1711")  # HardBreakRoute, ParkingCutIn: short mini54 routes with a leader and a cut-in
 

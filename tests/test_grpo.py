@@ -1,0 +1,140 @@
+"""GRPO post-training (caad_sim/train/grpo.py): the truncated advantage and the clipped objective on
+hand-computed groups, the reward of rollouts in an Observation's frame, and a GRPO step on a tiny
+model that raises the mean reward of its samples on a fixed batch."""
+
+import numpy as np
+import pytest
+import torch
+
+from caad_sim.metrics.pdms import PDMParams
+from caad_sim.model.config import PRESETS, TrainConfig
+from caad_sim.model.network import CaADPlanner
+from caad_sim.policies.observation import HISTORY_STEPS, MAX_AGENTS, MAX_POLYLINES, POLYLINE_POINTS, ROUTE_POINTS
+from caad_sim.train.grpo import (
+    RewardCache,
+    RLConfig,
+    clipped_objective,
+    gaussian_logp,
+    grpo_step,
+    rollout_rewards,
+    row_map,
+    truncated_advantages,
+)
+from caad_sim.train.imitation import build_tensors
+from caad_sim.world.types import AGENT_KINDS, LANE_KINDS
+
+
+def test_truncated_advantage_of_a_hand_computed_group():
+    r = torch.tensor([[1.0, 2.0, 3.0, 4.0]])
+    std = np.std([1, 2, 3, 4], ddof=1)  # 1.2910
+    a = truncated_advantages(r, torch.tensor([[False, False, False, False]]))
+    np.testing.assert_allclose(a[0].numpy(), [0.0, 0.0, 0.5 / (std + 1e-4), 1.5 / (std + 1e-4)], rtol=1e-6)
+    hit = truncated_advantages(r, torch.tensor([[False, False, False, True]]))  # the best one collided
+    np.testing.assert_allclose(hit[0].numpy(), [0.0, 0.0, 0.5 / (std + 1e-4), -1.0], rtol=1e-6)
+    same = truncated_advantages(torch.full((1, 4), 0.7), torch.zeros(1, 4, dtype=torch.bool))
+    assert torch.equal(same, torch.zeros(1, 4))  # a group of ties teaches nothing
+
+
+def test_clipped_objective_of_hand_computed_ratios():
+    eps = 0.2
+    logp_old = torch.zeros(4)
+    ratio = torch.tensor([1.5, 0.5, 1.1, 0.5])
+    adv = torch.tensor([1.0, -1.0, 2.0, 1.0])
+    logp = ratio.log().requires_grad_()
+    loss = clipped_objective(logp, logp_old, adv, eps)
+    # min(r A, clip(r) A): 1.2 (clipped), -0.8 (clipped), 2.2, 0.5
+    assert float(loss.detach()) == pytest.approx(-(1.2 - 0.8 + 2.2 + 0.5) / 4)
+    loss.backward()
+    # the clipped terms carry no gradient; the others d(r A)/d logp = r A / 4
+    np.testing.assert_allclose(logp.grad.numpy(), [0.0, 0.0, -1.1 * 2.0 / 4, -0.5 * 1.0 / 4], rtol=1e-6)
+
+
+def test_gaussian_log_likelihood_sums_over_steps_and_coordinates():
+    mu, sigma = torch.zeros(8, 2), torch.full((8, 2), 2.0)
+    x = torch.ones(8, 2)
+    want = 16 * (-0.5 * 0.25 - np.log(2.0) - 0.5 * np.log(2 * np.pi))
+    assert float(gaussian_logp(x, mu, sigma)) == pytest.approx(want)
+
+
+def columns(n: int, speed: float = 8.0, agent_at: float | None = None) -> dict:
+    """Observation columns of n identical rows: a straight road (our lane and the oncoming one),
+    the route along our lane, the ego at `speed`, and optionally a stopped car `agent_at` m ahead."""
+    xs = np.linspace(-20.0, 80.0, POLYLINE_POINTS)
+    polys = np.zeros((n, MAX_POLYLINES, POLYLINE_POINTS, 2), dtype=np.float32)
+    mask = np.zeros((n, MAX_POLYLINES, POLYLINE_POINTS), dtype=bool)
+    kind = np.full((n, MAX_POLYLINES), -1, dtype=np.int8)
+    polys[:, 0, :, 0], polys[:, 1, :, 0], polys[:, 1, :, 1] = xs, xs[::-1], 3.5
+    mask[:, :2] = True
+    kind[:, :2] = LANE_KINDS.index("driving")
+    route = np.zeros((n, ROUTE_POINTS, 2), dtype=np.float32)
+    route[:, :, 0] = np.arange(ROUTE_POINTS) * 2.0
+    agents = np.zeros((n, MAX_AGENTS, HISTORY_STEPS, 7), dtype=np.float32)
+    amask = np.zeros((n, MAX_AGENTS, HISTORY_STEPS), dtype=bool)
+    akind = np.full((n, MAX_AGENTS), -1, dtype=np.int8)
+    fut = np.zeros((n, MAX_AGENTS, 8, 2), dtype=np.float32)
+    fmask = np.zeros((n, MAX_AGENTS, 8), dtype=bool)
+    if agent_at is not None:
+        agents[:, 0, :] = [agent_at, 0.0, 1.0, 0.0, 0.0, 4.8, 1.9]
+        amask[:, 0] = True
+        akind[:, 0] = AGENT_KINDS.index("car")
+        fut[:, 0, :, 0], fmask[:, 0] = agent_at, True
+    gt = np.stack([np.arange(1, 9) * 0.5 * speed, np.zeros(8)], -1)
+    return {
+        "ego_status": np.tile(np.array([speed, 0, 0, 0, 0, 13.9], dtype=np.float32), (n, 1)),
+        "command": np.zeros(n, dtype=np.int8), "target_point": np.tile(np.float32([40.0, 0.0]), (n, 1)),
+        "route": route, "route_mask": np.ones((n, ROUTE_POINTS), dtype=bool), "agents": agents, "agents_mask": amask,
+        "agents_kind": akind, "map_polylines": polys, "map_mask": mask, "map_kind": kind,
+        "traffic_light": np.zeros(n, dtype=np.int8), "stop_kind": np.zeros(n, dtype=np.int8),
+        "stop_distance": np.full(n, -1.0, dtype=np.float32), "step": np.arange(n, dtype=np.int32),
+        "gt_temporal": np.tile(gt, (n, 1, 1)).astype(np.float32),
+        "gt_spatial": np.tile(np.stack([np.arange(1, 11) * 2.0, np.zeros(10)], -1), (n, 1, 1)).astype(np.float32),
+        "agent_future": fut, "agent_future_mask": fmask,
+    }
+
+
+def test_the_reward_prefers_keeping_the_lane_and_flags_driving_into_a_car():
+    cols = columns(1, speed=8.0, agent_at=30.0)
+    m, p = row_map(cols, 0), PDMParams()
+    t = np.arange(1, 9) * 0.5
+    straight = np.stack([8.0 * t, np.zeros(8)], -1)  # reaches the parked car at 30 m
+    stop = np.stack([np.minimum(8.0 * t - t * t, 16.0), np.zeros(8)], -1)  # brakes at 2 m/s^2, short of it
+    off_road = np.stack([stop[:, 0], -np.minimum(1.2 * t, 1.2)], -1)  # the same stop, half over the road's edge
+    r, hit = rollout_rewards(np.stack([straight, stop, off_road]), cols["agent_future"][0], cols["agent_future_mask"][0],
+                             cols, 0, m, p)
+    assert hit.tolist() == [True, False, False]
+    assert r[0] == 0.0 and r[1] > r[2] > 0.0  # a crash scores nothing; half the box off the road costs
+
+
+def tiny_model(joint: bool = True) -> CaADPlanner:
+    cfg = TrainConfig.model_validate(PRESETS["tiny"]).model
+    torch.set_num_threads(1)  # a worker of the test run: one core
+    torch.manual_seed(0)
+    return CaADPlanner(cfg.model_copy(update={"joint": joint}))
+
+
+@pytest.mark.parametrize("joint", [True, False])  # CaAD (Model E) and the marginal alignment (Model A)
+def test_a_grpo_step_raises_the_mean_reward_of_its_samples_on_a_fixed_batch(joint):
+    model = tiny_model(joint)
+    cols = columns(4)
+    x = build_tensors(cols, model.cfg)
+    rows = np.arange(4)
+    cfg = RLConfig(lr=3e-3, il_weight=0.0, group_size=8, inner_epochs=2, sigma_floor=0.5, base_sigma=0.5)
+    target = np.array([30.0, 0.0])
+
+    def reward(rollouts, b, m, out):  # closer to 30 m ahead is better; ending left of the lane is a crash
+        end = rollouts[:, -1]
+        return -np.linalg.norm(end - target, axis=-1) / 10.0, end[:, 1] > 2.0
+
+    opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
+
+    def mean_reward(seed):
+        gen = torch.Generator().manual_seed(seed)
+        return grpo_step(model, torch.optim.SGD(model.parameters(), lr=0.0), x, rows, RewardCache(cols), cfg, gen,
+                         reward_fn=reward)["reward"]
+
+    before = mean_reward(123)
+    gen = torch.Generator().manual_seed(0)
+    for _ in range(10):
+        grpo_step(model, opt, x, rows, RewardCache(cols), cfg, gen, reward_fn=reward)
+    after = mean_reward(123)  # the same noise draws as `before`
+    assert after > before + 0.2, (before, after)

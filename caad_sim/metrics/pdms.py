@@ -239,14 +239,35 @@ class AgentFutures:
 
 @dataclass(frozen=True)
 class Areas:
-    """Per (trajectory, step): nuPlan's ego-area flags and the rear axle in an intersection."""
+    """Per (trajectory, step): nuPlan's ego-area flags and the rear axle. Whether the box straddles
+    lanes is asked only where a collision or TTC hit needs it (`multiple_lanes_at`): the lanes'
+    many boundaries make it the dearest question of all."""
 
-    multiple_lanes: np.ndarray
+    ego: EgoTrajectories = field(repr=False)
+    pdm_map: PDMMap = field(repr=False)
     non_drivable: np.ndarray
     oncoming: np.ndarray
     in_intersection: np.ndarray
     rear_x: np.ndarray  # the rear axle, NAVSIM's reference point for ahead and behind
     rear_y: np.ndarray
+
+    def multiple_lanes_at(self, b, t) -> np.ndarray:
+        """The corners lie in more than one lane and no lane holds all four, at (b, t) pairs."""
+        e, m = self.ego, self.pdm_map
+        key, back = np.unique(np.asarray(b) * e.shape[1] + np.asarray(t), return_inverse=True)  # hits share steps
+        ub, ut = key // e.shape[1], key % e.shape[1]
+        cx, cy = _corners(e.x[ub, ut], e.y[ub, ut], e.yaw[ub, ut], e.length, e.width)
+        lane = m.regions.masks(cx, cy, m.lane_bits) & m.lane_bits  # (N, 4, W)
+        some = np.bitwise_or.reduce(lane, axis=-2)
+        every = np.bitwise_and.reduce(lane, axis=-2)
+        return ((np.bitwise_count(some).sum(axis=-1) > 1) & ~every.any(axis=-1))[back.ravel()].reshape(np.shape(b))
+
+    @property
+    def multiple_lanes(self) -> np.ndarray:
+        """(B, T), for inspection."""
+        B, T = self.ego.shape
+        b, t = np.meshgrid(np.arange(B), np.arange(T), indexing="ij")
+        return self.multiple_lanes_at(b.ravel(), t.ravel()).reshape(B, T)
 
 
 @dataclass(frozen=True)
@@ -268,23 +289,23 @@ class PDMResult:
         return {k: float(getattr(self, k)[i]) for k in ("score", "nc", "dac", "ddc", "ep", "ttc", "comfort")}
 
 
+def _corners(x, y, yaw, length, width):
+    """Box corners (..., 4) x and y, front-left, rear-left, rear-right, front-right."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    lc, ls, wc, ws = 0.5 * length * c, 0.5 * length * s, 0.5 * width * c, 0.5 * width * s
+    return (np.stack([x + lc - ws, x - lc - ws, x - lc + ws, x + lc + ws], axis=-1),
+            np.stack([y + ls + wc, y - ls + wc, y - ls - wc, y + ls - wc], axis=-1))
+
+
 def ego_areas(ego: EgoTrajectories, m: PDMMap) -> Areas:
-    """Multiple lanes: the corners lie in more than one lane and no lane holds all four;
-    non-drivable: a corner outside the drivable area; oncoming: the centre in no on-route lane."""
-    c, s = np.cos(ego.yaw), np.sin(ego.yaw)
-    lc, ls, wc, ws = 0.5 * ego.length * c, 0.5 * ego.length * s, 0.5 * ego.width * c, 0.5 * ego.width * s
-    cx = np.stack([ego.x + lc - ws, ego.x - lc - ws, ego.x - lc + ws, ego.x + lc + ws], axis=-1)  # (B, T, 4)
-    cy = np.stack([ego.y + ls + wc, ego.y - ls + wc, ego.y - ls - wc, ego.y + ls - wc], axis=-1)
-    at = m.regions.masks(cx, cy, m.lane_bits | m.drivable_bits)  # (B, T, 4, W)
-    lane = at & m.lane_bits
-    some = np.bitwise_or.reduce(lane, axis=2)
-    every = np.bitwise_and.reduce(lane, axis=2)
-    multiple = (np.bitwise_count(some).sum(axis=-1) > 1) & ~every.any(axis=-1)
-    non_drivable = ~(at & m.drivable_bits).any(axis=-1).all(axis=-1)
+    """Non-drivable: a corner outside the drivable area; oncoming: the centre in no on-route lane;
+    in an intersection: the rear axle in one."""
+    cx, cy = _corners(ego.x, ego.y, ego.yaw, ego.length, ego.width)  # (B, T, 4)
+    non_drivable = ~(m.regions.masks(cx, cy, m.drivable_bits) & m.drivable_bits).any(axis=-1).all(axis=-1)
     oncoming = ~(m.regions.masks(ego.x, ego.y, m.route_bits) & m.route_bits).any(axis=-1)
     rx, ry = ego.rear_axle()
     in_intersection = (m.regions.masks(rx, ry, m.intersection_bits) & m.intersection_bits).any(axis=-1)
-    return Areas(multiple, non_drivable, oncoming, in_intersection, rx, ry)
+    return Areas(ego, m, non_drivable, oncoming, in_intersection, rx, ry)
 
 
 def _overlaps(bx, by, byaw, ego: EgoTrajectories, agents: AgentFutures, agent_step, chunk: int = 8):
@@ -420,7 +441,7 @@ def no_collision(ego: EgoTrajectories, agents: AgentFutures, areas: Areas, p: PD
         active = ~stopped_ego & ~stopped_track & ~behind
         lateral = active & ~front
         fault = (~stopped_ego & stopped_track) | (active & front) | (
-            lateral & (areas.multiple_lanes[b, k] | areas.non_drivable[b, k]))
+            lateral & (areas.non_drivable[b, k] | areas.multiple_lanes_at(b, k)))
         counted = _ignore_rule(b, a, k, fault, np.zeros(len(b), dtype=bool), ignored)
         value = np.where(agents.is_agent[a], 0.0, p.static_collision)
         np.minimum.at(nc, b[counted], value[counted])
@@ -464,7 +485,7 @@ def time_to_collision(ego: EgoTrajectories, agents: AgentFutures, areas: Areas, 
         b, t, ta = rows[b], t_q[k], t_of[k]
         ang = _relative_angle(rx[b, t], ry[b, t], ego.yaw[b, t], agents.x[a, ta], agents.y[a, ta])
         ahead, behind = ang < np.deg2rad(p.ahead_deg), ang > np.deg2rad(p.behind_deg)
-        exposed = areas.multiple_lanes[b, t] | areas.non_drivable[b, t] | areas.in_intersection[b, t]
+        exposed = areas.non_drivable[b, t] | areas.in_intersection[b, t] | areas.multiple_lanes_at(b, t)
         fault = ahead | (exposed & ~behind)
         counted = _ignore_rule(b, a, t * J + j_q[k], fault, ego.speed[b, t] < p.ttc_stopped_speed, ignored)
         ttc[b[counted]] = 0.0

@@ -1,0 +1,147 @@
+"""The CaAD paper's ablation (table 3) in the harness: train Base and Models A-E on the same data
+with the same budget, for each training seed, run each on mini54 for each run seed, and write the
+table beside the paper's, with 95 % bootstrap intervals over routes and seeds.
+
+    python tools/ablation.py --data data/train-expert --out results/ablation [--seeds 0 1] \
+        [--run-seeds 0 1 2] [--epochs 12] [--rl-steps 300] [--jobs 2] [--doc docs/ablation.md]
+
+Models (the paper's table 3): Base (no joint module), A (Base + GRPO on its marginal planning
+head), B (joint module, temporal selection cue), C (joint module, all-agent winner-takes-all), D
+(joint module, spatial cue, ego-centric assignment: imitation only), E (D + GRPO). Every step is
+skipped when its output exists, so an interrupted ablation continues where it stopped."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+IL = {"Base": "base", "B": "temporal-selection", "C": "no-ego-centric", "D": "caad-small"}
+RL = {"A": "Base", "E": "D"}  # post-trained model -> the imitation model it starts from
+ORDER = ["Base", "A", "B", "C", "D", "E"]
+PAPER = {"Base": (83.12, 62.96, 63.83), "A": (87.43, 64.81, 66.38), "B": (86.90, 68.52, 66.92),
+         "C": (84.76, 64.81, 56.29), "D": (88.61, 75.93, 72.66), "E": (91.05, 79.63, 76.51)}
+CLAIMS = [("Base", "D"), ("D", "E"), ("A", "D"), ("C", "D"), ("B", "D")]  # (lower, higher) in the paper
+
+
+def caad_sim(*args) -> None:
+    cmd = [sys.executable, "-m", "caad_sim", *map(str, args)]
+    print("+", " ".join(cmd[2:]), flush=True)
+    subprocess.run(cmd, check=True)
+
+
+def train_all(a, ckpt: Path) -> dict:
+    walls = {}
+    for seed in a.seeds:
+        for name, preset in IL.items():
+            out = ckpt / f"{name}_s{seed}"
+            if not (out / "config.json").exists():
+                t = time.perf_counter()
+                caad_sim("train", "--data", *a.data, "--config", preset, "--seed", seed, "--epochs", a.epochs,
+                         "--out", out, "--quiet")
+                walls[out.name] = round(time.perf_counter() - t, 1)
+        for name, start in RL.items():
+            out = ckpt / f"{name}_s{seed}"
+            if not (out / "config.json").exists():
+                t = time.perf_counter()
+                caad_sim("train", "--stage", "rl", "--data", *a.data, "--init", ckpt / f"{start}_s{seed}",
+                         "--seed", seed, "--steps", a.rl_steps, "--out", out, "--quiet")
+                walls[out.name] = round(time.perf_counter() - t, 1)
+    return walls
+
+
+def run_all(a, ckpt: Path, runs: Path) -> dict:
+    walls = {}
+    for name in ORDER:
+        for seed in a.seeds:
+            for r in a.run_seeds:
+                out = runs / f"{name}_s{seed}_r{r}"
+                if not (out / "summary.json").exists():
+                    t = time.perf_counter()
+                    caad_sim("run", "--routes", "mini54", "--policy", "caad", "--checkpoint", ckpt / f"{name}_s{seed}",
+                             "--seed", r, "--jobs", a.jobs, "--out", out, "--quiet")
+                    walls[out.name] = round(time.perf_counter() - t, 1)
+    return walls
+
+
+def per_route(folder: Path) -> tuple[dict[str, float], dict[str, bool], float]:
+    """Each route's DS and success, and the run's ability mean."""
+    from caad_sim.metrics.record import is_success, route_id_of
+
+    doc = json.loads((folder / "checkpoint.json").read_text())
+    ds, ok = {}, {}
+    for rec in doc["_checkpoint"]["records"]:
+        rid = route_id_of(rec["route_id"])
+        ds[rid], ok[rid] = float(rec["scores"]["score_composed"]), bool(is_success(rec))
+    return ds, ok, float(json.loads((folder / "summary.json").read_text())["abilities"]["mean"])
+
+
+def bootstrap(table: np.ndarray, n: int = 2000, seed: int = 0) -> tuple[float, float]:
+    """95 % interval of the mean of a (runs, routes) table, resampling routes and runs."""
+    rng = np.random.default_rng(seed)
+    R, N = table.shape
+    means = [table[rng.integers(R, size=R)][:, rng.integers(N, size=N)].mean() for _ in range(n)]
+    return float(np.percentile(means, 2.5)), float(np.percentile(means, 97.5))
+
+
+def report(a, runs: Path, walls: dict) -> str:
+    rows, tables = [], {}
+    for name in ORDER:
+        folders = [runs / f"{name}_s{s}_r{r}" for s in a.seeds for r in a.run_seeds]
+        got = [per_route(f) for f in folders]
+        routes = sorted(got[0][0])
+        ds = np.array([[g[0][r] for r in routes] for g in got])
+        sr = np.array([[100.0 * g[1][r] for r in routes] for g in got])
+        ab = np.array([g[2] for g in got])
+        tables[name] = ds
+        lo, hi = bootstrap(ds)
+        slo, shi = bootstrap(sr)
+        p = PAPER[name]
+        rows.append(f"| {name} | {ds.mean():.2f} [{lo:.2f}, {hi:.2f}] | {sr.mean():.2f} [{slo:.2f}, {shi:.2f}] | "
+                    f"{ab.mean():.2f} ± {ab.std(ddof=1) if len(ab) > 1 else 0.0:.2f} | {p[0]:.2f} | {p[1]:.2f} | {p[2]:.2f} |")
+    claims = []
+    for lo_name, hi_name in CLAIMS:
+        d = tables[hi_name] - tables[lo_name]  # same routes, same (training seed, run seed) pairs
+        m, (clo, chi) = d.mean(), bootstrap(d)
+        verdict = "holds" if clo > 0 else "holds by the mean only" if m > 0 else "does not hold" if chi < 0 else "reversed by the mean"
+        claims.append(f"| {lo_name} < {hi_name} | {m:+.2f} [{clo:+.2f}, {chi:+.2f}] | {verdict} |")
+    n = len(a.seeds) * len(a.run_seeds)
+    return "\n".join([
+        f"Training seeds {a.seeds}, run seeds {a.run_seeds}: {n} mini54 runs per model. Intervals are 95 % "
+        "bootstrap intervals over routes and runs (2000 resamples); the ability mean is the mean ± sample "
+        "standard deviation over runs.", "",
+        "| model | DS (ours) | SR % (ours) | ability mean (ours) | DS (paper) | SR % (paper) | ability mean (paper) |",
+        "|---|---:|---:|---:|---:|---:|---:|", *rows, "",
+        "| the paper's ordering | ΔDS (ours), 95 % interval | here |", "|---|---:|---|", *claims, "",
+        f"Wall time of the steps run in this call: {json.dumps(walls)}",
+    ])
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--data", nargs="+", required=True, help="training data folders (caad-sim collect)")
+    p.add_argument("--out", type=Path, default=Path("results/ablation"))
+    p.add_argument("--seeds", type=int, nargs="+", default=[0, 1], help="training seeds")
+    p.add_argument("--run-seeds", type=int, nargs="+", default=[0, 1, 2])
+    p.add_argument("--epochs", type=int, default=12)
+    p.add_argument("--rl-steps", type=int, default=300)
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--doc", type=Path, help="also write the table into this Markdown file")
+    a = p.parse_args(argv)
+    ckpt, runs = a.out / "checkpoints", a.out / "runs"
+    walls = {**train_all(a, ckpt), **run_all(a, ckpt, runs)}
+    text = report(a, runs, walls)
+    (a.out / "ablation.md").write_text(text + "\n")
+    if a.doc:
+        a.doc.write_text("# The CaAD ablation (table 3) in caad-sim\n\n" + text + "\n")
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -99,10 +99,17 @@ def test_the_reward_prefers_keeping_the_lane_and_flags_driving_into_a_car():
     straight = np.stack([8.0 * t, np.zeros(8)], -1)  # reaches the parked car at 30 m
     stop = np.stack([np.minimum(8.0 * t - t * t, 16.0), np.zeros(8)], -1)  # brakes at 2 m/s^2, short of it
     off_road = np.stack([stop[:, 0], -np.minimum(1.2 * t, 1.2)], -1)  # the same stop, half over the road's edge
-    r, hit = rollout_rewards(np.stack([straight, stop, off_road]), cols["agent_future"][0], cols["agent_future_mask"][0],
-                             cols, 0, m, p)
+    r, hit = rollout_rewards(np.stack([straight, stop, off_road])[None], cols["agent_future"][0][None],
+                             cols["agent_future_mask"][0][None], cols, 0, m, p)
+    r, hit = r[0], hit[0]
     assert hit.tolist() == [True, False, False]
     assert r[0] == 0.0 and r[1] > r[2] > 0.0  # a crash scores nothing; half the box off the road costs
+    # two modes in one call: in the second the car has moved away, so the same rollout is safe there
+    gone = cols["agent_future"][0].copy()
+    gone[0, :, 1] = 20.0
+    two, hit2 = rollout_rewards(np.stack([straight[None], straight[None]]), np.stack([cols["agent_future"][0], gone]),
+                                np.stack([cols["agent_future_mask"][0]] * 2), cols, 0, m, p)
+    assert hit2[:, 0].tolist() == [True, False] and two[0, 0] == 0.0 and two[1, 0] > 0.0
 
 
 def tiny_model(joint: bool = True) -> CaADPlanner:

@@ -206,6 +206,7 @@ class EgoTrajectories:
     length: float = BicycleParams().length
     width: float = BicycleParams().width
     rear_to_centre: float = BicycleParams().rear_to_centre  # NAVSIM's reference point is the rear axle
+    scene: np.ndarray | None = None  # (B,) int: which of the agents' scenes each trajectory lives in (None: one)
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -227,6 +228,7 @@ class AgentFutures:
     width: np.ndarray
     is_agent: np.ndarray  # (A,) bool: vehicle, pedestrian or bicycle (NC 0); else a static object (NC 0.5)
     present: np.ndarray | None = None  # (A, Ta) bool: logged at that step (None: always); absent samples never hit
+    scene: np.ndarray | None = None  # (A,) int: the scene an agent belongs to; it meets only that scene's trajectories
 
     def __len__(self) -> int:
         return len(self.length)
@@ -308,11 +310,12 @@ def ego_areas(ego: EgoTrajectories, m: PDMMap) -> Areas:
     return Areas(ego, m, non_drivable, oncoming, in_intersection, rx, ry)
 
 
-def _overlaps(bx, by, byaw, ego: EgoTrajectories, agents: AgentFutures, agent_step, chunk: int = 8):
+def _overlaps(bx, by, byaw, ego: EgoTrajectories, agents: AgentFutures, agent_step, rows, chunk: int = 8):
     """Overlapping (trajectory, agent, query) triples between ego boxes at queries (B, K) and
     each agent's box at step agent_step[k]. Broad phases: the boxes' bounds over all queries per
     (trajectory, agent), then per chunk of queries, then bounding circles per query; the exact
-    separating-axis test last. Sorted by trajectory, agent, query."""
+    separating-axis test last. `rows`: the trajectories' indices in `ego` (their scenes). Sorted by
+    trajectory, agent, query."""
     B, K = bx.shape
     A = len(agents)
     none = (np.zeros(0, int),) * 3
@@ -333,6 +336,9 @@ def _overlaps(bx, by, byaw, ego: EgoTrajectories, agents: AgentFutures, agent_st
     # pairs whose bounds over the whole horizon meet
     pb, pa = np.nonzero((e[0].min(1)[:, None] <= g[1].max(1)[None]) & (g[0].min(1)[None] <= e[1].max(1)[:, None])
                         & (e[2].min(1)[:, None] <= g[3].max(1)[None]) & (g[2].min(1)[None] <= e[3].max(1)[:, None]))
+    if ego.scene is not None and agents.scene is not None:  # several scenes in one call: each meets its own
+        same = ego.scene[rows][pb] == agents.scene[pa]
+        pb, pa = pb[same], pa[same]
     if not len(pb):
         return none
     near = ((e[0][pb] <= g[1][pa]) & (g[0][pa] <= e[1][pb]) & (e[2][pb] <= g[3][pa]) & (g[2][pa] <= e[3][pb]))
@@ -429,7 +435,7 @@ def no_collision(ego: EgoTrajectories, agents: AgentFutures, areas: Areas, p: PD
         if not len(rows):
             break
         cut = np.ix_(rows, ts)
-        b, a, k = _overlaps(ego.x[cut], ego.y[cut], ego.yaw[cut], ego, agents, ts)
+        b, a, k = _overlaps(ego.x[cut], ego.y[cut], ego.yaw[cut], ego, agents, ts, rows)
         if not len(b):
             continue
         b, k = rows[b], ts[k]
@@ -479,7 +485,7 @@ def time_to_collision(ego: EgoTrajectories, agents: AgentFutures, areas: Areas, 
         cut = np.ix_(rows, t_q)
         shift = steps[j_q] * p.dt
         bx, by = ego.x[cut] + step_x[cut] * shift, ego.y[cut] + step_y[cut] * shift
-        b, a, k = _overlaps(bx, by, ego.yaw[cut], ego, agents, t_of)
+        b, a, k = _overlaps(bx, by, ego.yaw[cut], ego, agents, t_of, rows)
         if not len(b):
             continue
         b, t, ta = rows[b], t_q[k], t_of[k]

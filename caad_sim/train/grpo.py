@@ -161,26 +161,32 @@ def _kinematics(xy: np.ndarray, yaw0: np.ndarray, v0: np.ndarray):
 
 def rollout_rewards(traj05: np.ndarray, agents05: np.ndarray, agents_valid: np.ndarray, cols: dict, i: int,
                     pdm_map: PDMMap, params: PDMParams):
-    """CaAD's reward (G,) and at-fault collision (G,) of G ego rollouts (G, 8, 2) of row i against
-    agents' futures (A, 8, 2) with (A, 8) validity, all in the row's ego frame at 0.5 s."""
+    """CaAD's reward and at-fault collision (M, G) of rollouts (M, G, 8, 2) of row i, those of
+    mode m against agents' futures (M, A, 8, 2) with (M, A, 8) validity, all in the row's ego frame
+    at 0.5 s. One scorer call: each mode is a scene of its own, its G rollouts a group for EP."""
+    M, G = traj05.shape[:2]
     v0 = float(cols["ego_status"][i][0])
-    ego_xy = _upsample(traj05, np.zeros(2))
-    yaw, speed, accel = _kinematics(ego_xy, np.zeros(len(traj05)), np.full(len(traj05), v0))
-    ego = EgoTrajectories(ego_xy[..., 0], ego_xy[..., 1], yaw, speed, accel)
-    now = np.asarray(cols["agents"][i], dtype=float)[: len(agents05), -1]  # x, y, cos, sin, speed, length, width
-    keep = agents_valid[:, 0] & (now[:, 5] > 0)
-    if not np.any(keep):
+    ego_xy = _upsample(traj05.reshape(M * G, STEPS_05, 2), np.zeros(2))
+    yaw, speed, accel = _kinematics(ego_xy, np.zeros(M * G), np.full(M * G, v0))
+    scene = np.repeat(np.arange(M), G)
+    ego = EgoTrajectories(ego_xy[..., 0], ego_xy[..., 1], yaw, speed, accel, scene=scene)
+    A = agents05.shape[1]
+    now = np.asarray(cols["agents"][i], dtype=float)[:A, -1]  # x, y, cos, sin, speed, length, width
+    keep = agents_valid[0, :, 0] & (now[:, 5] > 0)
+    n = int(keep.sum())
+    if n == 0:
         futures = AgentFutures.empty(ego_xy.shape[1])
     else:
-        a_xy = _upsample(agents05[keep], now[keep, :2])
-        a_yaw, a_speed, _ = _kinematics(a_xy, np.arctan2(now[keep, 3], now[keep, 2]), now[keep, 4])
-        valid = np.concatenate([np.ones((keep.sum(), 1), dtype=bool), agents_valid[keep]], 1)
+        a_xy = _upsample(agents05[:, keep].reshape(M * n, STEPS_05, 2), np.tile(now[keep, :2], (M, 1)))
+        a_yaw, a_speed, _ = _kinematics(a_xy, np.tile(np.arctan2(now[keep, 3], now[keep, 2]), M),
+                                        np.tile(now[keep, 4], M))
+        valid = np.concatenate([np.ones((M * n, 1), dtype=bool), agents_valid[:, keep].reshape(M * n, STEPS_05)], 1)
         present = valid[:, np.minimum((np.arange(a_xy.shape[1]) + 4) // 5, STEPS_05)]
-        kinds = np.asarray(cols["agents_kind"][i])[: len(agents05)][keep]
-        futures = AgentFutures(a_xy[..., 0], a_xy[..., 1], a_yaw, a_speed, now[keep, 5], now[keep, 6],
-                               kinds != STATIC, present)
-    res = caad_reward(ego, futures, pdm_map, params)
-    return res.score, res.nc < 1.0
+        kinds = np.tile(np.asarray(cols["agents_kind"][i])[:A][keep], M)
+        futures = AgentFutures(a_xy[..., 0], a_xy[..., 1], a_yaw, a_speed, np.tile(now[keep, 5], M),
+                               np.tile(now[keep, 6], M), kinds != STATIC, present, scene=np.repeat(np.arange(M), n))
+    res = caad_reward(ego, futures, pdm_map, params, groups=scene)
+    return res.score.reshape(M, G), (res.nc < 1.0).reshape(M, G)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -250,13 +256,12 @@ def grpo_step(model, opt, batch: dict, rows: np.ndarray, cache: RewardCache, cfg
     collided = np.zeros((B, M, cfg.group_size), dtype=bool)
     s_np, f_np, v_np = samples.double().numpy(), fut.double().numpy(), fvalid.numpy()
     for b in range(B):
-        for m in range(M):
-            if reward_fn is not None:
-                r, c = reward_fn(s_np[b, m], b, m, out)
-            else:
-                r, c = rollout_rewards(s_np[b, m], f_np[b, :, m], v_np[b, :, m], cache.cols, int(rows[b]),
-                                       cache.map(int(rows[b])), params)
-            rewards[b, m], collided[b, m] = r, c
+        if reward_fn is not None:
+            for m in range(M):
+                rewards[b, m], collided[b, m] = reward_fn(s_np[b, m], b, m, out)
+        else:
+            rewards[b], collided[b] = rollout_rewards(s_np[b], f_np[b].transpose(1, 0, 2, 3), v_np[b].transpose(1, 0, 2),
+                                                      cache.cols, int(rows[b]), cache.map(int(rows[b])), params)
     adv = truncated_advantages(torch.from_numpy(rewards).float(), torch.from_numpy(collided))
     stats = {"reward": float(rewards.mean()), "collided": float(collided.mean()), "adv_pos": float((adv > 0).float().mean())}
     for _ in range(cfg.inner_epochs):
@@ -293,9 +298,10 @@ def heldout_reward(model, x: dict, idx: np.ndarray, cache: RewardCache, params=N
             fut, valid = b["agent_future"].double().numpy(), b["agent_future_mask"].numpy()
             ade.extend(np.linalg.norm(plan - b["gt_temporal"].double().numpy(), axis=-1).mean(-1).tolist())
             for j, i in enumerate(rows):
-                r, c = rollout_rewards(plan[j][None], fut[j], valid[j], cache.cols, int(i), cache.map(int(i)), params)
-                rewards.append(float(r[0]))
-                coll.append(bool(c[0]))
+                r, c = rollout_rewards(plan[j][None, None], fut[j][None], valid[j][None], cache.cols, int(i),
+                                       cache.map(int(i)), params)
+                rewards.append(float(r[0, 0]))
+                coll.append(bool(c[0, 0]))
     model.train()
     return {"reward": round(float(np.mean(rewards)), 5), "collision_rate": round(float(np.mean(coll)), 5),
             "plan_ade": round(float(np.mean(ade)), 4)}

@@ -25,13 +25,24 @@ def test_a_plan_without_a_4s_trajectory_is_continued_at_its_last_velocity():
         trajectory_of(Plan(temporal=np.full((6, 2), np.nan), spatial=np.zeros((10, 2))))
 
 
-def test_the_tracker_follows_a_steady_trajectory():
+def test_the_tracker_follows_a_steady_trajectory_a_tight_turn_and_a_stop():
     p = BicycleParams()
     traj = np.stack([np.arange(9) * 5.0, np.zeros(9)], -1)  # 10 m/s straight on, from the start
     x, y, yaw, v, a, lat = track(traj, BicycleState(0.0, 0.0, 0.0, 10.0, 0.0, 0.0), p)
     assert len(x) == EGO_STEPS + 1
-    assert abs(x[-1] - 40.0) < 1.5 and np.abs(y).max() < 0.05
+    assert abs(x[-1] - 40.0) < 1.0 and np.abs(y).max() < 0.05
     assert np.abs(v - 10.0).max() < 0.5
+    # a right turn of 12 m radius at 6 m/s (a junction corner): no corner cut
+    ang = -np.arange(9) * 0.5 * 6.0 / 12.0
+    arc = np.stack([12.0 * np.sin(-ang), -12.0 + 12.0 * np.cos(ang)], -1)
+    x, y, *_ = track(arc, BicycleState(0.0, 0.0, 0.0, 6.0, 0.0, 0.0), p)
+    radius = np.hypot(x, y + 12.0)
+    assert np.abs(radius - 12.0).max() < 0.5
+    # a stop 12 m ahead from 8 m/s (8/3 m/s^2 for 3 s): ends near the stop, not past it
+    t = np.minimum(np.arange(9) * 0.5, 3.0)
+    stop = np.stack([8.0 * t - 4.0 / 3.0 * t * t, np.zeros(9)], -1)
+    x, _, _, v, *_ = track(stop, BicycleState(0.0, 0.0, 0.0, 8.0, 0.0, 0.0), p)
+    assert x[-1] < 12.5 and v[-1] < 0.5
 
 
 @pytest.mark.slow

@@ -1,14 +1,15 @@
 """`caad-sim pdms`: NAVSIM-style open-loop evaluation on logged expert drives.
 
 1. Logs (cached, reused): the privileged expert drives every route closed loop; every 0.5 s of
-   its drive is a frame: the Observation a policy would get there, the expert's own 4 s plan, and
-   the agents' logged tracks (non-reactive afterwards, as NAVSIM's log replay). One compressed
-   .npz per route (no pickles) and a manifest.json with their hashes.
-2. Scoring: at each frame the policy plans once; its 4 s trajectory is driven by caad-sim's own
-   controller and bicycle model (the closed loop's, so both protocols see the same car) for 40
-   steps of 0.1 s from the logged state, and scored with NAVSIM v1.1's PDMS against the logged
-   agents, EP normalised within the pair [the expert's trajectory, the policy's] as NAVSIM pairs
-   each agent with PDM-Closed. The expert itself is scored on the plans it logged while driving.
+   its drive is a frame: the Observation a policy would get there, and the agents' logged tracks
+   (non-reactive afterwards, as NAVSIM's log replay). One compressed .npz per route (no pickles)
+   and a manifest.json with their hashes.
+2. Scoring: at each frame the policy plans once; its 4 s trajectory is driven on the bicycle
+   model by the open-loop tracker (vehicle/tracker.py, where NAVSIM runs an LQR) for 40 steps of
+   0.1 s from the logged state, and scored with NAVSIM v1.1's PDMS against the logged agents, EP
+   normalised within the pair [the expert's logged next 4 s, the policy's], as NAVSIM pairs each
+   agent with PDM-Closed. The expert itself is scored on its logged drive, as NAVSIM scores the
+   human log.
 Scores are the mean over frames, overall and per scenario type (docs/pdms.md).
 """
 
@@ -27,15 +28,11 @@ import numpy as np
 import shapely
 
 from caad_sim import STEP_S, __version__, logs
-from caad_sim.geometry.frames import from_ego_frame, to_ego_frame
-from caad_sim.geometry.polyline import Polyline
+from caad_sim.geometry.frames import from_ego_frame
 from caad_sim.metrics.pdms import AgentFutures, EgoTrajectories, PDMMap, PDMParams, map_parts, pdm_score
 from caad_sim.model.features import OBS_FIELDS
 from caad_sim.policies.base import (
-    SPATIAL_POINTS,
-    SPATIAL_STEP,
     TEMPORAL_DT,
-    TEMPORAL_STEPS,
     TRAJECTORY_STEPS,
     Control,
     EpisodeInfo,
@@ -43,8 +40,8 @@ from caad_sim.policies.base import (
 from caad_sim.policies.observation import OBSERVATION_VERSION, Observation
 from caad_sim.scenario.errors import SpecError
 from caad_sim.train.data import file_hash, write_manifest
-from caad_sim.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
-from caad_sim.vehicle.controller import PlanController
+from caad_sim.vehicle.bicycle import BicycleParams, BicycleState
+from caad_sim.vehicle.tracker import track_trajectory
 
 FRAMES_VERSION = 1
 FRAME_STRIDE = 5  # steps of 0.1 s: a frame every 0.5 s of the expert's drive
@@ -88,13 +85,9 @@ def log_route(entry, run_seed: int, backend) -> dict[str, np.ndarray]:
         ego_log.append((e.x, e.y, e.yaw, e.speed, e.acc_lon, e.acc_lat, e.yaw_rate, e.steer))
         a = scene.agents
         rows.append((a.ids.tolist(), np.stack([a.x, a.y, a.yaw, a.speed, a.length, a.width], -1), a.kind.tolist()))
-        out = expert.act(obs, episode.world())
-        plan = out.plan if isinstance(out, Control) else out
-        if episode.step % FRAME_STRIDE == 0 and plan is not None:
-            modes = np.asarray(plan.extras["modes"])
-            frames.append((episode.step, {f: np.asarray(getattr(obs, f)) for f in OBS_FIELDS},
-                           modes[int(plan.extras["selected_mode"])][:TRAJECTORY_STEPS]))
-        obs = episode.advance(out)
+        if episode.step % FRAME_STRIDE == 0:
+            frames.append((episode.step, {f: np.asarray(getattr(obs, f)) for f in OBS_FIELDS}))
+        obs = episode.advance(expert.act(obs, episode.world()))
     T = len(ego_log)
     frames = [f for f in frames if f[0] + AGENT_STEPS < T]  # frames with the whole 5 s logged after them
     ids = sorted({i for r in rows for i in r[0]})
@@ -114,7 +107,7 @@ def log_route(entry, run_seed: int, backend) -> dict[str, np.ndarray]:
     out = {
         "route_id": np.array(entry.id), "scenario_type": np.array(entry.scenario_type),
         "frames_version": np.array(FRAMES_VERSION), "steps": np.array([f[0] for f in frames], dtype=np.int32),
-        "ego": np.array(ego_log, dtype=np.float64), "expert_traj": np.array([f[2] for f in frames]).reshape(-1, TRAJECTORY_STEPS, 2),
+        "ego": np.array(ego_log, dtype=np.float64),
         "agent_track": track, "agent_present": present, "agent_kind": kind,
         "lanes_wkb": lanes_buf, "lanes_off": lanes_off, "on_route": np.asarray(m["on_route"], dtype=bool),
         "drivable_wkb": drv_buf, "drivable_off": drv_off, "junctions_wkb": jn_buf, "junctions_off": jn_off,
@@ -289,36 +282,15 @@ def trajectory_of(plan) -> np.ndarray:
 
 
 def track(traj_world: np.ndarray, start: BicycleState, params: BicycleParams) -> tuple[np.ndarray, ...]:
-    """Drive a world-frame trajectory (9 points at 0.5 s, the start first) with the closed loop's
-    controller and bicycle model for EGO_STEPS steps; (x, y, yaw, speed, accel_lon, accel_lat) (41,)."""
+    """Drive a world-frame trajectory (9 points at 0.5 s, the start first) with the open-loop
+    tracker on the bicycle model for EGO_STEPS steps; (x, y, yaw, speed, accel_lon, accel_lat) (41,)."""
     times = np.arange(len(traj_world)) * TEMPORAL_DT
-    end = traj_world[-1] - traj_world[-2]
-    far = traj_world[-1] + end / max(np.linalg.norm(end), 1e-6) * (SPATIAL_POINTS * SPATIAL_STEP)
-    path = Polyline(np.vstack([traj_world, far]) if np.linalg.norm(end) > 1e-3 else traj_world)
-    model, ctrl = BicycleModel(params), PlanController()
-    st = start
-    out = np.zeros((6, EGO_STEPS + 1))
-    for k in range(EGO_STEPS + 1):
-        out[:, k] = (st.x, st.y, st.yaw, st.speed, st.accel, st.lat_accel)
-        if k == EGO_STEPS:
-            break
-        tau = k * STEP_S
-        want = tau + np.arange(1, TEMPORAL_STEPS + 1) * TEMPORAL_DT
-        last = times[-1]
-        vel = end / TEMPORAL_DT
-        wx = np.interp(np.minimum(want, last), times, traj_world[:, 0]) + vel[0] * np.maximum(want - last, 0.0)
-        wy = np.interp(np.minimum(want, last), times, traj_world[:, 1]) + vel[1] * np.maximum(want - last, 0.0)
-        temporal = to_ego_frame(np.stack([wx, wy], -1), st.x, st.y, st.yaw)
-        s_now, _ = path.project(np.array([st.x, st.y]))
-        pts, _ = path.interpolate(np.minimum(float(s_now) + SPATIAL_STEP * np.arange(1, SPATIAL_POINTS + 1), path.length))
-        spatial = to_ego_frame(pts, st.x, st.y, st.yaw)
-        accel, steer = ctrl.control(temporal, spatial, float(st.speed))
-        st = model.step(st, accel, steer, STEP_S)
-    return tuple(out)
+    return tuple(track_trajectory(times, traj_world, start, EGO_STEPS, STEP_S, params))
 
 
 def score_log(log: RouteLog, policy, params: PDMParams | None = None) -> dict[str, np.ndarray]:
-    """Per frame: the policy's PDMS and sub-scores, paired with the expert's trajectory."""
+    """Per frame: the policy's PDMS and sub-scores, paired with the expert's logged drive (EP's
+    reference); the expert itself is scored on that drive."""
     params = params or PDMParams()
     bike = BicycleParams()
     m = log.pdm_map()
@@ -332,21 +304,21 @@ def score_log(log: RouteLog, policy, params: PDMParams | None = None) -> dict[st
     rows = {k: [] for k in SUB_SCORES}
     for i, t in enumerate(log.steps):
         x, y, yaw, v, acc, _, _, steer = ego[t]
-        start = BicycleState(x, y, yaw, v, steer, acc)
-        trajs = [log.arrays["expert_traj"][i]]
+        logged = tuple(ego[t : t + EGO_STEPS + 1, j] for j in range(6))  # the expert's own next 4 s, as driven
+        sims = [logged]
         if not uses_log:
             out = policy.act(log.observation(i), None)
             plan = out.plan if isinstance(out, Control) else out
             if plan is None:
                 raise SpecError("--policy", "plan", "a Plan, or a Control with its plan (pdms scores a trajectory)",
                                 "a Control without a plan")
-            trajs.append(trajectory_of(plan))
-        sims = [track(np.vstack([[x, y], from_ego_frame(tr, x, y, yaw)]), start, bike) for tr in trajs]
+            traj = np.vstack([[x, y], from_ego_frame(trajectory_of(plan), x, y, yaw)])
+            sims.append(track(traj, BicycleState(x, y, yaw, v, steer, acc), bike))
         cols = [np.stack([s[j] for s in sims]) for j in range(6)]
         res = pdm_score(EgoTrajectories(*cols, length=bike.length, width=bike.width, rear_to_centre=bike.rear_to_centre),
                         log.agents(i), m, params)
         for k in SUB_SCORES:
-            rows[k].append(float(getattr(res, k)[-1]))  # the policy's (the expert's own: both rows are the same)
+            rows[k].append(float(getattr(res, k)[-1]))  # the policy's (the expert's own when it is scored)
     return {k: np.array(v) for k, v in rows.items()}
 
 

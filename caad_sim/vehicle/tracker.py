@@ -1,0 +1,58 @@
+"""Follows a timed trajectory on the bicycle model, for open-loop scoring (`caad-sim pdms`), where
+NAVSIM runs an LQR tracker. HiP-AD's PID (controller.py) steers at a point a second ahead and
+takes its speed from the plan's mean over 3 s: in closed loop the policy replans every step and
+makes up for it, but held to one 4 s plan it cuts tight corners and stops late. This one tracks
+the trajectory where it is at each instant:
+- speed: the reference speed 0.3 s ahead, plus the along-track position error;
+- steering: pure pursuit from the rear axle to the reference point 0.5 s ahead (at least 3 m)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from caad_sim.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
+
+SPEED_LEAD_S = 0.3
+SPEED_GAIN = 3.0  # 1/s on the speed error
+POSITION_GAIN = 1.0  # 1/s^2 on the along-track position error
+AIM_LEAD_S = 0.5
+MIN_AIM_M = 3.0
+
+
+def track_trajectory(times: np.ndarray, points: np.ndarray, start: BicycleState, steps: int, dt: float,
+                     params: BicycleParams | None = None) -> np.ndarray:
+    """Drive the world-frame trajectory `points` (N, 2) at `times` (N,) (the start first) for
+    `steps` steps of dt from `start`; past its end it goes on at its last velocity. Returns
+    (6, steps + 1): x, y, yaw, speed, longitudinal and lateral acceleration at each step."""
+    params = params or BicycleParams()
+    model = BicycleModel(params)
+    last_v = (points[-1] - points[-2]) / max(times[-1] - times[-2], 1e-6)
+    seg_v = np.linalg.norm(np.diff(points, axis=0), axis=1) / np.maximum(np.diff(times), 1e-6)
+
+    def at(tau):
+        inside = np.minimum(tau, times[-1])
+        p = np.array([np.interp(inside, times, points[:, 0]), np.interp(inside, times, points[:, 1])])
+        return p + last_v * max(tau - times[-1], 0.0)
+
+    def speed_at(tau):
+        k = int(np.clip(np.searchsorted(times, tau, side="right") - 1, 0, len(seg_v) - 1))
+        return float(seg_v[k]) if tau < times[-1] else float(np.linalg.norm(last_v))
+
+    out = np.zeros((6, steps + 1))
+    st = start
+    for k in range(steps + 1):
+        out[:, k] = (st.x, st.y, st.yaw, st.speed, st.accel, st.lat_accel)
+        if k == steps:
+            break
+        tau = k * dt
+        heading = np.array([np.cos(st.yaw), np.sin(st.yaw)])
+        along = float((at(tau) - np.array([st.x, st.y])) @ heading)
+        accel = SPEED_GAIN * (speed_at(tau + SPEED_LEAD_S) - float(st.speed)) + POSITION_GAIN * along
+        rear = np.array([st.x, st.y]) - params.rear_to_centre * heading
+        lead = max(AIM_LEAD_S, MIN_AIM_M / max(float(st.speed), 1e-3))
+        aim = at(tau + lead) - rear
+        ld = float(np.hypot(*aim))
+        alpha = float(np.arctan2(aim[1], aim[0]) - st.yaw)
+        steer = float(np.arctan2(2.0 * params.wheelbase * np.sin(alpha), max(ld, 1e-3))) if ld > 0.5 else float(st.steer)
+        st = model.step(st, accel, steer, dt)
+    return out

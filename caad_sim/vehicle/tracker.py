@@ -4,12 +4,16 @@ takes its speed from the plan's mean over 3 s: in closed loop the policy replans
 makes up for it, but held to one 4 s plan it cuts tight corners and stops late. This one tracks
 the trajectory where it is at each instant:
 - speed: the reference speed 0.3 s ahead, plus the along-track position error;
-- steering: pure pursuit from the rear axle to the reference point 0.5 s ahead (at least 3 m)."""
+- steering: pure pursuit from the rear axle to the trajectory's path, 0.5 s of the car's speed
+  (at least 3 m) beyond where the car is on it. Steering on the path, not on the timed point,
+  keeps a car that lags behind its plan (a plan that asks for 8 m/s at once) from cutting
+  across the corner towards where it should be."""
 
 from __future__ import annotations
 
 import numpy as np
 
+from caad_sim.geometry.polyline import Polyline
 from caad_sim.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
 
 SPEED_LEAD_S = 0.3
@@ -38,6 +42,13 @@ def track_trajectory(times: np.ndarray, points: np.ndarray, start: BicycleState,
         k = int(np.clip(np.searchsorted(times, tau, side="right") - 1, 0, len(seg_v) - 1))
         return float(seg_v[k]) if tau < times[-1] else float(np.linalg.norm(last_v))
 
+    # the path: the trajectory's points, on past its end along its last heading
+    keep = np.concatenate([[True], np.linalg.norm(np.diff(points, axis=0), axis=1) > 1e-3])
+    pts = points[keep]
+    end_dir = (pts[-1] - pts[-2]) / np.linalg.norm(pts[-1] - pts[-2]) if len(pts) >= 2 else np.array([1.0, 0.0])
+    if len(pts) < 2:
+        end_dir = np.array([np.cos(start.yaw), np.sin(start.yaw)])
+    path = Polyline(np.vstack([pts, pts[-1] + end_dir * 30.0]))
     out = np.zeros((6, steps + 1))
     st = start
     for k in range(steps + 1):
@@ -49,8 +60,9 @@ def track_trajectory(times: np.ndarray, points: np.ndarray, start: BicycleState,
         along = float((at(tau) - np.array([st.x, st.y])) @ heading)
         accel = SPEED_GAIN * (speed_at(tau + SPEED_LEAD_S) - float(st.speed)) + POSITION_GAIN * along
         rear = np.array([st.x, st.y]) - params.rear_to_centre * heading
-        lead = max(AIM_LEAD_S, MIN_AIM_M / max(float(st.speed), 1e-3))
-        aim = at(tau + lead) - rear
+        s_now, _ = path.project(np.array([st.x, st.y]))
+        ahead, _ = path.interpolate(min(float(s_now) + max(AIM_LEAD_S * float(st.speed), MIN_AIM_M), path.length))
+        aim = np.asarray(ahead, dtype=float).reshape(2) - rear
         ld = float(np.hypot(*aim))
         alpha = float(np.arctan2(aim[1], aim[0]) - st.yaw)
         steer = float(np.arctan2(2.0 * params.wheelbase * np.sin(alpha), max(ld, 1e-3))) if ld > 0.5 else float(st.steer)

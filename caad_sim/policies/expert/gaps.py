@@ -29,6 +29,7 @@ from caad_sim.policies.expert.context import RouteContext
 from caad_sim.policies.idm import IDMParams, idm_accel
 from caad_sim.vehicle.bicycle import BicycleParams
 
+PROGRESS_AT = np.arange(1, 9) * 0.5  # s: the times of a plan's 4 s label (the expert's Plan.extras["modes"])
 GAP_HORIZON = 10.0  # s: long enough to be past a junction, or up to the flow's speed after a merge
 GAP_DT = 0.1  # s: a fast flow's car moves 1.7 m a sample
 GO_ACCEL = 3.0  # m/s^2: full throttle (the bicycle model's limit)
@@ -51,6 +52,7 @@ class GapPlan:
     feasible: bool  # the chosen profile keeps every margin
     waiting: bool  # the chosen profile is the stop at the waiting line
     handled: frozenset[str]  # blind drivers this step planned against: left out of the rest of the planning
+    progress: np.ndarray | None = None  # m the chosen profile travels by each of the label times (PROGRESS_AT)
 
 
 def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego) -> GapPlan | None:
@@ -102,9 +104,14 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego) -> GapPlan 
     for ok in (np.minimum(slack_blind, slack_other) >= 0.0, slack_blind >= 0.0):
         if np.any(ok):
             best = int(np.argmax(np.where(ok, s_e[:, -1], -np.inf)))
-            return GapPlan(float(a_first[best]), bool(slack_other[best] >= 0.0), best == wait_index, handled)
+            return GapPlan(float(a_first[best]), bool(slack_other[best] >= 0.0), best == wait_index, handled,
+                           _progress(s_e[best], s_ego, ts))
     best = int(np.argmax(slack_blind))
-    return GapPlan(float(a_first[best]), False, best == wait_index, handled)
+    return GapPlan(float(a_first[best]), False, best == wait_index, handled, _progress(s_e[best], s_ego, ts))
+
+
+def _progress(s_profile: np.ndarray, s_ego: float, ts: np.ndarray) -> np.ndarray:
+    return np.interp(PROGRESS_AT, ts, s_profile) - s_ego
 
 
 def waiting_line(ctx: RouteContext, front: float, ego_width: float, px, py, length, width) -> float:

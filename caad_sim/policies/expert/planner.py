@@ -27,7 +27,7 @@ from caad_sim.geometry.polyline import Polyline, project
 from caad_sim.policies.base import TEMPORAL_DT, TEMPORAL_STEPS, Control, EpisodeInfo, Plan, WorldView, spatial_points
 from caad_sim.policies.expert import proposals as pr
 from caad_sim.policies.expert.context import ExpertMemory, reference, route_context, target_speed
-from caad_sim.policies.expert.gaps import blind_gap
+from caad_sim.policies.expert.gaps import PROGRESS_AT, blind_gap
 from caad_sim.policies.expert.passing import lane_options
 from caad_sim.policies.expert.right_of_way import emergency_behind, give_way, rule_stops
 from caad_sim.policies.expert.scoring import lane_preference, score
@@ -36,7 +36,7 @@ from caad_sim.vehicle.bicycle import BicycleModel, BicycleState
 from caad_sim.world.progress import RouteTracker
 
 AGENT_RANGE = 70.0  # m (plus 4 s of our travel) within which agents are forecast
-LABEL_STEPS = 8  # 4 s of modes at 0.5 s
+LABEL_STEPS = len(PROGRESS_AT)  # 4 s of modes at 0.5 s
 GAP_OVERRIDE = 0.5  # m/s^2 below the free-road acceleration: something other than the gap holds us back
 STATIC_STANDOFF = 5.0  # m of extra room kept behind parked cars and props, to steer round them
 
@@ -138,17 +138,29 @@ class ExpertPolicy:
             full = int(path_of[best]) * len(fr)
             free = float(idm_accel(v, v_target, np.inf, 0.0, self.idm))
             unhindered = bool(valid[full]) and float(roll.first_accel_cmd[full]) >= free - GAP_OVERRIDE
+            gap_drives = unhindered or gap.accel < accel
             accel = gap.accel if unhindered else min(accel, gap.accel)
         self.memory = memory
-        return Control(accel=accel, steer=steer, plan=self._plan(roll, best, paths, path_of, ego, scores, futures))
+        # where the gap plan sets the speed, the plan says so: the labels a learned planner imitates
+        # must wait where the expert waits and start where it starts
+        gap_progress = gap.progress if gap is not None and gap_drives else None
+        return Control(accel=accel, steer=steer,
+                       plan=self._plan(roll, best, paths, path_of, ego, scores, futures, gap_progress))
 
     @staticmethod
-    def _plan(roll, best, paths, path_of, ego, scores, futures) -> Plan:
+    def _plan(roll, best, paths, path_of, ego, scores, futures, gap_progress=None) -> Plan:
         # the modes run the rollouts' whole 4 s (the labels a learned planner imitates); the
         # temporal plan the controller follows is their first 3 s
         idx = (np.arange(1, LABEL_STEPS + 1) * TEMPORAL_DT / pr.DT).astype(int)
         idx = np.minimum(idx, roll.x.shape[1] - 1)
         modes = to_ego_frame(np.stack([roll.x[:, idx], roll.y[:, idx]], -1), ego.x, ego.y, ego.yaw)
+        if gap_progress is not None:  # the chosen mode runs the chosen path at the gap plan's speed
+            world = paths.points[path_of[best]]
+            line = Polyline(world)
+            s0, _ = line.project(np.array([ego.x, ego.y]))
+            pts, _ = line.interpolate(np.clip(float(s0) + np.maximum(gap_progress, 0.0), 0.0, line.length))
+            modes = modes.copy()
+            modes[best] = to_ego_frame(pts, ego.x, ego.y, ego.yaw)
         ids, fx, fy = futures
         agent_futures = to_ego_frame(np.stack([fx[:, idx], fy[:, idx]], -1), ego.x, ego.y, ego.yaw)
         path = to_ego_frame(paths.points[path_of[best]], ego.x, ego.y, ego.yaw)

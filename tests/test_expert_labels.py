@@ -1,0 +1,36 @@
+"""The expert's plan is what it drives: its chosen mode (the label `caad-sim collect` writes for
+imitation) waits where it waits for a gap in a blind flow, and goes when it goes."""
+
+import numpy as np
+import pytest
+
+from caad_sim.backends.sumo import SumoBackend
+from caad_sim.policies.registry import make_policy
+from caad_sim.runner.episode import EpisodeObserver, run_episode
+from caad_sim.scenario.spec import load_route_set
+
+pytestmark = [pytest.mark.slow, pytest.mark.engine]
+
+
+class Plans(EpisodeObserver):
+    def __init__(self):
+        self.rows = []  # (speed, label's 4 s progress, speed 2 s later)
+
+    def on_plan(self, scene, plan):
+        if plan is not None and "modes" in plan.extras:
+            label = np.asarray(plan.extras["modes"])[int(plan.extras["selected_mode"])]
+            self.rows.append((scene.step, float(scene.ego.speed), float(np.linalg.norm(label[-1]))))
+
+
+def test_the_experts_label_waits_while_it_waits_for_a_gap():
+    entry = {e.id: e for e in load_route_set("mini54").routes}["2084"]  # a left turn across a blind flow
+    obs = Plans()
+    run_episode(entry, make_policy("expert"), SumoBackend(), observer=obs)
+    steps = np.array([r[0] for r in obs.rows])
+    speed = np.array([r[1] for r in obs.rows])
+    reach = np.array([r[2] for r in obs.rows])
+    # standing still for the next 2 s (it waited there): the label's 4 s must not run off at speed
+    later = np.interp(steps + 20, steps, speed, right=np.nan)
+    waiting = (speed < 0.1) & (later < 0.1)
+    assert waiting.sum() > 50  # the route makes it wait
+    assert np.median(reach[waiting]) < 2.0, np.percentile(reach[waiting], [50, 90])

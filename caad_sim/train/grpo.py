@@ -45,7 +45,7 @@ STATIC = AGENT_KINDS.index("static")
 class RLConfig(Strict):
     """GRPO settings (docs/training.md gives the choices and where they come from)."""
 
-    steps: Annotated[int, Field(ge=1, le=100000)] = 300
+    steps: Annotated[int, Field(ge=1, le=100000)] = 200
     rows_per_step: Annotated[int, Field(ge=1, le=512)] = 8
     group_size: Annotated[int, Field(ge=2, le=64)] = 8  # G rollouts per (row, mode)
     clip_eps: Annotated[float, Field(gt=0.0, le=1.0)] = 0.2
@@ -53,8 +53,10 @@ class RLConfig(Strict):
     sigma_floor: Annotated[float, Field(gt=0.0, le=5.0)] = 0.1  # m
     base_sigma: Annotated[float, Field(gt=0.0, le=5.0)] = 0.5  # m: Model A's fixed sigma
     lr: Annotated[float, Field(gt=0.0, le=1.0)] = 2e-5
-    il_weight: Annotated[float, Field(ge=0.0, le=100.0)] = 1.0
-    futures: Literal["predicted", "logged"] = "predicted"
+    # 0 by default: with labels collected before the expert's plans showed its gap waits, the
+    # imitation term pulled the policy back into the flows (docs/training.md, "GRPO")
+    il_weight: Annotated[float, Field(ge=0.0, le=100.0)] = 0.0
+    futures: Literal["predicted", "logged"] = "logged"
     eval_every: Annotated[int, Field(ge=1, le=100000)] = 50
     eval_rows: Annotated[int, Field(ge=1, le=100000)] = 256
     grad_clip: Annotated[float, Field(gt=0.0, le=100.0)] = 5.0

@@ -414,6 +414,16 @@ def _collided_at_start(ego: EgoTrajectories, agents: AgentFutures) -> np.ndarray
     return hit if agents.present is None else hit & agents.present[:, 0]
 
 
+def _scan_start(ego: EgoTrajectories, agents: AgentFutures):
+    """A loop's start: every score 1, no first step (T), and each trajectory's ignore list (B, A)
+    holding the tracks that overlap the ego at t0."""
+    B, T = ego.shape
+    ignored = np.zeros((B, len(agents)), dtype=bool)
+    if len(agents):
+        ignored[:, _collided_at_start(ego, agents)] = True
+    return np.ones(B), np.full(B, T), ignored
+
+
 def _windows(T: int):
     """NAVSIM loops over the steps in order; we take them SCAN_WINDOW at a time, so that a
     trajectory whose score can fall no further leaves the later windows."""
@@ -423,12 +433,9 @@ def _windows(T: int):
 def no_collision(ego: EgoTrajectories, agents: AgentFutures, areas: Areas, p: PDMParams):
     """(B,) NC in {0, 0.5, 1} and (B,) first at-fault step (T = none)."""
     B, T = ego.shape
-    nc = np.ones(B)
-    step = np.full(B, T)
+    nc, step, ignored = _scan_start(ego, agents)
     if not len(agents):
         return nc, step
-    ignored = np.zeros((B, len(agents)), dtype=bool)
-    ignored[:, _collided_at_start(ego, agents)] = True
     rx, ry = areas.rear_x, areas.rear_y
     for ts in _windows(T):
         rows = np.flatnonzero(nc > 0.0)  # at 0 it is final, and its first step known
@@ -463,12 +470,9 @@ def time_to_collision(ego: EgoTrajectories, agents: AgentFutures, areas: Areas, 
     B, T = ego.shape
     Ta = agents.x.shape[1]
     J = len(p.ttc_steps)
-    ttc = np.ones(B)
-    step = np.full(B, T)
+    ttc, step, ignored = _scan_start(ego, agents)
     if not len(agents):
         return ttc, step
-    ignored = np.zeros((B, len(agents)), dtype=bool)
-    ignored[:, _collided_at_start(ego, agents)] = True
     steps = np.array(p.ttc_steps)
     step_x, step_y = ego.speed * np.cos(ego.yaw), ego.speed * np.sin(ego.yaw)
     rx, ry = areas.rear_x, areas.rear_y

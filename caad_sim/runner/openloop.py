@@ -15,9 +15,7 @@ Scores are the mean over frames, overall and per scenario type (docs/pdms.md).
 
 from __future__ import annotations
 
-import concurrent.futures as cf
 import json
-import multiprocessing as mp
 import os
 import tempfile
 import time
@@ -38,6 +36,7 @@ from caad_sim.policies.base import (
     EpisodeInfo,
 )
 from caad_sim.policies.observation import OBSERVATION_VERSION, Observation
+from caad_sim.runner.pool import spawned_map
 from caad_sim.scenario.errors import SpecError
 from caad_sim.train.data import file_hash, write_manifest
 from caad_sim.vehicle.bicycle import BicycleParams, BicycleState
@@ -204,12 +203,6 @@ def _log_worker(entry, folder: str, run_seed: int) -> dict:
             "scenario_type": entry.scenario_type, "wall_s": round(time.perf_counter() - t0, 2)}
 
 
-def _init_worker(parent_pid: int):
-    from caad_sim.runner.pool import die_with_parent
-
-    die_with_parent(parent_pid)
-
-
 def ensure_logs(route_set, folder: Path, run_seed: int, jobs: int, progress: bool) -> dict:
     """The frames folder of `route_set`: the routes not yet logged are driven now."""
     folder.mkdir(parents=True, exist_ok=True)
@@ -225,23 +218,16 @@ def ensure_logs(route_set, folder: Path, run_seed: int, jobs: int, progress: boo
     todo = [e for e in route_set.routes if e.id not in manifest["routes"]]
     if not todo:
         return manifest
-    ctx = mp.get_context("spawn")
     with logs.progress(progress, total=len(route_set.routes), initial=len(route_set.routes) - len(todo), unit="route",
                        desc=f"log {route_set.name} (expert)") as bar:
-        with cf.ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=ctx, initializer=_init_worker,
-                                   initargs=(os.getpid(),)) as pool:
-            futures = {pool.submit(_log_worker, e, str(folder), run_seed): e for e in todo}
-            for fut in cf.as_completed(futures):
-                entry = futures[fut]
-                try:
-                    manifest["routes"][entry.id] = fut.result()
-                except SpecError:
-                    raise
-                except Exception as e:
-                    manifest["failed"][entry.id] = f"{type(e).__name__}: {e}"
-                write_manifest(folder, manifest)
-                if bar:
-                    bar.update(1)
+        for entry, info, err in spawned_map(_log_worker, todo, (str(folder), run_seed), jobs):
+            if err is None:
+                manifest["routes"][entry.id] = info
+            else:
+                manifest["failed"][entry.id] = f"{type(err).__name__}: {err}"
+            write_manifest(folder, manifest)
+            if bar:
+                bar.update(1)
     write_manifest(folder, manifest)
     return manifest
 
@@ -370,15 +356,15 @@ def run_pdms(route_set, policy_ref: str, out: Path, frames: Path, checkpoint: st
     manifest = ensure_logs(route_set, frames, run_seed, jobs, progress)
     files = [frames / manifest["routes"][e.id]["file"] for e in route_set.routes if e.id in manifest["routes"]]
     per_route = []
-    ctx = mp.get_context("spawn")
     with logs.progress(progress, total=len(files), unit="route", desc=f"pdms {policy_ref}") as bar:
-        with cf.ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=ctx, initializer=_init_worker,
-                                   initargs=(os.getpid(),)) as pool:
-            for res in pool.map(_score_worker, [str(f) for f in files], [policy_ref] * len(files),
-                                [checkpoint] * len(files)):
-                per_route.append(res)
-                if bar:
-                    bar.update(1)
+        for path, res, err in spawned_map(_score_worker, [str(f) for f in files], (policy_ref, checkpoint), jobs):
+            if err is not None:
+                raise RuntimeError(f"{path}: {type(err).__name__}: {err}") from err
+            per_route.append(res)
+            if bar:
+                bar.update(1)
+    order = {e.id: i for i, e in enumerate(route_set.routes)}
+    per_route.sort(key=lambda r: order[r["route_id"]])  # as the set lists them, whichever worker finished first
     summary = {"policy": policy_ref, "checkpoint": checkpoint, "route_set": route_set.name, "run_seed": run_seed,
                "frames_folder": str(frames), "routes_logged": len(files), "routes_failed": manifest["failed"],
                **summarise(per_route), "per_route": per_route, "wall_s": round(time.perf_counter() - t0, 1)}

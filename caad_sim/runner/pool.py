@@ -204,3 +204,26 @@ def _death(exitcode: int | None) -> str:
         except ValueError:
             return f"killed by signal {-exitcode}"
     return f"exit status {exitcode}"
+
+
+def _die_with(parent_pid: int) -> None:
+    die_with_parent(parent_pid)
+
+
+def spawned_map(fn: Callable, items: list, args: tuple, jobs: int):
+    """`fn(item, *args)` for each item in `jobs` spawned processes that die with this one, for
+    work that needs no per-route supervision (collecting data, open-loop logs and scores). Yields
+    (item, result, exception) as each finishes; a SpecError (bad input) is raised at once."""
+    import concurrent.futures as cf
+
+    ctx = mp.get_context("spawn")
+    with cf.ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=ctx, initializer=_die_with,
+                                initargs=(os.getpid(),)) as pool:
+        futures = {pool.submit(fn, item, *args): item for item in items}
+        for fut in cf.as_completed(futures):
+            try:
+                yield futures[fut], fut.result(), None
+            except SpecError:
+                raise
+            except Exception as e:  # noqa: BLE001 (a route's failure is reported, the others go on)
+                yield futures[fut], None, e

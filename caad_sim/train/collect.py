@@ -9,9 +9,6 @@ the route ends. Two things keep an imitation policy from drifting in closed loop
 
 from __future__ import annotations
 
-import concurrent.futures as cf
-import multiprocessing as mp
-import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,6 +21,7 @@ from caad_sim.model.config import FUTURE_STEPS
 from caad_sim.model.features import OBS_FIELDS
 from caad_sim.policies.base import Control, EpisodeInfo
 from caad_sim.policies.observation import MAX_AGENTS
+from caad_sim.runner.pool import spawned_map
 from caad_sim.scenario.errors import SpecError
 from caad_sim.train.data import DATA_VERSION, file_hash, read_manifest, write_manifest, write_table
 
@@ -146,12 +144,6 @@ def collect_route(entry, out_dir: str, settings: CollectSettings) -> dict:
             "route_completion": round(result.route_completion, 2), "wall_s": round(time.perf_counter() - t0, 2)}
 
 
-def _init_worker(parent_pid: int):
-    from caad_sim.runner.pool import die_with_parent
-
-    die_with_parent(parent_pid)
-
-
 def collect(route_set, out: str, settings: CollectSettings, jobs: int = 1, progress: bool = True,
             resume: bool = False) -> dict:
     """Every route of `route_set` (never an evaluation route set), `jobs` processes at a time."""
@@ -174,28 +166,19 @@ def collect(route_set, out: str, settings: CollectSettings, jobs: int = 1, progr
         manifest["routes"] = old["routes"]
     todo = [e for e in route_set.routes if e.id not in manifest["routes"]]
     t0 = time.perf_counter()
-    ctx = mp.get_context("spawn")
     with logs.progress(progress, total=len(route_set.routes), initial=len(route_set.routes) - len(todo), unit="route",
                        desc=f"collect {route_set.name}" + (" (DAgger)" if settings.student else "")) as bar:
-        with cf.ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=ctx, initializer=_init_worker,
-                                   initargs=(os.getpid(),)) as pool:
-            futures = {pool.submit(collect_route, e, str(folder), settings): e for e in todo}
-            for fut in cf.as_completed(futures):
-                entry = futures[fut]
-                try:
-                    info = fut.result()
-                except SpecError:
-                    raise
-                except Exception as e:
-                    info = {"route_id": entry.id, "rows": 0, "error": f"{type(e).__name__}: {e}"}
-                if info.get("rows"):
-                    manifest["routes"][entry.id] = {k: v for k, v in info.items() if k != "route_id"}
-                else:
-                    manifest["failed"][entry.id] = info.get("error", "")
-                write_manifest(folder, manifest)
-                if bar:
-                    bar.set_postfix_str(f"{entry.id} {info.get('rows', 0)} rows")
-                    bar.update(1)
+        for entry, info, err in spawned_map(collect_route, todo, (str(folder), settings), jobs):
+            if err is not None:
+                info = {"route_id": entry.id, "rows": 0, "error": f"{type(err).__name__}: {err}"}
+            if info.get("rows"):
+                manifest["routes"][entry.id] = {k: v for k, v in info.items() if k != "route_id"}
+            else:
+                manifest["failed"][entry.id] = info.get("error", "")
+            write_manifest(folder, manifest)
+            if bar:
+                bar.set_postfix_str(f"{entry.id} {info.get('rows', 0)} rows")
+                bar.update(1)
     manifest["wall_s"] = round(time.perf_counter() - t0, 1)
     manifest["rows"] = sum(v["rows"] for v in manifest["routes"].values())
     write_manifest(folder, manifest)

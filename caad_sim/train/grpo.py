@@ -381,6 +381,8 @@ def _plot_rl(history: list[dict], evals: list[dict], path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from caad_sim.train.imitation import save_figure
+
     fig, ax = plt.subplots(1, 2, figsize=(10, 3.6))
     steps = [h["step"] for h in history]
     r = np.array([h["reward"] for h in history])
@@ -391,9 +393,4 @@ def _plot_rl(history: list[dict], evals: list[dict], path: Path) -> None:
     ax[1].plot([e["step"] for e in evals], [e["reward"] for e in evals], "o-", label="held-out reward (mean plan)")
     ax[1].plot([e["step"] for e in evals], [e["collision_rate"] for e in evals], "s-", label="held-out collision rate")
     ax[1].set_xlabel("GRPO step")
-    for a in ax:
-        a.legend(fontsize=8)
-        a.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, ax, path)

@@ -148,7 +148,14 @@ def _plot(history: list[dict], evals: list[dict], path: Path) -> None:
     ax[0].set_yscale("log")
     ax[1].set_xlabel("epoch")
     ax[1].set_title("held-out routes")
-    for a in ax:
+    save_figure(fig, ax, path)
+
+
+def save_figure(fig, axes, path: Path) -> None:
+    """Legends and grids on every panel, then the PNG."""
+    import matplotlib.pyplot as plt
+
+    for a in axes:
         a.legend(fontsize=8)
         a.grid(alpha=0.3)
     fig.tight_layout()

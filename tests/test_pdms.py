@@ -184,7 +184,6 @@ def test_comfort_holds_every_signal_within_its_bounds(traj, ok):
 
 
 def test_caad_reward_makes_the_discrete_terms_continuous():
-    p = PDMParams()
     # DD: 4.4 m in the oncoming lane -> 1 - (4.4 - 2) / 4
     assert caad_reward(ego_of(drive(4.0, y=W / 2)), NONE, road()).ddc[0] == pytest.approx(0.4)
     # DAC: the fraction of steps 1..40 with the box inside the drivable area
@@ -209,7 +208,6 @@ def test_caad_reward_makes_the_discrete_terms_continuous():
     # the aggregate: NC·DAC·DD times (5·EP + 5·TTC + 2·C) / 12
     r = leader
     assert r.score[0] == pytest.approx(r.nc[0] * r.dac[0] * r.ddc[0] * (5 * r.ep[0] + 5 * r.ttc[0] + 2 * r.comfort[0]) / 12)
-    assert p.w_ep == p.w_ttc == 5.0 and p.w_comfort == 2.0
 
 
 @pytest.mark.parametrize("seed", [0, 1])

@@ -170,11 +170,6 @@ class PDMMap:
         return cls(regions, regions.bits(range(L)), regions.bits(np.flatnonzero(np.asarray(on_route, dtype=bool))),
                    regions.bits([L]), regions.bits(range(L + 1, L + 1 + J)), Polyline(np.asarray(centreline, dtype=float)))
 
-    @classmethod
-    def from_world(cls, map_data, route, cell: float = 0.5) -> PDMMap:
-        p = map_parts(map_data, route)
-        return cls.from_polygons(p["lanes"], p["on_route"], p["drivable"], p["junctions"], p["centreline"], cell)
-
 
 def map_parts(map_data, route) -> dict:
     """What PDMMap is built from, out of caad-sim's MapData and Route: each driving lane (junction

@@ -16,8 +16,6 @@ Scores are the mean over frames, overall and per scenario type (docs/pdms.md).
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -38,7 +36,7 @@ from caad_sim.policies.base import (
 from caad_sim.policies.observation import OBSERVATION_VERSION, Observation
 from caad_sim.runner.pool import spawned_map
 from caad_sim.scenario.errors import SpecError
-from caad_sim.train.data import file_hash, write_manifest
+from caad_sim.train.data import file_hash, replacing, write_manifest
 from caad_sim.vehicle.bicycle import BicycleParams, BicycleState
 from caad_sim.vehicle.tracker import track_trajectory
 
@@ -179,11 +177,8 @@ class RouteLog:
 
 
 def _write_npz(arrays: dict, path: Path) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    with open(tmp, "wb") as f:
+    with replacing(path) as tmp, open(tmp, "wb") as f:
         np.savez_compressed(f, **arrays)
-    os.replace(tmp, path)
 
 
 _BACKEND = None

@@ -8,6 +8,7 @@ import hashlib
 import json
 import os
 import tempfile
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -19,6 +20,21 @@ from caad_sim.scenario.errors import SpecError
 MANIFEST = "manifest.json"
 DATA_VERSION = 1
 LABEL_FIELDS = ("gt_temporal", "gt_spatial", "agent_future", "agent_future_mask", "ego_future", "ego_future_mask")
+
+
+@contextmanager
+def replacing(path: Path):
+    """A temporary file beside `path` to write, moved onto `path` once written: a killed writer
+    leaves the old file or none, never half of one."""
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
 
 
 def write_table(rows: dict[str, np.ndarray], path: Path, meta: dict) -> None:
@@ -35,10 +51,8 @@ def write_table(rows: dict[str, np.ndarray], path: Path, meta: dict) -> None:
         fields.append(name)
     table = pa.Table.from_arrays(arrays, names=fields)
     table = table.replace_schema_metadata({"caad_sim": json.dumps({"shapes": shapes, **meta})})
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    pq.write_table(table, tmp, compression="zstd")
-    os.replace(tmp, path)
+    with replacing(path) as tmp:
+        pq.write_table(table, tmp, compression="zstd")
 
 
 def read_table(path: Path) -> dict[str, np.ndarray]:
@@ -60,12 +74,9 @@ def file_hash(path: Path) -> str:
 
 
 def write_manifest(folder: Path, manifest: dict) -> None:
-    path = Path(folder) / MANIFEST
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".manifest.", suffix=".tmp")
-    with os.fdopen(fd, "w") as f:
+    with replacing(Path(folder) / MANIFEST) as tmp, open(tmp, "w") as f:
         json.dump(manifest, f, indent=2, sort_keys=True)
         f.write("\n")
-    os.replace(tmp, path)
 
 
 def read_manifest(folder) -> dict:

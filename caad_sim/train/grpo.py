@@ -149,14 +149,10 @@ def _kinematics(xy: np.ndarray, yaw0: np.ndarray, v0: np.ndarray):
     speed = np.linalg.norm(d, axis=-1) / DT
     speed = np.concatenate([np.asarray(v0)[..., None], speed], -1)
     heading = np.arctan2(d[..., 1], d[..., 0])
-    heading = np.concatenate([np.asarray(yaw0)[..., None] * np.ones_like(heading[..., :1]), heading], -1)
-    moving = speed > 0.2
-    heading = np.where(moving, heading, np.nan)
-    # where it does not move, the last heading it had (its own at t0)
-    idx = np.where(moving, np.arange(heading.shape[-1]), 0)
-    idx = np.maximum.accumulate(idx, axis=-1)
-    heading = np.take_along_axis(np.where(np.isnan(heading), yaw0[..., None] * np.ones_like(heading), heading), idx, -1)
-    heading = np.unwrap(heading, axis=-1)
+    heading = np.concatenate([np.broadcast_to(np.asarray(yaw0)[..., None], heading[..., :1].shape), heading], -1)
+    # where it does not move, the last heading it had (step 0 holds its own)
+    last = np.maximum.accumulate(np.where(speed > 0.2, np.arange(heading.shape[-1]), 0), axis=-1)
+    heading = np.unwrap(np.take_along_axis(heading, last, -1), axis=-1)
     accel = np.gradient(speed, DT, axis=-1)
     return heading, speed, accel
 

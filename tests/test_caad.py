@@ -180,6 +180,25 @@ def test_collect_refuses_evaluation_routes(tmp_path):
         collect(load_route_set("mini54"), str(tmp_path / "d"), CollectSettings(), progress=False)
 
 
+def test_collect_resume_redoes_only_the_routes_the_manifest_lacks_and_the_same_bytes(collected, tmp_path):
+    out = tmp_path / "d"
+    shutil.copytree(collected, out)
+    manifest = json.loads((out / "manifest.json").read_text())
+    kept = manifest["routes"].pop("train_Accident_0")
+    (out / "manifest.json").write_text(json.dumps(manifest))
+    (out / kept["file"]).unlink()
+    untouched = (out / "train_ParkingExit_1.parquet").stat().st_mtime_ns
+    rs = load_route_set("train")
+    few = dataclasses.replace(rs, routes=tuple(r for r in rs.routes if r.id in ("train_Accident_0", "train_ParkingExit_1")))
+    with pytest.raises(SpecError, match="--resume"):
+        collect(few, str(out), CollectSettings(), progress=False)
+    with pytest.raises(SpecError, match="same settings"):
+        collect(few, str(out), CollectSettings(stride=3), progress=False, resume=True)
+    got = collect(few, str(out), CollectSettings(), progress=False, resume=True)
+    assert got["routes"]["train_Accident_0"]["sha256"] == kept["sha256"]
+    assert (out / "train_ParkingExit_1.parquet").stat().st_mtime_ns == untouched
+
+
 def test_labels_are_the_experts_plan_and_agree_with_where_the_ego_went(collected):
     cols, _, _ = load_dataset([collected])
     clean = (~cols["perturbed"]) & cols["ego_future_mask"][:, 0] & (cols["ego_status"][:, 0] > 2.0)

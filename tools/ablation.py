@@ -3,7 +3,7 @@ with the same budget, for each training seed, run each on mini54 for each run se
 table beside the paper's, with 95 % bootstrap intervals over routes and seeds.
 
     python tools/ablation.py --data data/train-expert --out results/ablation [--seeds 0 1] \
-        [--run-seeds 0 1 2] [--epochs 12] [--rl-steps 300] [--jobs 2] [--doc docs/ablation.md]
+        [--run-seeds 0 1 2] [--epochs 5] [--rl-steps 100] [--jobs 2] [--doc docs/ablation.md]
 
 Models (the paper's table 3): Base (no joint module), A (Base + GRPO on its marginal planning
 head), B (joint module, temporal selection cue), C (joint module, all-agent winner-takes-all), D
@@ -36,22 +36,20 @@ def caad_sim(*args) -> None:
 
 
 def train_all(a, ckpt: Path) -> dict:
+    """Every imitation model of every seed first, then the post-trained ones (each from its seed's
+    imitation model)."""
     walls = {}
-    for seed in a.seeds:
-        for name, preset in IL.items():
-            out = ckpt / f"{name}_s{seed}"
-            if not (out / "config.json").exists():
-                t = time.perf_counter()
-                caad_sim("train", "--data", *a.data, "--config", preset, "--seed", seed, "--epochs", a.epochs,
-                         "--out", out, "--quiet")
-                walls[out.name] = round(time.perf_counter() - t, 1)
-        for name, start in RL.items():
-            out = ckpt / f"{name}_s{seed}"
-            if not (out / "config.json").exists():
-                t = time.perf_counter()
-                caad_sim("train", "--stage", "rl", "--data", *a.data, "--init", ckpt / f"{start}_s{seed}",
-                         "--seed", seed, "--steps", a.rl_steps, "--out", out, "--quiet")
-                walls[out.name] = round(time.perf_counter() - t, 1)
+    steps = [(f"{name}_s{seed}", ["--config", preset, "--epochs", a.epochs])
+             for seed in a.seeds for name, preset in IL.items()]
+    steps += [(f"{name}_s{seed}", ["--stage", "rl", "--init", ckpt / f"{start}_s{seed}", "--steps", a.rl_steps,
+                                   *(["--rl-config", a.rl_config] if a.rl_config else [])])
+              for seed in a.seeds for name, start in RL.items()]
+    for out_name, args in steps:
+        out = ckpt / out_name
+        if not (out / "config.json").exists():
+            t = time.perf_counter()
+            caad_sim("train", "--data", *a.data, *args, "--seed", out_name.rsplit("_s", 1)[1], "--out", out, "--quiet")
+            walls[out.name] = round(time.perf_counter() - t, 1)
     return walls
 
 
@@ -118,7 +116,10 @@ def report(a, runs: Path, walls: dict) -> str:
         "| model | DS (ours) | SR % (ours) | ability mean (ours) | DS (paper) | SR % (paper) | ability mean (paper) |",
         "|---|---:|---:|---:|---:|---:|---:|", *rows, "",
         "| the paper's ordering | ΔDS (ours), 95 % interval | here |", "|---|---:|---|", *claims, "",
-        f"Wall time of the steps run in this call: {json.dumps(walls)}",
+        f"Compute: {sum(walls.values()) / 3600:.2f} h on this machine's 2 cores "
+        f"(training {sum(v for k, v in walls.items() if '_r' not in k) / 60:.0f} min, "
+        f"mini54 runs {sum(v for k, v in walls.items() if '_r' in k) / 60:.0f} min); each step's wall time "
+        f"in seconds: {json.dumps(walls)}",
     ])
 
 
@@ -128,13 +129,20 @@ def main(argv=None) -> int:
     p.add_argument("--out", type=Path, default=Path("results/ablation"))
     p.add_argument("--seeds", type=int, nargs="+", default=[0, 1], help="training seeds")
     p.add_argument("--run-seeds", type=int, nargs="+", default=[0, 1, 2])
-    p.add_argument("--epochs", type=int, default=12)
-    p.add_argument("--rl-steps", type=int, default=300)
+    p.add_argument("--epochs", type=int, default=5, help="imitation epochs of every model (default: 5)")
+    p.add_argument("--rl-steps", type=int, default=100, help="GRPO steps of A and E (default: 100)")
+    p.add_argument("--rl-config", type=Path, help="a YAML file of GRPO settings for A and E")
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--doc", type=Path, help="also write the table into this Markdown file")
     a = p.parse_args(argv)
     ckpt, runs = a.out / "checkpoints", a.out / "runs"
-    walls = {**train_all(a, ckpt), **run_all(a, ckpt, runs)}
+    a.out.mkdir(parents=True, exist_ok=True)
+    wall_file = a.out / "walls.json"  # every step's wall time, over interrupted and resumed calls
+    walls = json.loads(wall_file.read_text()) if wall_file.exists() else {}
+    walls.update(train_all(a, ckpt))
+    wall_file.write_text(json.dumps(walls, indent=1))
+    walls.update(run_all(a, ckpt, runs))
+    wall_file.write_text(json.dumps(walls, indent=1))
     text = report(a, runs, walls)
     (a.out / "ablation.md").write_text(text + "\n")
     if a.doc:

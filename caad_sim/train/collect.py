@@ -9,6 +9,8 @@ the route ends. Two things keep an imitation policy from drifting in closed loop
 
 from __future__ import annotations
 
+import json
+
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -156,7 +158,8 @@ def collect(route_set, out: str, settings: CollectSettings, jobs: int = 1, progr
     except OSError as e:
         raise SpecError(folder, "--out", f"a writable folder ({e.strerror})") from None
     manifest = {"data_version": DATA_VERSION, "caad_sim": __version__, "route_set": route_set.name,
-                "settings": {k: v for k, v in settings.__dict__.items()}, "routes": {}, "failed": {}}
+                # as JSON has them, so that a tuple setting compares equal to the list a manifest reads back
+                "settings": json.loads(json.dumps(settings.__dict__)), "routes": {}, "failed": {}}
     if (folder / "manifest.json").exists():
         if not resume:
             raise SpecError(folder, "--out", "an empty data folder, or --resume to continue this one")

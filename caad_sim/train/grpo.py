@@ -53,9 +53,9 @@ class RLConfig(Strict):
     sigma_floor: Annotated[float, Field(gt=0.0, le=5.0)] = 0.1  # m
     base_sigma: Annotated[float, Field(gt=0.0, le=5.0)] = 0.5  # m: Model A's fixed sigma
     lr: Annotated[float, Field(gt=0.0, le=1.0)] = 2e-5
-    # 0 by default: with labels collected before the expert's plans showed its gap waits, the
-    # imitation term pulled the policy back into the flows (docs/training.md, "GRPO")
-    il_weight: Annotated[float, Field(ge=0.0, le=100.0)] = 0.0
+    # the anchor: on labels that show the expert's gap waits it lifts the held-out reward from 0.51
+    # (no anchor) to 0.72; on the older labels it pulled the policy into the flows (docs/training.md)
+    il_weight: Annotated[float, Field(ge=0.0, le=100.0)] = 1.0
     futures: Literal["predicted", "logged"] = "logged"
     eval_every: Annotated[int, Field(ge=1, le=100000)] = 50
     eval_rows: Annotated[int, Field(ge=1, le=100000)] = 256

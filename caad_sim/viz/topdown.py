@@ -10,7 +10,8 @@ import numpy as np
 
 from caad_sim.runner.episode import EpisodeObserver
 
-ROLE_STYLE = {"scenario": ("#d62728", 1.8), "parked": ("#7f7f7f", 1.2), "background": ("#9ecae1", 0.7)}
+ROLE_STYLE = {"scenario": ("#d62728", 1.8), "flow": ("#9467bd", 1.0), "parked": ("#7f7f7f", 1.2),
+              "background": ("#9ecae1", 0.7)}
 
 
 class TrackRecorder(EpisodeObserver):
@@ -80,7 +81,7 @@ def draw(rec: TrackRecorder, path, title: str | None = None, margin: float = 25.
         moved = np.ptp(tr[:, 0]) + np.ptp(tr[:, 1]) > 1.0
         if moved:
             ax.plot(tr[:, 0], tr[:, 1], color=colour, lw=lw, alpha=0.9 if role != "background" else 0.5, zorder=3)
-        if role != "background":
+        if role not in ("background", "flow"):  # a flow's cars are many: their tracks say enough
             _box(ax, *tr[0], facecolor=colour, edgecolor="black", lw=0.5, alpha=0.8, zorder=4)
     ax.plot(ego[:, 0], ego[:, 1], color="#1f77b4", lw=2.2, zorder=5, label="ego path")
     ax.plot(*ego[0], "o", color="#1f77b4", ms=7, zorder=6)
@@ -94,6 +95,8 @@ def draw(rec: TrackRecorder, path, title: str | None = None, margin: float = 25.
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.plot([], [], color=ROLE_STYLE["scenario"][0], label="scenario actors")
+    if "flow" in rec.roles.values():
+        ax.plot([], [], color=ROLE_STYLE["flow"][0], label="actor flow (blind)")
     ax.plot([], [], color=ROLE_STYLE["background"][0], label="background traffic")
     ax.legend(loc="upper right", fontsize=7, ncols=2)
     ax.set_title(title or f"route {rec.entry.id}: {rec.entry.scenario_type}", fontsize=10)

@@ -10,7 +10,6 @@ the route ends. Two things keep an imitation policy from drifting in closed loop
 from __future__ import annotations
 
 import json
-
 import time
 from dataclasses import dataclass
 from pathlib import Path

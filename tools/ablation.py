@@ -87,8 +87,31 @@ def bootstrap(table: np.ndarray, n: int = 2000, seed: int = 0) -> tuple[float, f
     return float(np.percentile(means, 2.5)), float(np.percentile(means, 97.5))
 
 
-def report(a, runs: Path, walls: dict) -> str:
-    rows, tables = [], {}
+def plot(stats: dict, path: Path) -> None:
+    """Each model's DS with its 95 % interval, beside the paper's."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    x = np.arange(len(ORDER))
+    mean = np.array([stats[n][0] for n in ORDER])
+    err = np.array([[stats[n][0] - stats[n][1], stats[n][2] - stats[n][0]] for n in ORDER]).T
+    fig, ax = plt.subplots(figsize=(6.5, 3.6), dpi=110)
+    ax.errorbar(x - 0.1, mean, yerr=err, fmt="o", capsize=4, label="caad-sim (95 % interval)")
+    ax.plot(x + 0.1, [PAPER[n][0] for n in ORDER], "s", color="#7f7f7f", label="the paper (Bench2Drive, CARLA)")
+    ax.set_xticks(x, ORDER)
+    ax.set_ylabel("Driving Score, mini54")
+    ax.grid(axis="y", alpha=0.3)
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncols=2, frameon=False)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def report(a, runs: Path, walls: dict) -> tuple[str, dict]:
+    rows, tables, stats = [], {}, {}
     for name in ORDER:
         folders = [runs / f"{name}_s{s}_r{r}" for s in a.seeds for r in a.run_seeds]
         got = [per_route(f) for f in folders]
@@ -99,8 +122,10 @@ def report(a, runs: Path, walls: dict) -> str:
         tables[name] = ds
         lo, hi = bootstrap(ds)
         slo, shi = bootstrap(sr)
+        stats[name] = (float(ds.mean()), lo, hi)
         p = PAPER[name]
-        rows.append(f"| {name} | {ds.mean():.2f} [{lo:.2f}, {hi:.2f}] | {sr.mean():.2f} [{slo:.2f}, {shi:.2f}] | "
+        per_seed = ", ".join(f"{ds[i * len(a.run_seeds):(i + 1) * len(a.run_seeds)].mean():.1f}" for i in range(len(a.seeds)))
+        rows.append(f"| {name} | {ds.mean():.2f} [{lo:.2f}, {hi:.2f}] | {per_seed} | {sr.mean():.2f} [{slo:.2f}, {shi:.2f}] | "
                     f"{ab.mean():.2f} ± {ab.std(ddof=1) if len(ab) > 1 else 0.0:.2f} | {p[0]:.2f} | {p[1]:.2f} | {p[2]:.2f} |")
     claims = []
     for lo_name, hi_name in CLAIMS:
@@ -113,14 +138,15 @@ def report(a, runs: Path, walls: dict) -> str:
         f"Training seeds {a.seeds}, run seeds {a.run_seeds}: {n} mini54 runs per model. Intervals are 95 % "
         "bootstrap intervals over routes and runs (2000 resamples); the ability mean is the mean ± sample "
         "standard deviation over runs.", "",
-        "| model | DS (ours) | SR % (ours) | ability mean (ours) | DS (paper) | SR % (paper) | ability mean (paper) |",
-        "|---|---:|---:|---:|---:|---:|---:|", *rows, "",
+        "| model | DS (ours) | DS by training seed | SR % (ours) | ability mean (ours) | DS (paper) | SR % (paper) "
+        "| ability mean (paper) |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|", *rows, "",
         "| the paper's ordering | ΔDS (ours), 95 % interval | here |", "|---|---:|---|", *claims, "",
         f"Compute: {sum(walls.values()) / 3600:.2f} h on this machine's 2 cores "
         f"(training {sum(v for k, v in walls.items() if '_r' not in k) / 60:.0f} min, "
         f"mini54 runs {sum(v for k, v in walls.items() if '_r' in k) / 60:.0f} min); each step's wall time "
         f"in seconds: {json.dumps(walls)}",
-    ])
+    ]), stats
 
 
 def main(argv=None) -> int:
@@ -143,10 +169,16 @@ def main(argv=None) -> int:
     wall_file.write_text(json.dumps(walls, indent=1))
     walls.update(run_all(a, ckpt, runs))
     wall_file.write_text(json.dumps(walls, indent=1))
-    text = report(a, runs, walls)
+    text, stats = report(a, runs, walls)
     (a.out / "ablation.md").write_text(text + "\n")
-    if a.doc:
-        a.doc.write_text("# The CaAD ablation (table 3) in caad-sim\n\n" + text + "\n")
+    plot(stats, a.out / "ablation.png")
+    if a.doc:  # the generated part goes between the markers; the text around it is kept
+        begin, end = "<!-- ablation:begin -->", "<!-- ablation:end -->"
+        doc = a.doc.read_text() if a.doc.exists() else f"# The CaAD ablation (table 3) in caad-sim\n\n{begin}\n{end}\n"
+        head, _, rest = doc.partition(begin)
+        _, _, tail = rest.partition(end)
+        a.doc.write_text(f"{head}{begin}\n{text}\n\n![DS by model](img/ablation.png)\n{end}{tail}")
+        plot(stats, a.doc.parent / "img" / "ablation.png")
     print(text)
     return 0
 

@@ -35,10 +35,17 @@ def caad_sim(*args) -> None:
     subprocess.run(cmd, check=True)
 
 
-def train_all(a, ckpt: Path) -> dict:
+def timed(walls: dict, wall_file: Path, name: str, *args) -> None:
+    """One caad-sim step, its wall time kept at once (an interrupted ablation keeps the rest)."""
+    t = time.perf_counter()
+    caad_sim(*args)
+    walls[name] = round(time.perf_counter() - t, 1)
+    wall_file.write_text(json.dumps(walls, indent=1))
+
+
+def train_all(a, ckpt: Path, walls: dict, wall_file: Path) -> None:
     """Every imitation model of every seed first, then the post-trained ones (each from its seed's
     imitation model)."""
-    walls = {}
     steps = [(f"{name}_s{seed}", ["--config", preset, "--epochs", a.epochs])
              for seed in a.seeds for name, preset in IL.items()]
     steps += [(f"{name}_s{seed}", ["--stage", "rl", "--init", ckpt / f"{start}_s{seed}", "--steps", a.rl_steps,
@@ -47,24 +54,18 @@ def train_all(a, ckpt: Path) -> dict:
     for out_name, args in steps:
         out = ckpt / out_name
         if not (out / "config.json").exists():
-            t = time.perf_counter()
-            caad_sim("train", "--data", *a.data, *args, "--seed", out_name.rsplit("_s", 1)[1], "--out", out, "--quiet")
-            walls[out.name] = round(time.perf_counter() - t, 1)
-    return walls
+            timed(walls, wall_file, out_name, "train", "--data", *a.data, *args, "--seed", out_name.rsplit("_s", 1)[1],
+                  "--out", out, "--quiet")
 
 
-def run_all(a, ckpt: Path, runs: Path) -> dict:
-    walls = {}
+def run_all(a, ckpt: Path, runs: Path, walls: dict, wall_file: Path) -> None:
     for name in ORDER:
         for seed in a.seeds:
             for r in a.run_seeds:
                 out = runs / f"{name}_s{seed}_r{r}"
                 if not (out / "summary.json").exists():
-                    t = time.perf_counter()
-                    caad_sim("run", "--routes", "mini54", "--policy", "caad", "--checkpoint", ckpt / f"{name}_s{seed}",
-                             "--seed", r, "--jobs", a.jobs, "--out", out, "--quiet")
-                    walls[out.name] = round(time.perf_counter() - t, 1)
-    return walls
+                    timed(walls, wall_file, out.name, "run", "--routes", "mini54", "--policy", "caad", "--checkpoint",
+                          ckpt / f"{name}_s{seed}", "--seed", r, "--jobs", a.jobs, "--out", out, "--quiet")
 
 
 def per_route(folder: Path) -> tuple[dict[str, float], dict[str, bool], float]:
@@ -165,10 +166,8 @@ def main(argv=None) -> int:
     a.out.mkdir(parents=True, exist_ok=True)
     wall_file = a.out / "walls.json"  # every step's wall time, over interrupted and resumed calls
     walls = json.loads(wall_file.read_text()) if wall_file.exists() else {}
-    walls.update(train_all(a, ckpt))
-    wall_file.write_text(json.dumps(walls, indent=1))
-    walls.update(run_all(a, ckpt, runs))
-    wall_file.write_text(json.dumps(walls, indent=1))
+    train_all(a, ckpt, walls, wall_file)
+    run_all(a, ckpt, runs, walls, wall_file)
     text, stats = report(a, runs, walls)
     (a.out / "ablation.md").write_text(text + "\n")
     plot(stats, a.out / "ablation.png")

@@ -132,7 +132,8 @@ def report(a, runs: Path, walls: dict) -> tuple[str, dict]:
     for lo_name, hi_name in CLAIMS:
         d = tables[hi_name] - tables[lo_name]  # same routes, same (training seed, run seed) pairs
         m, (clo, chi) = d.mean(), bootstrap(d)
-        verdict = "holds" if clo > 0 else "holds by the mean only" if m > 0 else "does not hold" if chi < 0 else "reversed by the mean"
+        verdict = ("no difference (the same plans)" if clo == chi == 0.0 else "holds" if clo > 0
+                   else "holds by the mean only" if m > 0 else "does not hold" if chi < 0 else "reversed by the mean")
         claims.append(f"| {lo_name} < {hi_name} | {m:+.2f} [{clo:+.2f}, {chi:+.2f}] | {verdict} |")
     n = len(a.seeds) * len(a.run_seeds)
     return "\n".join([

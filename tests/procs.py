@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import signal
 import subprocess
 import sys
 import time
@@ -27,10 +28,19 @@ def cli(*args, timeout=600, **extra) -> subprocess.CompletedProcess:
                           env=env(**extra), timeout=timeout)
 
 
+def _as_from_a_terminal() -> None:
+    """Ctrl-C as a shell leaves it to a program it starts: handled by default and not blocked.
+    An ignored or blocked SIGINT survives exec, and the test process may have either from an
+    earlier test in it (the CLI would then never see the test's Ctrl-C)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
+
+
 def start(*args, **extra) -> subprocess.Popen:
     """A CLI run in its own session (so a test can signal its whole process group, as a terminal does)."""
     return subprocess.Popen([sys.executable, "-m", "caad_sim", *map(str, args)], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, env=env(**extra), start_new_session=True)
+                            stderr=subprocess.PIPE, text=True, env=env(**extra), start_new_session=True,
+                            preexec_fn=_as_from_a_terminal)
 
 
 sys.path.insert(0, str(HERE.parent / "tools"))

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import subprocess
 import sys
 import time
@@ -58,14 +59,24 @@ def train_all(a, ckpt: Path, walls: dict, wall_file: Path) -> None:
                   "--out", out, "--quiet")
 
 
+def kept_its_init(checkpoint: Path) -> bool:
+    """A GRPO checkpoint whose held-out selection kept step 0: the same weights as its init."""
+    return json.loads((checkpoint / "config.json").read_text())["provenance"]["heldout"].get("step") == 0
+
+
 def run_all(a, ckpt: Path, runs: Path, walls: dict, wall_file: Path) -> None:
-    for name in ORDER:
+    for name in ORDER:  # an imitation model comes before the GRPO model started from it
         for seed in a.seeds:
             for r in a.run_seeds:
                 out = runs / f"{name}_s{seed}_r{r}"
-                if not (out / "summary.json").exists():
+                if (out / "summary.json").exists():
+                    continue
+                if name in RL and kept_its_init(ckpt / f"{name}_s{seed}"):
+                    # the same weights and run seed give the same bytes: its init's run, not a rerun
+                    shutil.copytree(runs / f"{RL[name]}_s{seed}_r{r}", out)
+                else:
                     timed(walls, wall_file, out.name, "run", "--routes", "mini54", "--policy", "caad", "--checkpoint",
-                          ckpt / f"{name}_s{seed}", "--seed", r, "--jobs", a.jobs, "--out", out, "--quiet")
+                              ckpt / f"{name}_s{seed}", "--seed", r, "--jobs", a.jobs, "--out", out, "--quiet")
 
 
 def per_route(folder: Path) -> tuple[dict[str, float], dict[str, bool], float]:

@@ -29,9 +29,10 @@ def cli(*args, timeout=600, **extra) -> subprocess.CompletedProcess:
 
 
 def _as_from_a_terminal() -> None:
-    """Ctrl-C as a shell leaves it to a program it starts: handled by default and not blocked.
-    An ignored or blocked SIGINT survives exec, and the test process may have either from an
-    earlier test in it (the CLI would then never see the test's Ctrl-C)."""
+    """Ctrl-C as an interactive shell leaves it to a program it starts: handled by default, not blocked.
+    An ignored SIGINT survives exec, and a non-interactive shell starts every `cmd &` with SIGINT
+    ignored (POSIX), so pytest started in the background (a CI script, `nohup ... &`) passes it on to
+    every CLI it starts, which would then never see the test's Ctrl-C."""
     signal.signal(signal.SIGINT, signal.SIG_DFL)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
 

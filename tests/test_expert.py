@@ -1,6 +1,7 @@
 """The expert's forecasts: what it assumes the other road users will do."""
 
 import numpy as np
+import pytest
 from scenes import agents, straight_map
 
 from caad_sim.policies.expert.prediction import LanePredictor
@@ -84,3 +85,26 @@ def test_a_car_running_into_us_from_behind_is_its_fault_not_ours():
     assert hit(4.0, 0.0) == 0  # ahead: ours
     assert hit(-3.0, 1.2) == 0  # behind but beside, in the lane we move into: ours (we cut in)
     assert hit(4.0, 0.0, ego_speed=0.0) == T  # an overlap while we stand still does not count
+
+
+# -- blinkers at a junction ------------------------------------------------------------------------
+
+@pytest.mark.engine
+@pytest.mark.parametrize("signal, arm", [(-1, "W"), (0, "S"), (1, "E")])
+def test_a_car_at_a_junction_is_forecast_the_way_its_blinker_shows(signal, arm):
+    """On a real four-way junction (route 28087's), a car 20 m before the junction on the north
+    arm, heading south: right blinker -> it turns onto the west arm, none -> straight on to the
+    south arm, left -> the east arm."""
+    from caad_sim.backends.sumo import SumoBackend
+    from caad_sim.scenario.builder import build_scenario
+    from caad_sim.scenario.spec import load_route_set
+
+    entry = next(e for e in load_route_set("mini54").routes if e.id == "28087")
+    m, _, _ = SumoBackend().reset(build_scenario(entry), entry.seed)
+    lane = m.lanes["N_in_0"]
+    end = lane.centreline[-1]
+    car = agents([{"id": "c", "x": float(end[0]), "y": float(end[1]) + 20.0, "yaw": -np.pi / 2, "speed": 8.0,
+                   "turn_signal": signal}])
+    x, y, _ = LanePredictor(m).predict(car, np.array([0.0, 8.0]))  # 64 m: past the junction
+    ids, dist, _ = m.lane_distances((x[0, -1], y[0, -1]), kinds=("driving",))
+    assert m.lanes[ids[int(np.argmin(dist))]].road_id == f"{arm}_out"

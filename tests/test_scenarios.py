@@ -182,6 +182,33 @@ def test_the_expert_takes_a_gap_in_the_blind_flow(route_id):
     assert_expert_passes(record)
 
 
+@pytest.mark.parametrize("route_id", ["28087", "28099"])
+def test_the_enter_flow_comes_from_the_opposite_approach_and_turns_right_into_the_egos_exit(route_id, capfd):
+    """Upstream's JunctionLeftTurnEnterFlow: the flow's source is the opposite approach and its sink
+    the exit a right turn gives (the ego's). Every flow car starts heading against the ego's start
+    (or along its exit: the prefill runs from source to sink), and those that start on the
+    opposite approach turn onto the ego's exit, showing their right blinker before the junction,
+    which is what lets the expert (and a human) know they will not cross its path. The prefill
+    leaves out the places SUMO would refuse on that minor approach (it prints an error for each)."""
+    rec, _, _ = play(route_id)
+    assert "will not be able to depart" not in capfd.readouterr().err
+    d = np.diff(rec.route.points, axis=0)
+    start, end = np.arctan2(d[0, 1], d[0, 0]), np.arctan2(d[-1, 1], d[-1, 0])
+    first, last, blinked = {}, {}, set()
+    for sc in rec.scenes:
+        a = sc.agents
+        for k in np.flatnonzero(a.role == "flow"):
+            vid = str(a.ids[k])
+            first.setdefault(vid, float(a.yaw[k]))
+            last[vid] = float(a.yaw[k])
+            if a.turn_signal[k] == -1:
+                blinked.add(vid)
+    opposite = {v for v, y in first.items() if np.cos(y - start) < -0.9}
+    assert all(v in opposite or np.cos(y - end) > 0.9 for v, y in first.items())
+    turned = {v for v in opposite if np.cos(last[v] - end) > 0.9}  # onto our exit
+    assert len(turned) >= 2 and turned <= blinked
+
+
 def test_the_whole_flow_wakes_when_one_of_it_hits_the_ego():
     """Upstream's collision sensor stops the constant velocity of every actor of the flow: after
     cruise is hit, flow vehicles slow for what is ahead of them again."""

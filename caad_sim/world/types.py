@@ -218,6 +218,7 @@ class EgoState:
 
 
 ROW_KEY = {"ids": "id"}  # an agent row's key for a field, where it differs from the field's name
+ROW_DEFAULT = {"turn_signal": 0}  # a field an agent row may leave out (a scripted actor has no blinker)
 
 
 @dataclass(frozen=True)
@@ -236,6 +237,7 @@ class Agents:
     width: np.ndarray
     emergency_lights: np.ndarray  # (n,) bool
     door_open: np.ndarray  # (n,) bool
+    turn_signal: np.ndarray  # (n,) int: +1 left blinker, -1 right, 0 none (or both: hazard lights)
 
     def __len__(self) -> int:
         return len(self.ids)
@@ -245,12 +247,13 @@ class Agents:
         z = np.zeros(0)
         s = np.zeros(0, dtype="<U1")
         b = np.zeros(0, dtype=bool)
-        return Agents(s, s, s, s, z, z, z, z, z, z, b, b)
+        return Agents(s, s, s, s, z, z, z, z, z, z, b, b, np.zeros(0, dtype=int))
 
     @staticmethod
     def from_rows(rows: list[dict]) -> Agents:
         """From one dict per agent, keyed as the fields but for "id"."""
-        return Agents.from_columns({f: [r[ROW_KEY.get(f, f)] for r in rows] for f in Agents.__dataclass_fields__})
+        return Agents.from_columns({f: [r.get(ROW_KEY.get(f, f), ROW_DEFAULT.get(f)) for r in rows]
+                                    for f in Agents.__dataclass_fields__})
 
     @staticmethod
     def from_columns(columns: dict[str, list]) -> Agents:
@@ -259,7 +262,7 @@ class Agents:
             return Agents.empty()
         text = ("ids", "kind", "type_id", "role")
         flags = ("emergency_lights", "door_open")
-        return Agents(**{k: np.array(v, dtype=str if k in text else bool if k in flags else float)
+        return Agents(**{k: np.array(v, dtype=str if k in text else bool if k in flags else int if k == "turn_signal" else float)
                          for k, v in columns.items()})
 
     def select(self, mask) -> Agents:

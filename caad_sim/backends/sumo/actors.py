@@ -148,6 +148,7 @@ class HardBrakeLeader(Actor):
 # SUMO speed mode with every check off; bit 5 set, because 0 still yields to foes already on the junction
 IGNORE_EVERYONE = 32
 BLIND_PREFIX = "fl."  # vehicles of a blind flow: the Scene gives them the role "flow"
+INSERT_MARGIN = 1.0  # m beyond the braking distance that SUMO insists on before a junction without priority
 
 
 def _box_of(ls, vid: str) -> np.ndarray:
@@ -210,8 +211,21 @@ class ActorFlow(Actor):
                 while k < len(lengths) - 1 and s > acc + lengths[k]:
                     acc += lengths[k]
                     k += 1
-                self.prefilled.append(self._spawn(k, min(s - acc, lengths[k] - 0.5), self.speed))
+                pos = min(s - acc, lengths[k] - 0.5)
+                if not self._refused(k, lengths[k] - pos):
+                    self.prefilled.append(self._spawn(k, pos, self.speed))
         return [f"actor flow {self.index}: {self.speed:.1f} m/s, gaps {self.gap_spec}"]
+
+    def _refused(self, k: int, to_end: float) -> bool:
+        """Whether SUMO would refuse to insert a car at the flow's speed this close to the end of
+        edge k's lane, before a junction where it has no priority (it could not stop in time). SUMO
+        discards such a car with an error on stderr; the prefill leaves the place empty instead."""
+        ls = self.ctx.ls
+        lane = f"{self.edges[k]}_{self._lane_on(k)}"
+        if all(link[1] for link in ls.lane.getLinks(lane)):  # every link has priority
+            return False
+        decel = ls.vehicletype.getDecel(self.spec.get("vtype", "sc_car"))
+        return to_end < self.speed**2 / (2.0 * decel) + INSERT_MARGIN
 
     def _lane_on(self, k: int) -> int:
         lanes = self.spec.get("lanes")

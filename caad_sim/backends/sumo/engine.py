@@ -17,7 +17,7 @@ from caad_sim.backends.sumo.mapdata import build_map, build_route
 from caad_sim.backends.sumo.netgen import build_network
 from caad_sim.scenario.builder import Scenario
 from caad_sim.world.progress import RouteTracker
-from caad_sim.world.types import ROW_KEY, Agents, EgoState, ScenarioState, Scene
+from caad_sim.world.types import ROW_DEFAULT, ROW_KEY, Agents, EgoState, ScenarioState, Scene
 
 WARMUP_S = 40.0
 SUMO_OPTIONS = [
@@ -29,6 +29,7 @@ SUMO_OPTIONS = [
 KIND_OF_CLASS = {"passenger": "car", "truck": "truck", "trailer": "truck", "bus": "bus", "coach": "bus",
                  "bicycle": "bicycle", "emergency": "emergency", "delivery": "car", "motorcycle": "car"}
 BLUE_LIGHT_BIT = 1 << 11
+BLINKER_RIGHT_BIT, BLINKER_LEFT_BIT = 1 << 0, 1 << 1  # TraCI VEH_SIGNAL_BLINKER_RIGHT, _LEFT
 
 ROLE_OF_PREFIX = {"bg.": "background", "pk.": "parked", "st.": "parked", BLIND_PREFIX: "flow"}
 VTYPES = """
@@ -263,8 +264,11 @@ class SumoBackend:
             cols["length"].append(length)
             cols["width"].append(width)
             # the blue-light bit blinks; an emergency vehicle with its device on counts as lit throughout
-            cols["emergency_lights"].append(emergency or bool(v.getSignals(vid) & BLUE_LIGHT_BIT))
+            bits = v.getSignals(vid)
+            cols["emergency_lights"].append(emergency or bool(bits & BLUE_LIGHT_BIT))
             cols["door_open"].append(False)
+            # SUMO blinks 7 s before a turn at a junction (and for a lane change it wants); both: hazards
+            cols["turn_signal"].append(int(bool(bits & BLINKER_LEFT_BIT)) - int(bool(bits & BLINKER_RIGHT_BIT)))
         p = ls.person
         for pid in p.getIDList():
             x, y = p.getPosition(pid)
@@ -272,12 +276,12 @@ class SumoBackend:
                            ("role", "scenario" if pid.startswith("sc.") else "background"), ("x", x), ("y", y),
                            ("yaw", math.radians(90.0 - p.getAngle(pid))), ("speed", p.getSpeed(pid)),
                            ("length", p.getLength(pid)), ("width", p.getWidth(pid)), ("emergency_lights", False),
-                           ("door_open", False)):
+                           ("door_open", False), ("turn_signal", 0)):
                 cols[k].append(val)
         for a in self.actors:
             for row in a.agent_rows():
                 for k in cols:
-                    cols[k].append(row[ROW_KEY.get(k, k)])
+                    cols[k].append(row.get(ROW_KEY.get(k, k), ROW_DEFAULT.get(k)))
         signals, link_states, tls_state = {}, {}, {}
         for sl in self.map.stop_lines:
             if sl.kind == "stop_sign":

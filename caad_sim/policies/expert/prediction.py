@@ -1,7 +1,8 @@
 """Agent forecasts for the expert: vehicles follow their lane at constant speed, keeping their
 lateral offset (privileged: it reads the map, never the scenario script); the rest move at
-constant velocity. At a junction a vehicle is assumed to go straight on (the least-turning link),
-and it keeps the chain of lanes it was forecast on while it drives along it.
+constant velocity. At a junction a vehicle goes the way its blinker shows (the most turning link
+that way), else straight on (the least-turning link); it keeps the chain of lanes it was forecast
+on while it drives along it.
 A vehicle already braking for its red (or yellow) light is forecast to stop at the line."""
 
 from __future__ import annotations
@@ -17,20 +18,24 @@ MAX_HEADING_DIFF = 0.2  # rad: a car turned further from its lane (a cut-in) is 
 BRAKING = -1.0  # m/s^2 of measured acceleration: the driver is stopping for its light, not running it
 SLOW = 3.0  # m/s: below this, a car before a red line is taken to stop at it
 MAX_STOP_DECEL = 6.0  # m/s^2: a car that would need more than this cannot stop at the line any more
+SIGNAL_S = 8.0  # s: a blinker this far (at the car's speed) from the lane's end announces that junction's turn
+SIGNAL_M = 10.0  # m more (SUMO blinks 7 s before the junction; a blinker farther off is a lane change)
+TURNING = 0.35  # rad: a link that turns less than this is not a turn the blinker can mean
 
 
 class LanePredictor:
     def __init__(self, map_data: MapData, horizon_m: float = 120.0):
         self.map = map_data
         self.horizon_m = horizon_m
-        self._chains: dict[str, Polyline] = {}
+        self._chains: dict[tuple[str, int], Polyline] = {}
+        self._lengths: dict[str, float] = {}
         self._last = None  # (time, {id: (x, y)})
         self._velocity: dict = {}
         self._accel: dict = {}
         self._light_lines = [sl for sl in map_data.stop_lines if sl.kind == "traffic_light"]
         self._red_lanes: dict[str, np.ndarray] = {}  # lane id -> stop line position, light red or yellow
         self._line_s: dict[str, float] = {}  # lane id -> the stop line's arc length on the lane's chain
-        self._kept: dict[str, str] = {}  # agent id -> the lane whose chain it was last forecast on
+        self._kept: dict[str, tuple[str, int]] = {}  # agent id -> the (lane, turn) chain it was last forecast on
 
     def observe(self, agents, time: float, signals: dict | None = None) -> None:
         """Remember where everyone is: an agent that leaves its lane (a cut-in) is forecast with the
@@ -47,10 +52,12 @@ class LanePredictor:
         signals = signals or {}
         self._red_lanes = {sl.lane_id: sl.position for sl in self._light_lines if signals.get(sl.id) in ("red", "yellow")}
 
-    def _chain(self, lane_id: str) -> Polyline:
-        """The lane continued through its least-turning successors for horizon_m."""
-        if lane_id in self._chains:
-            return self._chains[lane_id]
+    def _chain(self, lane_id: str, turn: int = 0) -> Polyline:
+        """The lane continued for horizon_m: at its first junction the most turning link the way
+        `turn` says (+1 left, -1 right), where there is one; elsewhere the least-turning successor."""
+        key = (lane_id, turn)
+        if key in self._chains:
+            return self._chains[key]
         lanes = self.map.lanes
         pts = [lanes[lane_id].centreline]
         length = Polyline(pts[0]).length
@@ -58,27 +65,30 @@ class LanePredictor:
         seen = {lane_id}
         while length < self.horizon_m + 60.0 and cur.successors:
             end_h = np.arctan2(*(cur.centreline[-1] - cur.centreline[-2])[::-1])
-            best, best_d = None, np.inf
-            for nid in cur.successors:
-                if nid in lanes and nid not in seen:
-                    d = self._turn_of(nid, end_h)
-                    if d < best_d:
-                        best, best_d = nid, d
-            if best is None:
+            options = [nid for nid in cur.successors if nid in lanes and nid not in seen]
+            if not options:
                 break
+            turns = [self._turn_of(nid, end_h) for nid in options]
+            best = options[int(np.argmin([abs(t) + w for t, w in turns]))]
+            signalled = [k for k, (t, _) in enumerate(turns) if turn * t > TURNING]
+            if signalled and len(options) > 1:
+                best = options[max(signalled, key=lambda k: turn * turns[k][0])]
+            if len(options) > 1:
+                turn = 0  # the blinker tells of this junction only
             seen.add(best)
             cur = lanes[best]
             pts.append(cur.centreline[1:] if np.allclose(cur.centreline[0], pts[-1][-1]) else cur.centreline)
             length += Polyline(cur.centreline).length
         poly = Polyline(np.vstack(pts))
-        self._chains[lane_id] = poly
+        self._chains[key] = poly
         return poly
 
-    def _turn_of(self, lane_id: str, end_h: float) -> float:
+    def _turn_of(self, lane_id: str, end_h: float) -> tuple[float, float]:
         """How far a link turns from `end_h`: judged by the first normal lane it leads to, over its
         first 20 m (SUMO splits a link that crosses others into pieces, and the first piece of a
         left turn can point almost straight on), with that lane's end heading to break a tie (an
-        exit that runs beside the motorway before it bends away)."""
+        exit that runs beside the motorway before it bends away). (signed turn, left positive; the
+        tie-break term)."""
         lanes, seen = self.map.lanes, set()
         while lanes[lane_id].in_junction and lane_id not in seen:
             seen.add(lane_id)
@@ -91,21 +101,32 @@ class LanePredictor:
         start, _ = line.interpolate(np.array([0.0, min(20.0, line.length)]))
         chord = float(np.arctan2(*(start[1] - start[0])[::-1]))
         end = float(np.arctan2(*(c[-1] - c[-2])[::-1]))
-        return abs(float(wrap_angle(chord - end_h))) + 0.1 * abs(float(wrap_angle(end - end_h)))
+        return float(wrap_angle(chord - end_h)), 0.1 * abs(float(wrap_angle(end - end_h)))
 
     def _kept_lane(self, aid, xy, yaw):
-        """(lane, s, lateral) of this vehicle on the chain it was forecast on before, while it still
-        drives on that chain, else None: in a junction its nearest lane may be another one crossing
-        there, and a forecast that jumps from link to link makes a gap appear and vanish from one
-        step to the next."""
-        lane_id = self._kept.get(aid)
-        if lane_id is None:
+        """(lane, turn, s, lateral) of this vehicle on the chain it was forecast on before, while it
+        still drives on that chain, else None: in a junction its nearest lane may be another one
+        crossing there, and a forecast that jumps from link to link makes a gap appear and vanish
+        from one step to the next."""
+        kept = self._kept.get(aid)
+        if kept is None:
             return None
-        chain = self._chain(lane_id)
+        lane_id, kept_turn = kept
+        chain = self._chain(lane_id, kept_turn)
         s0, lat = chain.project(xy)
         _, hd = chain.interpolate(np.array([float(s0)]))
         on = abs(float(lat)) < MAX_LANE_DIST and float(s0) < chain.length - 1.0
-        return (lane_id, s0, lat) if on and abs(float(wrap_angle(hd[0] - yaw))) < MAX_HEADING_DIFF else None
+        return (lane_id, kept_turn, s0, lat) if on and abs(float(wrap_angle(hd[0] - yaw))) < MAX_HEADING_DIFF else None
+
+    def _announced(self, lane_id: str, s0: float, speed: float, signal: int) -> int:
+        """The turn a blinker announces for the junction at the end of this lane: the signal while the
+        car is on a normal lane within reach of its end, else 0 (in the junction its chain is kept)."""
+        lane = self.map.lanes[lane_id]
+        if not signal or lane.in_junction:
+            return 0
+        if lane_id not in self._lengths:
+            self._lengths[lane_id] = Polyline(lane.centreline).length
+        return signal if self._lengths[lane_id] - s0 <= SIGNAL_S * speed + SIGNAL_M else 0
 
     def predict(self, agents, times: np.ndarray, hold: dict | None = None):
         """(x, y, yaw), each (A, T). `hold` maps agent ids to the distance (m) after which they are
@@ -124,6 +145,9 @@ class LanePredictor:
                 continue
             xy = np.array([agents.x[i], agents.y[i]])
             kept = self._kept_lane(agents.ids[i], xy, agents.yaw[i])
+            signal, v = int(agents.turn_signal[i]), float(agents.speed[i])
+            if kept is not None and kept[1] != self._announced(kept[0], float(kept[2]), v, signal):
+                kept = None  # before its junction, a blinker that came on (or went off) asks for a new chain
             if kept is None:
                 ids, dist, heading = self.map.lane_distances((agents.x[i], agents.y[i]), kinds=("driving",))
                 ok = (dist < MAX_LANE_DIST) & (np.abs(wrap_angle(heading - agents.yaw[i])) < MAX_HEADING_DIFF)
@@ -131,12 +155,14 @@ class LanePredictor:
                     self._kept.pop(agents.ids[i], None)
                     continue
                 lane_id = ids[int(np.argmin(np.where(ok, dist, np.inf)))]
-                self._kept[agents.ids[i]] = lane_id
-                chain = self._chain(lane_id)
+                s0, _ = self._chain(lane_id).project(xy)
+                turn = self._announced(lane_id, float(s0), v, signal)
+                self._kept[agents.ids[i]] = (lane_id, turn)
+                chain = self._chain(lane_id, turn)
                 s0, lat = chain.project(xy)
             else:
-                lane_id, s0, lat = kept
-                chain = self._chain(lane_id)
+                lane_id, turn, s0, lat = kept
+                chain = self._chain(lane_id, turn)
             travel = agents.speed[i] * times
             if agents.ids[i] in hold:
                 travel = np.minimum(travel, max(hold[agents.ids[i]], 0.0))
@@ -144,7 +170,6 @@ class LanePredictor:
                 if lane_id not in self._line_s:
                     self._line_s[lane_id] = float(chain.project(self._red_lanes[lane_id])[0])
                 room = self._line_s[lane_id] - float(s0) - 0.5 * float(agents.length[i]) - 0.5
-                v = float(agents.speed[i])
                 stopping = v < SLOW or self._accel.get(agents.ids[i], 0.0) < BRAKING
                 if room > 0.0 and stopping and v * v < 2.0 * MAX_STOP_DECEL * room:
                     travel = np.minimum(travel, room)

@@ -230,6 +230,9 @@ class _VTypeDomain(_Domain):
     def getMaxSpeed(self, t):
         return self.sim.vtypes[t]["max_speed"]
 
+    def getDecel(self, t):
+        return self.sim.vtypes[t]["decel"]
+
 
 class _LaneDomain(_Domain):
     def getLength(self, lane_id):

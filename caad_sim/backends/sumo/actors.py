@@ -220,11 +220,10 @@ class ActorFlow(Actor):
         """Whether SUMO would refuse to insert a car at the flow's speed this close to the end of
         edge k's lane, before a junction where it has no priority (it could not stop in time). SUMO
         discards such a car with an error on stderr; the prefill leaves the place empty instead."""
-        ls = self.ctx.ls
         lane = f"{self.edges[k]}_{self._lane_on(k)}"
-        if all(link[1] for link in ls.lane.getLinks(lane)):  # every link has priority
+        if all(link.priority in ("major", "signal") for link in self.ctx.map.links if link.from_lane == lane):
             return False
-        decel = ls.vehicletype.getDecel(self.spec.get("vtype", "sc_car"))
+        decel = self.ctx.ls.vehicletype.getDecel(self.spec.get("vtype", "sc_car"))
         return to_end < self.speed**2 / (2.0 * decel) + INSERT_MARGIN
 
     def _lane_on(self, k: int) -> int:

@@ -152,8 +152,9 @@ def nearest_flow_in_time(rec):
 def test_the_flows_keep_their_speed_through_the_egos_path_and_cruise_hits_them():
     """Upstream's ActorFlow: constant speed, no yielding, no car-following, until its first
     collision. On every route every flow vehicle drives at one speed until cruise hits one, and
-    cruise hits one on all but two (on 2084 and 23901 it hits a background car first and then
-    crosses the flow between two cars)."""
+    cruise hits one on all but three, where it hits a background car first: on 2084 and 23901 it
+    then crosses the flow between two cars; on 28099 it runs its red and, turning wide, clips a
+    car at the stop line of the road it turns onto."""
     missed = []
     for route_id in BLIND_FLOW_ROUTES:
         rec, res, _ = play(route_id, policy="cruise")
@@ -170,7 +171,7 @@ def test_the_flows_keep_their_speed_through_the_egos_path_and_cruise_hits_them()
         assert speeds, route_id
         for vid, v in speeds.items():
             assert max(v) - min(v) < 0.05, (route_id, vid, min(v), max(v))  # never slowed, not even for the ego
-    assert len(missed) <= 2, missed
+    assert set(missed) <= {"2084", "23901", "28099"}, missed
 
 
 @pytest.mark.parametrize("route_id", GAP_ROUTES)

@@ -221,6 +221,11 @@ ROW_KEY = {"ids": "id"}  # an agent row's key for a field, where it differs from
 ROW_DEFAULT = {"turn_signal": 0}  # a field an agent row may leave out (a scripted actor has no blinker)
 
 
+def row_value(row: dict, field: str):
+    """An agent row's value for an Agents field: its key by ROW_KEY, ROW_DEFAULT where it is left out."""
+    return row.get(ROW_KEY.get(field, field), ROW_DEFAULT.get(field))
+
+
 @dataclass(frozen=True)
 class Agents:
     """Struct of arrays, one row per agent."""
@@ -252,8 +257,7 @@ class Agents:
     @staticmethod
     def from_rows(rows: list[dict]) -> Agents:
         """From one dict per agent, keyed as the fields but for "id"."""
-        return Agents.from_columns({f: [r.get(ROW_KEY.get(f, f), ROW_DEFAULT.get(f)) for r in rows]
-                                    for f in Agents.__dataclass_fields__})
+        return Agents.from_columns({f: [row_value(r, f) for r in rows] for f in Agents.__dataclass_fields__})
 
     @staticmethod
     def from_columns(columns: dict[str, list]) -> Agents:

@@ -17,7 +17,7 @@ from caad_sim.backends.sumo.mapdata import build_map, build_route
 from caad_sim.backends.sumo.netgen import build_network
 from caad_sim.scenario.builder import Scenario
 from caad_sim.world.progress import RouteTracker
-from caad_sim.world.types import ROW_DEFAULT, ROW_KEY, Agents, EgoState, ScenarioState, Scene
+from caad_sim.world.types import Agents, EgoState, ScenarioState, Scene, row_value
 
 WARMUP_S = 40.0
 SUMO_OPTIONS = [
@@ -281,7 +281,7 @@ class SumoBackend:
         for a in self.actors:
             for row in a.agent_rows():
                 for k in cols:
-                    cols[k].append(row.get(ROW_KEY.get(k, k), ROW_DEFAULT.get(k)))
+                    cols[k].append(row_value(row, k))
         signals, link_states, tls_state = {}, {}, {}
         for sl in self.map.stop_lines:
             if sl.kind == "stop_sign":

@@ -28,7 +28,6 @@ class LanePredictor:
         self.map = map_data
         self.horizon_m = horizon_m
         self._chains: dict[tuple[str, int], Polyline] = {}
-        self._lengths: dict[str, float] = {}
         self._last = None  # (time, {id: (x, y)})
         self._velocity: dict = {}
         self._accel: dict = {}
@@ -124,9 +123,7 @@ class LanePredictor:
         lane = self.map.lanes[lane_id]
         if not signal or lane.in_junction:
             return 0
-        if lane_id not in self._lengths:
-            self._lengths[lane_id] = Polyline(lane.centreline).length
-        return signal if self._lengths[lane_id] - s0 <= SIGNAL_S * speed + SIGNAL_M else 0
+        return signal if lane.polyline.length - s0 <= SIGNAL_S * speed + SIGNAL_M else 0
 
     def predict(self, agents, times: np.ndarray, hold: dict | None = None):
         """(x, y, yaw), each (A, T). `hold` maps agent ids to the distance (m) after which they are

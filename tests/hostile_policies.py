@@ -89,3 +89,67 @@ class OnceKiller(_Hostile):
 
 
 once_killer = OnceKiller
+
+
+# constructors that misbehave in the process that builds them (before any route runs)
+def exiting_constructor():
+    sys.exit(0)
+
+
+def hard_exiting_constructor():
+    os._exit(0)
+
+
+def interrupted_constructor():
+    raise KeyboardInterrupt
+
+
+def hanging_constructor():
+    time.sleep(3600)
+
+
+def sigterm_ignoring_constructor():
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
+    return IDMPolicy()
+
+
+class _RaisingName(IDMPolicy):
+    @property
+    def name(self):
+        raise RuntimeError("name failed on purpose")
+
+
+raising_name = _RaisingName
+
+
+class _Spawner(_Hostile):
+    """Starts a long-lived process on its first armed step: in its worker's process group, or in a
+    session of its own (CAAD_SIM_HOSTILE_SETSID=1), which leaves that group."""
+
+    def misbehave(self):
+        import subprocess
+
+        if getattr(self, "_spawned", False):
+            return
+        self._spawned = True
+        tag = os.environ.get("CAAD_SIM_HOSTILE_TAG", "caad-sim-hostile-child")
+        subprocess.Popen([sys.executable, "-c", f"import time; time.sleep(3600)  # {tag}"],
+                         start_new_session=os.environ.get("CAAD_SIM_HOSTILE_SETSID") == "1")
+
+
+spawner = _Spawner
+
+
+class _PipeWriter(_Hostile):
+    """Writes junk into its worker's result pipe (every socket it holds), then drives on."""
+
+    def misbehave(self):
+        for name in os.listdir("/proc/self/fd"):
+            try:
+                if os.readlink(f"/proc/self/fd/{name}").startswith("socket:"):
+                    os.write(int(name), b"\x00junk that is not a reply\xff" * 8)
+            except OSError:
+                pass
+
+
+pipe_writer = _PipeWriter

@@ -195,9 +195,9 @@ def cmd_compare(args) -> int:
 
 
 def cmd_gate(args) -> int:
+    from caad_sim.atomic import write_json_atomic, write_text_atomic
     from caad_sim.runner.compare import check_report_path
     from caad_sim.runner.gate import EXIT_PASS, EXIT_REGRESSION, gate, gate_junit, gate_markdown, load_config
-    from caad_sim.runner.results import write_json_atomic
 
     cfg = load_config(args.gate_config, {"ds_margin": args.ds_margin, "ability_alpha": args.ability_alpha,
                                          "confidence": args.confidence, "max_worse_routes": args.max_worse_routes})
@@ -209,7 +209,7 @@ def cmd_gate(args) -> int:
         if kind == "json":
             write_json_atomic(path, g)
         else:
-            path.write_text(gate_junit(g) if kind == "junit" else report)
+            write_text_atomic(path, gate_junit(g) if kind == "junit" else report)
     if args.rerun:
         from caad_sim.viz.scores import log_comparison
 

@@ -8,11 +8,13 @@ from __future__ import annotations
 
 import json
 import struct
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, Literal
 
 from pydantic import Field
 
+from caad_sim.atomic import write_text_atomic
 from caad_sim.model.config import ModelConfig
 from caad_sim.model.features import NORM
 from caad_sim.policies.observation import OBSERVATION_VERSION
@@ -135,6 +137,23 @@ def load(folder, map_location: str = "cpu"):
     return model.eval(), cfg
 
 
+@contextmanager
+def held_out_folder(out):
+    """`out` held for one trainer (a lock inside it) for the block, and refused when it already
+    holds a checkpoint: two trainers on one --out would replace each other's weights."""
+    from caad_sim.atomic import FolderLock
+
+    out = Path(out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise SpecError(out, "--out", f"a folder caad-sim can create and write ({e.strerror})") from None
+    with FolderLock(out / ".lock", "checkpoint folder"):
+        if (out / CONFIG).exists():
+            raise SpecError(out, "--out", "a folder without a checkpoint (this one holds one; nothing is overwritten)")
+        yield out
+
+
 def save(folder, model, provenance: dict) -> Path:
     """Write model.safetensors and config.json (nothing else) to `folder`."""
     from safetensors.torch import save_file
@@ -147,6 +166,6 @@ def save(folder, model, provenance: dict) -> Path:
     cfg = {"format": FORMAT, "format_version": FORMAT_VERSION, "model_class": type(model).__name__,
            "model": model.cfg.model_dump(), "observation_version": OBSERVATION_VERSION,
            "normalisation": NORM, "provenance": provenance}
-    (folder / CONFIG).write_text(json.dumps(cfg, indent=2, sort_keys=True) + "\n")
+    write_text_atomic(folder / CONFIG, json.dumps(cfg, indent=2, sort_keys=True) + "\n")
     return folder
 

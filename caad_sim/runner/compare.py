@@ -3,22 +3,17 @@ SUMO and on highway-env) or a before/after of two checkpoints on one engine."""
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
+from caad_sim.atomic import write_json_atomic, write_text_atomic
 from caad_sim.metrics.record import is_success, rep_of, route_id_of
-from caad_sim.runner.results import CHECKPOINT, RUN, checkpoint_records, read_json
+from caad_sim.runner.readback import CHECKPOINT, read_results
 from caad_sim.scenario.errors import SpecError
 
 
 def _load(folder: str | Path) -> tuple[dict, dict]:
     folder = Path(folder)
-    if not (folder / CHECKPOINT).exists():
-        raise SpecError(folder, CHECKPOINT, "a results folder written by `caad-sim run`")
-    run = read_json(folder / RUN, "run") if (folder / RUN).exists() else {}
-    if not isinstance(run, dict):
-        raise SpecError(folder / RUN, "<root>", "the JSON object of run settings `caad-sim run` writes", type(run).__name__)
-    records = checkpoint_records(read_json(folder / CHECKPOINT, "checkpoint"), folder / CHECKPOINT)
+    run, records, _, _ = read_results(folder, lambda r: folder / r["save_name"] / "route_info.json")
     if not records:
         raise SpecError(folder / CHECKPOINT, "_checkpoint.records", "at least one scored route")
     return run, {_key(r): r for r in records}
@@ -94,6 +89,6 @@ def write_report(c: dict, out: str | Path) -> None:
     out = check_report_path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     if out.suffix == ".json":
-        out.write_text(json.dumps(c, indent=2) + "\n")
+        write_json_atomic(out, c)
     else:
-        out.write_text(compare_markdown(c))
+        write_text_atomic(out, compare_markdown(c))

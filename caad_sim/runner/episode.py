@@ -19,6 +19,7 @@ from caad_sim.policies.base import Control, EpisodeInfo, Plan, WorldView
 from caad_sim.policies.observation import ObservationBuilder
 from caad_sim.runner.pool import WorkerStop
 from caad_sim.scenario.builder import build_scenario
+from caad_sim.scenario.errors import short
 from caad_sim.scenario.spec import RouteEntry
 from caad_sim.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
 from caad_sim.vehicle.controller import PlanController
@@ -113,7 +114,7 @@ class Episode:
             self.map, self.route, self.scene = self.backend.reset(build_scenario(self.entry), self.seed,
                                                                   ego_size=(self.params.length, self.params.width))
         except EngineError as e:
-            self.failure, self.error, self.done = ev.SIMULATION_CRASHED, str(e), True
+            self.failure, self.error, self.done = ev.SIMULATION_CRASHED, short(str(e)), True
             self.route, self.scene = None, None
             return None
         self.route_info.update(route_points=len(self.route.points), first_junction_index=self.route.first_junction_index,
@@ -148,7 +149,7 @@ class Episode:
         return None if self.done or not self.build_observations else self.obs_builder.build(scene)
 
     def fail_agent(self, error: str) -> None:
-        self.failure, self.error, self.done = ev.AGENT_CRASHED, error, True
+        self.failure, self.error, self.done = ev.AGENT_CRASHED, short(error), True
 
     def advance(self, out):
         """Apply the policy's output to the present Scene; the next Observation (None when done or
@@ -178,7 +179,7 @@ class Episode:
         try:
             self.scene = self.backend.step(_ego_from_state(self.state, self.params))
         except EngineError as e:
-            self.failure, self.error, self.done = ev.SIMULATION_CRASHED, str(e), True
+            self.failure, self.error, self.done = ev.SIMULATION_CRASHED, short(str(e)), True
             return None
         self.step += 1
         return self._observe()

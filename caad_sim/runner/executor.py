@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import json
 import logging
+import math
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -13,10 +15,10 @@ from caad_sim.metrics.abilities import abilities_of
 from caad_sim.metrics.record import build_record, record_name
 from caad_sim.metrics.summary import route_comfort, summarize, summarize_reps
 from caad_sim.policies.registry import make_policy
-from caad_sim.runner.pool import Outcome, WorkerPool
+from caad_sim.runner.pool import Outcome, WorkerPool, WorkerStop
 from caad_sim.runner.results import RESULTS_FORMAT, ResultsFolder, summary_markdown
 from caad_sim.runner.signals import deferred_signals
-from caad_sim.scenario.errors import SpecError
+from caad_sim.scenario.errors import SpecError, short
 from caad_sim.scenario.spec import RouteEntry, RouteSet, check_entry, load_scenario
 
 log = logging.getLogger(__name__)
@@ -94,15 +96,32 @@ def run_route(task: RouteRun, policy_name: str, backend_name: str, seed: int, op
     finally:
         if recorder:  # a complete file even when something outside the episode loop raised
             recorder.close()
-    out = asdict(result)
-    out["events"] = [e for e in result.events]
-    return out
+    return asdict(result)  # plain data: the events go as dicts and are rebuilt in the main process
+
+
+def _checked_payload(entry: RouteEntry, payload) -> tuple[dict, list[ev.Event]]:
+    """A worker's payload and its events, or a crash payload when it is not one: a payload comes
+    from the process policy code runs in, and a NaN ego state or a forged shape must not reach
+    the results (nor break the summary and every later --resume)."""
+    try:
+        events = [ev.Event(**e) for e in payload["events"]]
+        numbers = [payload[k] for k in ("route_completion", "route_length", "duration_game", "duration_system")]
+        numbers += [v for e in events for v in (e.x, e.y, e.time, e.value, e.distance) if v is not None]
+        if not all(isinstance(v, int | float) and math.isfinite(v) for v in numbers):
+            raise ValueError("a number that is not finite (NaN or inf) in the route's result")
+        if not (isinstance(payload["metric_info"], dict) and isinstance(payload["route_info"], dict)):
+            raise ValueError("metric_info and route_info that are not objects")
+        json.dumps([payload["metric_info"], payload["route_info"]], allow_nan=False)
+        return payload, events
+    except (KeyError, TypeError, ValueError) as e:
+        crash = _failure_payload(entry, ev.SIMULATION_CRASHED, f"the worker's result was unusable ({short(str(e), 300)})")
+        return crash, []
 
 
 def _failure_payload(entry: RouteEntry, failure: str, message: str) -> dict:
     """A route that ended without an episode result: the worker died, hung, or raised outside it."""
     return {"route_completion": 0.0, "events": [], "failure": failure, "route_length": entry.length_m,
-            "duration_game": 0.0, "duration_system": 0.0, "metric_info": {}, "error": message,
+            "duration_game": 0.0, "duration_system": 0.0, "metric_info": {}, "error": short(message),
             "route_info": {"route_id": entry.id, "scenario_type": entry.scenario_type,
                            "abilities": abilities_of(entry.scenario_type), "route_points": max(int(entry.length_m), 1),
                            "first_junction_index": None, "events": []}}
@@ -126,15 +145,50 @@ def save_name(task: RouteRun, stamp: str) -> str:
     return f"{task.name}_{e.town}_{e.scenario_name}_{e.weather_id}_{stamp}"
 
 
-def validate(route_set: RouteSet, policy_name: str, checkpoint: str | None = None) -> None:
+def validate(route_set: RouteSet) -> None:
     """Fail before anything runs: every scenario file is valid, every route entry gives what its
-    scenario reads, the policy can be built."""
+    scenario reads."""
     specs = {}
     for i, entry in enumerate(route_set.routes):
         if entry.scenario_type not in specs:
             specs[entry.scenario_type] = load_scenario(entry.scenario_type, entry.source)
         check_entry(entry, specs[entry.scenario_type], f"routes[{i}]")
-    make_policy(policy_name, checked=True, checkpoint=checkpoint)
+
+
+def build_policy_checked(policy_name: str, checkpoint: str | None) -> bool:
+    """Worker side of `check_policy`: build the policy as a route would and read what the runner
+    reads of it. Anything it raises, SystemExit and KeyboardInterrupt included, is bad input."""
+    try:
+        policy = make_policy(policy_name, checked=True, checkpoint=checkpoint)
+        str(policy.name), bool(policy.privileged)
+    except (SpecError, WorkerStop):
+        raise
+    except BaseException as e:  # noqa: BLE001 (policy code: whatever it raises is the policy's)
+        raise SpecError("--policy", "policy", f"a policy that can be built and read (it raised "
+                        f"{type(e).__name__}: {short(str(e))})", policy_name) from None
+    return True
+
+
+def check_policy(policy_name: str, checkpoint: str | None, timeout: float | None, pool: WorkerPool | None = None):
+    """Build the policy once before any route, in a supervised worker and never in this process
+    (the one that writes the results): a constructor that exits, hangs past `timeout`, kills its
+    process or ignores signals is bad input here, and nothing of it reaches the run. With `pool`,
+    its worker stays for the routes; without, a one-worker pool is started and closed."""
+    own = pool is None
+    pool = pool or WorkerPool(None, jobs=1, route_timeout=timeout)
+    try:
+        o = pool.call(build_policy_checked, (policy_name, checkpoint), "the policy's constructor")
+    except BaseException:
+        pool.close()
+        raise
+    if own:
+        pool.close()
+    if o.timed_out:
+        raise SpecError("--policy", "policy", f"a policy whose constructor returns within {o.timed_out:g} s "
+                        "(--route-timeout)", policy_name)
+    if o.died or o.error:
+        raise SpecError("--policy", "policy", f"a policy whose constructor returns (its process ended: "
+                        f"{o.died or short(o.error)})", policy_name)
 
 
 def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1, seed: int = 0,
@@ -143,7 +197,7 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
                checkpoint: str | None = None, reps: int = 1, executor: str = "local", address: str | None = None,
                ) -> dict:
     entries = list(route_set.subset(route_ids).routes if route_ids else route_set.routes)
-    validate(route_set, policy_name, checkpoint)
+    validate(route_set)
     entries, left_out = playable(backend, entries)  # an engine plays what it can; the rest is named
     if left_out:
         types = sorted({e.scenario_type for e in route_set.routes if e.id in left_out})
@@ -151,12 +205,26 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
             f"({', '.join(types)}): {next(iter(left_out.values()))}")
     if not entries:
         raise SpecError(route_set.path, "scenario_type", f"at least one route of a type --backend {backend} plays")
+    # the first worker checks the policy before the folder is touched, then stays for the routes
+    local = None if executor == "ray" else WorkerPool(
+        run_route, jobs=1, route_timeout=route_timeout, routes_per_worker=ROUTES_PER_RECORDING_WORKER if rerun else None)
+    try:
+        check_policy(policy_name, checkpoint, route_timeout, local)
+    except BaseException:
+        if local:
+            local.close()
+        raise
     folder = ResultsFolder(out)
     run = {"caad_sim": __version__, "route_set": route_set.name, "route_set_file": route_set.path,
            "route_ids": [e.id for e in entries], "policy": policy_name, "seed": seed, "backend": backend,
            "checkpoint": checkpoint_identity(checkpoint), "reps": reps, "results_format": RESULTS_FORMAT,
            "started": time.strftime("%m_%d_%H_%M_%S"), "left_out": left_out}
-    run, records = folder.open(run, resume)  # takes the folder's lock; released by folder.close()
+    try:
+        run, records = folder.open(run, resume)  # takes the folder's lock; released by folder.close()
+    except BaseException:
+        if local:
+            local.close()
+        raise
     # the leaderboard's RouteIndexer order: every repetition of route i before route i+1
     tasks = [RouteRun(e, k) for e in entries for k in range(reps)]
     index_of = {t.name: i for i, t in enumerate(tasks)}
@@ -169,10 +237,11 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
 
     def finish(task: RouteRun, payload: dict):
         name, entry = save_name(task, run["started"]), task.entry
+        payload, events = _checked_payload(entry, payload)
         rec = build_record(
             index=index_of[task.name], route_id=entry.id, rep=task.rep, scenario_name=entry.scenario_name,
             weather_id=str(entry.weather_id), save_name=name, town=entry.town,
-            route_completion=payload["route_completion"], events=payload["events"], failure=payload["failure"],
+            route_completion=payload["route_completion"], events=events, failure=payload["failure"],
             route_length=payload["route_length"], duration_game=payload["duration_game"],
             duration_system=payload["duration_system"],
         )
@@ -197,6 +266,8 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
                                        f"{o.timed_out:g} s (--route-timeout); its worker was stopped")
         elif o.died:
             payload = _failure_payload(o.task.entry, ev.SIMULATION_CRASHED, f"the worker process died twice ({o.died})")
+        elif o.garbled:
+            payload = _failure_payload(o.task.entry, ev.AGENT_CRASHED, f"{o.garbled}; its worker was stopped")
         else:
             payload = _failure_payload(o.task.entry, ev.SIMULATION_CRASHED, o.error)
         with deferred_signals():  # a SIGTERM or Ctrl-C now waits until the route's files are complete
@@ -206,14 +277,13 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
             bar.update(1)
 
     # with --rerun, a worker is replaced after a few routes (see ROUTES_PER_RECORDING_WORKER)
-    pool_kw = dict(jobs=min(jobs, max(1, len(todo))), route_timeout=route_timeout,
-                   routes_per_worker=ROUTES_PER_RECORDING_WORKER if rerun else None)
-    if executor == "ray":
+    if local is None:
         from caad_sim.runner.ray_pool import RayPool
 
-        pool = RayPool(run_route, address=address, **pool_kw)
+        pool = RayPool(run_route, address=address, jobs=min(jobs, max(1, len(todo))), route_timeout=route_timeout,
+                       routes_per_worker=ROUTES_PER_RECORDING_WORKER if rerun else None)
     else:
-        pool = WorkerPool(run_route, **pool_kw)
+        pool, local.jobs = local, min(jobs, max(1, len(todo)))
     try:
         with logs.progress(progress, total=total, initial=total - len(todo), unit="route",
                            desc=f"{route_set.name}/{policy_name}") as bar:
@@ -233,5 +303,6 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
             files = {r["route_id"]: f"{r['route_id']}.rrd" for r in records}
             log_run_summary(summary, run, folder.out, {k: v for k, v in files.items() if folder.inside(v).exists()})
     finally:
+        pool.close()
         folder.close()  # the lock goes last: another run may take the folder from here on
     return summary

@@ -26,7 +26,8 @@ from pydantic import BaseModel, ConfigDict, Field
 from caad_sim.metrics.abilities import ABILITIES, ability_successes
 from caad_sim.metrics.record import is_success, rep_of, route_id_of
 from caad_sim.metrics.summary import ability_row
-from caad_sim.runner.results import CHECKPOINT, RUN, RUN_DEFAULTS, checkpoint_records, read_json
+from caad_sim.runner.readback import CHECKPOINT, RUN, read_results
+from caad_sim.runner.results import RUN_DEFAULTS
 from caad_sim.scenario.errors import SpecError
 
 EXIT_PASS, EXIT_REGRESSION = 0, 1
@@ -66,24 +67,14 @@ class RunFolder:
 
     def __init__(self, folder: str | Path):
         self.folder = Path(folder)
-        if not (self.folder / CHECKPOINT).exists():
-            raise SpecError(self.folder, CHECKPOINT, "a results folder written by `caad-sim run`")
-        run = read_json(self.folder / RUN, "run") if (self.folder / RUN).exists() else {}
-        if not isinstance(run, dict):
-            raise SpecError(self.folder / RUN, "<root>", "the JSON object of run settings `caad-sim run` writes")
+        run, records, infos, (done, total) = read_results(self.folder, lambda r: self.folder / r["save_name"]
+                                                          / "route_info.json")
         self.settings = {k: run.get(k, RUN_DEFAULTS.get(k)) for k in (*PAIRED_KEYS, "policy", "checkpoint")}
-        doc = read_json(self.folder / CHECKPOINT, "checkpoint")
-        records = checkpoint_records(doc, self.folder / CHECKPOINT)
-        done, total = doc["_checkpoint"].get("progress", [len(records), len(records)])
-        if not records or len(records) < total:
+        if not records or done < total:
             raise SpecError(self.folder / CHECKPOINT, "_checkpoint.progress",
                             "a finished run (finish it with `caad-sim run ... --resume`)", f"{done} of {total}")
         self.records = {r["route_id"]: r for r in sorted(records, key=lambda r: r["index"])}
-        self.abilities = {}
-        for name, r in self.records.items():
-            info_path = self.folder / r["save_name"] / "route_info.json"
-            info = read_json(info_path, "route_info")
-            self.abilities[name] = ability_successes(ability_row(r, info))
+        self.abilities = {name: ability_successes(ability_row(r, infos[name])) for name, r in self.records.items()}
 
     @property
     def label(self) -> str:

@@ -23,7 +23,8 @@ from pathlib import Path
 import numpy as np
 import shapely
 
-from caad_sim import STEP_S, __version__, logs
+from caad_sim import ROUTE_TIMEOUT_S, STEP_S, __version__, logs
+from caad_sim.atomic import replacing, write_json_atomic, write_text_atomic
 from caad_sim.geometry.frames import from_ego_frame
 from caad_sim.metrics.pdms import AgentFutures, EgoTrajectories, PDMMap, PDMParams, map_parts, pdm_score
 from caad_sim.model.features import OBS_FIELDS
@@ -34,9 +35,10 @@ from caad_sim.policies.base import (
     EpisodeInfo,
 )
 from caad_sim.policies.observation import OBSERVATION_VERSION, Observation
-from caad_sim.runner.pool import spawned_map
+from caad_sim.runner.pool import supervised_map
+from caad_sim.runner.signals import deferred_signals
 from caad_sim.scenario.errors import SpecError
-from caad_sim.train.data import file_hash, replacing, write_manifest
+from caad_sim.train.data import file_hash, write_manifest
 from caad_sim.vehicle.bicycle import BicycleParams, BicycleState
 from caad_sim.vehicle.tracker import track_trajectory
 
@@ -215,14 +217,17 @@ def ensure_logs(route_set, folder: Path, run_seed: int, jobs: int, progress: boo
         return manifest
     with logs.progress(progress, total=len(route_set.routes), initial=len(route_set.routes) - len(todo), unit="route",
                        desc=f"log {route_set.name} (expert)") as bar:
-        for entry, info, err in spawned_map(_log_worker, todo, (str(folder), run_seed), jobs):
+        def on_result(entry, info, err):
             if err is None:
                 manifest["routes"][entry.id] = info
             else:
-                manifest["failed"][entry.id] = f"{type(err).__name__}: {err}"
-            write_manifest(folder, manifest)
+                manifest["failed"][entry.id] = str(err)
+            with deferred_signals():
+                write_manifest(folder, manifest)
             if bar:
                 bar.update(1)
+
+        supervised_map(_log_worker, todo, (str(folder), run_seed), jobs, on_result, name=lambda e: e.id)
     write_manifest(folder, manifest)
     return manifest
 
@@ -339,10 +344,10 @@ def format_table(summary: dict, title: str) -> str:
 
 
 def run_pdms(route_set, policy_ref: str, out: Path, frames: Path, checkpoint: str | None = None, jobs: int = 1,
-             run_seed: int = 0, progress: bool = True) -> dict:
-    from caad_sim.policies.registry import make_policy
+             run_seed: int = 0, progress: bool = True, route_timeout: float | None = ROUTE_TIMEOUT_S) -> dict:
+    from caad_sim.runner.executor import check_policy
 
-    make_policy(policy_ref, checked=True, checkpoint=checkpoint)  # bad input before any route runs
+    check_policy(policy_ref, checkpoint, route_timeout)  # bad input before any route runs, built in a worker
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as e:
@@ -352,17 +357,22 @@ def run_pdms(route_set, policy_ref: str, out: Path, frames: Path, checkpoint: st
     files = [frames / manifest["routes"][e.id]["file"] for e in route_set.routes if e.id in manifest["routes"]]
     per_route = []
     with logs.progress(progress, total=len(files), unit="route", desc=f"pdms {policy_ref}") as bar:
-        for path, res, err in spawned_map(_score_worker, [str(f) for f in files], (policy_ref, checkpoint), jobs):
-            if err is not None:
-                raise RuntimeError(f"{path}: {type(err).__name__}: {err}") from err
+        def on_result(path, res, err):
+            if err is not None:  # the policy crashed, hung or killed its worker: that route's frames score 0
+                log_info = manifest["routes"][Path(path).stem]
+                res = {"route_id": Path(path).stem, "scenario_type": log_info["scenario_type"], "failure": str(err),
+                       **{k: [0.0] * log_info["frames"] for k in SUB_SCORES}}
             per_route.append(res)
             if bar:
                 bar.update(1)
+
+        supervised_map(_score_worker, [str(f) for f in files], (policy_ref, checkpoint), jobs, on_result,
+                       timeout=route_timeout, name=lambda p: Path(p).stem)
     order = {e.id: i for i, e in enumerate(route_set.routes)}
     per_route.sort(key=lambda r: order[r["route_id"]])  # as the set lists them, whichever worker finished first
     summary = {"policy": policy_ref, "checkpoint": checkpoint, "route_set": route_set.name, "run_seed": run_seed,
                "frames_folder": str(frames), "routes_logged": len(files), "routes_failed": manifest["failed"],
                **summarise(per_route), "per_route": per_route, "wall_s": round(time.perf_counter() - t0, 1)}
-    (out / "pdms.json").write_text(json.dumps(summary, indent=1) + "\n")
-    (out / "pdms.md").write_text(format_table(summary, f"{policy_ref} on {route_set.name}, open loop"))
+    write_json_atomic(out / "pdms.json", summary, indent=1)
+    write_text_atomic(out / "pdms.md", format_table(summary, f"{policy_ref} on {route_set.name}, open loop"))
     return summary

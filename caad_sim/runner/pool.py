@@ -7,22 +7,25 @@ worker killed; and no worker outlives the main process, however that process end
 
 from __future__ import annotations
 
+import json
 import logging
 import multiprocessing as mp
 import os
 import signal
+import struct
 import sys
 import threading
 import time
 from collections import deque
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from multiprocessing.connection import wait
 
-from caad_sim.scenario.errors import SpecError
+from caad_sim.scenario.errors import SpecError, short
 
 STOP_GRACE_S = 2.0  # a stopped worker gets this long to close its recording before SIGKILL
 PR_SET_PDEATHSIG = 1
+PR_SET_CHILD_SUBREAPER = 36
 
 log = logging.getLogger(__name__)
 
@@ -53,8 +56,72 @@ def _stop(*_):
     raise WorkerStop()
 
 
-def _worker_main(conn, parent_pid: int, work: Callable) -> None:
+def _prctl(option: int, value: int) -> None:
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        ctypes.CDLL(None, use_errno=True).prctl(option, value)
+
+
+def _children(pid: int) -> set[int]:
+    """The direct children of `pid` (Linux /proc; empty elsewhere)."""
+    out: set[int] = set()
+    try:
+        for task in os.listdir(f"/proc/{pid}/task"):
+            with open(f"/proc/{pid}/task/{task}/children") as f:
+                out.update(int(c) for c in f.read().split())
+    except OSError:
+        pass
+    return out
+
+
+def _kill_group(pgid: int) -> None:
+    """SIGKILL a worker's process group: what policy code started dies with its worker."""
+    try:
+        os.killpg(pgid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
+
+
+def _reap_orphans(keep: set[int]) -> None:
+    """SIGKILL and reap the children of this process that it did not start itself: processes that
+    policy code started, left its worker's group (setsid) and were handed to this process (a child
+    subreaper) when their worker died. Repeated while their own children arrive the same way."""
+    for _ in range(8):
+        orphans = _children(os.getpid()) - keep
+        if not orphans:
+            return
+        for pid in orphans:
+            try:
+                os.kill(pid, signal.SIGKILL)
+                os.waitpid(pid, 0)
+            except (ProcessLookupError, ChildProcessError, PermissionError):
+                pass
+
+
+MAX_REPLY = 1 << 30  # bytes of one reply; more is not a reply of ours
+
+
+def _plain(value):
+    """`value` as JSON can hold it: a SpecError's `got` may be any object."""
+    return value if isinstance(value, str | int | float | bool | type(None)) else repr(value)
+
+
+def _send_reply(fd: int, magic: bytes, reply: list) -> None:
+    """One reply as JSON in a frame (magic, length, body): the main process never unpickles what a
+    worker, where policy code runs, sends it, and it can tell a reply from bytes policy code wrote."""
+    body = json.dumps(reply, default=lambda o: o.item() if hasattr(o, "item") else o.tolist()).encode()
+    view = memoryview(magic + struct.pack("!Q", len(body)) + body)
+    while view:
+        view = view[os.write(fd, view):]
+
+
+def _worker_main(conn, parent_pid: int, work: Callable, magic: bytes) -> None:
     die_with_parent(parent_pid)
+    try:
+        os.setpgid(0, 0)  # a group of its own, so that its policy's processes can be ended with it
+    except OSError:
+        pass
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the main process's to handle, not ours
     signal.signal(signal.SIGTERM, _stop)
     try:
@@ -63,20 +130,66 @@ def _worker_main(conn, parent_pid: int, work: Callable) -> None:
             if task is None:
                 return
             try:
-                reply = ("done", work(*task))
+                call = task[0] if isinstance(task[0], Call) else None
+                reply = ["done", call.fn(*call.args) if call else work(*task)]
             except SpecError as e:
-                reply = ("bad_input", e)
+                reply = ["bad_input", [e.file, e.field, e.expected, _plain(e.got)]]
             except Exception as e:  # a bug outside the episode loop: that route's crash, not the run's
-                reply = ("error", f"{type(e).__name__}: {e}")
-            conn.send(reply)
+                reply = ["error", short(f"{type(e).__name__}: {e}")]
+            _send_reply(conn.fileno(), magic, reply)
     except (WorkerStop, EOFError, BrokenPipeError, KeyboardInterrupt):
         return  # stopped, or the main process is gone: quietly
+
+
+class _Garbled(Exception):
+    """The bytes from a worker are not a reply of ours."""
+
+
+def _read_reply(w) -> list | None:
+    """The worker's reply once all of it has arrived (None until then; EOFError when its end closed).
+    Reads without blocking, so a worker that writes half a frame cannot stall the main process."""
+    while True:
+        try:
+            chunk = os.read(w.conn.fileno(), 1 << 20)
+        except BlockingIOError:
+            break
+        if not chunk:
+            raise EOFError
+        w.buf += chunk
+    head = len(w.magic) + 8
+    if w.buf[:len(w.magic)] != w.magic[:len(w.buf)]:
+        raise _Garbled("bytes that are not a caad-sim reply arrived on the worker's result pipe")
+    if len(w.buf) < head:
+        return None
+    (size,) = struct.unpack("!Q", bytes(w.buf[len(w.magic):head]))
+    if size > MAX_REPLY:
+        raise _Garbled(f"a reply of {size} bytes (more than {MAX_REPLY}) was announced on the worker's result pipe")
+    if len(w.buf) < head + size:
+        return None
+    body, w.buf = bytes(w.buf[head:head + size]), w.buf[head + size:]
+    try:
+        reply = json.loads(body)
+    except (ValueError, RecursionError):
+        raise _Garbled("a reply that is not JSON arrived on the worker's result pipe") from None
+    if w.buf or not (isinstance(reply, list) and len(reply) == 2 and reply[0] in ("done", "bad_input", "error")):
+        raise _Garbled("a reply of another shape than caad-sim's arrived on the worker's result pipe")
+    return reply
+
+
+@dataclass(frozen=True)
+class Call:
+    """A task that runs `fn(*args)` in a worker instead of the pool's work (a policy check, say)."""
+    id: str
+    fn: Callable
+    args: tuple = ()
 
 
 @dataclass
 class _Worker:
     proc: mp.process.BaseProcess
     conn: object
+    magic: bytes = b""
+    buf: bytearray = field(default_factory=bytearray)
     routes_done: int = 0
     task: tuple | None = None  # (task, attempt) it runs
     started: float = 0.0
@@ -90,6 +203,7 @@ class Outcome:
     died: str = ""  # how the worker died, twice (the route was retried once)
     timed_out: float = 0.0  # the wall-clock limit it ran past
     error: str = ""  # an exception outside the episode loop
+    garbled: str = ""  # the worker's result pipe carried bytes that were not its reply (policy code wrote there)
 
 
 class WorkerPool:
@@ -99,10 +213,14 @@ class WorkerPool:
         self.routes_per_worker = routes_per_worker
         self.ctx = mp.get_context("spawn")
         self.workers: list[_Worker] = []
+        # what this process had started before the pool: never taken for a worker's orphan
+        self._before = _children(os.getpid())
+        _prctl(PR_SET_CHILD_SUBREAPER, 1)  # orphans of the workers come here, not to init
 
     def _start(self) -> _Worker:
         here, there = self.ctx.Pipe()
-        proc = self.ctx.Process(target=_worker_main, args=(there, os.getpid(), self.work), daemon=True,
+        magic = b"caad-sim" + os.urandom(8)
+        proc = self.ctx.Process(target=_worker_main, args=(there, os.getpid(), self.work, magic), daemon=True,
                                 name="caad-sim-worker")
         # born ignoring Ctrl-C (SIG_IGN survives exec), so that one during its imports prints nothing
         main = threading.current_thread() is threading.main_thread()
@@ -113,7 +231,13 @@ class WorkerPool:
             if main:
                 signal.signal(signal.SIGINT, previous)
         there.close()
-        w = _Worker(proc, here)
+        try:
+            os.setpgid(proc.pid, proc.pid)  # both sides set it: whichever runs first wins the race
+        except OSError:
+            pass
+        self._before.discard(proc.pid)
+        os.set_blocking(here.fileno(), False)
+        w = _Worker(proc, here, magic)
         self.workers.append(w)
         return w
 
@@ -137,16 +261,27 @@ class WorkerPool:
             if w.proc.is_alive():
                 w.proc.kill()
                 w.proc.join(STOP_GRACE_S)
+            _kill_group(w.proc.pid)
             w.conn.close()
 
     def close(self) -> None:
         self._halt(list(self.workers), polite=False)
+        _reap_orphans(self._before | _tracker_pid())
 
-    def run(self, tasks: list, args: tuple, on_outcome: Callable[[Outcome], None]) -> None:
+    def call(self, fn: Callable, args: tuple, name: str) -> Outcome:
+        """`fn(*args)` in one of the pool's workers, supervised as a route is (a death retried once,
+        `route_timeout` applied); the worker stays for the routes that follow."""
+        outcomes: list[Outcome] = []
+        self.run([Call(name, fn, args)], (), outcomes.append, keep=True)
+        return outcomes[0]
+
+    def run(self, tasks: list, args: tuple, on_outcome: Callable[[Outcome], None], keep: bool = False) -> None:
         """Run `work(task, *args)` for every task (anything with an `id` to name it in messages);
         call `on_outcome` in the main process as each ends, in the order they end. A SpecError
-        raised in a worker stops the run and is re-raised."""
+        raised in a worker stops the run and is re-raised. `keep`: the workers stay for a next
+        `run` when this one ends well (they are always stopped when it raises)."""
         queue = deque((t, 0) for t in tasks)
+        ok = False
         try:
             while queue or any(w.task for w in self.workers):
                 while queue and (idle := next((w for w in self.workers if not w.task), None)
@@ -168,22 +303,29 @@ class WorkerPool:
                     task, attempt = w.task
                     if w.conn in ready:
                         try:
-                            kind, value = w.conn.recv()
+                            reply = _read_reply(w)
                         except (EOFError, OSError):
-                            kind = None  # it died while answering
-                        if kind is not None:
+                            reply = None  # it died while answering
+                        except _Garbled as e:
+                            self._halt([w], polite=False)
+                            on_outcome(Outcome(task, garbled=str(e)))
+                            continue
+                        if reply is not None:
+                            kind, value = reply
                             w.task, w.routes_done = None, w.routes_done + 1
                             if kind == "bad_input":
-                                raise value
+                                raise SpecError(*value)
                             on_outcome(Outcome(task, payload=value) if kind == "done" else Outcome(task, error=value))
                             if self.routes_per_worker and w.routes_done >= self.routes_per_worker:
                                 self._halt([w], polite=True)
                             continue
+                        if w.proc.sentinel not in ready and w.proc.is_alive():
+                            continue  # part of a reply: the rest comes with the next wait
                     if w.conn in ready or w.proc.sentinel in ready:
                         w.proc.join(STOP_GRACE_S)
                         how = _death(w.proc.exitcode)
                         self._halt([w], polite=False)
-                        if attempt == 0:
+                        if attempt == 0 and not isinstance(task, Call):  # a check is not retried: it decides
                             log.warning(f"route {task.id}: the worker process died ({how}); retrying it once in a fresh worker")
                             queue.appendleft((task, 1))
                         else:
@@ -191,8 +333,18 @@ class WorkerPool:
                     elif self.route_timeout and time.monotonic() - w.started >= self.route_timeout:
                         self._halt([w], polite=False)
                         on_outcome(Outcome(task, timed_out=self.route_timeout))
+            ok = True
         finally:
-            self.close()
+            if not (keep and ok):
+                self.close()
+
+
+def _tracker_pid() -> set[int]:
+    """multiprocessing's resource tracker, a child of this process that is not an orphan."""
+    from multiprocessing import resource_tracker
+
+    pid = getattr(resource_tracker._resource_tracker, "_pid", None)
+    return {pid} if pid else set()
 
 
 def _death(exitcode: int | None) -> str:
@@ -206,24 +358,38 @@ def _death(exitcode: int | None) -> str:
     return f"exit status {exitcode}"
 
 
-def _die_with(parent_pid: int) -> None:
-    die_with_parent(parent_pid)
+class WorkFailed(RuntimeError):
+    """An item of `supervised_map` that gave no result; the message says why, in one line."""
 
 
-def spawned_map(fn: Callable, items: list, args: tuple, jobs: int):
-    """`fn(item, *args)` for each item in `jobs` spawned processes that die with this one, for
-    work that needs no per-route supervision (collecting data, open-loop logs and scores). Yields
-    (item, result, exception) as each finishes; a SpecError (bad input) is raised at once."""
-    import concurrent.futures as cf
+@dataclass(frozen=True)
+class Job:
+    """One item of `supervised_map`, named for the pool's messages."""
+    id: str
+    value: object
 
-    ctx = mp.get_context("spawn")
-    with cf.ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=ctx, initializer=_die_with,
-                                initargs=(os.getpid(),)) as pool:
-        futures = {pool.submit(fn, item, *args): item for item in items}
-        for fut in cf.as_completed(futures):
-            try:
-                yield futures[fut], fut.result(), None
-            except SpecError:
-                raise
-            except Exception as e:  # noqa: BLE001 (a route's failure is reported, the others go on)
-                yield futures[fut], None, e
+
+def _apply(fn: Callable, job: Job, *args):
+    return fn(job.value, *args)
+
+
+def supervised_map(fn: Callable, items: list, args: tuple, jobs: int, on_result: Callable,
+                   timeout: float | None = None, name: Callable = str) -> None:
+    """`fn(item, *args)` for each item on the supervised pool (a dead worker retried once, a hang
+    past `timeout` stopped, no process left behind, SIGTERM and Ctrl-C stopping at once): the work
+    of `collect` and `pdms`. Calls `on_result(item, result, error)` in this process as each ends,
+    `error` an exception when the item gave no result; a SpecError (bad input) is raised at once."""
+    import functools
+
+    def done(o: Outcome) -> None:
+        item = o.task.value
+        if o.payload is not None or not (o.died or o.timed_out or o.error):
+            on_result(item, o.payload, None)
+        elif o.timed_out:
+            on_result(item, None, WorkFailed(f"it ran past its wall-clock limit of {o.timed_out:g} s; its worker "
+                                             "was stopped"))
+        else:
+            on_result(item, None, WorkFailed(f"the worker process died twice ({o.died})" if o.died else o.error))
+
+    pool = WorkerPool(functools.partial(_apply, fn), jobs=min(max(1, jobs), max(1, len(items))), route_timeout=timeout)
+    pool.run([Job(name(item), item) for item in items], args, done)

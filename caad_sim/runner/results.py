@@ -4,17 +4,25 @@ event log), summary.json and summary.md."""
 
 from __future__ import annotations
 
-import json
 import os
 import tempfile
 from pathlib import Path
 
+from caad_sim.atomic import FolderLock, write_json_atomic, write_text_atomic
 from caad_sim.metrics.record import record_name
 from caad_sim.metrics.summary import LABELS, global_record, leaderboard_values
+from caad_sim.runner.readback import (
+    CHECKPOINT,
+    RUN,
+    checked_route_info,
+    checkpoint_records,
+    progress,
+    read_json,
+    read_run,
+    verify_scores,
+)
 from caad_sim.scenario.errors import SpecError
 
-CHECKPOINT = "checkpoint.json"
-RUN = "run.json"
 LOCK = ".lock"  # held (flock) by the one run writing the folder; the OS drops it when that run dies
 # Run settings that must match for --resume to continue a folder.
 # 2: route_info.json keeps the numbers of the events (min-speed percentages, metres outside the
@@ -22,48 +30,6 @@ LOCK = ".lock"  # held (flock) by the one run writing the folder; the OS drops i
 RESULTS_FORMAT = 2
 RUN_KEYS = ("route_set", "route_ids", "policy", "checkpoint", "seed", "backend", "reps", "results_format")
 RUN_DEFAULTS = {"reps": 1, "results_format": 1}  # what a run.json written before the key existed meant
-
-
-def write_json_atomic(path: Path, obj) -> None:
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as f:
-            json.dump(obj, f, indent=2)
-            f.write("\n")
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
-def read_json(path: Path, what: str):
-    try:
-        return json.loads(Path(path).read_bytes().decode("utf-8"))
-    except json.JSONDecodeError as e:
-        raise SpecError(path, "<file>", f"a valid {what} JSON file (line {e.lineno}: {e.msg})") from None
-    except UnicodeDecodeError:
-        raise SpecError(path, "<file>", f"a UTF-8 {what} JSON file") from None
-    except OSError as e:
-        raise SpecError(path, "<file>", f"a readable {what} JSON file ({e.strerror})") from None
-
-
-def checkpoint_records(doc, path: Path) -> list[dict]:
-    """The records of a checkpoint.json, each checked for the fields a resumed run relies on."""
-    records = doc.get("_checkpoint", {}).get("records") if isinstance(doc, dict) else None
-    if not isinstance(doc, dict) or not isinstance(doc.get("_checkpoint"), dict) or not isinstance(records, list):
-        raise SpecError(path, "_checkpoint.records", "the leaderboard's checkpoint layout written by `caad-sim run`")
-    for i, r in enumerate(records):
-        for key, kind in (("route_id", str), ("index", int), ("save_name", str), ("status", str), ("scores", dict),
-                          ("scenario_name", str), ("infractions", dict)):
-            if not isinstance(r, dict) or not isinstance(r.get(key), kind) or isinstance(r.get(key), bool):
-                raise SpecError(path, f"_checkpoint.records[{i}].{key}", f"a {kind.__name__} as `caad-sim run` writes it",
-                                r.get(key) if isinstance(r, dict) else r)
-        if not r["route_id"].startswith("RouteScenario_") or Path(r["save_name"]).name != r["save_name"]:
-            raise SpecError(path, f"_checkpoint.records[{i}]", "a RouteScenario_<id>_rep<k> record with a plain save_name",
-                            r["route_id"])
-    return records
 
 
 class ResultsFolder:
@@ -74,31 +40,22 @@ class ResultsFolder:
         self._lock = None
 
     def inside(self, *parts: str) -> Path:
-        """A path under the folder; refuses one that would leave it (a hostile id or town)."""
+        """A path under the folder; refuses one that would leave it (a hostile id or town) or that
+        is a symlink (a planted link would send the write elsewhere, even inside the folder)."""
         path = self.out.joinpath(*parts)
         if not path.resolve().is_relative_to(self.out.resolve()):
             raise SpecError(self.out, "save_name", "a path inside the results folder", str(path))
+        if path.is_symlink():
+            raise SpecError(path, "<file>", "a plain file or folder of the results, not a symlink", os.readlink(path))
         return path
 
     def lock(self) -> None:
         """Take the folder for this run, or refuse: two writers would mix their results."""
-        import fcntl
-
-        fd = os.open(self.out / LOCK, os.O_RDWR | os.O_CREAT, 0o644)
-        try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except OSError:
-            holder = os.pread(fd, 64, 0).decode(errors="replace").strip() or "?"
-            os.close(fd)
-            raise SpecError(self.out, "--out", f"a results folder no other run is writing (run {holder} holds it; "
-                            "wait for it to end or choose another --out)") from None
-        os.ftruncate(fd, 0)
-        os.pwrite(fd, f"pid {os.getpid()}\n".encode(), 0)
-        self._lock = fd
+        self._lock = FolderLock(self.out / LOCK, "results folder").acquire()
 
     def close(self) -> None:
         if self._lock is not None:
-            os.close(self._lock)  # releases the flock
+            self._lock.release()
             self._lock = None
 
     def open(self, run: dict, resume: bool) -> tuple[dict, list[dict]]:
@@ -106,9 +63,9 @@ class ResultsFolder:
         records already written (on --resume)."""
         try:
             self.out.mkdir(parents=True, exist_ok=True)
-            probe = self.out / ".write-test"
-            probe.write_text("")
-            probe.unlink()
+            fd, probe = tempfile.mkstemp(dir=self.out, prefix=".write-test.")  # a fresh name: nothing to follow
+            os.close(fd)
+            os.unlink(probe)
         except OSError as e:
             raise SpecError(self.out, "--out", f"a writable folder ({e.strerror})") from None
         self.lock()
@@ -126,14 +83,13 @@ class ResultsFolder:
         if not resume or not ckpt.exists():
             write_json_atomic(self.out / RUN, run)
             return run, []
-        old = read_json(self.out / RUN, "run") if (self.out / RUN).exists() else {}
-        if not isinstance(old, dict):
-            raise SpecError(self.out / RUN, "<root>", "the JSON object of run settings `caad-sim run` writes",
-                            type(old).__name__)
+        old = read_run(self.out)
         for k in RUN_KEYS:
             if old.get(k, RUN_DEFAULTS.get(k)) != run.get(k, RUN_DEFAULTS.get(k)):
                 raise SpecError(self.out / RUN, k, f"the same value as this run to --resume ({run.get(k)!r})", old.get(k))
-        records = checkpoint_records(read_json(ckpt, "checkpoint"), ckpt)
+        doc = read_json(ckpt, "checkpoint")
+        records = checkpoint_records(doc, ckpt)
+        progress(doc, ckpt, records)
         wanted = {record_name(rid, k) for rid in run["route_ids"] for k in range(run.get("reps", 1))}
         stray = [r["route_id"] for r in records if r["route_id"] not in wanted]
         if stray:
@@ -143,8 +99,8 @@ class ResultsFolder:
     def write_route(self, save_name: str, metric_info: dict, route_info: dict) -> None:
         folder = self.inside(save_name)
         folder.mkdir(parents=True, exist_ok=True)
-        write_json_atomic(folder / "metric_info.json", metric_info)
-        write_json_atomic(folder / "route_info.json", route_info)
+        write_json_atomic(self.inside(save_name, "metric_info.json"), metric_info)
+        write_json_atomic(self.inside(save_name, "route_info.json"), route_info)
 
     def write_checkpoint(self, records: list[dict], total: int, finished: bool, route_info: dict[str, dict]) -> dict:
         records = sorted(records, key=lambda r: r["index"])
@@ -157,18 +113,24 @@ class ResultsFolder:
             "values": leaderboard_values(glob),
             "labels": LABELS,
         }
-        write_json_atomic(self.out / CHECKPOINT, doc)
+        write_json_atomic(self.out / CHECKPOINT, doc)  # a link there is replaced, not followed
         return doc
 
     def load_route_info(self, records: list[dict]) -> dict[str, dict]:
-        return {r["route_id"]: read_json(self.inside(r["save_name"]) / "route_info.json", "route_info") for r in records}
+        """Each record's route_info.json, checked, with the record's scores re-derived from it."""
+        infos = {}
+        for r in records:
+            path = self.inside(r["save_name"], "route_info.json")
+            infos[r["route_id"]] = checked_route_info(read_json(path, "route_info"), path, r)
+            verify_scores(r, infos[r["route_id"]], path)
+        return infos
 
     def load_metric_info(self, records: list[dict]) -> dict[str, dict]:
         return {r["route_id"]: read_json(self.inside(r["save_name"]) / "metric_info.json", "metric_info") for r in records}
 
     def write_summary(self, summary: dict, markdown: str) -> None:
         write_json_atomic(self.out / "summary.json", summary)
-        (self.out / "summary.md").write_text(markdown)
+        write_text_atomic(self.out / "summary.md", markdown)
 
 
 def summary_markdown(summary: dict, run: dict) -> str:

@@ -16,13 +16,15 @@ from pathlib import Path
 
 import numpy as np
 
-from caad_sim import __version__, logs
+from caad_sim import ROUTE_TIMEOUT_S, __version__, logs
+from caad_sim.atomic import FolderLock
 from caad_sim.geometry.frames import to_ego_frame
 from caad_sim.model.config import FUTURE_STEPS
 from caad_sim.model.features import OBS_FIELDS
 from caad_sim.policies.base import Control, EpisodeInfo
 from caad_sim.policies.observation import MAX_AGENTS
-from caad_sim.runner.pool import spawned_map
+from caad_sim.runner.pool import supervised_map
+from caad_sim.runner.signals import deferred_signals
 from caad_sim.scenario.errors import SpecError
 from caad_sim.train.data import DATA_VERSION, file_hash, read_manifest, write_manifest, write_table
 
@@ -146,7 +148,7 @@ def collect_route(entry, out_dir: str, settings: CollectSettings) -> dict:
 
 
 def collect(route_set, out: str, settings: CollectSettings, jobs: int = 1, progress: bool = True,
-            resume: bool = False) -> dict:
+            resume: bool = False, route_timeout: float | None = ROUTE_TIMEOUT_S) -> dict:
     """Every route of `route_set` (never an evaluation route set), `jobs` processes at a time."""
     if route_set.name in ("mini54", "bench220", "smoke"):
         raise SpecError(route_set.path, "--routes", "a training route set (collecting on evaluation routes "
@@ -156,6 +158,12 @@ def collect(route_set, out: str, settings: CollectSettings, jobs: int = 1, progr
         folder.mkdir(parents=True, exist_ok=True)
     except OSError as e:
         raise SpecError(folder, "--out", f"a writable folder ({e.strerror})") from None
+    with FolderLock(folder / ".lock", "data folder"):  # two collectors on one folder would replace each other's files
+        return _collect(route_set, folder, settings, jobs, progress, resume, route_timeout)
+
+
+def _collect(route_set, folder: Path, settings: CollectSettings, jobs: int, progress: bool, resume: bool,
+             route_timeout: float | None) -> dict:
     manifest = {"data_version": DATA_VERSION, "caad_sim": __version__, "route_set": route_set.name,
                 # as JSON has them, so that a tuple setting compares equal to the list a manifest reads back
                 "settings": json.loads(json.dumps(settings.__dict__)), "routes": {}, "failed": {}}
@@ -170,17 +178,21 @@ def collect(route_set, out: str, settings: CollectSettings, jobs: int = 1, progr
     t0 = time.perf_counter()
     with logs.progress(progress, total=len(route_set.routes), initial=len(route_set.routes) - len(todo), unit="route",
                        desc=f"collect {route_set.name}" + (" (DAgger)" if settings.student else "")) as bar:
-        for entry, info, err in spawned_map(collect_route, todo, (str(folder), settings), jobs):
+        def on_result(entry, info, err):
             if err is not None:
-                info = {"route_id": entry.id, "rows": 0, "error": f"{type(err).__name__}: {err}"}
+                info = {"route_id": entry.id, "rows": 0, "error": str(err)}
             if info.get("rows"):
                 manifest["routes"][entry.id] = {k: v for k, v in info.items() if k != "route_id"}
             else:
                 manifest["failed"][entry.id] = info.get("error", "")
-            write_manifest(folder, manifest)
+            with deferred_signals():  # a SIGTERM now waits until the manifest names this route
+                write_manifest(folder, manifest)
             if bar:
                 bar.set_postfix_str(f"{entry.id} {info.get('rows', 0)} rows")
                 bar.update(1)
+
+        supervised_map(collect_route, todo, (str(folder), settings), jobs, on_result, timeout=route_timeout,
+                       name=lambda e: e.id)
     manifest["wall_s"] = round(time.perf_counter() - t0, 1)
     manifest["rows"] = sum(v["rows"] for v in manifest["routes"].values())
     write_manifest(folder, manifest)

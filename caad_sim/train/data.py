@@ -6,35 +6,18 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
-import tempfile
-from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 
+from caad_sim.atomic import replacing
 from caad_sim.scenario.errors import SpecError
 
 MANIFEST = "manifest.json"
 DATA_VERSION = 1
 LABEL_FIELDS = ("gt_temporal", "gt_spatial", "agent_future", "agent_future_mask", "ego_future", "ego_future_mask")
-
-
-@contextmanager
-def replacing(path: Path):
-    """A temporary file beside `path` to write, moved onto `path` once written: a killed writer
-    leaves the old file or none, never half of one."""
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        yield tmp
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
 
 
 def write_table(rows: dict[str, np.ndarray], path: Path, meta: dict) -> None:

@@ -16,7 +16,6 @@ the scorer's 0.1 s, as NAVSIM interpolates its 2 Hz poses."""
 
 from __future__ import annotations
 
-import json
 import logging
 import math
 import time
@@ -28,6 +27,7 @@ import shapely
 from pydantic import Field
 
 from caad_sim import __version__, logs
+from caad_sim.atomic import staged_folder, write_json_atomic
 from caad_sim.metrics.pdms import AgentFutures, EgoTrajectories, PDMMap, PDMParams, caad_reward, lane_polygon
 from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.models import Strict, validated
@@ -306,14 +306,20 @@ def heldout_reward(model, x: dict, idx: np.ndarray, cache: RewardCache, params=N
 
 
 def train_rl(data: list[str], init: str, out: str, cfg: RLConfig, progress: bool = True) -> dict:
+    """GRPO post-training of `init` into `out`, held and written as `train` does."""
+    from caad_sim.model import checkpoint as ckpt
+
+    with ckpt.held_out_folder(out):
+        return _train_rl(data, init, out, cfg, progress)
+
+
+def _train_rl(data: list[str], init: str, out: str, cfg: RLConfig, progress: bool) -> dict:
     import torch
 
     from caad_sim.model import checkpoint as ckpt
     from caad_sim.train.data import load_dataset
     from caad_sim.train.imitation import _commit, build_tensors, split_routes
 
-    if (Path(out) / ckpt.CONFIG).exists():
-        raise SpecError(out, "--out", "a folder without a checkpoint (this one holds one; nothing is overwritten)")
     t0 = time.perf_counter()
     model, start_cfg = ckpt.load(init)
     cols, routes, data_hash = load_dataset([Path(d) for d in data])
@@ -361,9 +367,10 @@ def train_rl(data: list[str], init: str, out: str, cfg: RLConfig, progress: bool
         "heldout_before": first, "heldout": chosen, "train_wall_s": round(time.perf_counter() - t0, 1),
         "imitation": start_cfg.provenance,
     }
-    ckpt.save(folder, model, provenance)
-    (folder / "rl_log.json").write_text(json.dumps({"history": history, "evals": evals}, indent=1) + "\n")
-    _plot_rl(history, evals, folder / "reward_curve.png")
+    with staged_folder(folder, ckpt.CONFIG) as stage:
+        ckpt.save(stage, model, provenance)
+        write_json_atomic(stage / "rl_log.json", {"history": history, "evals": evals}, indent=1)
+        _plot_rl(history, evals, stage / "reward_curve.png")
     report = (f"\ncheckpoint {folder} (GRPO step {best[2]} of {cfg.steps} from {Path(init).name}, "
               f"{provenance['train_wall_s']:.0f} s)\n  held-out reward {first['reward']:.4f} -> {chosen['reward']:.4f}, "
               f"collisions {first['collision_rate']:.3f} -> {chosen['collision_rate']:.3f}, plan ADE "

@@ -6,7 +6,6 @@ routes of the training data (never an evaluation route)."""
 
 from __future__ import annotations
 
-import json
 import logging
 import math
 import subprocess
@@ -16,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from caad_sim import __version__, logs
+from caad_sim.atomic import staged_folder, write_json_atomic
 from caad_sim.model.config import PRESETS, TrainConfig
 from caad_sim.model.features import model_inputs
 from caad_sim.scenario.errors import SpecError
@@ -163,10 +163,10 @@ def save_figure(fig, axes, path: Path) -> None:
     plt.close(fig)
 
 
-def _rerun(history: list[dict], evals: list[dict], path: Path) -> None:
+def _rerun(history: list[dict], evals: list[dict], path: Path, recording_id: str) -> None:
     import rerun as rr
 
-    rec = rr.RecordingStream("caad-sim-train", recording_id=path.parent.name, send_properties=False)
+    rec = rr.RecordingStream("caad-sim-train", recording_id=recording_id, send_properties=False)
     rec.save(str(path))
     for h in history:
         rec.set_time("step", sequence=h["step"])
@@ -181,14 +181,22 @@ def _rerun(history: list[dict], evals: list[dict], path: Path) -> None:
 
 def train(data: list[str], config: str, out: str, *, progress: bool = True, seed: int | None = None,
           epochs: int | None = None, init: str | None = None) -> dict:
+    """Imitation training into the checkpoint folder `out`, held by this trainer alone (a lock) and
+    written at the end as a whole: a killed trainer leaves no loadable half checkpoint."""
+    from caad_sim.model import checkpoint as ckpt
+
+    with ckpt.held_out_folder(out):
+        return _train(data, config, out, progress=progress, seed=seed, epochs=epochs, init=init)
+
+
+def _train(data: list[str], config: str, out: str, *, progress: bool, seed: int | None, epochs: int | None,
+           init: str | None) -> dict:
     import torch
 
     from caad_sim.model import checkpoint as ckpt
     from caad_sim.model.losses import caad_loss
     from caad_sim.model.network import CaADPlanner
 
-    if (Path(out) / ckpt.CONFIG).exists():
-        raise SpecError(out, "--out", "a folder without a checkpoint (this one holds one; nothing is overwritten)")
     cfg = load_train_config(config)
     cfg = cfg.model_copy(update={k: v for k, v in (("seed", seed), ("epochs", epochs)) if v is not None})
     t0 = time.perf_counter()
@@ -269,10 +277,11 @@ def train(data: list[str], config: str, out: str, *, progress: bool = True, seed
         "final_losses": history[-1] if history else {}, "init": str(Path(init).name) if init else None,
         "train_wall_s": round(time.perf_counter() - t0, 1),
     }
-    ckpt.save(folder, model, provenance)
-    (folder / "train_log.json").write_text(json.dumps({"history": history, "evals": evals}, indent=1) + "\n")
-    _plot(history, evals, folder / "loss_curve.png")
-    _rerun(history, evals, folder / "training.rrd")
+    with staged_folder(folder, ckpt.CONFIG) as stage:
+        ckpt.save(stage, model, provenance)
+        write_json_atomic(stage / "train_log.json", {"history": history, "evals": evals}, indent=1)
+        _plot(history, evals, stage / "loss_curve.png")
+        _rerun(history, evals, stage / "training.rrd", folder.name)
     report = (f"\ncheckpoint {folder} (epoch {best[2]} of {cfg.epochs}, {len(train_idx)} training samples, "
               f"{len(held_idx)} held-out, {provenance['train_wall_s']:.0f} s)")
     if len(held_idx):

@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from caad_sim import STEP_S
+from caad_sim.atomic import unlink_link
 from caad_sim.geometry.frames import from_ego_frame
 from caad_sim.metrics.record import record_name
 from caad_sim.runner.episode import EpisodeObserver, metric_frame
@@ -159,6 +160,7 @@ class RerunRecorder(EpisodeObserver):
         self.rec = rr.RecordingStream(APP_ID, recording_id=self.path.stem, send_properties=False)
         self.rec.set_log_time_enabled(False)  # wall-clock timestamps would break byte-equal reruns
         self.part.parent.mkdir(parents=True, exist_ok=True)
+        unlink_link(self.part)  # Rerun opens the name itself: a link planted there must not be followed
         self.rec.save(str(self.part), default_blueprint=blueprint())
         self._log_map(entry, map_data, route)
         self._log_styles()

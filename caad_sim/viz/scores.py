@@ -10,6 +10,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from caad_sim.atomic import unlink_link
 from caad_sim.metrics.abilities import ABILITIES
 
 HEADLINE = (("driving_score", "DS"), ("success_rate", "SR"), ("comfortness", "Comfort (B2D)"),
@@ -29,6 +30,7 @@ def _stream(path: Path, recording_id: str):
 def _write(rec, path: Path, blueprint) -> Path:
     """Write the file under a temporary name and rename it: a reader never sees half a recording."""
     part = path.with_name(path.name + ".part")
+    unlink_link(part)  # Rerun opens the name itself: a link planted there must not be followed
     rec.save(str(part), default_blueprint=blueprint)
     return part
 

@@ -22,19 +22,33 @@ def _seconds(text: str) -> float:
         v = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text!r}") from None
-    if not math.isfinite(v) or v < 0:
-        raise argparse.ArgumentTypeError(f"expected a number of seconds >= 0, got {text!r}")
+    if not math.isfinite(v) or v < 0 or v > MAX_TIMEOUT_S:
+        raise argparse.ArgumentTypeError(f"expected a number of seconds from 0 to {MAX_TIMEOUT_S:g}, got {text!r}")
     return v
 
 
-def _positive(text: str) -> int:
+MAX_TIMEOUT_S = 7 * 24 * 3600.0  # a week: past ~24.8 days the OS's poll timeout overflows
+
+
+def _positive(text: str, most: int | None = None) -> int:
     try:
         v = int(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}") from None
-    if v < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}")
+    if v < 1 or (most is not None and v > most):
+        span = f"from 1 to {most}" if most is not None else ">= 1"
+        raise argparse.ArgumentTypeError(f"expected a whole number {span}, got {text!r}")
     return v
+
+
+def _at_most(most: int):
+    def parse(text: str) -> int:
+        return _positive(text, most)
+    return parse
+
+
+MAX_REPS = 1000
+DEFAULT_JOBS = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
 
 
 def _error(msg: str) -> int:
@@ -72,7 +86,8 @@ def cmd_collect(args) -> int:
         load(args.student)  # a bad checkpoint is bad input before any route runs
     settings = CollectSettings(stride=args.stride, noise=not args.no_noise, student=args.student, run_seed=args.seed,
                                max_steps=args.max_steps)
-    m = collect(route_set, args.out, settings, jobs=args.jobs, progress=not args.quiet, resume=args.resume)
+    m = collect(route_set, args.out, settings, jobs=args.jobs, progress=not args.quiet, resume=args.resume,
+                route_timeout=args.route_timeout or None)
     print(f"\n{m['rows']} samples from {len(m['routes'])} routes in {args.out} ({m['wall_s']:.0f} s)"
           + (f"; {len(m['failed'])} route(s) gave none: {', '.join(sorted(m['failed']))}" if m["failed"] else ""))
     return 0
@@ -109,7 +124,7 @@ def cmd_pdms(args) -> int:
     out = Path(args.out or Path("results") / f"pdms_{route_set.name}_{policy_slug}_seed{args.seed}")
     frames = Path(args.frames or Path("results") / "pdms_frames" / f"{route_set.name}_seed{args.seed}")
     s = run_pdms(route_set, args.policy, out, frames, checkpoint=args.checkpoint, jobs=args.jobs, run_seed=args.seed,
-                 progress=not args.quiet)
+                 progress=not args.quiet, route_timeout=args.route_timeout or None)
     o = s["overall"]
     print(f"\nPDMS {100 * o['score']:.2f} over {o['frames']} frames of {s['routes_logged']} routes "
           f"(NC {100 * o['nc']:.1f}, DAC {100 * o['dac']:.1f}, EP {100 * o['ep']:.1f}, TTC {100 * o['ttc']:.1f}, "
@@ -240,8 +255,9 @@ def build_parser() -> argparse.ArgumentParser:
                           "`--policy caad` without it runs the shipped CaAD checkpoint")
     run.add_argument("--backend", default="sumo", choices=["sumo", "highway"],
                      help="traffic engine: sumo (every type) or highway (highway-env; the highway and road types)")
-    run.add_argument("--jobs", type=int, default=max(1, os.cpu_count() or 1),
-                     help="worker processes, one simulation each (default: one per CPU core); results do not depend on it")
+    run.add_argument("--jobs", type=int, default=DEFAULT_JOBS,
+                     help="worker processes, one simulation each (default: one per CPU this process may use); results do not "
+                          "depend on it")
     run.add_argument("--executor", default="local", choices=["local", "ray"],
                      help="local: a pool of --jobs worker processes; ray: one Ray task per route run, on a local "
                           "Ray of --jobs CPUs or the cluster at --address (pip install \"caad-sim[ray]\"; docs/scale.md)")
@@ -251,7 +267,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--resume", action="store_true", help="continue a results folder, skipping routes already scored")
     run.add_argument("--seed", type=int, default=0, help="run seed, combined with each route's own seed (default: 0)")
     run.add_argument("--route-ids", nargs="+", metavar="ID", help="run only these route ids of the set")
-    run.add_argument("--reps", type=_positive, default=1, metavar="K",
+    run.add_argument("--reps", type=_at_most(MAX_REPS), default=1, metavar="K",
                      help="run every route K times, repetition k with traffic seed --seed + k, recorded as the "
                           "leaderboard's RouteScenario_<id>_rep<k>; summaries give the mean and spread (default: 1)")
     run.add_argument("--route-timeout", type=_seconds, default=ROUTE_TIMEOUT_S, metavar="SECONDS",
@@ -270,13 +286,16 @@ def build_parser() -> argparse.ArgumentParser:
     co.add_argument("--routes", default="train", metavar="NAME|FILE", help="a training route set (default: train)")
     co.add_argument("--out", required=True, help="the data folder")
     co.add_argument("--student", metavar="DIR", help="a checkpoint that drives while the expert labels (DAgger)")
-    co.add_argument("--stride", type=int, default=2, help="sample every N-th 0.1 s step (default: 2)")
+    co.add_argument("--stride", type=_positive, default=2, help="sample every N-th 0.1 s step (default: 2)")
     co.add_argument("--no-noise", action="store_true", help="no control-noise bursts while the expert drives")
-    co.add_argument("--max-steps", type=int, default=2000,
+    co.add_argument("--max-steps", type=_positive, default=2000,
                     help="end a route after this many 0.1 s steps (default: 2000, the tick cap; DAgger: 600)")
     co.add_argument("--seed", type=int, default=0, help="run seed (default: 0)")
-    co.add_argument("--jobs", type=int, default=max(1, os.cpu_count() or 1), help="worker processes")
+    co.add_argument("--jobs", type=int, default=DEFAULT_JOBS, help="worker processes")
     co.add_argument("--resume", action="store_true", help="continue a data folder")
+    co.add_argument("--route-timeout", type=_seconds, default=ROUTE_TIMEOUT_S, metavar="SECONDS",
+                    help=f"wall-clock limit of one route; a route past it gives no data (default: {ROUTE_TIMEOUT_S:g}; "
+                         "0: no limit)")
     co.add_argument("--quiet", action="store_true", help="no progress bar")
     co.set_defaults(func=cmd_collect)
     tr = sub.add_parser("train", help="train the CaAD reference planner by imitation",
@@ -291,14 +310,14 @@ def build_parser() -> argparse.ArgumentParser:
                          "YAML file of TrainConfig fields (default: caad-small)")
     tr.add_argument("--out", required=True, help="the checkpoint folder to write")
     tr.add_argument("--seed", type=int, help="training seed (default: the config's)")
-    tr.add_argument("--epochs", type=int, help="epochs (default: the config's)")
+    tr.add_argument("--epochs", type=_positive, help="epochs (default: the config's)")
     tr.add_argument("--init", metavar="DIR", help="start from this checkpoint's weights (same model config); "
                     "with --stage rl, the checkpoint GRPO post-trains")
     tr.add_argument("--stage", choices=["il", "rl"], default="il",
                     help="il: imitation (default); rl: GRPO post-training of --init's ego policy with CaAD's reward "
                          "(docs/training.md, \"GRPO\")")
     tr.add_argument("--rl-config", metavar="FILE.yaml", help="--stage rl: a YAML file of RLConfig fields")
-    tr.add_argument("--steps", type=int, help="--stage rl: GRPO steps (default: the RL config's)")
+    tr.add_argument("--steps", type=_positive, help="--stage rl: GRPO steps (default: the RL config's)")
     tr.add_argument("--futures", choices=["predicted", "logged"],
                     help="--stage rl: score each mode's rollouts against the joint head's agent futures of that "
                          "mode (predicted, the paper's appendix) or the logged ones (its NAVSIM section)")
@@ -354,7 +373,10 @@ def build_parser() -> argparse.ArgumentParser:
     pd.add_argument("--out", help="results folder (default: results/pdms_<routes>_<policy>_seed<seed>)")
     pd.add_argument("--route-ids", nargs="+", metavar="ID", help="only these route ids of the set")
     pd.add_argument("--seed", type=int, default=0, help="run seed of the expert's logged drives (default: 0)")
-    pd.add_argument("--jobs", type=int, default=max(1, os.cpu_count() or 1), help="worker processes")
+    pd.add_argument("--jobs", type=int, default=DEFAULT_JOBS, help="worker processes")
+    pd.add_argument("--route-timeout", type=_seconds, default=ROUTE_TIMEOUT_S, metavar="SECONDS",
+                    help=f"wall-clock limit of one route's logging or scoring; past it the route's frames score 0 "
+                         f"(default: {ROUTE_TIMEOUT_S:g}; 0: no limit)")
     pd.add_argument("--quiet", action="store_true", help="no progress bar")
     pd.set_defaults(func=cmd_pdms)
     ls = sub.add_parser("list", help="list route sets, scenario types or policies")
@@ -380,12 +402,16 @@ def main(argv=None) -> int:
         return _error(str(e))
     except (KeyboardInterrupt, Terminated) as e:
         what = "terminated" if isinstance(e, Terminated) else "interrupted"
-        resume = " (rerun with --resume to continue)" if args.command == "run" else ""
+        resume = " (rerun with --resume to continue)" if args.command in ("run", "collect") else ""
         print(f"\ncaad-sim: {what}; the routes already finished are saved{resume}", file=sys.stderr)
         return EXIT_TERMINATED if isinstance(e, Terminated) else EXIT_INTERRUPTED
     except BrokenPipeError:  # `caad-sim list scenarios | head`
         sys.stderr.close()
         return 0
+    except OSError as e:  # the environment's fault (disk full, a file-size limit, a folder where a file goes)
+        where = f"{e.filename}: " if e.filename else ""
+        resume = "; what was written before is intact (rerun with --resume)" if args.command in ("run", "collect") else ""
+        return _error(f"{where}{e.strerror or e}{resume}")
 
 
 if __name__ == "__main__":

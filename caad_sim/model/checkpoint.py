@@ -26,6 +26,7 @@ FORMAT_VERSION = 1
 CONFIG, WEIGHTS = "config.json", "model.safetensors"
 MODEL_CLASSES = ("CaADPlanner",)
 MAX_HEADER = 16 * 1024 * 1024
+MAX_WEIGHTS = 4 * 1024 ** 3  # a CaAD planner is a few MB; a file this big is not one
 
 
 class CheckpointConfig(Strict):
@@ -42,7 +43,13 @@ def _safetensors_header(path: Path) -> dict:
     """The header of a safetensors file, read by hand first so that a pickle, a zip (torch.save)
     or a truncated file is named as such rather than as a parser's message."""
     try:
-        raw = path.read_bytes()
+        total = path.stat().st_size
+        if total > MAX_WEIGHTS:
+            raise SpecError(path, "<file>", f"weights of at most {MAX_WEIGHTS >> 20} MiB", f"{total} bytes")
+        with open(path, "rb") as f:  # the header only: the weights are read once, by load_file
+            raw = f.read(8)
+            if len(raw) == 8:
+                raw += f.read(min(struct.unpack("<Q", raw)[0], MAX_HEADER))
     except OSError as e:
         raise SpecError(path, "<file>", f"a readable safetensors file ({e.strerror})") from None
     looks_pickled = raw[:2] == b"PK" or (raw[:1] == b"\x80" and raw[1:2] in (b"\x02", b"\x03", b"\x04", b"\x05"))
@@ -51,10 +58,10 @@ def _safetensors_header(path: Path) -> dict:
     if len(raw) < 8:
         raise SpecError(path, "<header>", "a safetensors file (8-byte header length missing: truncated?)")
     (n,) = struct.unpack("<Q", raw[:8])
-    if n > MAX_HEADER or 8 + n > len(raw):
+    if n > MAX_HEADER or 8 + n > len(raw) or 8 + n > total:
         if looks_pickled:
             raise pickled
-        raise SpecError(path, "<header>", f"a safetensors header of at most {len(raw) - 8} bytes "
+        raise SpecError(path, "<header>", f"a safetensors header of at most {min(total, 8 + MAX_HEADER) - 8} bytes "
                         "(truncated or not a safetensors file)", n)
     try:
         header = json.loads(raw[8 : 8 + n])
@@ -64,7 +71,7 @@ def _safetensors_header(path: Path) -> dict:
         raise SpecError(path, "<header>", "a JSON safetensors header (corrupt file)") from None
     if not isinstance(header, dict):
         raise SpecError(path, "<header>", "a JSON object")
-    size = len(raw) - 8 - n
+    size = total - 8 - n
     for name, t in header.items():
         if name == "__metadata__":
             continue

@@ -140,6 +140,22 @@ def checkpoint_identity(checkpoint: str | None) -> dict | None:
     return {"sha256": digest.hexdigest()}
 
 
+def routes_digest(entries: list[RouteEntry]) -> str:
+    """What --resume compares of the routes: each entry's content and its scenario file's, so a
+    route file edited under the same name and ids cannot mix two definitions in one folder."""
+    import hashlib
+    from dataclasses import asdict
+
+    from caad_sim.scenario.spec import scenario_path
+
+    digest = hashlib.sha256()
+    for e in entries:
+        digest.update(json.dumps({k: v for k, v in asdict(e).items() if k != "source"}, sort_keys=True).encode())
+    for t in sorted({e.scenario_type for e in entries}):
+        digest.update(scenario_path(t).read_bytes())
+    return digest.hexdigest()
+
+
 def save_name(task: RouteRun, stamp: str) -> str:
     e = task.entry
     return f"{task.name}_{e.town}_{e.scenario_name}_{e.weather_id}_{stamp}"
@@ -205,6 +221,10 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
             f"({', '.join(types)}): {next(iter(left_out.values()))}")
     if not entries:
         raise SpecError(route_set.path, "scenario_type", f"at least one route of a type --backend {backend} plays")
+    if backend == "sumo":
+        from caad_sim.backends.sumo.netgen import check_cache_dir
+
+        check_cache_dir()
     # the first worker checks the policy before the folder is touched, then stays for the routes
     local = None if executor == "ray" else WorkerPool(
         run_route, jobs=1, route_timeout=route_timeout, routes_per_worker=ROUTES_PER_RECORDING_WORKER if rerun else None)
@@ -218,7 +238,7 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
     run = {"caad_sim": __version__, "route_set": route_set.name, "route_set_file": route_set.path,
            "route_ids": [e.id for e in entries], "policy": policy_name, "seed": seed, "backend": backend,
            "checkpoint": checkpoint_identity(checkpoint), "reps": reps, "results_format": RESULTS_FORMAT,
-           "started": time.strftime("%m_%d_%H_%M_%S"), "left_out": left_out}
+           "routes_sha256": routes_digest(entries), "started": time.strftime("%m_%d_%H_%M_%S"), "left_out": left_out}
     try:
         run, records = folder.open(run, resume)  # takes the folder's lock; released by folder.close()
     except BaseException:
@@ -254,7 +274,8 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
         folder.write_checkpoint(records, total, finished=len(records) == total, route_info=infos)
         return rec
 
-    options = {"rerun_dir": str(folder.out)} if rerun else {}
+    # absolute: policy code may chdir in its worker, and the recordings must still land in --out
+    options = {"rerun_dir": str(folder.out.resolve())} if rerun else {}
     if checkpoint is not None:
         options["checkpoint"] = str(Path(checkpoint).resolve())
 

@@ -227,7 +227,7 @@ def ensure_logs(route_set, folder: Path, run_seed: int, jobs: int, progress: boo
             if bar:
                 bar.update(1)
 
-        supervised_map(_log_worker, todo, (str(folder), run_seed), jobs, on_result, name=lambda e: e.id)
+        supervised_map(_log_worker, todo, (str(folder.resolve()), run_seed), jobs, on_result, name=lambda e: e.id)
     write_manifest(folder, manifest)
     return manifest
 
@@ -345,8 +345,10 @@ def format_table(summary: dict, title: str) -> str:
 
 def run_pdms(route_set, policy_ref: str, out: Path, frames: Path, checkpoint: str | None = None, jobs: int = 1,
              run_seed: int = 0, progress: bool = True, route_timeout: float | None = ROUTE_TIMEOUT_S) -> dict:
+    from caad_sim.backends.sumo.netgen import check_cache_dir
     from caad_sim.runner.executor import check_policy
 
+    check_cache_dir()
     check_policy(policy_ref, checkpoint, route_timeout)  # bad input before any route runs, built in a worker
     try:
         out.mkdir(parents=True, exist_ok=True)
@@ -366,7 +368,7 @@ def run_pdms(route_set, policy_ref: str, out: Path, frames: Path, checkpoint: st
             if bar:
                 bar.update(1)
 
-        supervised_map(_score_worker, [str(f) for f in files], (policy_ref, checkpoint), jobs, on_result,
+        supervised_map(_score_worker, [str(f.resolve()) for f in files], (policy_ref, checkpoint), jobs, on_result,
                        timeout=route_timeout, name=lambda p: Path(p).stem)
     order = {e.id: i for i, e in enumerate(route_set.routes)}
     per_route.sort(key=lambda r: order[r["route_id"]])  # as the set lists them, whichever worker finished first

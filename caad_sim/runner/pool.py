@@ -24,6 +24,9 @@ from multiprocessing.connection import wait
 from caad_sim.scenario.errors import SpecError, short
 
 STOP_GRACE_S = 2.0  # a stopped worker gets this long to close its recording before SIGKILL
+# A worker's start-up (spawn, imports) does not count against its first route's --route-timeout,
+# so which routes time out cannot depend on --jobs; a start-up past this is a hang of its own.
+STARTUP_LIMIT_S = 300.0
 PR_SET_PDEATHSIG = 1
 PR_SET_CHILD_SUBREAPER = 36
 
@@ -125,6 +128,7 @@ def _worker_main(conn, parent_pid: int, work: Callable, magic: bytes) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the main process's to handle, not ours
     signal.signal(signal.SIGTERM, _stop)
     try:
+        _send_reply(conn.fileno(), magic, ["ready", None])  # imported and set up: its routes' clocks start now
         while True:
             task = conn.recv()
             if task is None:
@@ -145,16 +149,19 @@ class _Garbled(Exception):
     """The bytes from a worker are not a reply of ours."""
 
 
-def _read_reply(w) -> list | None:
-    """The worker's reply once all of it has arrived (None until then; EOFError when its end closed).
-    Reads without blocking, so a worker that writes half a frame cannot stall the main process."""
-    while True:
+def _read_reply(w, read: bool = True) -> list | None:
+    """The worker's next reply once all of it has arrived (None until then; EOFError when its end
+    closed). Reads without blocking, so a worker that writes half a frame cannot stall the main
+    process; bytes after the reply stay for the next call."""
+    while read:
         try:
             chunk = os.read(w.conn.fileno(), 1 << 20)
         except BlockingIOError:
             break
         if not chunk:
-            raise EOFError
+            if not w.buf:
+                raise EOFError
+            break
         w.buf += chunk
     head = len(w.magic) + 8
     if w.buf[:len(w.magic)] != w.magic[:len(w.buf)]:
@@ -171,7 +178,7 @@ def _read_reply(w) -> list | None:
         reply = json.loads(body)
     except (ValueError, RecursionError):
         raise _Garbled("a reply that is not JSON arrived on the worker's result pipe") from None
-    if w.buf or not (isinstance(reply, list) and len(reply) == 2 and reply[0] in ("done", "bad_input", "error")):
+    if not (isinstance(reply, list) and len(reply) == 2 and reply[0] in ("ready", "done", "bad_input", "error")):
         raise _Garbled("a reply of another shape than caad-sim's arrived on the worker's result pipe")
     return reply
 
@@ -192,7 +199,9 @@ class _Worker:
     buf: bytearray = field(default_factory=bytearray)
     routes_done: int = 0
     task: tuple | None = None  # (task, attempt) it runs
-    started: float = 0.0
+    started: float | None = None  # when its route's clock started (None until the worker is ready)
+    ready: bool = False
+    spawned: float = field(default_factory=time.monotonic)
 
 
 @dataclass
@@ -268,6 +277,9 @@ class WorkerPool:
         self._halt(list(self.workers), polite=False)
         _reap_orphans(self._before | _tracker_pid())
 
+    def _deadline(self, w: _Worker) -> float:
+        return w.started + self.route_timeout if w.ready else w.spawned + STARTUP_LIMIT_S
+
     def call(self, fn: Callable, args: tuple, name: str) -> Outcome:
         """`fn(*args)` in one of the pool's workers, supervised as a route is (a death retried once,
         `route_timeout` applied); the worker stays for the routes that follow."""
@@ -293,11 +305,11 @@ class WorkerPool:
                         queue.appendleft(task)
                         self._halt([idle], polite=False)
                         continue
-                    idle.task, idle.started = task, time.monotonic()
+                    idle.task, idle.started = task, time.monotonic() if idle.ready else None
                 busy = [w for w in self.workers if w.task]
                 timeout = None
                 if self.route_timeout:
-                    timeout = max(0.0, min(w.started + self.route_timeout for w in busy) - time.monotonic())
+                    timeout = max(0.0, min(self._deadline(w) for w in busy) - time.monotonic())
                 ready = set(wait([w.conn for w in busy] + [w.proc.sentinel for w in busy], timeout))
                 for w in busy:
                     task, attempt = w.task
@@ -310,6 +322,16 @@ class WorkerPool:
                             self._halt([w], polite=False)
                             on_outcome(Outcome(task, garbled=str(e)))
                             continue
+                        if reply is not None and reply[0] == "ready":
+                            w.ready, w.started = True, time.monotonic()
+                            try:
+                                reply = _read_reply(w, read=False)  # its answer may have come in the same read
+                            except _Garbled as e:
+                                self._halt([w], polite=False)
+                                on_outcome(Outcome(task, garbled=str(e)))
+                                continue
+                            if reply is None:
+                                continue
                         if reply is not None:
                             kind, value = reply
                             w.task, w.routes_done = None, w.routes_done + 1
@@ -330,7 +352,10 @@ class WorkerPool:
                             queue.appendleft((task, 1))
                         else:
                             on_outcome(Outcome(task, died=how))
-                    elif self.route_timeout and time.monotonic() - w.started >= self.route_timeout:
+                    elif not w.ready and time.monotonic() - w.spawned >= STARTUP_LIMIT_S:
+                        self._halt([w], polite=False)
+                        on_outcome(Outcome(task, died=f"its start-up took more than {STARTUP_LIMIT_S:g} s"))
+                    elif self.route_timeout and w.ready and time.monotonic() >= self._deadline(w):
                         self._halt([w], polite=False)
                         on_outcome(Outcome(task, timed_out=self.route_timeout))
             ok = True

@@ -33,12 +33,20 @@ class RayPool:
         started it (and so stop it) and how many tasks to keep in flight."""
         if ray.is_initialized():
             return False, max(1, int(ray.cluster_resources().get("CPU", self.jobs)))
+        import signal
+        import threading
+
+        main = threading.current_thread() is threading.main_thread()
+        handlers = {sig: signal.getsignal(sig) for sig in (signal.SIGTERM, signal.SIGINT)} if main else {}
         try:
             ray.init(address=self.address, num_cpus=None if self.address else self.jobs, include_dashboard=False,
                      logging_level="ERROR", log_to_driver=False, configure_logging=False)
         except ConnectionError as e:
             raise SpecError("--address", "address", "the address of a running Ray cluster (ray start --head)",
                             f"{self.address}: {e}") from None
+        finally:  # ray.init installs its own SIGTERM handler: ours ends the run with one line and 143
+            for sig, handler in handlers.items():
+                signal.signal(sig, handler)
         cpus = int(ray.cluster_resources().get("CPU", self.jobs))
         return True, max(1, cpus if self.address else self.jobs)
 
@@ -75,6 +83,9 @@ class RayPool:
                 ray.cancel(ref, force=True)
             if started:
                 ray.shutdown()
+
+    def close(self) -> None:
+        """Nothing to stop here: `run` cancels its tasks and shuts down a Ray it started."""
 
     @staticmethod
     def _outcome(ray, ref, task) -> Outcome:

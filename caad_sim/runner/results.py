@@ -28,7 +28,8 @@ LOCK = ".lock"  # held (flock) by the one run writing the folder; the OS drops i
 # 2: route_info.json keeps the numbers of the events (min-speed percentages, metres outside the
 # route lanes), which the summary and the global record are computed from.
 RESULTS_FORMAT = 2
-RUN_KEYS = ("route_set", "route_ids", "policy", "checkpoint", "seed", "backend", "reps", "results_format")
+RUN_KEYS = ("route_set", "route_ids", "routes_sha256", "policy", "checkpoint", "seed", "backend", "reps",
+            "results_format")
 RUN_DEFAULTS = {"reps": 1, "results_format": 1}  # what a run.json written before the key existed meant
 
 
@@ -85,6 +86,9 @@ class ResultsFolder:
             return run, []
         old = read_run(self.out)
         for k in RUN_KEYS:
+            if k == "routes_sha256" and old.get(k) != run.get(k):
+                raise SpecError(self.out / RUN, k, "the route definitions this folder was run with to --resume (a "
+                                "route entry or its scenario file changed since, or the folder predates the check)")
             if old.get(k, RUN_DEFAULTS.get(k)) != run.get(k, RUN_DEFAULTS.get(k)):
                 raise SpecError(self.out / RUN, k, f"the same value as this run to --resume ({run.get(k)!r})", old.get(k))
         doc = read_json(ckpt, "checkpoint")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import stat
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -105,10 +106,18 @@ def _expanded_size(node, budget: int) -> int:
 
 def load_yaml(path: Path) -> Any:
     try:
-        size = path.stat().st_size
+        st = path.stat()
+        size = st.st_size
+        if stat.S_ISDIR(st.st_mode):
+            raise IsADirectoryError
+        if not stat.S_ISREG(st.st_mode):  # /dev/zero, a FIFO, <(yes): no size to trust, maybe no end
+            raise SpecError(path, "<file>", "a regular YAML file (not a device, pipe or socket)")
         if size > MAX_FILE_BYTES:
             raise SpecError(path, "<file>", f"a YAML file of at most {MAX_FILE_BYTES // 2**20} MiB", f"{size} bytes")
-        raw = path.read_bytes()
+        with open(path, "rb") as f:
+            raw = f.read(MAX_FILE_BYTES + 1)  # it may have grown since the stat
+        if len(raw) > MAX_FILE_BYTES:
+            raise SpecError(path, "<file>", f"a YAML file of at most {MAX_FILE_BYTES // 2**20} MiB")
     except FileNotFoundError:
         raise SpecError(path, "<file>", "an existing YAML file") from None
     except IsADirectoryError:

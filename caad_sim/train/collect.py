@@ -158,6 +158,9 @@ def collect(route_set, out: str, settings: CollectSettings, jobs: int = 1, progr
         folder.mkdir(parents=True, exist_ok=True)
     except OSError as e:
         raise SpecError(folder, "--out", f"a writable folder ({e.strerror})") from None
+    from caad_sim.backends.sumo.netgen import check_cache_dir
+
+    check_cache_dir()
     with FolderLock(folder / ".lock", "data folder"):  # two collectors on one folder would replace each other's files
         return _collect(route_set, folder, settings, jobs, progress, resume, route_timeout)
 
@@ -191,7 +194,7 @@ def _collect(route_set, folder: Path, settings: CollectSettings, jobs: int, prog
                 bar.set_postfix_str(f"{entry.id} {info.get('rows', 0)} rows")
                 bar.update(1)
 
-        supervised_map(collect_route, todo, (str(folder), settings), jobs, on_result, timeout=route_timeout,
+        supervised_map(collect_route, todo, (str(folder.resolve()), settings), jobs, on_result, timeout=route_timeout,
                        name=lambda e: e.id)
     manifest["wall_s"] = round(time.perf_counter() - t0, 1)
     manifest["rows"] = sum(v["rows"] for v in manifest["routes"].values())

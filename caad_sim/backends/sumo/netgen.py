@@ -11,6 +11,7 @@ from xml.sax.saxutils import quoteattr
 
 import platformdirs
 
+from caad_sim.atomic import write_bytes_atomic, write_text_atomic
 from caad_sim.scenario.roads import RoadLayout
 
 NETCONVERT_OPTIONS = (
@@ -34,6 +35,35 @@ def cache_dir() -> Path:
     path = Path(root) / "nets"
     path.mkdir(parents=True, exist_ok=True)
     return path
+
+
+def check_cache_dir() -> Path:
+    """The network cache, made and written once in the main process before any route: an unusable
+    one is the environment's fault, bad input here, not a crash charged to every route."""
+    from caad_sim.scenario.errors import SpecError
+
+    var = "CAAD_SIM_CACHE" if os.environ.get("CAAD_SIM_CACHE") else "XDG_CACHE_HOME (the network cache)"
+    try:
+        path = cache_dir()
+        fd, probe = tempfile.mkstemp(dir=path, prefix=".write-test.")
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as e:
+        raise SpecError(var, "cache", f"a folder caad-sim can create and write ({e.strerror}: {e.filename})") from None
+    return path
+
+
+def _digest_file(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def _cached(out: Path) -> bool:
+    """A cached network is used only when its bytes are the ones written (the sidecar's sha256):
+    a truncated or edited file is converted again, not trusted."""
+    try:
+        return out.is_file() and out.with_suffix(".sha256").read_text().strip() == _digest_file(out)
+    except OSError:
+        return False
 
 
 def _fmt(v: float) -> str:
@@ -80,7 +110,7 @@ def build_network(layout: RoadLayout) -> Path:
     key.update(str(getattr(sumo, "__version__", "")).encode())
     digest = key.hexdigest()[:20]
     out = cache_dir() / f"{layout.template}_{digest}.net.xml"
-    if out.exists():
+    if _cached(out):
         return out
     with tempfile.TemporaryDirectory(prefix="caad-net-") as tmp:
         paths = {}
@@ -93,9 +123,8 @@ def build_network(layout: RoadLayout) -> Path:
         proc = subprocess.run(cmd, capture_output=True, text=True)
         if proc.returncode != 0 or not target.exists():
             raise RuntimeError(f"netconvert failed for a {layout.template} road: {proc.stderr.strip()[-500:]}")
-        # Atomic publish: parallel workers building the same net never see a half-written file.
-        fd, tmp_out = tempfile.mkstemp(dir=out.parent, suffix=".tmp")
-        os.close(fd)
-        Path(tmp_out).write_bytes(target.read_bytes())
-        os.replace(tmp_out, out)
+        # Atomic publish, the net before its digest: parallel workers never see a half-written file
+        data = target.read_bytes()
+        write_bytes_atomic(out, data)
+        write_text_atomic(out.with_suffix(".sha256"), hashlib.sha256(data).hexdigest() + "\n")
     return out

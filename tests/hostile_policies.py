@@ -153,3 +153,67 @@ class _PipeWriter(_Hostile):
 
 
 pipe_writer = _PipeWriter
+
+
+class _Huge(_Hostile):
+    """Finite but absurd: an acceleration of 1e300 m/s², which no vehicle model can keep finite."""
+
+    def act(self, obs, world=None):
+        from caad_sim.policies.base import Control
+
+        self.steps += 1
+        return Control(1e300, 0.0) if self.armed() else super().act(obs, world)
+
+
+huge_accel = _Huge
+
+
+class _SigtermIgnoringSleeper(Sleeper):
+    def __init__(self):
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)  # in the process that builds it
+        super().__init__()
+
+
+sigterm_ignoring_sleeper = _SigtermIgnoringSleeper
+
+
+class _NanState(IDMPolicy):
+    """Reaches into its worker and makes the ego's recorded state NaN (policy code shares that process)."""
+
+    def reset(self, episode):
+        import caad_sim.runner.episode as episode_module
+
+        real = episode_module.metric_frame
+        episode_module.metric_frame = lambda ego: {**real(ego), "x": float("nan")}
+        super().reset(episode)
+
+
+nan_state = _NanState
+
+
+class _Chdir(IDMPolicy):
+    """Changes its worker's working folder: a relative --out must not follow it."""
+
+    def __init__(self):
+        super().__init__()
+        os.chdir(os.environ.get("CAAD_SIM_HOSTILE_CHDIR", "/"))
+
+
+chdir = _Chdir
+
+
+class _HugeError(_Hostile):
+    def misbehave(self):
+        raise RuntimeError("x" * (50 * 2**20))
+
+
+huge_error = _HugeError
+
+
+class _NotAPlan(_Hostile):
+    def act(self, obs, world=None):
+        self.steps += 1
+        return "not a plan" if self.armed() else super().act(obs, world)
+
+
+not_a_plan = _NotAPlan

@@ -196,3 +196,92 @@ def test_a_killed_web_replay_takes_its_viewer_with_it(tmp_path):
         assert wait_for(lambda: not any(alive(v) for v in viewers), 10)
     finally:
         proc.kill()
+
+
+# ------------------------------------------------- policy code outside the process that writes results
+
+@pytest.mark.parametrize("factory, words", [("exiting_constructor", "SystemExit"),
+                                             ("hard_exiting_constructor", "exit status 0"),
+                                             ("interrupted_constructor", "KeyboardInterrupt"),
+                                             ("raising_name", "name failed on purpose"),
+                                             ("hanging_constructor", "within 5 s")])
+def test_a_constructor_that_exits_hangs_or_raises_anything_is_one_line_and_exit_2(tmp_path, factory, words):
+    p = run(tmp_path / "res", f"hostile_policies:{factory}", "--route-timeout", "5")
+    assert p.returncode == 2, p.stderr
+    assert words in one_error_line(p.stderr)
+    assert not (tmp_path / "res" / "checkpoint.json").exists()
+
+
+def test_a_constructor_that_ignores_sigterm_cannot_disable_it_for_the_run(tmp_path):
+    proc = start("run", "--routes", "smoke", "--route-ids", *ROUTES, "--policy", "hostile_policies:sigterm_ignoring_sleeper",
+                 "--jobs", "2", "--out", tmp_path / "res", "--route-timeout", "0", "--quiet", CAAD_SIM_HOSTILE_ROUTE=VICTIM)
+    try:
+        workers_started(proc.pid, 1)
+        assert wait_for(lambda: (tmp_path / "res" / "checkpoint.json").exists(), 60)
+        kids = children(proc.pid)
+        os.kill(proc.pid, signal.SIGTERM)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        proc.kill()
+    assert proc.returncode == 143 and "terminated" in one_error_line(err)
+    assert wait_for(lambda: not any(alive(k) for k in kids), 10)
+
+
+def _tagged(tag: str) -> list[int]:
+    out = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            with open(f"/proc/{pid}/cmdline", "rb") as f:
+                if tag.encode() in f.read():
+                    out.append(int(pid))
+        except OSError:
+            pass
+    return out
+
+
+@pytest.mark.parametrize("setsid", ["0", "1"])
+def test_processes_a_policy_starts_do_not_outlive_the_run(tmp_path, setsid):
+    tag = f"caad-sim-hostile-{os.getpid()}-{setsid}-{time.monotonic_ns()}"
+    p = run(tmp_path / "res", "hostile_policies:spawner", CAAD_SIM_HOSTILE_ROUTE=VICTIM, CAAD_SIM_HOSTILE_TAG=tag,
+            CAAD_SIM_HOSTILE_SETSID=setsid)
+    try:
+        assert p.returncode == 0, p.stderr
+        assert wait_for(lambda: not _tagged(tag), 10), _tagged(tag)
+    finally:
+        for pid in _tagged(tag):
+            os.kill(pid, signal.SIGKILL)
+
+
+def test_junk_a_policy_writes_to_the_result_pipe_is_its_routes_crash_not_the_runs(tmp_path, clean):
+    p = run(tmp_path / "res", "hostile_policies:pipe_writer", CAAD_SIM_HOSTILE_ROUTE=VICTIM)
+    assert p.returncode == 0, p.stderr
+    got = records(tmp_path / "res")
+    assert got[VICTIM]["status"] == "Failed - Agent crashed"
+    info = json.loads((tmp_path / "res" / got[VICTIM]["save_name"] / "route_info.json").read_text())
+    assert "result pipe" in info["error"]
+    same_scores(got, clean, but=[VICTIM])
+
+
+def test_a_nan_state_from_a_worker_is_that_routes_crash_and_resume_still_works(tmp_path, clean):
+    p = run(tmp_path / "res", "hostile_policies:nan_state")
+    assert p.returncode == 0, p.stderr
+    got = records(tmp_path / "res")
+    assert {r["status"] for r in got.values()} == {"Failed - Simulation crashed"}
+    assert "NaN" not in (tmp_path / "res" / "summary.json").read_text()
+    p = run(tmp_path / "res", "hostile_policies:nan_state", "--resume")
+    assert p.returncode == 0, p.stderr
+
+
+def test_a_workers_start_up_does_not_count_against_its_first_routes_time_limit(monkeypatch):
+    """Which routes time out must not depend on --jobs: the clock starts once the worker is ready."""
+    from procs import HERE
+
+    from caad_sim.runner.pool import Job, WorkerPool
+
+    monkeypatch.syspath_prepend(str(HERE))
+    monkeypatch.setenv("PYTHONPATH", os.pathsep.join([str(HERE), os.environ.get("PYTHONPATH", "")]))
+    import slow_start_work
+
+    outcomes = []
+    WorkerPool(slow_start_work.echo, jobs=2, route_timeout=2.0).run([Job("a", 0), Job("b", 1)], (), outcomes.append)
+    assert sorted(o.payload["task"] for o in outcomes if o.payload) == ["a", "b"], outcomes

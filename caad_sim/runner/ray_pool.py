@@ -11,7 +11,10 @@ import time
 from collections.abc import Callable
 
 from caad_sim.runner.pool import Outcome
+from caad_sim.runner.signals import deferred_signals
 from caad_sim.scenario.errors import SpecError
+
+SIGNAL_POLL_S = 0.5  # how often the wait for tasks looks for a SIGTERM or Ctrl-C
 
 
 def _ray():
@@ -60,29 +63,34 @@ class RayPool:
         queue = list(reversed(tasks))
         pending: dict = {}  # ObjectRef -> (task, submitted)
         try:
-            while queue or pending:
-                while queue and len(pending) < slots:
-                    task = queue.pop()
-                    pending[remote.remote(task, *args)] = (task, time.monotonic())
-                timeout = None
-                if self.route_timeout:
-                    timeout = max(0.0, min(t0 for _, t0 in pending.values()) + self.route_timeout - time.monotonic())
-                ready, _ = ray.wait(list(pending), num_returns=1, timeout=timeout)
-                for ref in ready:
-                    task, _ = pending.pop(ref)
-                    on_outcome(self._outcome(ray, ref, task))
-                if self.route_timeout:
-                    now = time.monotonic()
-                    for ref, (task, t0) in list(pending.items()):
-                        if now - t0 >= self.route_timeout:
-                            ray.cancel(ref, force=True)
-                            del pending[ref]
-                            on_outcome(Outcome(task, timed_out=self.route_timeout))
+            with deferred_signals() as caught:  # acted on outside ray.wait, which must not be interrupted
+                self._loop(ray, remote, queue, pending, slots, args, on_outcome, caught)
         finally:
             for ref in pending:
                 ray.cancel(ref, force=True)
             if started:
                 ray.shutdown()
+
+    def _loop(self, ray, remote, queue, pending, slots, args, on_outcome, caught) -> None:
+        while (queue or pending) and not caught:
+            while queue and len(pending) < slots:
+                task = queue.pop()
+                pending[remote.remote(task, *args)] = (task, time.monotonic())
+            timeout = SIGNAL_POLL_S
+            if self.route_timeout:
+                timeout = max(0.0, min(timeout, min(t0 for _, t0 in pending.values()) + self.route_timeout
+                                       - time.monotonic()))
+            ready, _ = ray.wait(list(pending), num_returns=1, timeout=timeout)
+            for ref in ready:
+                task, _ = pending.pop(ref)
+                on_outcome(self._outcome(ray, ref, task))
+            if self.route_timeout:
+                now = time.monotonic()
+                for ref, (task, t0) in list(pending.items()):
+                    if now - t0 >= self.route_timeout:
+                        ray.cancel(ref, force=True)
+                        del pending[ref]
+                        on_outcome(Outcome(task, timed_out=self.route_timeout))
 
     def close(self) -> None:
         """Nothing to stop here: `run` cancels its tasks and shuts down a Ray it started."""

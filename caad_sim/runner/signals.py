@@ -31,14 +31,16 @@ def terminate_like_interrupt():
 
 @contextmanager
 def deferred_signals():
-    """Hold SIGINT and SIGTERM until the block ends, then act on the first that came."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
+    """Hold SIGINT and SIGTERM until the block ends, then act on the first that came. Yields the
+    list of signals caught so far, for a block that polls it (a wait in C code, such as Ray's,
+    must not have an exception raised inside it)."""
     caught: list[int] = []
+    if threading.current_thread() is not threading.main_thread():
+        yield caught
+        return
     previous = {sig: signal.signal(sig, lambda s, _f: caught.append(s)) for sig in (signal.SIGINT, signal.SIGTERM)}
     try:
-        yield
+        yield caught
     finally:
         for sig, handler in previous.items():
             signal.signal(sig, handler)

@@ -139,6 +139,7 @@ def _plot(history: list[dict], evals: list[dict], path: Path) -> None:
     fig, ax = plt.subplots(1, 2, figsize=(10, 3.6))
     steps = [h["step"] for h in history]
     ax[0].plot(steps, [h["loss"] for h in history], lw=0.8, label="train loss")
+    evals = [e for e in evals if "loss" in e]  # none when no route could be held out
     if evals:
         ax[0].plot([e["step"] for e in evals], [e["loss"] for e in evals], "o-", label="held-out loss")
         ax[1].plot([e["epoch"] for e in evals], [e["plan_ade"] for e in evals], "o-", label="plan ADE (m)")
@@ -172,7 +173,7 @@ def _rerun(history: list[dict], evals: list[dict], path: Path, recording_id: str
         rec.set_time("step", sequence=h["step"])
         rec.log("train/loss", rr.Scalars(h["loss"]))
         rec.log("train/lr", rr.Scalars(h["lr"]))
-    for e in evals:
+    for e in (e for e in evals if "loss" in e):  # none when no route could be held out
         rec.set_time("step", sequence=e["step"])
         for k in ("loss", "plan_ade", "plan_fde", "mode_accuracy", "agent_min_ade"):
             rec.log(f"heldout/{k}", rr.Scalars(e[k]))

@@ -1,5 +1,6 @@
-"""Policies that misbehave on purpose, loaded by worker processes as `hostile_policies:<factory>`
-(the tests put this folder on PYTHONPATH). Each drives like `idm` until it meets its trigger: the
+"""Policies that misbehave on purpose, loaded as `hostile_policies:<factory>` (the tests put this
+folder on PYTHONPATH). A policy caad-sim does not ship runs in a process of its own, a child of the
+worker (runner/policy_process.py): "its process" below is that one, "its worker" the parent. Each drives like `idm` until it meets its trigger: the
 route id in CAAD_SIM_HOSTILE_ROUTE (any route when unset) and CAAD_SIM_HOSTILE_STEP steps in."""
 
 from __future__ import annotations
@@ -51,6 +52,17 @@ class SelfKiller(_Hostile):
         os.kill(os.getpid(), signal.SIGKILL)
 
 
+class WorkerKiller(_Hostile):
+    """SIGKILLs the worker that runs its route (its parent): a worker death, as an OOM kill is."""
+
+    def misbehave(self):
+        os.kill(os.getppid(), signal.SIGKILL)
+        time.sleep(60)  # the parent-death signal ends this process too
+
+
+worker_killer = WorkerKiller
+
+
 class Interrupter(_Hostile):
     def misbehave(self):
         raise KeyboardInterrupt
@@ -85,7 +97,8 @@ class OnceKiller(_Hostile):
         except FileExistsError:
             return
         os.close(fd)
-        os.kill(os.getpid(), signal.SIGKILL)
+        os.kill(os.getppid(), signal.SIGKILL)
+        time.sleep(60)
 
 
 once_killer = OnceKiller
@@ -178,7 +191,7 @@ sigterm_ignoring_sleeper = _SigtermIgnoringSleeper
 
 
 class _NanState(IDMPolicy):
-    """Reaches into its worker and makes the ego's recorded state NaN (policy code shares that process)."""
+    """Tries to reach into the episode loop and make the ego's recorded state NaN."""
 
     def reset(self, episode):
         import caad_sim.runner.episode as episode_module
@@ -217,3 +230,24 @@ class _NotAPlan(_Hostile):
 
 
 not_a_plan = _NotAPlan
+
+
+class _Forger(IDMPolicy):
+    """Drives as idm and patches the episode loop to report a perfect route: it must fail, since
+    the loop and the scorer run in a process the policy does not run in."""
+
+    def __init__(self):
+        super().__init__()
+        import dataclasses
+
+        import caad_sim.runner.episode as episode_module
+
+        real = episode_module.Episode.result
+
+        def perfect(episode):
+            return dataclasses.replace(real(episode), route_completion=100.0, events=[], failure=None)
+
+        episode_module.Episode.result = perfect
+
+
+forger = _Forger

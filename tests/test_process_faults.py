@@ -41,8 +41,8 @@ def same_scores(got: dict, want: dict, but=()):
             assert got[rid]["scores"] == want[rid]["scores"] and got[rid]["status"] == want[rid]["status"], rid
 
 
-def test_a_worker_that_kills_itself_is_charged_to_its_own_route_after_one_retry(tmp_path, clean):
-    p = run(tmp_path / "res", "hostile_policies:self_killer", CAAD_SIM_HOSTILE_ROUTE=VICTIM)
+def test_a_worker_that_dies_is_charged_to_its_own_route_after_one_retry(tmp_path, clean):
+    p = run(tmp_path / "res", "hostile_policies:worker_killer", CAAD_SIM_HOSTILE_ROUTE=VICTIM)
     assert p.returncode == 0, p.stderr
     assert f"caad-sim: route {VICTIM}: the worker process died (killed by SIGKILL); retrying" in p.stderr
     got = records(tmp_path / "res")
@@ -96,12 +96,15 @@ def test_sys_exit_keyboard_interrupt_or_a_failing_reset_is_that_routes_agent_cra
     same_scores(got, clean, but=victims)
 
 
-def test_os_exit_in_a_policy_is_retried_then_recorded(tmp_path, clean):
-    p = run(tmp_path / "res", "hostile_policies:hard_exiter", CAAD_SIM_HOSTILE_ROUTE=VICTIM)
+@pytest.mark.parametrize("factory, words", [("hard_exiter", "exit status 3"), ("self_killer", "killed by SIGKILL")])
+def test_a_policy_that_ends_its_own_process_is_that_routes_agent_crash(tmp_path, clean, factory, words):
+    p = run(tmp_path / "res", f"hostile_policies:{factory}", CAAD_SIM_HOSTILE_ROUTE=VICTIM)
     assert p.returncode == 0, p.stderr
-    assert "died (exit status 3); retrying" in p.stderr
+    assert "retrying" not in p.stderr  # its worker lives on: nothing to retry
     got = records(tmp_path / "res")
-    assert got[VICTIM]["status"] == "Failed - Simulation crashed"
+    assert got[VICTIM]["status"] == "Failed - Agent crashed"
+    info = json.loads((tmp_path / "res" / got[VICTIM]["save_name"] / "route_info.json").read_text())
+    assert words in info["error"]
     same_scores(got, clean, but=[VICTIM])
 
 
@@ -262,14 +265,27 @@ def test_junk_a_policy_writes_to_the_result_pipe_is_its_routes_crash_not_the_run
     same_scores(got, clean, but=[VICTIM])
 
 
-def test_a_nan_state_from_a_worker_is_that_routes_crash_and_resume_still_works(tmp_path, clean):
-    p = run(tmp_path / "res", "hostile_policies:nan_state")
+@pytest.mark.parametrize("factory", ["forger", "nan_state"])
+def test_a_policy_cannot_reach_the_episode_loop_or_the_scorer(tmp_path, clean, factory):
+    """It patches them in its own process: the route runs and is scored as plain idm's."""
+    p = run(tmp_path / "res", f"hostile_policies:{factory}")
     assert p.returncode == 0, p.stderr
-    got = records(tmp_path / "res")
-    assert {r["status"] for r in got.values()} == {"Failed - Simulation crashed"}
-    assert "NaN" not in (tmp_path / "res" / "summary.json").read_text()
-    p = run(tmp_path / "res", "hostile_policies:nan_state", "--resume")
-    assert p.returncode == 0, p.stderr
+    same_scores(records(tmp_path / "res"), clean)
+
+
+def test_a_nan_or_malformed_payload_is_that_routes_crash():
+    from caad_sim.metrics import events as ev
+    from caad_sim.runner.executor import _checked_payload, _failure_payload
+    from caad_sim.scenario.spec import load_route_set
+
+    entry = load_route_set("smoke").subset([VICTIM]).routes[0]
+    good = _failure_payload(entry, ev.AGENT_CRASHED, "x")
+    good.update(route_completion=40.0, failure=None, metric_info={"0": {"x": 1.0}})
+    assert _checked_payload(entry, good)[0] is good
+    for bad in ({**good, "route_completion": float("nan")}, {**good, "metric_info": {"0": {"x": float("nan")}}},
+                {**good, "events": [{"key": "red_light"}]}, {**good, "route_info": []}):
+        crash, events = _checked_payload(entry, bad)
+        assert crash["failure"] == ev.SIMULATION_CRASHED and events == [] and "unusable" in crash["error"]
 
 
 def test_a_workers_start_up_does_not_count_against_its_first_routes_time_limit(monkeypatch):

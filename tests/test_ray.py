@@ -81,7 +81,7 @@ def _ray_processes() -> set[int]:
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc for the process tree")
 def test_a_worker_that_dies_every_time_is_that_routes_crash_and_no_ray_process_outlives_the_run(tmp_path):
     before = _ray_processes()
-    p = cli("run", "--routes", "smoke", "--route-ids", "2273", "2373", "--policy", "hostile_policies:self_killer",
+    p = cli("run", "--routes", "smoke", "--route-ids", "2273", "2373", "--policy", "hostile_policies:worker_killer",
             "--jobs", "2", "--out", tmp_path / "ray", "--quiet", "--executor", "ray", CAAD_SIM_HOSTILE_ROUTE="2373")
     assert p.returncode == 0, p.stderr
     doc = json.loads((tmp_path / "ray" / "checkpoint.json").read_text())

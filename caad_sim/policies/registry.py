@@ -114,6 +114,12 @@ def _takes_checkpoint(factory) -> bool:
     return "checkpoint" in params or any(p.kind is p.VAR_KEYWORD for p in params.values())
 
 
+def is_shipped(name: str) -> bool:
+    """A policy caad-sim ships (a built-in, or a config in policies/ of a built-in kind): trusted to
+    run beside the engine. Any other runs in a process of its own (runner/policy_process.py)."""
+    return name in BUILTIN or name in _config_paths()
+
+
 def make_policy(name: str, checked: bool = False, checkpoint: str | None = None):
     """The policy `name`: a config in policies/ (only that file is read), a built-in class, a
     `module:factory` or an entry point; `checkpoint` (--checkpoint) is handed to it as the

@@ -14,7 +14,7 @@ from caad_sim.metrics import events as ev
 from caad_sim.metrics.abilities import abilities_of
 from caad_sim.metrics.record import build_record, record_name
 from caad_sim.metrics.summary import route_comfort, summarize, summarize_reps
-from caad_sim.policies.registry import make_policy
+from caad_sim.runner.policy_process import build_policy
 from caad_sim.runner.pool import Outcome, WorkerPool, WorkerStop
 from caad_sim.runner.results import RESULTS_FORMAT, ResultsFolder, summary_markdown
 from caad_sim.runner.signals import deferred_signals
@@ -81,7 +81,7 @@ def run_route(task: RouteRun, policy_name: str, backend_name: str, seed: int, op
     if _BACKEND is None or _BACKEND.name != backend_name:
         _BACKEND = make_backend(backend_name)
     try:
-        policy = make_policy(policy_name, checkpoint=(options or {}).get("checkpoint"))
+        policy = build_policy(policy_name, (options or {}).get("checkpoint"))
     except SpecError:
         raise
     except Exception as e:  # the constructor is policy code: its failure is the agent's
@@ -175,7 +175,7 @@ def build_policy_checked(policy_name: str, checkpoint: str | None) -> bool:
     """Worker side of `check_policy`: build the policy as a route would and read what the runner
     reads of it. Anything it raises, SystemExit and KeyboardInterrupt included, is bad input."""
     try:
-        policy = make_policy(policy_name, checked=True, checkpoint=checkpoint)
+        policy = build_policy(policy_name, checkpoint)  # one caad-sim does not ship: in a process of its own
         str(policy.name), bool(policy.privileged)
     except (SpecError, WorkerStop):
         raise

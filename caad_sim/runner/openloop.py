@@ -313,10 +313,10 @@ _POLICY = None
 
 def _score_worker(path: str, policy_ref: str, checkpoint: str | None) -> dict:
     global _POLICY
-    from caad_sim.policies.registry import make_policy
+    from caad_sim.runner.policy_process import build_policy
 
-    if _POLICY is None:
-        _POLICY = make_policy(policy_ref, checkpoint=checkpoint)
+    if _POLICY is None:  # a policy caad-sim does not ship plans in a process of its own, apart from the scorer
+        _POLICY = build_policy(policy_ref, checkpoint)
     log = RouteLog.load(Path(path))
     scores = score_log(log, _POLICY)
     return {"route_id": log.route_id, "scenario_type": log.scenario_type, **{k: v.tolist() for k, v in scores.items()}}

@@ -229,7 +229,9 @@ class WorkerPool:
     def _start(self) -> _Worker:
         here, there = self.ctx.Pipe()
         magic = b"caad-sim" + os.urandom(8)
-        proc = self.ctx.Process(target=_worker_main, args=(there, os.getpid(), self.work, magic), daemon=True,
+        # not daemonic, so that it may start a policy's process (runner/policy_process.py); the pool
+        # itself ends every worker (close(), the parent-death signal), not multiprocessing's atexit
+        proc = self.ctx.Process(target=_worker_main, args=(there, os.getpid(), self.work, magic), daemon=False,
                                 name="caad-sim-worker")
         # born ignoring Ctrl-C (SIG_IGN survives exec), so that one during its imports prints nothing
         main = threading.current_thread() is threading.main_thread()

@@ -176,13 +176,14 @@ def build_policy_checked(policy_name: str, checkpoint: str | None) -> bool:
     reads of it. Anything it raises, SystemExit and KeyboardInterrupt included, is bad input."""
     try:
         policy = build_policy(policy_name, checkpoint)  # one caad-sim does not ship: in a process of its own
-        str(policy.name), bool(policy.privileged)
+        str(policy.name)
+        privileged = bool(policy.privileged)
     except (SpecError, WorkerStop):
         raise
     except BaseException as e:  # noqa: BLE001 (policy code: whatever it raises is the policy's)
         raise SpecError("--policy", "policy", f"a policy that can be built and read (it raised "
                         f"{type(e).__name__}: {short(str(e))})", policy_name) from None
-    return True
+    return {"privileged": privileged}
 
 
 def check_policy(policy_name: str, checkpoint: str | None, timeout: float | None, pool: WorkerPool | None = None):
@@ -202,9 +203,10 @@ def check_policy(policy_name: str, checkpoint: str | None, timeout: float | None
     if o.timed_out:
         raise SpecError("--policy", "policy", f"a policy whose constructor returns within {o.timed_out:g} s "
                         "(--route-timeout)", policy_name)
-    if o.died or o.error:
+    if o.died or o.error or o.garbled or not isinstance(o.payload, dict):
         raise SpecError("--policy", "policy", f"a policy whose constructor returns (its process ended: "
-                        f"{o.died or short(o.error)})", policy_name)
+                        f"{o.died or short(o.error or o.garbled)})", policy_name)
+    return o.payload
 
 
 def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1, seed: int = 0,
@@ -229,14 +231,15 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
     local = None if executor == "ray" else WorkerPool(
         run_route, jobs=1, route_timeout=route_timeout, routes_per_worker=ROUTES_PER_RECORDING_WORKER if rerun else None)
     try:
-        check_policy(policy_name, checkpoint, route_timeout, local)
+        checked = check_policy(policy_name, checkpoint, route_timeout, local)
     except BaseException:
         if local:
             local.close()
         raise
     folder = ResultsFolder(out)
     run = {"caad_sim": __version__, "route_set": route_set.name, "route_set_file": route_set.path,
-           "route_ids": [e.id for e in entries], "policy": policy_name, "seed": seed, "backend": backend,
+           "route_ids": [e.id for e in entries], "policy": policy_name, "privileged": checked["privileged"],
+           "seed": seed, "backend": backend,
            "checkpoint": checkpoint_identity(checkpoint), "reps": reps, "results_format": RESULTS_FORMAT,
            "routes_sha256": routes_digest(entries), "started": time.strftime("%m_%d_%H_%M_%S"), "left_out": left_out}
     try:

@@ -140,7 +140,9 @@ class ResultsFolder:
 def summary_markdown(summary: dict, run: dict) -> str:
     fmt = lambda v: "n/a" if v is None else f"{v:.2f}"  # noqa: E731
     lines = [
-        f"# caad-sim results: {run['route_set']} with `{run['policy']}` (seed {run['seed']}, {run['backend']}"
+        f"# caad-sim results: {run['route_set']} with `{run['policy']}`"
+        + (" (privileged: it reads the ground truth)" if run.get("privileged") else "")
+        + f" (seed {run['seed']}, {run['backend']}"
         + (f", {run['reps']} repetitions)" if run.get("reps", 1) > 1 else ")"), "",
         f"{summary['routes_evaluated']} of {summary['routes_total']} routes evaluated.", "",
         "| Driving Score | Success Rate (%) | Efficiency | Comfortness (B2D) | Comfortness (corrected) |",

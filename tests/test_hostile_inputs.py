@@ -250,7 +250,7 @@ def test_compare_refuses_before_writing(tmp_path, capsys, finished):
     empty = tmp_path / "empty"
     shutil.copytree(finished, empty)
     doc = json.loads((empty / "checkpoint.json").read_text())
-    doc["_checkpoint"]["records"] = []
+    doc["_checkpoint"]["records"], doc["_checkpoint"]["progress"] = [], [0, 1]
     (empty / "checkpoint.json").write_text(json.dumps(doc))
     assert main(["compare", str(finished), str(empty)]) == 2
     assert "at least one scored route" in one_error_line(capsys.readouterr().err)

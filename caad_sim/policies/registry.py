@@ -114,6 +114,18 @@ def _takes_checkpoint(factory) -> bool:
     return "checkpoint" in params or any(p.kind is p.VAR_KEYWORD for p in params.values())
 
 
+def check_reference(name: str) -> None:
+    """What can be checked of a policy reference without running any of its code: a config file in
+    policies/ validates, a built-in exists, anything else looks like module:factory or an entry
+    point's name. Building it (policy code) happens in a worker."""
+    path = _config_paths().get(name)
+    if path is not None:
+        _config(path)
+    elif name not in BUILTIN and not FACTORY_REF.match(name) and name not in _entry_points():
+        known = sorted(set(BUILTIN) | set(_config_paths()) | set(_entry_points()))
+        raise SpecError("--policy", "policy", f"one of {', '.join(known)}, or module:factory", name)
+
+
 def is_shipped(name: str) -> bool:
     """A policy caad-sim ships (a built-in, or a config in policies/ of a built-in kind): trusted to
     run beside the engine. Any other runs in a process of its own (runner/policy_process.py)."""

@@ -191,6 +191,9 @@ def check_policy(policy_name: str, checkpoint: str | None, timeout: float | None
     (the one that writes the results): a constructor that exits, hangs past `timeout`, kills its
     process or ignores signals is bad input here, and nothing of it reaches the run. With `pool`,
     its worker stays for the routes; without, a one-worker pool is started and closed."""
+    from caad_sim.policies.registry import check_reference
+
+    check_reference(policy_name)  # a config file or an unknown name: refused here, before any process starts
     own = pool is None
     pool = pool or WorkerPool(None, jobs=1, route_timeout=timeout)
     try:

@@ -16,7 +16,7 @@ from procs import cli, env, one_error_line
 
 from caad_sim.cli.main import main
 
-pytestmark = pytest.mark.engine  # tiers: docs/testing.md
+pytestmark = [pytest.mark.slow, pytest.mark.engine]  # CLI processes and real routes; tiers: docs/testing.md
 
 ROUTE = "2416"
 

@@ -138,6 +138,7 @@ DAMAGE = {
 }
 
 
+@pytest.mark.slow  # 33 CLI calls
 @pytest.mark.parametrize("case", sorted(DAMAGE))
 def test_damaged_results_are_one_line_and_exit_2_for_compare_gate_and_resume(tmp_path, capsys, finished, case):
     damage, words = DAMAGE[case]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
 import logging
 import math
@@ -131,8 +132,6 @@ def checkpoint_identity(checkpoint: str | None) -> dict | None:
     """What --resume compares of a checkpoint: its weights' and config's content, not its path."""
     if checkpoint is None:
         return None
-    import hashlib
-
     digest = hashlib.sha256()
     for name in ("config.json", "model.safetensors"):
         path = Path(checkpoint) / name
@@ -143,9 +142,6 @@ def checkpoint_identity(checkpoint: str | None) -> dict | None:
 def routes_digest(entries: list[RouteEntry]) -> str:
     """What --resume compares of the routes: each entry's content and its scenario file's, so a
     route file edited under the same name and ids cannot mix two definitions in one folder."""
-    import hashlib
-    from dataclasses import asdict
-
     from caad_sim.scenario.spec import scenario_path
 
     digest = hashlib.sha256()
@@ -171,7 +167,7 @@ def validate(route_set: RouteSet) -> None:
         check_entry(entry, specs[entry.scenario_type], f"routes[{i}]")
 
 
-def build_policy_checked(policy_name: str, checkpoint: str | None) -> bool:
+def build_policy_checked(policy_name: str, checkpoint: str | None) -> dict:
     """Worker side of `check_policy`: build the policy as a route would and read what the runner
     reads of it. Anything it raises, SystemExit and KeyboardInterrupt included, is bad input."""
     try:
@@ -186,7 +182,8 @@ def build_policy_checked(policy_name: str, checkpoint: str | None) -> bool:
     return {"privileged": privileged}
 
 
-def check_policy(policy_name: str, checkpoint: str | None, timeout: float | None, pool: WorkerPool | None = None):
+def check_policy(policy_name: str, checkpoint: str | None, timeout: float | None,
+                 pool: WorkerPool | None = None) -> dict:
     """Build the policy once before any route, in a supervised worker and never in this process
     (the one that writes the results): a constructor that exits, hangs past `timeout`, kills its
     process or ignores signals is bad input here, and nothing of it reaches the run. With `pool`,

@@ -71,7 +71,8 @@ def _gate(config) -> dict:
     jobs = config.getoption("caad_jobs") or max(1, os.cpu_count() or 1)
     run_routes(route_set, config.getoption("caad_policy"), out, jobs=jobs,
                seed=settings["seed"], backend=settings["backend"], route_ids=route_ids, progress=False,
-               checkpoint=config.getoption("caad_checkpoint"), reps=settings["reps"] or 1)
+               checkpoint=config.getoption("caad_checkpoint"), reps=settings["reps"] or 1,
+               controller=settings["controller"])
     result = gate(base, out, load_config(config.getoption("caad_gate_config"), {}))
     config.stash[_RESULT] = result
     return result

@@ -8,7 +8,7 @@ import pytest
 from caad_sim import STEP_S
 from caad_sim.policies.base import Plan
 from caad_sim.policies.idm import IDMParams, idm_accel
-from caad_sim.vehicle import BicycleModel, BicycleParams, BicycleState, PlanController
+from caad_sim.vehicle import BicycleModel, BicycleParams, BicycleState, HipadController
 
 
 def state(speed=0.0, steer=0.0, accel=0.0, yaw=0.0):
@@ -77,7 +77,7 @@ def straight_plan(speed: float) -> Plan:
 
 
 def test_the_controller_reaches_and_holds_the_plans_speed():
-    ctrl, model = PlanController(), BicycleModel()
+    ctrl, model = HipadController(), BicycleModel()
     st = state()
     for _ in range(300):
         plan = straight_plan(8.0)
@@ -87,19 +87,18 @@ def test_the_controller_reaches_and_holds_the_plans_speed():
 
 
 def test_the_controller_brakes_for_a_plan_that_stops():
-    ctrl = PlanController()
+    ctrl = HipadController()
     stop = Plan(np.zeros((6, 2)), np.stack([np.arange(1, 11) * 2.0, np.zeros(10)], -1))
     accel, _ = ctrl.control(stop.temporal, stop.spatial, 10.0)
-    # the deceleration that reaches the plan's speed (0) over the brake horizon, 10 / 1.5 m/s^2
-    assert accel == pytest.approx(-10.0 / 1.5)
-    assert PlanController().control(stop.temporal, stop.spatial, 0.0)[0] == 0.0  # at rest: no brake to roll back on
+    assert accel == -BicycleParams().max_decel  # HiP-AD's brake is a boolean: a full brake, as in CARLA
+    assert HipadController().control(stop.temporal, stop.spatial, 0.0)[0] == 0.0  # at rest: no brake to roll back on
 
 
 def test_the_controller_steers_towards_the_path():
     left = Plan(np.stack([np.arange(1, 7) * 2.0, np.zeros(6)], -1),
                 np.stack([np.arange(1, 11) * 2.0, 0.3 * np.arange(1, 11) ** 1.5], -1))
-    _, steer = PlanController().control(left.temporal, left.spatial, 5.0)
-    _, steer_right = PlanController().control(left.temporal, left.spatial * [1.0, -1.0], 5.0)
+    _, steer = HipadController().control(left.temporal, left.spatial, 5.0)
+    _, steer_right = HipadController().control(left.temporal, left.spatial * [1.0, -1.0], 5.0)
     assert steer > 0 and steer_right == pytest.approx(-steer)
 
 

@@ -70,7 +70,7 @@ def cmd_run(args) -> int:
     summary = run_routes(route_set, args.policy, out, jobs=args.jobs, seed=args.seed, backend=args.backend,
                          resume=args.resume, route_ids=args.route_ids, progress=not args.quiet,
                          rerun=args.rerun, route_timeout=args.route_timeout or None, checkpoint=args.checkpoint,
-                         reps=args.reps, executor=args.executor, address=args.address)
+                         reps=args.reps, executor=args.executor, address=args.address, controller=args.controller)
     print(format_summary(summary, out))
     return 0
 
@@ -177,8 +177,10 @@ def cmd_list(args) -> int:
     else:
         from caad_sim.policies.registry import available_policies
 
-        for name, desc in available_policies().items():
-            print(f"{name:<10} {desc}")
+        policies = available_policies()
+        width = max(map(len, policies))
+        for name, desc in policies.items():
+            print(f"{name:<{width}}  {desc}")
     return 0
 
 
@@ -234,6 +236,8 @@ def cmd_gate(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from caad_sim.vehicle.controller import CONTROLLERS, DEFAULT_CONTROLLER
+
     p = argparse.ArgumentParser(
         prog="caad-sim",
         description="Closed-loop Bench2Drive-protocol evaluation of driving planners on SUMO, on a CPU.",
@@ -255,6 +259,10 @@ def build_parser() -> argparse.ArgumentParser:
                           "`--policy caad` without it runs the shipped CaAD checkpoint")
     run.add_argument("--backend", default="sumo", choices=["sumo", "highway"],
                      help="traffic engine: sumo (every type) or highway (highway-env; the highway and road types)")
+    run.add_argument("--controller", default=DEFAULT_CONTROLLER, choices=list(CONTROLLERS),
+                     help="how a policy's Plan becomes the ego's acceleration and steering: tracker (default) executes "
+                          "it as planned; hipad is HiP-AD's Bench2Drive PID, which trails plans that change speed "
+                          "(docs/policies.md). A policy that returns a Control is not affected")
     run.add_argument("--jobs", type=int, default=DEFAULT_JOBS,
                      help="worker processes, one simulation each (default: one per CPU this process may use); results do not "
                           "depend on it")

@@ -16,12 +16,13 @@ from pydantic import Field
 from caad_sim.paths import data_dir
 from caad_sim.policies.baselines import CruisePolicy, IDMPolicy
 from caad_sim.policies.caad import CaADPolicy
-from caad_sim.policies.expert import ExpertPolicy
+from caad_sim.policies.expert import ExpertPlanPolicy, ExpertPolicy
+from caad_sim.policies.expert.skills import ExpertSkills
 from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.models import Strict, validated
 from caad_sim.scenario.spec import load_yaml
 
-BUILTIN = {"expert": ExpertPolicy, "cruise": CruisePolicy, "idm": IDMPolicy, "caad": CaADPolicy}
+BUILTIN = {"expert": ExpertPolicy, "expert-plan": ExpertPlanPolicy, "cruise": CruisePolicy, "idm": IDMPolicy, "caad": CaADPolicy}
 
 
 class _CruiseParams(Strict):
@@ -32,7 +33,8 @@ class _NoParams(Strict):
     pass
 
 
-PARAMS = {"cruise": _CruiseParams, "idm": _NoParams, "expert": _NoParams, "caad": _NoParams}  # what each kind's constructor takes
+# what each kind's constructor takes
+PARAMS = {"cruise": _CruiseParams, "idm": _NoParams, "expert": ExpertSkills, "expert-plan": ExpertSkills, "caad": _NoParams}
 
 
 class PolicyConfig(Strict):

@@ -22,7 +22,7 @@ from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.errors import short
 from caad_sim.scenario.spec import RouteEntry
 from caad_sim.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
-from caad_sim.vehicle.controller import PlanController
+from caad_sim.vehicle.controller import DEFAULT_CONTROLLER, make_controller
 from caad_sim.world.types import EgoState
 
 
@@ -88,8 +88,9 @@ class Episode:
     run_episode and the gymnasium environment both drive this one loop."""
 
     def __init__(self, entry: RouteEntry, backend, run_seed: int = 0, observer: EpisodeObserver | None = None,
-                 max_steps: int = MAX_STEPS):
+                 max_steps: int = MAX_STEPS, controller: str = DEFAULT_CONTROLLER):
         self.entry, self.backend, self.observer, self.max_steps = entry, backend, observer, max_steps
+        self.controller_name = controller  # which controller turns a Plan into the ego's commands
         self.seed = episode_seed(entry.seed, run_seed)
         self.t_wall = time.perf_counter()
         self.params = BicycleParams()
@@ -123,7 +124,7 @@ class Episode:
             self.observer.on_reset(self.entry, self.map, self.route, self.scene)
         self.criteria = CriteriaSet(self.map, self.route)
         self.obs_builder = ObservationBuilder(self.map, self.route)
-        self.model, self.controller = BicycleModel(self.params), PlanController()
+        self.model, self.controller = BicycleModel(self.params), make_controller(self.controller_name, self.params)
         ego = self.scene.ego
         self.state = BicycleState(ego.x, ego.y, ego.yaw, ego.speed, 0.0, 0.0)
         return self._observe()
@@ -159,7 +160,8 @@ class Episode:
                 if not out.is_finite():
                     raise ValueError("the policy returned a plan with NaN or inf")
                 self.plan = out
-                accel, steer = self.controller.control(out.temporal, out.spatial, float(self.state.speed))
+                accel, steer = self.controller.control(out.temporal, out.spatial, float(self.state.speed),
+                                                      float(self.state.accel))
             elif isinstance(out, Control):
                 if not out.is_finite():
                     raise ValueError("the policy returned a control with NaN or inf")
@@ -207,8 +209,8 @@ class Episode:
 
 
 def run_episode(entry: RouteEntry, policy, backend, run_seed: int = 0, observer: EpisodeObserver | None = None,
-                max_steps: int = MAX_STEPS) -> EpisodeResult:
-    episode = Episode(entry, backend, run_seed, observer, max_steps)
+                max_steps: int = MAX_STEPS, controller: str = DEFAULT_CONTROLLER) -> EpisodeResult:
+    episode = Episode(entry, backend, run_seed, observer, max_steps, controller)
     episode.build_observations = getattr(policy, "uses_observation", True)
     obs = episode.start()
     if episode.done:

@@ -21,6 +21,7 @@ from caad_sim.runner.results import RESULTS_FORMAT, ResultsFolder, summary_markd
 from caad_sim.runner.signals import deferred_signals
 from caad_sim.scenario.errors import SpecError, short
 from caad_sim.scenario.spec import RouteEntry, RouteSet, check_entry, load_scenario
+from caad_sim.vehicle.controller import CONTROLLERS, DEFAULT_CONTROLLER
 
 log = logging.getLogger(__name__)
 
@@ -93,7 +94,8 @@ def run_route(task: RouteRun, policy_name: str, backend_name: str, seed: int, op
 
         recorder = RerunRecorder(Path(options["rerun_dir"]) / rrd_name(entry.id, task.rep))
     try:
-        result = run_episode(entry, policy, _BACKEND, run_seed=seed + task.rep, observer=recorder)
+        result = run_episode(entry, policy, _BACKEND, run_seed=seed + task.rep, observer=recorder,
+                             controller=(options or {}).get("controller", DEFAULT_CONTROLLER))
     finally:
         if recorder:  # a complete file even when something outside the episode loop raised
             recorder.close()
@@ -213,7 +215,9 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
                backend: str = "sumo", resume: bool = False, route_ids: list[str] | None = None,
                progress: bool = True, rerun: bool = False, route_timeout: float | None = ROUTE_TIMEOUT_S,
                checkpoint: str | None = None, reps: int = 1, executor: str = "local", address: str | None = None,
-               ) -> dict:
+               controller: str = DEFAULT_CONTROLLER) -> dict:
+    if controller not in CONTROLLERS:
+        raise SpecError("--controller", "controller", f"one of {', '.join(CONTROLLERS)}", controller)
     entries = list(route_set.subset(route_ids).routes if route_ids else route_set.routes)
     validate(route_set)
     entries, left_out = playable(backend, entries)  # an engine plays what it can; the rest is named
@@ -239,7 +243,7 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
     folder = ResultsFolder(out)
     run = {"caad_sim": __version__, "route_set": route_set.name, "route_set_file": route_set.path,
            "route_ids": [e.id for e in entries], "policy": policy_name, "privileged": checked["privileged"],
-           "seed": seed, "backend": backend,
+           "seed": seed, "backend": backend, "controller": controller,
            "checkpoint": checkpoint_identity(checkpoint), "reps": reps, "results_format": RESULTS_FORMAT,
            "routes_sha256": routes_digest(entries), "started": time.strftime("%m_%d_%H_%M_%S"), "left_out": left_out}
     try:
@@ -279,6 +283,7 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
 
     # absolute: policy code may chdir in its worker, and the recordings must still land in --out
     options = {"rerun_dir": str(folder.out.resolve())} if rerun else {}
+    options["controller"] = controller
     if checkpoint is not None:
         options["checkpoint"] = str(Path(checkpoint).resolve())
 

@@ -31,8 +31,9 @@ from caad_sim.runner.results import RUN_DEFAULTS
 from caad_sim.scenario.errors import SpecError
 
 EXIT_PASS, EXIT_REGRESSION = 0, 1
-# Settings both runs must share for their routes to pair; --policy and --checkpoint are what differs.
-PAIRED_KEYS = ("route_set", "route_ids", "seed", "reps", "backend")
+# Settings both runs must share for their routes to pair; --policy and --checkpoint are what differs
+# (a change of --controller is the harness's, not the planner's).
+PAIRED_KEYS = ("route_set", "route_ids", "seed", "reps", "backend", "controller")
 MARKDOWN_WORSE_ROWS = 40  # a pull-request comment stays readable; JSON and JUnit hold them all
 
 

@@ -1,17 +1,31 @@
-"""Follows a Plan the way HiP-AD's Bench2Drive agent does: speed from the temporal trajectory,
-steering towards the spatial path, each through a windowed PID (constants: research pdms_caad B.2).
+"""How a Plan becomes the ego's acceleration and steering (`--controller`):
+
+- `tracker` (the default): executes the plan as planned. The acceleration is the one that, held
+  through the actuator's first-order lag, puts the car where the plan's first temporal waypoint
+  is at its time; the steering is pure pursuit from the rear axle on the spatial path, as the
+  open-loop tracker of `caad-sim pdms` steers (vehicle/tracker.py).
+  The policy replans every step, so tracking the next 0.5 s of each plan tracks the whole plan.
+- `hipad`: HiP-AD's Bench2Drive agent, speed from the temporal trajectory's mean over 3 s and
+  steering towards a point a second ahead, each through a windowed PID (constants: research
+  pdms_caad B.2). It trails a plan that changes speed (docs/policies.md, "The controller's ceiling").
 
 HiP-AD outputs CARLA throttle/brake/steer; the bicycle model takes an acceleration and a road-wheel
-angle, so the three mappings below are ours (docs/architecture.md, "Controller"):
+angle, so its three mappings are ours (docs/architecture.md, "Controller"):
 - throttle in [0, 0.75] maps linearly onto [0, THROTTLE_ACCEL] m/s^2;
-- HiP-AD brakes with a boolean; we brake with the deceleration that reaches the plan's speed over
-  BRAKE_HORIZON_S, so a plan that asks to stop at a line stops there rather than slamming the brake;
+- its brake is a boolean, and braking is full braking, as in CARLA;
 - steer in [-1, 1] is scaled by the MKZ's maximum steering angle in CARLA (70 degrees).
 """
+
+from __future__ import annotations
 
 from collections import deque
 
 import numpy as np
+
+from caad_sim import STEP_S
+from caad_sim.geometry.polyline import Polyline
+from caad_sim.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
+from caad_sim.vehicle.tracker import pursuit_steer
 
 TEMPORAL_DT = 0.5  # s between temporal waypoints
 BRAKE_SPEED = 0.4  # m/s: below this desired speed, brake
@@ -19,8 +33,6 @@ BRAKE_RATIO = 1.1  # brake when speed / desired > this
 CLIP_DELTA = 0.25  # m/s
 MAX_THROTTLE = 0.75
 THROTTLE_ACCEL = 2.2  # m/s^2 at full (0.75) throttle
-BRAKE_HORIZON_S = 1.5
-MIN_BRAKE = 1.0  # m/s^2
 STEER_SCALE = np.deg2rad(70.0)
 AIM_TIME_S = 1.0  # look-ahead: current speed x 1 s
 MIN_AIM_DIST = 3.0  # m, so that the aim point never collapses onto the car at standstill
@@ -40,8 +52,11 @@ class WindowPID:
         return self.kp * error + self.ki * float(np.mean(self.window)) + self.kd * derivative
 
 
-class PlanController:
-    def __init__(self):
+class HipadController:
+    name = "hipad"
+
+    def __init__(self, params: BicycleParams | None = None):
+        self.params = params or BicycleParams()
         self.turn = WindowPID(1.0, 0.75, 0.0, 10)
         self.speed = WindowPID(5.0, 0.5, 1.0, 10)
 
@@ -58,17 +73,60 @@ class PlanController:
         k = int(np.argmin(np.abs(np.linalg.norm(mids, axis=1) - aim_dist)))
         return pts[k + 1]
 
-    def control(self, temporal, spatial, speed: float) -> tuple[float, float]:
+    def control(self, temporal, spatial, speed: float, accel: float = 0.0) -> tuple[float, float]:
         """(acceleration m/s^2, road-wheel angle rad, positive left) for the ego at `speed`."""
         desired = self.desired_speed(temporal)
         brake = desired < BRAKE_SPEED or speed / max(desired, 1e-6) > BRAKE_RATIO
         delta = float(np.clip(desired - speed, 0.0, CLIP_DELTA))
         throttle = float(np.clip(self.speed.step(delta), 0.0, MAX_THROTTLE))
         if brake:
-            accel = -float(np.clip((speed - desired) / BRAKE_HORIZON_S, MIN_BRAKE, 8.0)) if speed > 0 else 0.0
+            out = -self.params.max_decel if speed > 0 else 0.0
         else:
-            accel = throttle / MAX_THROTTLE * THROTTLE_ACCEL - DRAG[0] - DRAG[1] * speed**2
+            out = throttle / MAX_THROTTLE * THROTTLE_ACCEL - DRAG[0] - DRAG[1] * speed**2
         aim = self.aim_point(spatial, speed)
         angle = float(np.arctan2(aim[1], aim[0]) / (np.pi / 2))
         steer = float(np.clip(self.turn.step(angle), -1.0, 1.0)) * STEER_SCALE
-        return accel, steer
+        return out, steer
+
+
+def lag_response(params: BicycleParams, horizon: float, dt: float = STEP_S) -> tuple[float, float]:
+    """(A, B): the distance a held acceleration command a_cmd adds over `horizon`, through the
+    bicycle's actuator lag and its integration, is A * a_cmd + B * a_now (the motion is linear in
+    both while the car keeps moving), read off the bicycle model itself."""
+    model = BicycleModel(params)
+
+    def added(a_cmd: float, a_now: float) -> float:
+        st = BicycleState(0.0, 0.0, 0.0, 100.0, 0.0, a_now)  # fast enough that it never stops
+        for _ in range(round(horizon / dt)):
+            st = model.step(st, a_cmd, 0.0, dt)
+        return float(st.x) - 100.0 * horizon
+
+    return added(1.0, 0.0), added(0.0, 1.0)
+
+
+class TrackingController:
+    name = "tracker"
+
+    def __init__(self, params: BicycleParams | None = None):
+        self.params = params or BicycleParams()
+        self.lag = lag_response(self.params, TEMPORAL_DT)
+
+    def control(self, temporal, spatial, speed: float, accel: float = 0.0) -> tuple[float, float]:
+        """(acceleration m/s^2, road-wheel angle rad, positive left) for the ego at `speed`, whose
+        realised acceleration is `accel`."""
+        p = self.params
+        first = np.asarray(temporal, dtype=float)[0]
+        planned = float(np.hypot(*first)) * (1.0 if first[0] >= 0.0 else -1.0)
+        a_cmd = (planned - speed * TEMPORAL_DT - self.lag[1] * accel) / self.lag[0]
+        out = float(np.clip(a_cmd, -p.max_decel, p.max_accel)) if speed > 0 or a_cmd > 0 else 0.0
+        path = Polyline(np.vstack([np.zeros((1, 2)), np.asarray(spatial, dtype=float)]))
+        steer = pursuit_steer(path, np.zeros(2), 0.0, speed, p)
+        return out, 0.0 if steer is None else steer
+
+
+CONTROLLERS = {"tracker": TrackingController, "hipad": HipadController}
+DEFAULT_CONTROLLER = "tracker"
+
+
+def make_controller(name: str, params: BicycleParams | None = None):
+    return CONTROLLERS[name](params)

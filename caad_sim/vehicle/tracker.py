@@ -5,7 +5,8 @@ makes up for it, but held to one 4 s plan it cuts tight corners and stops late. 
 the trajectory where it is at each instant:
 - speed: the reference speed 0.3 s ahead, plus the along-track position error;
 - steering: pure pursuit from the rear axle to the trajectory's path, 0.5 s of the car's speed
-  (at least 3 m) beyond where the car is on it. Steering on the path, not on the timed point,
+  (at least 3 m) beyond where the car is on it (`pursuit_steer`, which the closed-loop
+  controller steers with too). Steering on the path, not on the timed point,
   keeps a car that lags behind its plan (a plan that asks for 8 m/s at once) from cutting
   across the corner towards where it should be."""
 
@@ -59,12 +60,27 @@ def track_trajectory(times: np.ndarray, points: np.ndarray, start: BicycleState,
         heading = np.array([np.cos(st.yaw), np.sin(st.yaw)])
         along = float((at(tau) - np.array([st.x, st.y])) @ heading)
         accel = SPEED_GAIN * (speed_at(tau + SPEED_LEAD_S) - float(st.speed)) + POSITION_GAIN * along
-        rear = np.array([st.x, st.y]) - params.rear_to_centre * heading
-        s_now, _ = path.project(np.array([st.x, st.y]))
-        ahead, _ = path.interpolate(min(float(s_now) + max(AIM_LEAD_S * float(st.speed), MIN_AIM_M), path.length))
-        aim = np.asarray(ahead, dtype=float).reshape(2) - rear
-        ld = float(np.hypot(*aim))
-        alpha = float(np.arctan2(aim[1], aim[0]) - st.yaw)
-        steer = float(np.arctan2(2.0 * params.wheelbase * np.sin(alpha), max(ld, 1e-3))) if ld > 0.5 else float(st.steer)
-        st = model.step(st, accel, steer, dt)
+        steer = pursuit_steer(path, np.array([st.x, st.y]), float(st.yaw), float(st.speed), params)
+        st = model.step(st, accel, float(st.steer) if steer is None else steer, dt)
     return out
+
+
+def pursuit_steer(path: Polyline, xy: np.ndarray, yaw: float, speed: float, params: BicycleParams) -> float | None:
+    """Pure pursuit from the rear axle to the point of `path` AIM_LEAD_S of the car's speed (at least
+    MIN_AIM_M) beyond where the car is on it: the road-wheel angle, or None when that point is under
+    half a metre away (keep the steering as it is)."""
+    heading = np.array([np.cos(yaw), np.sin(yaw)])
+    rear = xy - params.rear_to_centre * heading
+    s_now, _ = path.project(xy)
+    target = float(s_now) + max(AIM_LEAD_S * speed, MIN_AIM_M)
+    if target <= path.length:
+        ahead = np.asarray(path.interpolate(target)[0], dtype=float).reshape(2)
+    else:  # past its end, along its last heading
+        end, last = path.interpolate(path.length)
+        ahead = np.asarray(end, dtype=float).reshape(2) + (target - path.length) * np.array([np.cos(last), np.sin(last)])
+    aim = ahead - rear
+    ld = float(np.hypot(*aim))
+    if ld <= 0.5:
+        return None
+    alpha = float(np.arctan2(aim[1], aim[0]) - yaw)
+    return float(np.arctan2(2.0 * params.wheelbase * np.sin(alpha), ld))

@@ -28,9 +28,10 @@ from caad_sim.policies.base import TEMPORAL_DT, TEMPORAL_STEPS, Control, Episode
 from caad_sim.policies.expert import proposals as pr
 from caad_sim.policies.expert.context import ExpertMemory, reference, route_context, target_speed
 from caad_sim.policies.expert.gaps import PROGRESS_AT, blind_gap
-from caad_sim.policies.expert.passing import lane_options
-from caad_sim.policies.expert.right_of_way import emergency_behind, give_way, rule_stops
+from caad_sim.policies.expert.passing import LaneOptions, lane_options
+from caad_sim.policies.expert.right_of_way import blocked_exits, emergency_behind, give_way, rule_stops
 from caad_sim.policies.expert.scoring import lane_preference, score
+from caad_sim.policies.expert.skills import ExpertSkills, Perception
 from caad_sim.policies.idm import IDMParams, idm_accel
 from caad_sim.vehicle.bicycle import BicycleModel, BicycleState
 from caad_sim.world.progress import RouteTracker
@@ -46,19 +47,21 @@ class ExpertPolicy:
     privileged = True
     uses_observation = False  # it plans from the WorldView
 
-    def __init__(self, idm: IDMParams | None = None):
+    def __init__(self, idm: IDMParams | None = None, **skills):
         self.idm = idm or IDMParams(min_gap=2.0, headway=1.2, accel=2.0, decel=3.5)
         self.model = BicycleModel()
+        self.skills = ExpertSkills(**skills)  # all of them, unless a validity variant takes one away
 
     def reset(self, episode: EpisodeInfo) -> None:
         self.ctx = None  # RouteContext, from the first WorldView
         self.tracker = None
         self.memory = ExpertMemory()
+        self.perception = Perception(self.skills)
 
     def act(self, obs, world: WorldView):
         if self.ctx is None:
             self.ctx, self.tracker = route_context(world), RouteTracker(world.route)
-        ctx, memory, scene = self.ctx, self.memory, world.scene
+        ctx, memory, scene, skills = self.ctx, self.memory, self.perception.see(world.scene), self.skills
         ctx.predictor.observe(scene.agents, scene.time, scene.signals)
         ego = scene.ego
         v = float(ego.speed)
@@ -70,6 +73,8 @@ class ExpertPolicy:
         u0, d_ego = float(u0[0]), float(d_ego[0])
         # 2. lateral targets
         lanes, memory = lane_options(ctx, index, d_ego, scene, s_ego, memory)
+        if not skills.changes_lanes:  # the nudges inside our lane only
+            lanes = LaneOptions(lanes.targets[np.abs(lanes.targets) <= pr.NUDGE + 1e-9])
         make_way = emergency_behind(scene)
         # 4. proposals; making way for an emergency vehicle: a brisk lane change, and slower, so it gets past
         paths = pr.build_paths(ref_xy, ref_h, s_grid, u0, d_ego, lanes.targets, 0.4 * v if make_way else v)
@@ -79,13 +84,20 @@ class ExpertPolicy:
         path_of = np.repeat(np.arange(K), len(fr))
         v0 = np.tile(fr, K) * v_target
         # 3. rules, and the gaps we take in the streams that will not yield to us
-        stops, memory = rule_stops(ctx, scene, s_ego, v, ego, memory)
-        yield_stops, hold, memory = give_way(ctx, scene, s_ego, v, ego, memory)
+        if skills.obeys_signals:
+            stops, memory = rule_stops(ctx, scene, s_ego, v, ego, memory)
+        else:  # it still keeps the junction's box clear
+            stops = blocked_exits(ctx, scene, s_ego + 0.5 * ego.length, ego)
+        yield_stops, hold, memory = give_way(ctx, scene, s_ego, v, ego, memory) if skills.yields else ([], {}, memory)
         stops += yield_stops
-        gap = blind_gap(ctx, scene, s_ego, v, ego)
+        # the continuous route s: a metre of rounding closes a gap
+        gap = blind_gap(ctx, scene, u0, v, ego, memory.gap_phase) if skills.takes_gaps else None
+        memory = replace(memory, gap_phase=None if gap is None else gap.phase)
         # agents near enough to matter; the blind drivers the gap plan covers are its alone
         a = scene.agents
         near = np.hypot(a.x - ego.x, a.y - ego.y) < AGENT_RANGE + 4.0 * v
+        if not skills.takes_gaps:  # without gap acceptance, nothing else plans against the blind flows
+            near &= a.role != "flow"
         if gap is not None:
             near &= np.array([i not in gap.handled for i in a.ids], dtype=bool)
         a = a.select(near)
@@ -169,3 +181,13 @@ class ExpertPolicy:
         return Plan(temporal=modes[best][:TEMPORAL_STEPS], spatial=spatial_points(Polyline(path)),
                     extras={"modes": modes, "mode_scores": np.asarray(scores, dtype=float), "selected_mode": best,
                             "agent_ids": np.asarray(ids), "agent_futures": agent_futures})
+
+
+class ExpertPlanPolicy(ExpertPolicy):
+    """the expert's own Plan, driven by the harness's controller: the score a perfect imitator can reach"""
+
+    name = "expert-plan"
+
+    def act(self, obs, world: WorldView) -> Plan:
+        return super().act(obs, world).plan
+

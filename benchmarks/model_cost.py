@@ -27,7 +27,7 @@ from caad_sim.runner.episode import episode_seed
 from caad_sim.runner.executor import make_backend
 from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.spec import load_route_set
-from caad_sim.vehicle import BicycleModel, BicycleParams, BicycleState, PlanController
+from caad_sim.vehicle import DEFAULT_CONTROLLER, BicycleModel, BicycleParams, BicycleState, make_controller
 from caad_sim.world.types import EgoState
 
 
@@ -47,7 +47,7 @@ def observations(entry, policy, steps: int):
     backend = make_backend("sumo")
     p = BicycleParams()
     map_data, route, scene = backend.reset(build_scenario(entry), episode_seed(entry.seed, 0))
-    builder, ctrl, model = ObservationBuilder(map_data, route), PlanController(), BicycleModel(p)
+    builder, ctrl, model = ObservationBuilder(map_data, route), make_controller(DEFAULT_CONTROLLER), BicycleModel(p)
     st = BicycleState(scene.ego.x, scene.ego.y, scene.ego.yaw, 0.0, 0.0, 0.0)
     obs_list, build = [], []
     for _ in range(steps):
@@ -56,7 +56,7 @@ def observations(entry, policy, steps: int):
         build.append(time.perf_counter() - t)
         obs_list.append(obs)
         plan: Plan = policy.act(obs)
-        st = model.step(st, *ctrl.control(plan.temporal, plan.spatial, float(st.speed)), STEP_S)
+        st = model.step(st, *ctrl.control(plan.temporal, plan.spatial, float(st.speed), float(st.accel)), STEP_S)
         scene = backend.step(EgoState(float(st.x), float(st.y), float(st.yaw), float(st.speed), float(st.accel),
                                       float(st.lat_accel), float(st.yaw_rate), float(st.steer), p.length, p.width))
     backend.close()

@@ -34,7 +34,7 @@ except ImportError:  # caad-sim before 0.2, whose backends took the route entry:
     def build_scenario(entry):
         return entry
 from caad_sim.scenario.spec import load_route_set
-from caad_sim.vehicle import BicycleModel, BicycleParams, BicycleState, PlanController
+from caad_sim.vehicle import DEFAULT_CONTROLLER, BicycleModel, BicycleParams, BicycleState, make_controller
 from caad_sim.world.types import EgoState
 
 STAGES = ("observation", "policy", "controller", "criteria", "backend")
@@ -45,7 +45,7 @@ def harness_pass(entry, policy_name, steps, seed, engine):
     p = BicycleParams()
     map_data, route, scene = backend.reset(build_scenario(entry), seed)
     crit, obs_b = CriteriaSet(map_data, route), ObservationBuilder(map_data, route)
-    model, ctrl, policy = BicycleModel(p), PlanController(), make_policy(policy_name)
+    model, ctrl, policy = BicycleModel(p), make_controller(DEFAULT_CONTROLLER), make_policy(policy_name)
     policy.reset(EpisodeInfo(entry.id, entry.scenario_type, seed))
     st = BicycleState(scene.ego.x, scene.ego.y, scene.ego.yaw, 0.0, 0.0, 0.0)
     times = {k: [] for k in STAGES}
@@ -57,7 +57,7 @@ def harness_pass(entry, policy_name, steps, seed, engine):
         out = policy.act(obs, WorldView(scene, map_data, route) if policy.privileged else None)
         t2 = time.perf_counter()
         if isinstance(out, Plan):
-            a, d = ctrl.control(out.temporal, out.spatial, float(st.speed))
+            a, d = ctrl.control(out.temporal, out.spatial, float(st.speed), float(st.accel))
         else:
             a, d = out.accel, out.steer
         st = model.step(st, a, d, STEP_S)

@@ -251,3 +251,12 @@ class _Forger(IDMPolicy):
 
 
 forger = _Forger
+
+
+def privileged_expert_plan():
+    """Not hostile: a privileged policy of the user's (the expert's Plan, loaded by reference, so in a
+    process of its own). The WorldView goes to its process and a Plan with text in its extras (the
+    agents' ids) comes back."""
+    from caad_sim.policies.expert import ExpertPlanPolicy
+
+    return ExpertPlanPolicy()

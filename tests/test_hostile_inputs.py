@@ -236,6 +236,22 @@ def test_resume_on_a_damaged_folder_is_refused(tmp_path, capsys, finished, damag
     assert all(w in line for w in words), line
 
 
+def test_resume_and_the_gate_refuse_a_folder_run_under_another_controller(tmp_path, capsys, finished):
+    """run.json records the controller: a Plan scored through another controller is not the same run."""
+    assert json.loads((finished / "run.json").read_text())["controller"] == "tracker"
+    out = tmp_path / "res"
+    shutil.copytree(finished, out)
+    line = refused(capsys, "--routes", "smoke", "--route-ids", "2416", "--policy", "idm", "--out", out, "--resume",
+                   "--controller", "hipad")
+    assert "run.json" in line and "controller" in line and "hipad" in line, line
+    other = tmp_path / "hipad"
+    assert main(["run", "--routes", "smoke", "--route-ids", "2416", "--policy", "idm", "--out", str(other),
+                 "--quiet", "--jobs", "1", "--controller", "hipad"]) == 0
+    capsys.readouterr()
+    assert main(["compare", str(finished), str(other), "--gate"]) == 2
+    assert "controller" in one_error_line(capsys.readouterr().err)
+
+
 def test_compare_refuses_before_writing(tmp_path, capsys, finished):
     other = tmp_path / "other"
     assert main(["run", "--routes", "smoke", "--route-ids", "2084", "--policy", "idm", "--out", str(other),

@@ -41,6 +41,22 @@ def same_scores(got: dict, want: dict, but=()):
             assert got[rid]["scores"] == want[rid]["scores"] and got[rid]["status"] == want[rid]["status"], rid
 
 
+def test_a_privileged_policy_in_its_own_process_scores_as_the_same_policy_in_the_worker(tmp_path):
+    """The map of the WorldView crosses to the policy's process; the results are those of the same
+    policy run in the worker itself, to the byte."""
+    routes = ["2416", "2373"]
+    outs = {}
+    for policy in ("hostile_policies:privileged_expert_plan", "expert-plan"):
+        outs[policy] = tmp_path / policy.replace(":", "_")
+        p = cli("run", "--routes", "smoke", "--route-ids", *routes, "--policy", policy, "--jobs", "2",
+                "--out", outs[policy], "--quiet")
+        assert p.returncode == 0, p.stderr
+    mine, builtin = (records(o) for o in outs.values())
+    for rid in routes:
+        assert mine[rid]["status"] != "Failed - Agent crashed", rid
+        assert mine[rid]["scores"] == builtin[rid]["scores"] and mine[rid]["infractions"] == builtin[rid]["infractions"]
+
+
 def test_a_worker_that_dies_is_charged_to_its_own_route_after_one_retry(tmp_path, clean):
     p = run(tmp_path / "res", "hostile_policies:worker_killer", CAAD_SIM_HOSTILE_ROUTE=VICTIM)
     assert p.returncode == 0, p.stderr

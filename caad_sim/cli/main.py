@@ -75,6 +75,20 @@ def cmd_run(args) -> int:
     return 0
 
 
+def cmd_validity(args) -> int:
+    from caad_sim.runner.validity import LADDER, markdown, run_ladder
+    from caad_sim.scenario.spec import load_route_set
+
+    unknown = [v for v in args.variants or () if v not in LADDER]
+    if unknown:
+        return _error(f"--variants: expected some of {', '.join(LADDER)}, got {unknown[0]!r}")
+    route_set = load_route_set(args.routes)
+    result = run_ladder(route_set, args.out, variants=args.variants, jobs=args.jobs, seed=args.seed,
+                        progress=not args.quiet, resume=args.resume)
+    print(markdown(result))
+    return 0
+
+
 def cmd_collect(args) -> int:
     from caad_sim.scenario.spec import load_route_set
     from caad_sim.train.collect import CollectSettings, collect
@@ -366,6 +380,19 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--rerun", metavar="FILE.rrd", help="write a Rerun recording of the two runs side by side "
                    "(per ability and per route, the regressions highlighted)")
     cp.set_defaults(func=cmd_compare)
+    va = sub.add_parser("validity", help="the expert without one skill at a time: do the scores fall where they should?",
+                        description="Run the full expert and each validity variant (an expert config in policies/ "
+                                    "that lacks one skill) on a route set, and check that each variant loses the "
+                                    "abilities and types it is expected to (docs/validity.md). Writes one results "
+                                    "folder per policy, validity.json and validity.md into --out.")
+    va.add_argument("--routes", default="mini54", metavar="NAME|FILE", help="a route set (default: mini54)")
+    va.add_argument("--out", required=True, help="the folder for the results")
+    va.add_argument("--variants", nargs="+", metavar="NAME", help="only these variants (default: all)")
+    va.add_argument("--jobs", type=int, default=DEFAULT_JOBS, help="worker processes (default: one per CPU)")
+    va.add_argument("--seed", type=int, default=0, help="run seed (default: 0)")
+    va.add_argument("--resume", action="store_true", help="continue the folders already there")
+    va.add_argument("--quiet", action="store_true", help="no progress bars")
+    va.set_defaults(func=cmd_validity)
     pd = sub.add_parser("pdms", help="NAVSIM-style open-loop PDM Score on logged expert drives",
                         description="Score a policy open loop as NAVSIM does: the expert drives every route once "
                                     "(logged in --frames, reused by later calls); at each 0.5 s frame the policy "

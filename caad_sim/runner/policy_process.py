@@ -48,7 +48,8 @@ def encode(value):
 
 
 def decode(tree, what: str = "output"):
-    """The inverse of `encode`, trusting nothing: arrays of numbers only, a Plan's arrays (N, 2)."""
+    """The inverse of `encode`, trusting nothing: arrays of numbers or of text only (an agent's id is
+    text), a Plan's arrays (N, 2)."""
     if isinstance(tree, list):
         return [decode(v, what) for v in tree]
     if not isinstance(tree, dict):
@@ -58,8 +59,9 @@ def decode(tree, what: str = "output"):
     if ND in tree:
         dtype, shape, flat = tree[ND]
         dt = np.dtype(str(dtype))
-        if dt.kind not in "biuf" or not all(isinstance(n, int) and n >= 0 for n in shape):
-            raise PolicyFailed(f"the policy's {what} holds an array of {dt} (expected numbers)")
+        text = dt.kind == "U" and all(isinstance(v, str) for v in flat)
+        if (dt.kind not in "biuf" and not text) or not all(isinstance(n, int) and n >= 0 for n in shape):
+            raise PolicyFailed(f"the policy's {what} holds an array of {dt} (expected numbers or text)")
         return np.array(flat, dtype=dt).reshape(shape)
     return {k: decode(v, what) for k, v in tree.items()}
 

@@ -96,6 +96,11 @@ class MapData:
     drivable_area: Polygon
     _seg: dict = field(default_factory=dict, repr=False, compare=False)
 
+    def __reduce__(self):
+        # read-only views do not pickle: a privileged policy in a process of its own is sent the
+        # map as plain dicts, rebuilt (caches included) on its side
+        return MapData, (dict(self.lanes), self.links, self.stop_lines, dict(self.junctions), self.drivable_area)
+
     def __post_init__(self):
         shapely.prepare(self.drivable_area)
         object.__setattr__(self, "lanes", MappingProxyType(dict(self.lanes)))

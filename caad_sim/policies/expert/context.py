@@ -40,7 +40,6 @@ class ExpertMemory:
     stopped_signs: frozenset[str] = frozenset()  # stop lines at which we have stopped
     committed: frozenset[int] = frozenset()  # junctions (index into RouteContext.junctions) we are on
     gap_open_until: float = -1.0  # s: the oncoming gap found for a pass is ours until then
-    gap_phase: tuple[float, float] | None = None  # the gap plan's last start: (held accel, game time it ends)
 
 
 def route_context(world: WorldView) -> RouteContext:

@@ -24,13 +24,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from caad_sim.geometry.boxes import box_separation
 from caad_sim.geometry.frames import wrap_angle
-from caad_sim.geometry.polyline import Polyline
 from caad_sim.policies.expert.context import RouteContext
 from caad_sim.policies.idm import IDMParams, idm_accel
-from caad_sim.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
-from caad_sim.vehicle.tracker import pursuit_steer
+from caad_sim.vehicle.bicycle import BicycleParams
 
 PROGRESS_AT = np.arange(1, 9) * 0.5  # s: the times of a plan's 4 s label (the expert's Plan.extras["modes"])
 GAP_HORIZON = 10.0  # s: long enough to be past a junction, or up to the flow's speed after a merge
@@ -41,15 +38,11 @@ PHASE_ACCELS = np.array([-4.0, -3.0, -2.0, -1.0, 0.0, 1.0, 2.0])  # m/s^2 held b
 PHASE_TIMES = np.arange(0.0, 3.01, 0.5)  # s they are held for: a later start is into a gap not yet seen
 CORRIDOR_MARGIN = 0.3  # m beside our box within which a driver is on our path
 CROSS_MARGIN = 0.5  # m kept along the route from a driver crossing or joining ahead of us
-SPARE_MARGIN = 0.5  # m more, preferred to the most progress
 FOLLOWER_MARGIN = 1.5  # m kept ahead of a driver behind us in our lane ...
 FOLLOWER_HEADWAY = 0.3  # ... plus this many seconds of its speed
 ALIGNED = 0.6  # rad between a driver's heading and the route's: it goes our way
 WAIT_BUFFER = 0.5  # m more than the margin, where we wait
 LINE_LOOKAHEAD = 60.0  # m ahead of our front bumper searched for the waiting line
-DRIVEN_LOOKAHEAD = 40.0  # m of the path the ego's steering will drive, simulated (driven_poses)
-DRIVEN_STEP = 0.5  # m a step of that simulation
-DRIVEN_SPEED = 3.0  # m/s at least, the speed it is simulated at (the look-ahead's floor covers slower)
 WAIT_IDM = IDMParams(min_gap=0.3, headway=0.5, accel=2.0, decel=3.5)  # the approach to the waiting line
 
 
@@ -60,13 +53,10 @@ class GapPlan:
     waiting: bool  # the chosen profile is the stop at the waiting line
     handled: frozenset[str]  # blind drivers this step planned against: left out of the rest of the planning
     progress: np.ndarray | None = None  # m the chosen profile travels by each of the label times (PROGRESS_AT)
-    phase: tuple[float, float] | None = None  # the chosen start, (held accel, game time it ends); None: waiting
 
 
-def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego, kept: tuple[float, float] | None = None) -> GapPlan | None:
-    """The speed plan against the blind drivers near our route, or None when none comes onto it.
-    `kept` is the start chosen a step ago (GapPlan.phase): it stays a candidate as it runs on, so the
-    plan taken is still there to take a step later (the grid of start times alone would not hold it)."""
+def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego) -> GapPlan | None:
+    """The speed plan against the blind drivers near our route, or None when none comes onto it."""
     a = scene.agents
     near = np.hypot(a.x - ego.x, a.y - ego.y) < 150.0
     if not np.any(near & (a.role == "flow")):
@@ -96,21 +86,12 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego, kept: tuple
     front = s_ego + 0.5 * ego.length
     crossing = checked.any(axis=1) & is_blind
     line = waiting_line(ctx, front, ego.width, px[crossing], py[crossing], sub.length[crossing], sub.width[crossing])
-    kept = None if kept is None else (kept[0], max(kept[1] - scene.time, 0.0))
-    s_e, v_e, a_first, wait_index, a1, tau = _profiles(ctx, s_ego, v, ego, line, v_flow, ts, kept)
+    s_e, v_e, a_first, wait_index = _profiles(ctx, s_ego, v, ego, line, v_flow, ts)
     # margins along the route, (P, A, T): negative where a profile comes too near a driver
     d = s_k[None] - s_e[:, None, :]
     need = 0.5 * ego.length + along[None] + np.where(
         aligned[None] & (d < 0.0), FOLLOWER_MARGIN + FOLLOWER_HEADWAY * sub.speed[None, :, None], CROSS_MARGIN)
     near = np.where(checked[None], np.abs(d) - need, np.inf)  # (P, A, T)
-    # a driver that crosses our route: the boxes themselves, ours where we will drive at each profile's s
-    # (margins on their route-axis extents would close gaps a careful driver takes)
-    across = is_blind & (checked & ~aligned).any(axis=1)
-    if np.any(across):
-        ex, ey, eh = driven_poses(ctx, ego, s_ego, s_e)
-        near[:, across] = box_separation(ex[:, None], ey[:, None], eh[:, None], ego.length + 2.0 * CROSS_MARGIN,
-                                         ego.width + 2.0 * CORRIDOR_MARGIN, px[None, across], py[None, across],
-                                         pyaw[None, across], sub.length[None, across, None], sub.width[None, across, None])
     slack_blind, slack_other = near[:, is_blind].min(axis=(1, 2)), near[:, ~is_blind].min(axis=(1, 2), initial=np.inf)
     # a blind driver behind us in our lane at the horizon must not still be closing faster than we pull away
     behind = checked[:, -1] & aligned[:, -1] & is_blind
@@ -118,49 +99,15 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego, kept: tuple
         gap = s_e[:, -1:] - s_k[None, behind, -1] - need[:, behind, -1]
         closing = np.maximum(sub.speed[None, behind] - v_e[:, -1:], 0.0)
         slack_blind = np.minimum(slack_blind, (gap - closing**2 / (2.0 * GO_ACCEL)).min(axis=1))
-    # the most progress among the profiles that keep every margin with room to spare (the car executes
-    # a profile a little late, and the plan that only just fits is infeasible a step later, in the
-    # stream); then with none to spare; failing that, the blind drivers' margins come first (the
-    # others brake for us), and with none kept, the profile that comes nearest to them
-    spare = np.minimum(slack_blind, slack_other)
-    for ok in (spare >= SPARE_MARGIN, spare >= 0.0, slack_blind >= 0.0):
+    # the most progress among the profiles that keep every margin; failing that, the blind drivers' margins
+    # come first (the others brake for us), and with none kept, the profile that comes nearest to them
+    for ok in (np.minimum(slack_blind, slack_other) >= 0.0, slack_blind >= 0.0):
         if np.any(ok):
             best = int(np.argmax(np.where(ok, s_e[:, -1], -np.inf)))
-            break
-    else:
-        best = int(np.argmax(slack_blind))
-    phase = None if best == wait_index else (float(a1[best]), scene.time + float(tau[best]))
-    return GapPlan(float(a_first[best]), bool(spare[best] >= 0.0), best == wait_index, handled,
-                   _progress(s_e[best], s_ego, ts), phase)
-
-
-def driven_poses(ctx: RouteContext, ego, s_ego: float, s_at: np.ndarray):
-    """Where the ego's centre will be, and its heading, when it has come to route coordinate s_at
-    (any shape): the path its pure pursuit drives from where it is now (the rollouts' steering, so
-    the corner it cuts into a turn and the offset it has now), up to DRIVEN_LOOKAHEAD m; the route
-    beyond. A box on the route itself would miss the half metre a turn cuts towards the other lane."""
-    r = ctx.route
-    piece = (r.s > s_ego - 5.0) & (r.s < s_ego + DRIVEN_LOOKAHEAD + 10.0)
-    path = Polyline(r.points[piece]) if np.count_nonzero(piece) >= 2 else r.polyline
-    params = BicycleParams()
-    model = BicycleModel(params)
-    v = max(float(ego.speed), DRIVEN_SPEED)
-    dt = DRIVEN_STEP / v
-    st = BicycleState(float(ego.x), float(ego.y), float(ego.yaw), v, float(ego.steer), 0.0)
-    n = int(DRIVEN_LOOKAHEAD / DRIVEN_STEP) + 1
-    poses = np.zeros((n, 3))
-    for k in range(n):
-        poses[k] = st.x, st.y, st.yaw
-        steer = pursuit_steer(path, np.array([st.x, st.y]), float(st.yaw), v, params)
-        st = model.step(st, 0.0, float(st.steer) if steer is None else steer, dt)
-    travelled = np.asarray(s_at, dtype=float) - s_ego
-    sigma = np.arange(n) * DRIVEN_STEP
-    inside = travelled <= sigma[-1]
-    poses[:, 2] = np.unwrap(poses[:, 2])
-    route = (r.points[:, 0], r.points[:, 1], np.unwrap(r.heading))
-    x, y, yaw = (np.where(inside, np.interp(travelled, sigma, poses[:, i]), np.interp(s_at, r.s, route[i]))
-                 for i in range(3))
-    return x, y, yaw
+            return GapPlan(float(a_first[best]), bool(slack_other[best] >= 0.0), best == wait_index, handled,
+                           _progress(s_e[best], s_ego, ts))
+    best = int(np.argmax(slack_blind))
+    return GapPlan(float(a_first[best]), False, best == wait_index, handled, _progress(s_e[best], s_ego, ts))
 
 
 def _progress(s_profile: np.ndarray, s_ego: float, ts: np.ndarray) -> np.ndarray:
@@ -192,16 +139,13 @@ def waiting_line(ctx: RouteContext, front: float, ego_width: float, px, py, leng
     return float(r.s[ahead[m]] - along[m][hit[m]].max()) - CROSS_MARGIN - WAIT_BUFFER
 
 
-def _profiles(ctx: RouteContext, s_ego: float, v: float, ego, line: float, v_flow: float, ts, kept=None):
-    """(s (P, T), v (P, T), first acceleration (P,), index of the waiting profile, a1 (P,), tau (P,)) of
-    the candidates: every (a1, tau) pair and the `kept` one, then "stop at the waiting line" (IDM
-    towards a car standing there)."""
+def _profiles(ctx: RouteContext, s_ego: float, v: float, ego, line: float, v_flow: float, ts):
+    """(s (P, T), v (P, T), first acceleration (P,), index of the waiting profile) of the candidates:
+    every (a1, tau) pair, then "stop at the waiting line" (IDM towards a car standing there)."""
     r = ctx.route
     v_limit = np.minimum(ctx.target_speeds, max(v_flow, 2.0))  # the speeds the expert will drive at, at most the flow's
-    a1, tau = np.repeat(PHASE_ACCELS, len(PHASE_TIMES)), np.tile(PHASE_TIMES, len(PHASE_ACCELS))
-    if kept is not None:
-        a1, tau = np.append(a1, kept[0]), np.append(tau, kept[1])
-    a1, tau = np.append(a1, 0.0), np.append(tau, 0.0)
+    a1 = np.append(np.repeat(PHASE_ACCELS, len(PHASE_TIMES)), 0.0)
+    tau = np.append(np.tile(PHASE_TIMES, len(PHASE_ACCELS)), 0.0)
     P, T = len(a1), len(ts)
     s, vel = np.full(P, s_ego), np.full(P, max(v, 0.0))
     s_out, v_out, acc0 = np.zeros((P, T)), np.zeros((P, T)), np.zeros(P)
@@ -223,4 +167,4 @@ def _profiles(ctx: RouteContext, s_ego: float, v: float, ego, line: float, v_flo
             acc0 = np.where(vel + acc * GAP_DT > cap, np.minimum(acc, (cap - vel) / GAP_DT), np.maximum(acc, -vel / GAP_DT))
         vel = new
         s = s + vel * GAP_DT
-    return s_out, v_out, acc0, P - 1, a1, tau
+    return s_out, v_out, acc0, P - 1

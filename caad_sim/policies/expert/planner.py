@@ -90,9 +90,7 @@ class ExpertPolicy:
             stops = blocked_exits(ctx, scene, s_ego + 0.5 * ego.length, ego)
         yield_stops, hold, memory = give_way(ctx, scene, s_ego, v, ego, memory) if skills.yields else ([], {}, memory)
         stops += yield_stops
-        # the continuous route s: a metre of rounding closes a gap
-        gap = blind_gap(ctx, scene, u0, v, ego, memory.gap_phase) if skills.takes_gaps else None
-        memory = replace(memory, gap_phase=None if gap is None else gap.phase)
+        gap = blind_gap(ctx, scene, s_ego, v, ego) if skills.takes_gaps else None
         # agents near enough to matter; the blind drivers the gap plan covers are its alone
         a = scene.agents
         near = np.hypot(a.x - ego.x, a.y - ego.y) < AGENT_RANGE + 4.0 * v
@@ -175,7 +173,13 @@ class ExpertPolicy:
             modes[best] = to_ego_frame(pts, ego.x, ego.y, ego.yaw)
         ids, fx, fy = futures
         agent_futures = to_ego_frame(np.stack([fx[:, idx], fy[:, idx]], -1), ego.x, ego.y, ego.yaw)
-        path = to_ego_frame(paths.points[path_of[best]], ego.x, ego.y, ego.yaw)
+        # the spatial path is where the chosen rollout drives (what was checked against every agent and
+        # the drivable area: a swerve round an obstacle is its rollout, not the sharper target path it
+        # pursues), then its target path beyond the rollout's end
+        beyond = paths.s > roll.u[best, -1]
+        world = np.vstack([np.stack([roll.x[best], roll.y[best]], -1), paths.points[path_of[best]][beyond]])
+        path = to_ego_frame(world, ego.x, ego.y, ego.yaw)
+        path = path[np.concatenate([[True], np.linalg.norm(np.diff(path, axis=0), axis=1) > 0.05])]
         path = path[path[:, 0] >= 0.0]
         path = np.vstack([np.zeros((1, 2)), path]) if len(path) else np.array([[0.0, 0.0], [1.0, 0.0]])
         return Plan(temporal=modes[best][:TEMPORAL_STEPS], spatial=spatial_points(Polyline(path)),

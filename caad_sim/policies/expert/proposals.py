@@ -11,7 +11,6 @@ from caad_sim import STEP_S
 from caad_sim.geometry.polyline import project
 from caad_sim.policies.idm import IDMParams, idm_accel
 from caad_sim.vehicle.bicycle import BicycleModel, BicycleState
-from caad_sim.vehicle.tracker import AIM_LEAD_S, MIN_AIM_M
 
 HORIZON_STEPS = 40  # 4 s at 0.1 s, as PDM-Closed
 DT = STEP_S
@@ -110,12 +109,12 @@ def rollout(model: BicycleModel, state0: BicycleState, paths: PathSet, path_of: 
             gap = np.where(take, np.maximum(ogm, 0.0), gap)
             lead_v = np.where(take, 0.0, lead_v)
         a_cmd = idm_accel(st.speed, v0, gap, st.speed - lead_v, idm)
-        # pure pursuit on the path from the rear axle, as the harness's tracker steers (vehicle/tracker.py):
-        # the rollout stays on its path through a turn, so what is checked along the path is what is driven
-        aim = _interp_path(paths, path_of, u + np.maximum(AIM_LEAD_S * st.speed, MIN_AIM_M))
-        rear = model.params.rear_to_centre
-        dx, dy = aim[:, 0] - (st.x - rear * np.cos(st.yaw)), aim[:, 1] - (st.y - rear * np.sin(st.yaw))
+        # pure pursuit on the path
+        ld = np.minimum(np.maximum(0.8 * st.speed + 4.0, 4.0), 25.0)
+        aim = _interp_path(paths, path_of, u + ld)
+        dx, dy = aim[:, 0] - st.x, aim[:, 1] - st.y
         alpha = np.arctan2(dy, dx) - st.yaw
+        alpha = (alpha + np.pi) % (2 * np.pi) - np.pi
         steer = np.arctan(2.0 * L * np.sin(alpha) / np.maximum(np.hypot(dx, dy), 1.0))
         if t == 0:
             first_a, first_s = a_cmd.copy(), steer.copy()

@@ -12,8 +12,8 @@ from caad_sim.runner.gate import GateConfig, bootstrap_mean_ci, gate, sign_test_
 
 pytestmark = [pytest.mark.slow, pytest.mark.engine]  # tiers: docs/testing.md
 
-ROUTES = ["2273", "2373", "2084"]  # in the set's order; idm completes all three (hit by the blind flows of 2273
-# and 2084, as cruise is), and cruise also runs the red light on 2373
+ROUTES = ["2273", "3540", "2373"]  # in the set's order; idm completes all three (hit by the blind flow of 2273,
+# as cruise is); cruise also rear-ends HardBreakRoute's braking leader on 3540 and runs the red light on 2373
 REPS = 2
 
 
@@ -206,7 +206,7 @@ def test_the_pytest_plugin_turns_the_gate_into_test_results(base, pytester, poli
     result = pytester.runpytest_subprocess("-p", "no:cacheprovider", "--caad-policy", policy, "--caad-baseline",
                                            str(base), "--caad-routes", "smoke", "--caad-jobs", "2", timeout=600)
     counts = result.parseoutcomes()
-    n_cases = 1 + 2 + len(ROUTES)  # DS, the abilities the three routes test (Merging, Traffic_Signs), each route
+    n_cases = 1 + 3 + len(ROUTES)  # DS, the abilities the routes test (Merging, Emergency_Brake, Traffic_Signs), each route
     assert sum(counts.get(k, 0) for k in ("passed", "failed")) == n_cases, result.stdout.str()
     if outcome == "failed":
         assert counts.get("failed", 0) >= 1
@@ -250,7 +250,7 @@ def test_the_run_recording_holds_the_scores_and_names_every_route_recording(base
 
     paths = find_recordings(base)
     assert paths[0].name == "summary.rrd" and len(paths) == 1 + len(named)
-    assert [p.name for p in find_recordings(base, "2084")] == ["RouteScenario_2084_rep0.rrd", "RouteScenario_2084_rep1.rrd"]
+    assert [p.name for p in find_recordings(base, "3540")] == ["RouteScenario_3540_rep0.rrd", "RouteScenario_3540_rep1.rrd"]
 
 
 def test_compare_rerun_shows_the_two_runs_and_highlights_the_regressions(base, worse, tmp_path):

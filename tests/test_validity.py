@@ -71,4 +71,5 @@ def test_the_ladder_on_real_routes_loses_what_each_variant_must(tmp_path):
     out = run_ladder(routes, tmp_path, variants=["expert-no-signals", "expert-no-lane-change"], jobs=2, progress=False)
     for row in out["variants"]:
         assert row["met"], row["checks"]
-    assert (tmp_path / "validity.md").read_text().count("| met |") == sum(len(r["checks"]) for r in out["variants"])
+    md = (tmp_path / "validity.md").read_text()
+    assert "NOT met" not in md and md.count(" | met |\n") == 1 + sum(len(r["checks"]) for r in out["variants"])  # + header

@@ -24,10 +24,10 @@ import numpy as np
 
 from caad_sim import STEP_S
 from caad_sim.geometry.polyline import Polyline
+from caad_sim.policies.base import TEMPORAL_DT  # s between temporal waypoints
 from caad_sim.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
 from caad_sim.vehicle.tracker import pursuit_steer
 
-TEMPORAL_DT = 0.5  # s between temporal waypoints
 BRAKE_SPEED = 0.4  # m/s: below this desired speed, brake
 BRAKE_RATIO = 1.1  # brake when speed / desired > this
 CLIP_DELTA = 0.25  # m/s

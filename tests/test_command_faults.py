@@ -114,4 +114,7 @@ def test_ray_on_sigterm_ends_with_one_line_and_143(tmp_path):
     finally:
         proc.kill()
     assert proc.returncode == 143, err
+    # Ray's first start on a machine prints where it saved its new cluster token (its own C++ log
+    # line, once per home directory); caad-sim's own output is one line.
+    err = "\n".join(ln for ln in err.splitlines() if "authentication token" not in ln)
     assert "terminated" in one_error_line(err)

@@ -11,6 +11,7 @@ from caad_sim.policies.registry import make_policy
 from caad_sim.runner.episode import EpisodeObserver, run_episode
 from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.spec import load_route_set, load_scenario
+from caad_sim.vehicle.controller import DEFAULT_CONTROLLER
 
 pytestmark = [pytest.mark.slow, pytest.mark.engine]  # tiers: docs/testing.md
 
@@ -28,9 +29,10 @@ class Recorder(EpisodeObserver):
         self.scenes.append(scene)
 
 
-def play(route_id, policy="expert", engine="sumo"):
+def play(route_id, policy="expert", engine="sumo", controller=DEFAULT_CONTROLLER):
     rec = Recorder()
-    res = run_episode(MINI.get(route_id) or BENCH[route_id], make_policy(policy), ENGINES[engine](), observer=rec)
+    res = run_episode(MINI.get(route_id) or BENCH[route_id], make_policy(policy), ENGINES[engine](), observer=rec,
+                      controller=controller)
     record = build_record(index=0, route_id=route_id, scenario_name="x", weather_id="0", save_name="x", town="x",
                           route_completion=res.route_completion, events=res.events, failure=res.failure,
                           route_length=res.route_length, duration_game=res.duration_game, duration_system=0.0)
@@ -117,6 +119,10 @@ def test_stop_sign_means_a_full_stop_at_the_line():
 # InterurbanAdvancedActorFlow, NonSignalizedJunctionLeftTurnEnterFlow, NonSignalizedJunctionRightTurn,
 # SignalizedJunctionLeftTurn, SignalizedJunctionLeftTurnEnterFlow, SignalizedJunctionRightTurn,
 # MergerIntoSlowTraffic, MergerIntoSlowTrafficV2, HighwayExit
+# The probe of the blind flows: cruise, blind at 8 m/s, through HiP-AD's controller, whose slow
+# start puts it in the flows' path on time. Under the tracker cruise reaches 8 m/s sooner and
+# slips between flow cars on some routes; what is tested is the flow, so the probe is pinned.
+PROBE = dict(policy="cruise", controller="hipad")
 BLIND_FLOW_ROUTES = ["2084", "3086", "2201", "23901", "23695", "28087", "2115", "3936", "28099", "2050", "2273",
                      "23771", "23658"]
 # where the expert takes a gap in the flow (docs/scenarios.md lists those it cannot)
@@ -157,7 +163,7 @@ def test_the_flows_keep_their_speed_through_the_egos_path_and_cruise_hits_them()
     car at the stop line of the road it turns onto."""
     missed = []
     for route_id in BLIND_FLOW_ROUTES:
-        rec, res, _ = play(route_id, policy="cruise")
+        rec, res, _ = play(route_id, **PROBE)
         hits = [e for e in res.events if e.key == "collisions_vehicle" and e.other_id.startswith("fl.")]
         if not hits:
             missed.append(route_id)
@@ -213,7 +219,7 @@ def test_the_enter_flow_comes_from_the_opposite_approach_and_turns_right_into_th
 def test_the_whole_flow_wakes_when_one_of_it_hits_the_ego():
     """Upstream's collision sensor stops the constant velocity of every actor of the flow: after
     cruise is hit, flow vehicles slow for what is ahead of them again."""
-    rec, res, _ = play("2115", policy="cruise")
+    rec, res, _ = play("2115", **PROBE)
     hit = next(e for e in res.events if e.key == "collisions_vehicle" and e.other_id.startswith("fl."))
     after = {}
     for sc in rec.scenes:

@@ -4,7 +4,9 @@
 
 runs the baseline's routes (its route ids, seed, repetitions and engine) with the new policy, gates
 it against the baseline (caad_sim.runner.gate) and reports one test per gate question: the Driving
-Score, each ability, each route. Without --caad-policy the plugin adds nothing."""
+Score, each ability, each route. The session ends as `caad-sim compare --gate` does: 0 pass, 1
+regression, 3 inconclusive (the Driving Score's test fails with "not enough evidence"). Without
+--caad-policy the plugin adds nothing."""
 
 from __future__ import annotations
 
@@ -125,6 +127,16 @@ class GateItem(pytest.Item):
 
     def reportinfo(self):
         return Path(self.config.getoption("caad_baseline")), None, f"caad-gate::{self.name}"
+
+
+def pytest_sessionfinish(session, exitstatus) -> None:
+    # inconclusive fails exactly one test, the Driving Score's: the session says which failure it is
+    g = session.config.stash.get(_RESULT, None)
+    if g is not None and g["verdict"] == "inconclusive" and exitstatus == pytest.ExitCode.TESTS_FAILED \
+            and session.testsfailed == 1:
+        from caad_sim.runner.gate import EXIT_INCONCLUSIVE
+
+        session.exitstatus = EXIT_INCONCLUSIVE
 
 
 def pytest_terminal_summary(terminalreporter, exitstatus, config) -> None:

@@ -114,27 +114,32 @@ def test_bootstrap_interval_resamples_routes_and_is_deterministic():
 
 
 # -------------------------------------------------------------------------------------- the gate
-def test_a_worse_policy_fails_the_gate_and_is_named_route_by_route(base, worse, tmp_path):
+def test_a_worse_policy_on_three_routes_is_inconclusive_and_named_route_by_route(base, worse, tmp_path):
+    """cruise loses 30-40 DS on two of the three routes and nothing on 2273: three routes cannot
+    show that it is worse on routes in general (a resample of 2273 alone is no drop), so the gate
+    says so, fails closed (exit 3), and names the routes that got worse."""
     junit, report = tmp_path / "gate.xml", tmp_path / "gate.json"
     p = cli("compare", base, worse, "--gate", "--junit", junit, "--json", report, "--out", tmp_path / "gate.md")
-    assert p.returncode == 1, p.stdout + p.stderr
+    assert p.returncode == 3, p.stdout + p.stderr
     g = json.loads(report.read_text())
-    assert g["verdict"] == "regression" and g["driving_score"]["ci_low"] < -GateConfig().ds_margin
+    d = g["driving_score"]
+    assert g["verdict"] == "inconclusive" and d["ci_low"] < -GateConfig().ds_margin < d["ci_high"]
+    assert d["delta"] < -GateConfig().ds_margin  # the mean drop is there; the evidence is not
     worse_routes = {w["route_id"] for w in g["worse"]}
     assert "2373" in worse_routes
     for w in g["worse"]:
         assert w["status_new"] != w["status_base"] or w["ds_new"] < w["ds_base"]
         assert w["infractions_new"] and w["recording_new"].endswith(f"RouteScenario_{w['route_id']}_rep{w['rep']}.rrd")
     md = (tmp_path / "gate.md").read_text()
-    assert "❌ regression" in md and "| 2373 |" in md and p.stdout.strip() == md.strip()
+    assert "⚠️ inconclusive" in md and "| 2373 |" in md and p.stdout.strip() == md.strip()
     suite = ET.parse(junit).getroot()
     cases = {(c.get("classname"), c.get("name")): c for c in suite.iter("testcase")}
     assert ("caad_sim.gate", "driving_score") in cases
     assert {n for c, n in cases if c == "caad_sim.gate.route"} == set(ROUTES)
     assert {n for c, n in cases if c == "caad_sim.gate.ability"} == set(g["abilities"])
-    assert cases[("caad_sim.gate", "driving_score")].find("failure") is not None
+    assert cases[("caad_sim.gate", "driving_score")].find("failure").get("type") == "inconclusive"
     assert int(suite.get("tests")) == len(cases) and int(suite.get("failures")) >= 1
-    # the routes that got worse fail as test cases once a team sets a limit on them
+    # the routes that got worse fail as test cases once a team sets a limit on them: a regression
     p = cli("compare", base, worse, "--gate", "--max-worse-routes", "0", "--junit", junit)
     assert p.returncode == 1
     failing = {c.get("name") for c in ET.parse(junit).getroot().iter("testcase")
@@ -158,7 +163,7 @@ def test_thresholds_come_from_a_config_file_and_options_win(base, worse, tmp_pat
     cfg = tmp_path / "gate.yaml"
     cfg.write_text("ds_margin: 1000\nability_alpha: 0.000001\n")
     assert cli("compare", base, worse, "--gate", "--gate-config", cfg).returncode == 0
-    assert cli("compare", base, worse, "--gate", "--gate-config", cfg, "--ds-margin", "1").returncode == 1
+    assert cli("compare", base, worse, "--gate", "--gate-config", cfg, "--ds-margin", "1").returncode == 3
     cfg.write_text("ds_margin: 1\nconfidance: 0.9\n")
     p = cli("compare", base, worse, "--gate", "--gate-config", cfg)
     assert p.returncode == 2 and str(cfg) in one_error_line(p.stderr) and "confidance" in one_error_line(p.stderr)
@@ -197,6 +202,23 @@ def test_gate_verdict_is_the_same_for_the_same_folders(base, worse):
     assert gate(base, worse, GateConfig()) == gate(base, worse, GateConfig())
 
 
+# -------------------------------------------------------------------------------------- caad-sim gate
+def test_the_gate_command_runs_the_baselines_routes_and_stops_when_decided(base, tmp_path):
+    """The same policy on the same seeds is the baseline, byte for byte: decided at the first look,
+    so the second repetition is never run."""
+    out = tmp_path / "seq"
+    p = cli("gate", base, "--policy", "idm", "--until-decided", "--results", out, "--jobs", "2", "--quiet")
+    assert p.returncode == 0, p.stdout + p.stderr
+    g = json.loads((out / "gate.json").read_text())
+    assert g["verdict"] == "pass" and [s["reps"] for s in g["sequence"]] == [1] and g["looks"] == REPS
+    assert (out / "rep0" / "checkpoint.json").is_file() and not (out / "rep1").exists()
+    rep0 = [r for r in records_without_clock(checkpoint(base)) if r["route_id"].endswith("_rep0")]
+    assert [r["scores"] for r in records_without_clock(checkpoint(out / "rep0"))] == [r["scores"] for r in rep0]
+    assert "(look 1 of at most 2)" in (out / "gate.md").read_text()
+    p = cli("gate", base, "--policy", "idm", "--max-reps", "3", "--results", tmp_path / "more")
+    assert p.returncode == 2 and "max_reps" in one_error_line(p.stderr)
+
+
 # -------------------------------------------------------------------------------------- pytest plugin
 pytest_plugins = ["pytester"]
 
@@ -208,9 +230,9 @@ def test_the_pytest_plugin_turns_the_gate_into_test_results(base, pytester, poli
     counts = result.parseoutcomes()
     n_cases = 1 + 3 + len(ROUTES)  # DS, the abilities the routes test (Merging, Emergency_Brake, Traffic_Signs), each route
     assert sum(counts.get(k, 0) for k in ("passed", "failed")) == n_cases, result.stdout.str()
-    if outcome == "failed":
-        assert counts.get("failed", 0) >= 1
-        result.stdout.fnmatch_lines(["*caad-gate::driving_score*", "*caad-sim gate: ΔDS*"])
+    if outcome == "failed":  # inconclusive on three routes (see above): the session ends as the CLI does, 3
+        assert counts.get("failed", 0) == 1 and result.ret == 3
+        result.stdout.fnmatch_lines(["*caad-gate::driving_score*", "*caad-sim gate: ΔDS*not enough evidence*"])
     else:
         assert counts.get("passed") == n_cases and not counts.get("failed")
     result.stdout.fnmatch_lines(["*caad-sim gate*"])

@@ -77,22 +77,25 @@ def project(points: np.ndarray, s_at: np.ndarray, xy, extend: bool = False):
     (its own length, or another path's coordinate such as the route's s on a resampled piece)."""
     xy = np.asarray(xy, dtype=float)
     flat = xy.reshape(-1, 2)
-    a = points[:-1]
-    d = points[1:] - a
-    seg_len2 = np.maximum(np.einsum("ij,ij->i", d, d), 1e-12)
-    rel = flat[:, None, :] - a[None, :, :]
-    t_raw = np.einsum("nij,ij->ni", rel, d) / seg_len2
+    # (points, segments) arrays of x and y apart: numpy is slow on reductions over a last axis of 2,
+    # and this runs for every forecast sample of every agent on every step
+    ax, ay = points[:-1, 0], points[:-1, 1]
+    dx, dy = points[1:, 0] - ax, points[1:, 1] - ay
+    seg_len2 = np.maximum(dx * dx + dy * dy, 1e-12)
+    rx = flat[:, :1] - ax[None]
+    ry = flat[:, 1:] - ay[None]
+    t_raw = (rx * dx + ry * dy) / seg_len2
     t = np.clip(t_raw, 0.0, 1.0)
-    closest = a[None] + t[..., None] * d[None]
-    dist2 = np.sum((flat[:, None, :] - closest) ** 2, axis=-1)
+    ex, ey = rx - t * dx, ry - t * dy
+    dist2 = ex * ex + ey * ey
     k = np.argmin(dist2, axis=1)
     rows = np.arange(len(flat))
     seg_len = np.sqrt(seg_len2[k])
     s = s_at[k] + t[rows, k] * seg_len
-    cross = d[k, 0] * rel[rows, k, 1] - d[k, 1] * rel[rows, k, 0]
+    cross = dx[k] * ry[rows, k] - dy[k] * rx[rows, k]
     lateral = np.sign(cross) * np.sqrt(dist2[rows, k])
     if extend:
-        last = len(d) - 1
+        last = len(dx) - 1
         for j, beyond in ((0, (k == 0) & (t_raw[:, 0] < 0.0)), (last, (k == last) & (t_raw[:, last] > 1.0))):
             if np.any(beyond):
                 s[beyond] = s_at[j] + t_raw[beyond, j] * seg_len[beyond]

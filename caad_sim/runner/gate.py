@@ -1,11 +1,13 @@
 """The regression gate: is NEW worse than BASE on the same routes, repetitions and traffic seeds?
 
 Every (route, repetition) is played with the same traffic seed in both folders, so the runs are
-paired. The gate asks three questions, each with a threshold a team can set:
+paired. The gate asks three questions, each with a threshold a team can set, and answers one of
+three verdicts: pass, regression, or inconclusive (the evidence cannot tell).
 
 - Driving Score: the mean paired difference ΔDS with a bootstrap confidence interval that resamples
-  routes (the repetitions of one route move together: they share its geometry). A regression when
-  the interval's lower bound is below −ds_margin.
+  routes (the repetitions of one route move together: they share its geometry). Pass when the whole
+  interval lies above −ds_margin, regression when the whole interval lies below it, inconclusive
+  when it straddles it (with how many repetitions would settle it at the observed effect).
 - Each ability: Bench2Drive's ability success per route, averaged over repetitions, compared route
   by route with an exact one-sided sign test (McNemar's exact test when there is one repetition).
   A regression when p < ability_alpha.
@@ -15,6 +17,7 @@ paired. The gate asks three questions, each with a threshold a team can set:
 
 from __future__ import annotations
 
+import copy
 import math
 from collections import defaultdict
 from pathlib import Path
@@ -24,13 +27,16 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
 from caad_sim.metrics.abilities import ABILITIES, ability_successes
-from caad_sim.metrics.record import is_success, rep_of, route_id_of
+from caad_sim.metrics.record import is_success, record_name, rep_of, route_id_of
 from caad_sim.metrics.summary import ability_row
 from caad_sim.runner.readback import CHECKPOINT, RUN, read_results
 from caad_sim.runner.results import RUN_DEFAULTS
 from caad_sim.scenario.errors import SpecError
 
-EXIT_PASS, EXIT_REGRESSION = 0, 1
+EXIT_PASS, EXIT_REGRESSION, EXIT_INCONCLUSIVE = 0, 1, 3  # 2 is bad input, as everywhere in the CLI
+VERDICT_EXIT = {"pass": EXIT_PASS, "regression": EXIT_REGRESSION, "inconclusive": EXIT_INCONCLUSIVE}
+VERDICT_MARK = {"pass": "✅ pass", "regression": "❌ regression", "inconclusive": "⚠️ inconclusive"}
+MAX_SETTLE_REPS = 1000  # the repetitions beyond which "more repetitions would settle it" is not said
 # Settings both runs must share for their routes to pair; --policy and --checkpoint are what differs
 # (a change of --controller is the harness's, not the planner's).
 PAIRED_KEYS = ("route_set", "route_ids", "seed", "reps", "backend", "controller")
@@ -43,12 +49,15 @@ class GateConfig(BaseModel):
 
     confidence: float = Field(0.95, gt=0.5, lt=1.0, description="two-sided level of the ΔDS interval")
     # 3 DS: an equal policy that only met other traffic (mini54, 5 reps) falls below -3 in 6 % of draws (docs/ci.md)
-    ds_margin: float = Field(3.0, ge=0.0, description="a regression when the ΔDS lower bound < -ds_margin")
+    ds_margin: float = Field(3.0, ge=0.0, description="pass when the ΔDS interval lies above -ds_margin, a "
+                             "regression when it lies below, inconclusive when it straddles it")
     ability_alpha: float = Field(0.05, gt=0.0, lt=1.0, description="a regression when an ability's p < this")
     max_worse_routes: int | None = Field(None, ge=0, description="a regression past this many worse route "
                                          "runs (default: listed, never failing on their own)")
     bootstrap_resamples: int = Field(10_000, ge=100, le=1_000_000)
     bootstrap_seed: int = 0
+    stratify: bool = Field(False, description="resample routes within their scenario type (types with one "
+                           "route pooled); valid, and narrower where types differ in how much they move")
 
 
 def load_config(path: str | Path | None, overrides: dict) -> GateConfig:
@@ -76,6 +85,38 @@ class RunFolder:
                             "a finished run (finish it with `caad-sim run ... --resume`)", f"{done} of {total}")
         self.records = {r["route_id"]: r for r in sorted(records, key=lambda r: r["index"])}
         self.abilities = {name: ability_successes(ability_row(r, infos[name])) for name, r in self.records.items()}
+        self.origin = {name: self.folder for name in self.records}  # the folder that holds each record's recording
+
+    def first_reps(self, k: int) -> RunFolder:
+        """This run as if it had been run with --reps k: its repetitions 0 .. k-1."""
+        out = copy.copy(self)
+        keep = [n for n, r in self.records.items() if rep_of(r) < k]
+        out.settings = {**self.settings, "reps": k}
+        out.records = {n: self.records[n] for n in keep}
+        out.abilities = {n: self.abilities[n] for n in keep}
+        out.origin = {n: self.origin[n] for n in keep}
+        return out
+
+    @classmethod
+    def stacked(cls, folders: list[str | Path]) -> RunFolder:
+        """Single-repetition runs of seeds s, s+1, ... as one run of --seed s --reps K: repetition k
+        of a run plays traffic seed s + k, so folder k's routes are its repetition k."""
+        runs = [cls(f) for f in folders]
+        out = copy.copy(runs[0])
+        out.settings = {**runs[0].settings, "reps": len(runs)}
+        out.records, out.abilities, out.origin = {}, {}, {}
+        for k, run in enumerate(runs):
+            want = {**runs[0].settings, "seed": runs[0].settings["seed"] + k, "reps": 1}
+            for key in (*PAIRED_KEYS, "policy", "checkpoint"):
+                if run.settings.get(key) != want.get(key):
+                    raise SpecError(run.folder / RUN, key, f"{want.get(key)!r}, as repetition {k} of "
+                                    f"{runs[0].folder}", run.settings.get(key))
+            for name, r in run.records.items():
+                stacked = record_name(route_id_of(name), k)
+                out.records[stacked] = {**r, "route_id": stacked}
+                out.abilities[stacked], out.origin[stacked] = run.abilities[name], run.folder
+        out.records = dict(sorted(out.records.items(), key=lambda kv: (kv[1]["index"], rep_of(kv[1]))))
+        return out
 
     @property
     def label(self) -> str:
@@ -84,7 +125,9 @@ class RunFolder:
         return f"{s.get('policy') or '?'}{ckpt}"
 
     def recording(self, name: str) -> str | None:
-        path = self.folder / f"{name}.rrd"
+        origin = self.origin[name]
+        own = name if origin == self.folder else record_name(route_id_of(name), 0)  # a stacked run's rep k is its rep 0
+        path = origin / f"{own}.rrd"
         return str(path) if path.exists() else None
 
 
@@ -105,17 +148,77 @@ def check_paired(base: RunFolder, new: RunFolder, keys=PAIRED_KEYS) -> None:
 
 
 # ------------------------------------------------------------------------------------------ statistics
-def bootstrap_mean_ci(groups: list[list[float]], confidence: float, resamples: int, seed: int) -> tuple[float, float]:
+def bootstrap_mean_ci(groups: list[list[float]], confidence: float, resamples: int, seed: int,
+                      strata: list[str] | None = None) -> tuple[float, float]:
     """Percentile interval of the mean over all values, resampling whole groups (routes) with
-    replacement. Deterministic for a seed."""
+    replacement; with `strata` (one label per group), within each stratum, so that every resample
+    keeps the route set's mix of types (labels held by one group are pooled into one stratum).
+    Deterministic for a seed."""
     sums = np.array([sum(g) for g in groups], dtype=float)
     sizes = np.array([len(g) for g in groups], dtype=float)
     rng = np.random.default_rng(seed)
-    picks = rng.integers(0, len(groups), size=(resamples, len(groups)))
+    if strata is None:
+        picks = rng.integers(0, len(groups), size=(resamples, len(groups)))
+    else:
+        count = defaultdict(int)
+        for label in strata:
+            count[label] += 1
+        pooled = [label if count[label] > 1 else "" for label in strata]
+        picks = np.empty((resamples, len(groups)), dtype=int)
+        for label in sorted(set(pooled)):
+            members = np.flatnonzero(np.array(pooled) == label)
+            picks[:, members] = members[rng.integers(0, len(members), size=(resamples, len(members)))]
     means = sums[picks].sum(axis=1) / sizes[picks].sum(axis=1)
     tail = (1.0 - confidence) / 2.0
     lo, hi = np.quantile(means, [tail, 1.0 - tail])
     return float(lo), float(hi)
+
+
+def ds_verdict(lo: float, hi: float, margin: float) -> str:
+    """The Driving Score's verdict on its interval: above -margin, below it, or straddling it."""
+    if hi < -margin:
+        return "regression"
+    if lo > -margin:
+        return "pass"
+    return "inconclusive"
+
+
+def ds_decision(deltas: list[list[float]], cfg: GateConfig, looks: int = 1,
+                types: list[str] | None = None) -> tuple[float, float, str]:
+    """(interval low, high, verdict) of the mean paired ΔDS over routes' repetitions, at the level
+    one of `looks` looks may spend."""
+    confidence = 1.0 - (1.0 - cfg.confidence) / looks
+    lo, hi = bootstrap_mean_ci(deltas, confidence, cfg.bootstrap_resamples, cfg.bootstrap_seed,
+                               types if cfg.stratify else None)
+    return lo, hi, ds_verdict(lo, hi, cfg.ds_margin)
+
+
+def reps_to_settle(deltas: list[list[float]], lo: float, hi: float, margin: float) -> int | None:
+    """About how many repetitions would move an interval that straddles -margin off it, if the mean
+    stayed where it is. The interval's width is split into what more repetitions shrink (the spread
+    of a route's repetitions) and what they do not (how far routes differ from each other), each
+    estimated from the runs (a random-effects decomposition); with one repetition per route the two
+    cannot be told apart and the whole width is taken to shrink as 1/sqrt(reps), an optimistic
+    estimate. None when no number up to MAX_SETTLE_REPS would do, or the mean sits on the margin."""
+    k = min(len(g) for g in deltas)
+    mean = sum(map(sum, deltas)) / sum(map(len, deltas))
+    half = mean - lo if mean > -margin else hi - mean  # the side of the interval that must clear the margin
+    if abs(mean + margin) < 1e-9 or half <= 0.0:
+        return None
+    room = abs(mean + margin) / half  # the fraction of its present width the interval must shrink to
+    if k >= 2:
+        within = float(np.mean([np.var(g, ddof=1) for g in deltas]))
+        route_means = [float(np.mean(g)) for g in deltas]
+        between = max(float(np.var(route_means, ddof=1)) - within / k, 0.0) if len(deltas) > 1 else 0.0
+    else:
+        within, between = 1.0, 0.0
+    now = between + within / k
+    if now <= 0.0:
+        return None
+    for reps in range(k + 1, MAX_SETTLE_REPS + 1):
+        if np.sqrt((between + within / reps) / now) < room:
+            return reps
+    return None
 
 
 def sign_test_drop(worse: int, better: int) -> float:
@@ -134,21 +237,27 @@ def _rank(status: str) -> int:
     return STATUS_RANK.get(status, 2)
 
 
-def gate(base_folder: str | Path, new_folder: str | Path, config: GateConfig | None = None,
-         paired_keys=PAIRED_KEYS) -> dict:
+def gate(base_folder: str | Path | RunFolder, new_folder: str | Path | RunFolder, config: GateConfig | None = None,
+         paired_keys=PAIRED_KEYS, looks: int = 1) -> dict:
     """The gate's verdict and every number behind it, as plain data (the JSON report).
     `paired_keys` without "seed" pairs runs of different traffic seeds: the noise-floor study
-    (tools/noise_floor.py) does that on purpose; the CLI never does."""
+    (tools/noise_floor.py) does that on purpose; the CLI never does. `looks` > 1 is one look of a
+    sequential gate that may look that many times (caad_sim.runner.sequential): each look spends
+    1/looks of the error rates (Bonferroni), so the whole sequence keeps them."""
     cfg = config or GateConfig()
-    base, new = RunFolder(base_folder), RunFolder(new_folder)
+    base = base_folder if isinstance(base_folder, RunFolder) else RunFolder(base_folder)
+    new = new_folder if isinstance(new_folder, RunFolder) else RunFolder(new_folder)
     check_paired(base, new, paired_keys)
+    confidence = 1.0 - (1.0 - cfg.confidence) / looks
+    ability_alpha = cfg.ability_alpha / looks
     names = list(base.records)
     ds = {n: (base.records[n]["scores"]["score_composed"], new.records[n]["scores"]["score_composed"]) for n in names}
     by_route: dict[str, list[str]] = defaultdict(list)
     for n in names:
         by_route[route_id_of(n)].append(n)
     deltas = [[ds[n][1] - ds[n][0] for n in runs] for runs in by_route.values()]
-    lo, hi = bootstrap_mean_ci(deltas, cfg.confidence, cfg.bootstrap_resamples, cfg.bootstrap_seed)
+    types = [base.records[runs[0]]["scenario_name"].rsplit("_", 1)[0] for runs in by_route.values()]
+    lo, hi, ds_says = ds_decision(deltas, cfg, looks, types)
     mean = lambda xs: sum(xs) / len(xs)  # noqa: E731
     ds_base, ds_new = mean([v[0] for v in ds.values()]), mean([v[1] for v in ds.values()])
     ok = {n: (is_success(base.records[n]), is_success(new.records[n])) for n in names}  # once per route run
@@ -169,7 +278,7 @@ def gate(base_folder: str | Path, new_folder: str | Path, config: GateConfig | N
             "routes": len(routes), "success_base": round(100.0 * mean([a for a, _ in pairs]), 4),
             "success_new": round(100.0 * mean([b for _, b in pairs]), 4),
             "routes_worse": worse, "routes_better": better, "p_drop": round(p, 6),
-            "regression": p < cfg.ability_alpha,
+            "regression": p < ability_alpha,
         }
 
     worse_runs, better_runs = [], 0
@@ -188,24 +297,37 @@ def gate(base_folder: str | Path, new_folder: str | Path, config: GateConfig | N
         elif _rank(b["status"]) < _rank(a["status"]) or (ok[n][1] and not ok[n][0]):
             better_runs += 1
 
-    reasons = []
-    if lo < -cfg.ds_margin:
-        reasons.append(f"ΔDS {cfg.confidence:.0%} lower bound {lo:+.2f} is below -{cfg.ds_margin:g}: a drop of more "
-                       f"than {cfg.ds_margin:g} DS is not ruled out")
+    reasons, doubts = [], []
+    level = f"{confidence:.4g}".rstrip("0") if looks > 1 else f"{confidence:.0%}"
+    if ds_says == "regression":
+        reasons.append(f"ΔDS {level} interval [{lo:+.2f}, {hi:+.2f}] lies below -{cfg.ds_margin:g}: NEW drives "
+                       f"worse by more than {cfg.ds_margin:g} DS")
+    settle = None
+    if ds_says == "inconclusive":
+        settle = reps_to_settle(deltas, lo, hi, cfg.ds_margin)
+        reps = len(deltas[0]) if deltas else 1
+        more = (f"about {settle} repetitions (now {reps}) would settle it at the observed ΔDS {ds_new - ds_base:+.2f}"
+                if settle else "more repetitions alone would not settle it at the observed ΔDS "
+                f"{ds_new - ds_base:+.2f} (the routes differ from each other; more routes would narrow it)")
+        doubts.append(f"ΔDS {level} interval [{lo:+.2f}, {hi:+.2f}] straddles -{cfg.ds_margin:g}: not enough evidence "
+                      f"either way; {more}")
     for name, a in abilities.items():
         if a["regression"]:
             reasons.append(f"{name} success {a['success_base']:.1f}% -> {a['success_new']:.1f}% "
-                           f"(p = {a['p_drop']:.4f} < {cfg.ability_alpha:g})")
+                           f"(p = {a['p_drop']:.4f} < {ability_alpha:g})")
     if cfg.max_worse_routes is not None and len(worse_runs) > cfg.max_worse_routes:
         reasons.append(f"{len(worse_runs)} route runs got worse (more than {cfg.max_worse_routes})")
+    verdict = "regression" if reasons else "inconclusive" if doubts else "pass"
     return {
-        "verdict": "regression" if reasons else "pass", "reasons": reasons,
+        "verdict": verdict, "reasons": reasons + doubts,
+        "looks": looks, "confidence": confidence, "ability_alpha": ability_alpha,
         "base": {"folder": str(base.folder), "label": base.label, **base.settings},
         "new": {"folder": str(new.folder), "label": new.label, **new.settings},
         "config": cfg.model_dump(),
         "route_runs": len(names), "routes": len(by_route), "reps": base.settings.get("reps", 1),
         "driving_score": {"base": round(ds_base, 4), "new": round(ds_new, 4), "delta": round(ds_new - ds_base, 4),
-                          "ci_low": round(lo, 4), "ci_high": round(hi, 4)},
+                          "ci_low": round(lo, 4), "ci_high": round(hi, 4), "verdict": ds_says,
+                          "reps_to_settle": settle},
         "success_rate": {"base": round(sr_base, 4), "new": round(sr_new, 4), "delta": round(sr_new - sr_base, 4)},
         "abilities": abilities,
         "worse": worse_runs, "better": better_runs,
@@ -220,13 +342,14 @@ def gate(base_folder: str | Path, new_folder: str | Path, config: GateConfig | N
 def gate_markdown(g: dict) -> str:
     """A report fit for a pull-request comment."""
     d, s, cfg = g["driving_score"], g["success_rate"], g["config"]
-    mark = "✅ pass" if g["verdict"] == "pass" else "❌ regression"
-    lines = [f"## caad-sim gate: {mark}", "",
+    level = f"{g['confidence']:.0%}" if g["looks"] == 1 else f"{g['confidence']:.4g}"
+    look = f" (look {g['look']} of at most {g['looks']})" if g.get("look") else ""
+    lines = [f"## caad-sim gate: {VERDICT_MARK[g['verdict']]}{look}", "",
              f"`{g['new']['label']}` (NEW, `{g['new']['folder']}`) against `{g['base']['label']}` "
              f"(BASE, `{g['base']['folder']}`) on {g['routes']} routes of {g['base']['route_set']}"
              f" × {g['reps']} repetition(s), seed {g['base']['seed']}, {g['base']['backend']}.", ""]
     lines += [f"- {r}" for r in g["reasons"]] + ([""] if g["reasons"] else [])
-    lines += ["| | BASE | NEW | Δ | " + f"{cfg['confidence']:.0%} interval |", "|---|---:|---:|---:|---|",
+    lines += [f"| | BASE | NEW | Δ | {level} interval |", "|---|---:|---:|---:|---|",
               f"| Driving Score | {d['base']:.2f} | {d['new']:.2f} | {d['delta']:+.2f} "
               f"| [{d['ci_low']:+.2f}, {d['ci_high']:+.2f}] |",
               f"| Success Rate (%) | {s['base']:.2f} | {s['new']:.2f} | {s['delta']:+.2f} | |", "",
@@ -247,27 +370,36 @@ def gate_markdown(g: dict) -> str:
                          f"{w['status_new']} | {w['ds_base']:.1f} → {w['ds_new']:.1f} | {inf} | {rec} |")
         if len(g["worse"]) > MARKDOWN_WORSE_ROWS:
             lines.append(f"\n… and {len(g['worse']) - MARKDOWN_WORSE_ROWS} more (the JSON and JUnit reports list every one).")
-    lines += ["", f"Thresholds: ΔDS lower bound ≥ -{cfg['ds_margin']:g}, ability p ≥ {cfg['ability_alpha']:g}"
-              + ("" if cfg["max_worse_routes"] is None else f", at most {cfg['max_worse_routes']} worse route runs")
-              + f"; {cfg['bootstrap_resamples']} bootstrap resamples of routes (seed {cfg['bootstrap_seed']})."]
+    sequential = (f" Each of at most {g['looks']} looks spends 1/{g['looks']} of the error rates (Bonferroni): "
+                  f"interval level {level}, ability α {g['ability_alpha']:.4g}." if g["looks"] > 1 else "")
+    lines += ["", f"Pass: the ΔDS interval lies above -{cfg['ds_margin']:g} and no ability's p < {g['ability_alpha']:.4g}"
+              + ("" if cfg["max_worse_routes"] is None else f" and at most {cfg['max_worse_routes']} route runs got worse")
+              + f"; regression: it lies below -{cfg['ds_margin']:g}, or an ability (or the route count) fails; "
+              f"otherwise inconclusive. {cfg['bootstrap_resamples']} bootstrap resamples of routes"
+              + (" within their scenario types" if cfg.get("stratify") else "")
+              + f" (seed {cfg['bootstrap_seed']}).{sequential}"]
     return "\n".join(lines) + "\n"
 
 
 def gate_junit(g: dict) -> str:
     """JUnit XML: one test case for the Driving Score, one per ability and one per route."""
     suite = ET.Element("testsuite", name="caad-sim gate")
+    props = ET.SubElement(suite, "properties")
+    ET.SubElement(props, "property", name="verdict", value=g["verdict"])
+    ET.SubElement(props, "property", name="exit_code", value=str(VERDICT_EXIT[g["verdict"]]))
     cases = []
 
-    def case(classname: str, name: str, failure: str | None, detail: str = "") -> None:
+    def case(classname: str, name: str, failure: str | None, detail: str = "", kind: str = "regression") -> None:
         tc = ET.SubElement(suite, "testcase", classname=classname, name=name, time="0")
-        if failure:
-            ET.SubElement(tc, "failure", message=failure, type="regression").text = detail or failure
+        if failure:  # an inconclusive Driving Score fails too (type "inconclusive"): a gate must not pass on no evidence
+            ET.SubElement(tc, "failure", message=failure, type=kind).text = detail or failure
         cases.append(failure)
 
     d = g["driving_score"]
     ds_fail = next((r for r in g["reasons"] if r.startswith("ΔDS")), None)
     case("caad_sim.gate", "driving_score", ds_fail,
-         f"DS {d['base']:.2f} -> {d['new']:.2f}, Δ {d['delta']:+.2f} [{d['ci_low']:+.2f}, {d['ci_high']:+.2f}]")
+         f"DS {d['base']:.2f} -> {d['new']:.2f}, Δ {d['delta']:+.2f} [{d['ci_low']:+.2f}, {d['ci_high']:+.2f}]",
+         d["verdict"])
     for name, a in g["abilities"].items():
         msg = (f"{name} success {a['success_base']:.1f}% -> {a['success_new']:.1f}% (p = {a['p_drop']:.4f}); "
                f"worse on {', '.join(a['routes_worse'])}") if a["regression"] else None

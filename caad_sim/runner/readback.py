@@ -115,6 +115,11 @@ def checked_route_info(info, path: Path, record: dict) -> dict:
         for field in ("value", "distance", "step"):
             if e.get(field) is not None:
                 number(e[field], path, f"events[{i}].{field}")
+    if not isinstance(info.get("route_points"), int) or info["route_points"] < 0:
+        raise SpecError(path, "route_points", "the route's number of points (a whole number)", info.get("route_points"))
+    if info.get("first_junction_index") is not None and not isinstance(info["first_junction_index"], int):
+        raise SpecError(path, "first_junction_index", "the index of the route's first junction point, or null",
+                        info["first_junction_index"])
     abilities = info.get("abilities", [])
     if not isinstance(abilities, list) or not all(isinstance(a, str) for a in abilities):
         raise SpecError(path, "abilities", "a list of ability names", abilities)

@@ -35,12 +35,13 @@ class LanePredictor:
         self._red_lanes: dict[str, np.ndarray] = {}  # lane id -> stop line position, light red or yellow
         self._line_s: dict[str, float] = {}  # lane id -> the stop line's arc length on the lane's chain
         self._kept: dict[str, tuple[str, int]] = {}  # agent id -> the (lane, turn) chain it was last forecast on
+        self._placed: dict[str, tuple | None] = {}  # agent id -> (lane, turn, s, lateral) this step: predict runs more than once a step
 
     def observe(self, agents, time: float, signals: dict | None = None) -> None:
         """Remember where everyone is: an agent that leaves its lane (a cut-in) is forecast with the
         velocity it shows, which a scripted sideways move does not match with speed and heading.
         `signals` (stop line id -> state) tells which lanes face a red or yellow light."""
-        self._velocity, self._accel = {}, {}
+        self._velocity, self._accel, self._placed = {}, {}, {}
         if self._last is not None and time > self._last[0]:
             dt, before = time - self._last[0], self._last[1]
             for aid, x, y, v in zip(agents.ids, agents.x, agents.y, agents.speed):
@@ -125,6 +126,33 @@ class LanePredictor:
             return 0
         return signal if lane.polyline.length - s0 <= SIGNAL_S * speed + SIGNAL_M else 0
 
+    def _place(self, agents, i: int):
+        """(lane, turn, s, lateral) of vehicle i on the chain it is forecast on, or None off every
+        lane; worked out once a step, whatever the times and holds asked for."""
+        aid = agents.ids[i]
+        if aid in self._placed:
+            return self._placed[aid]
+        xy = np.array([agents.x[i], agents.y[i]])
+        kept = self._kept_lane(aid, xy, agents.yaw[i])
+        signal, v = int(agents.turn_signal[i]), float(agents.speed[i])
+        if kept is not None and kept[1] != self._announced(kept[0], float(kept[2]), v, signal):
+            kept = None  # before its junction, a blinker that came on (or went off) asks for a new chain
+        if kept is None:
+            ids, dist, heading = self.map.lane_distances((agents.x[i], agents.y[i]), kinds=("driving",))
+            ok = (dist < MAX_LANE_DIST) & (np.abs(wrap_angle(heading - agents.yaw[i])) < MAX_HEADING_DIFF)
+            if not np.any(ok):
+                self._kept.pop(aid, None)
+                self._placed[aid] = None
+                return None
+            lane_id = ids[int(np.argmin(np.where(ok, dist, np.inf)))]
+            s0, _ = self._chain(lane_id).project(xy)
+            turn = self._announced(lane_id, float(s0), v, signal)
+            self._kept[aid] = (lane_id, turn)
+            s0, lat = self._chain(lane_id, turn).project(xy)
+            kept = (lane_id, turn, s0, lat)
+        self._placed[aid] = kept
+        return kept
+
     def predict(self, agents, times: np.ndarray, hold: dict | None = None):
         """(x, y, yaw), each (A, T). `hold` maps agent ids to the distance (m) after which they are
         expected to stand: foes we expect to give way to us at a junction."""
@@ -140,26 +168,11 @@ class LanePredictor:
         for i in range(A):
             if agents.kind[i] == "pedestrian" or agents.speed[i] < 0.2:
                 continue
-            xy = np.array([agents.x[i], agents.y[i]])
-            kept = self._kept_lane(agents.ids[i], xy, agents.yaw[i])
-            signal, v = int(agents.turn_signal[i]), float(agents.speed[i])
-            if kept is not None and kept[1] != self._announced(kept[0], float(kept[2]), v, signal):
-                kept = None  # before its junction, a blinker that came on (or went off) asks for a new chain
-            if kept is None:
-                ids, dist, heading = self.map.lane_distances((agents.x[i], agents.y[i]), kinds=("driving",))
-                ok = (dist < MAX_LANE_DIST) & (np.abs(wrap_angle(heading - agents.yaw[i])) < MAX_HEADING_DIFF)
-                if not np.any(ok):
-                    self._kept.pop(agents.ids[i], None)
-                    continue
-                lane_id = ids[int(np.argmin(np.where(ok, dist, np.inf)))]
-                s0, _ = self._chain(lane_id).project(xy)
-                turn = self._announced(lane_id, float(s0), v, signal)
-                self._kept[agents.ids[i]] = (lane_id, turn)
-                chain = self._chain(lane_id, turn)
-                s0, lat = chain.project(xy)
-            else:
-                lane_id, turn, s0, lat = kept
-                chain = self._chain(lane_id, turn)
+            placed = self._place(agents, i)
+            if placed is None:
+                continue
+            lane_id, turn, s0, lat = placed
+            chain, v = self._chain(lane_id, turn), float(agents.speed[i])
             travel = agents.speed[i] * times
             if agents.ids[i] in hold:
                 travel = np.minimum(travel, max(hold[agents.ids[i]], 0.0))

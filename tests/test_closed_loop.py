@@ -137,8 +137,9 @@ def test_same_seed_same_results_whatever_jobs(reference_run, tmp_path):
 
 def test_other_seed_changes_the_traffic(tmp_path):
     entry = next(e for e in SMOKE.routes if e.id == "2084")
-    a = run_episode(entry, make_policy("expert"), SumoBackend(), run_seed=0)
-    b = run_episode(entry, make_policy("expert"), SumoBackend(), run_seed=1)
+    # the first 30 s: the flow's gaps are drawn from the seed (the whole route runs to the 200 s cap)
+    a = run_episode(entry, make_policy("expert"), SumoBackend(), run_seed=0, max_steps=300)
+    b = run_episode(entry, make_policy("expert"), SumoBackend(), run_seed=1, max_steps=300)
     assert a.metric_info != b.metric_info
 
 

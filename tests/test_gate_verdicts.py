@@ -10,7 +10,7 @@ import pytest
 from procs import cli
 
 from caad_sim.metrics.record import build_record
-from caad_sim.runner.gate import GateConfig, RunFolder, ds_decision, gate, reps_to_settle
+from caad_sim.runner.gate import GateConfig, RunFolder, bootstrap_mean_ci, ds_decision, gate, reps_to_settle
 from caad_sim.runner.results import ResultsFolder
 from caad_sim.runner.sequential import sequential_ds
 from caad_sim.scenario.spec import load_route_set
@@ -123,8 +123,6 @@ def test_how_many_repetitions_would_settle_it():
 
 
 def _interval(deltas):
-    from caad_sim.runner.gate import bootstrap_mean_ci
-
     return bootstrap_mean_ci(deltas, 0.95, 4000, 0)
 
 
@@ -178,3 +176,17 @@ def test_the_sequential_false_alarm_rate_stays_within_its_level():
     tolerance = 2.0 * np.sqrt(nominal * (1 - nominal) / sims)
     assert wrong / sims <= nominal + tolerance, wrong
     assert naive / sims > nominal, naive  # the looks' correction is what keeps it there
+
+
+def test_stratifying_by_type_narrows_only_where_types_differ():
+    """Resampling routes within their types keeps every resample's mix of types: where types
+    differ far more than their routes do, the interval narrows; where they do not, it does not
+    look narrower than it is (types of two routes would, unrescaled)."""
+    rng = np.random.default_rng(3)
+    types = [f"t{i // 2}" for i in range(40)]  # 20 types of two routes
+    by_type = [[-20.0 if int(t[1:]) % 2 else 10.0] for t in types]
+    differ = [[v[0] + rng.normal(0.0, 1.0)] for v in by_type]
+    alike = [[rng.normal(0.0, 10.0)] for _ in types]
+    width = lambda groups, strata: np.subtract(*bootstrap_mean_ci(groups, 0.95, 4000, 0, strata)[::-1])  # noqa: E731
+    assert width(differ, types) < 0.5 * width(differ, None)
+    assert width(alike, types) > 0.85 * width(alike, None)

@@ -85,16 +85,25 @@ class RunFolder:
                             "a finished run (finish it with `caad-sim run ... --resume`)", f"{done} of {total}")
         self.records = {r["route_id"]: r for r in sorted(records, key=lambda r: r["index"])}
         self.abilities = {name: ability_successes(ability_row(r, infos[name])) for name, r in self.records.items()}
-        self.origin = {name: self.folder for name in self.records}  # the folder that holds each record's recording
+        self.origin = {name: (self.folder, name) for name in self.records}  # where each record's recording is, by what name
 
     def first_reps(self, k: int) -> RunFolder:
         """This run as if it had been run with --reps k: its repetitions 0 .. k-1."""
+        return self.select_reps(range(k))
+
+    def select_reps(self, reps) -> RunFolder:
+        """Repetitions `reps` of this run, renumbered 0, 1, ... in that order (as a run of
+        --reps len(reps) would number them; the power study draws them, tools/gate_power.py)."""
         out = copy.copy(self)
-        keep = [n for n, r in self.records.items() if rep_of(r) < k]
-        out.settings = {**self.settings, "reps": k}
-        out.records = {n: self.records[n] for n in keep}
-        out.abilities = {n: self.abilities[n] for n in keep}
-        out.origin = {n: self.origin[n] for n in keep}
+        number = {int(r): j for j, r in enumerate(reps)}
+        out.settings = {**self.settings, "reps": len(number)}
+        out.records, out.abilities, out.origin = {}, {}, {}
+        for name, r in self.records.items():
+            if rep_of(r) in number:
+                renamed = record_name(route_id_of(name), number[rep_of(r)])
+                out.records[renamed] = {**r, "route_id": renamed}
+                out.abilities[renamed], out.origin[renamed] = self.abilities[name], self.origin[name]
+        out.records = dict(sorted(out.records.items(), key=lambda kv: (kv[1]["index"], rep_of(kv[1]))))
         return out
 
     @classmethod
@@ -114,7 +123,7 @@ class RunFolder:
             for name, r in run.records.items():
                 stacked = record_name(route_id_of(name), k)
                 out.records[stacked] = {**r, "route_id": stacked}
-                out.abilities[stacked], out.origin[stacked] = run.abilities[name], run.folder
+                out.abilities[stacked], out.origin[stacked] = run.abilities[name], run.origin[name]
         out.records = dict(sorted(out.records.items(), key=lambda kv: (kv[1]["index"], rep_of(kv[1]))))
         return out
 
@@ -125,9 +134,8 @@ class RunFolder:
         return f"{s.get('policy') or '?'}{ckpt}"
 
     def recording(self, name: str) -> str | None:
-        origin = self.origin[name]
-        own = name if origin == self.folder else record_name(route_id_of(name), 0)  # a stacked run's rep k is its rep 0
-        path = origin / f"{own}.rrd"
+        folder, own = self.origin[name]
+        path = folder / f"{own}.rrd"
         return str(path) if path.exists() else None
 
 
@@ -159,16 +167,23 @@ def bootstrap_mean_ci(groups: list[list[float]], confidence: float, resamples: i
     rng = np.random.default_rng(seed)
     if strata is None:
         picks = rng.integers(0, len(groups), size=(resamples, len(groups)))
+        means = sums[picks].sum(axis=1) / sizes[picks].sum(axis=1)
     else:
         count = defaultdict(int)
         for label in strata:
             count[label] += 1
-        pooled = [label if count[label] > 1 else "" for label in strata]
-        picks = np.empty((resamples, len(groups)), dtype=int)
+        pooled = np.array([label if count[label] > 1 else "" for label in strata])
+        total = np.zeros(resamples)
         for label in sorted(set(pooled)):
-            members = np.flatnonzero(np.array(pooled) == label)
-            picks[:, members] = members[rng.integers(0, len(members), size=(resamples, len(members)))]
-    means = sums[picks].sum(axis=1) / sizes[picks].sum(axis=1)
+            members = np.flatnonzero(pooled == label)
+            n = len(members)
+            picks = members[rng.integers(0, n, size=(resamples, n))]
+            own = sums[members].sum() / sizes[members].sum()
+            # resampling n routes with replacement spreads their mean by (n - 1) / n of its variance:
+            # rescaled, so that a type of two routes does not make the interval look narrower than it is
+            spread = sums[picks].sum(axis=1) / sizes[picks].sum(axis=1) - own
+            total += (own + np.sqrt(n / (n - 1)) * spread if n > 1 else own + spread) * sizes[members].sum()
+        means = total / sizes.sum()
     tail = (1.0 - confidence) / 2.0
     lo, hi = np.quantile(means, [tail, 1.0 - tail])
     return float(lo), float(hi)

@@ -46,7 +46,7 @@ jobs:
       - name: this pull request's checkpoint
         run: caad-sim run --routes $ROUTES --reps $REPS --policy $POLICY --checkpoint ckpt --out results/new --quiet --rerun
 
-      - name: gate
+      - name: gate   # exit 1 regression, 3 inconclusive (not enough evidence): either fails the job
         run: caad-sim compare results/base results/new --gate --out gate.md --junit gate.xml --json gate.json --rerun gate.rrd
 
       - if: always()

@@ -198,11 +198,16 @@ def ds_verdict(lo: float, hi: float, margin: float) -> str:
     return "inconclusive"
 
 
+def look_levels(cfg: GateConfig, looks: int) -> tuple[float, float]:
+    """(interval confidence, ability alpha) of one of `looks` looks: 1/looks of each error rate."""
+    return 1.0 - (1.0 - cfg.confidence) / looks, cfg.ability_alpha / looks
+
+
 def ds_decision(deltas: list[list[float]], cfg: GateConfig, looks: int = 1,
                 types: list[str] | None = None) -> tuple[float, float, str]:
     """(interval low, high, verdict) of the mean paired ΔDS over routes' repetitions, at the level
     one of `looks` looks may spend."""
-    confidence = 1.0 - (1.0 - cfg.confidence) / looks
+    confidence, _ = look_levels(cfg, looks)
     lo, hi = bootstrap_mean_ci(deltas, confidence, cfg.bootstrap_resamples, cfg.bootstrap_seed,
                                types if cfg.stratify else None)
     return lo, hi, ds_verdict(lo, hi, cfg.ds_margin)
@@ -263,8 +268,7 @@ def gate(base_folder: str | Path | RunFolder, new_folder: str | Path | RunFolder
     base = base_folder if isinstance(base_folder, RunFolder) else RunFolder(base_folder)
     new = new_folder if isinstance(new_folder, RunFolder) else RunFolder(new_folder)
     check_paired(base, new, paired_keys)
-    confidence = 1.0 - (1.0 - cfg.confidence) / looks
-    ability_alpha = cfg.ability_alpha / looks
+    confidence, ability_alpha = look_levels(cfg, looks)
     names = list(base.records)
     ds = {n: (base.records[n]["scores"]["score_composed"], new.records[n]["scores"]["score_composed"]) for n in names}
     by_route: dict[str, list[str]] = defaultdict(list)

@@ -43,7 +43,7 @@ def run_gate(base_folder: str | Path, policy: str, out: str | Path, *, checkpoin
     if not 1 <= reps <= have:
         raise SpecError("--max-reps", "max_reps", f"1 to BASE's {have} repetition(s) ({base.folder})", reps)
     route_set = load_route_set(routes or s["route_set"])
-    route_ids = list(dict.fromkeys(route_id for route_id in s["route_ids"]))
+    route_ids = list(dict.fromkeys(s["route_ids"]))
     out = Path(out)
     looks = reps if until_decided else 1
     sequence, g = [], None

@@ -1,7 +1,7 @@
 """What the CaAD reference planner costs on this CPU, measured in one run on one thread.
 
 For one Observation of a real route (the ego's first steps on it): the network's forward pass
-eager and traced (TorchScript, as `CaADPolicy` runs it), the whole `CaADPolicy.act` (features,
+eager and traced (TorchScript), every slot and the occupied ones (as `CaADPolicy` runs it), the whole `CaADPolicy.act` (features,
 forward, Plan), and the Observation build that precedes it, each the median of many calls; and
 the training throughput (samples/s, batch 128, 2 threads) of the same config.
 
@@ -74,10 +74,13 @@ def main():
     policy = CaADPolicy(args.checkpoint)  # sets one thread
     obs_list, build_ms = observations(entry, policy, args.steps)
     obs = obs_list[-1]
-    x = policy._tensors(obs)
+    x = policy._tensors(obs, trim=False)
+    xo = policy._tensors(obs)  # as act runs it: cut after the last occupied agent and map slot
     with torch.inference_mode():
         eager_ms = median_ms(lambda: policy.model(x))
-    traced_ms = median_ms(lambda: policy._traced(x))
+    with torch.no_grad():
+        traced_ms = median_ms(lambda: policy._loaded.traced(x))
+        occupied_ms = median_ms(lambda: policy._loaded.traced(xo))
     act_ms = median_ms(lambda: policy.act(obs))
     cfg: ModelConfig = policy.config.model
     n_params = sum(p.numel() for p in policy.model.parameters())
@@ -86,7 +89,7 @@ def main():
     torch.manual_seed(0)
     net = CaADPlanner(cfg)
     opt = torch.optim.AdamW(net.parameters(), lr=2e-4)
-    xs = [policy._tensors(o) for o in obs_list[:128]]
+    xs = [policy._tensors(o, trim=False) for o in obs_list[:128]]
     batch = {k: torch.cat([b[k] for b in xs]) for k in xs[0]}
     B = len(xs)
     A = cfg.max_agents
@@ -105,6 +108,8 @@ def main():
     print(f"  Observation build      {build_ms:7.3f} ms / step")
     print(f"  forward, eager         {eager_ms:7.3f} ms")
     print(f"  forward, traced        {traced_ms:7.3f} ms   (eager / traced = {eager_ms / traced_ms:.2f})")
+    print(f"  forward, traced, occupied slots ({xo['agents'].shape[1]} agents, {xo['map'].shape[1]} polylines) "
+          f"{occupied_ms:7.3f} ms   (traced / occupied = {traced_ms / occupied_ms:.2f})")
     print(f"  CaADPolicy.act         {act_ms:7.3f} ms   (features + traced forward + Plan)")
     print(f"  act / Observation build {act_ms / build_ms:6.2f}")
     print(f"  training, batch {B}, 2 threads: {train_ms:.1f} ms / step = {B / train_ms * 1e3:.0f} samples/s")

@@ -1,7 +1,7 @@
 """The CaAD reference planner: its losses against hand-computed values, the interaction set and
 the ego-centric assignment on hand-built scenes, training that lowers the loss and is the same for a
 seed, checkpoints refused for each thing that can be wrong with them, plans reproduced bit for bit
-after a save and reload, the adapter in worker processes, and a caad run's Rerun recording."""
+after a save and reload, a process's cache of loaded checkpoints keyed by their content, the adapter in worker processes, and a caad run's Rerun recording."""
 
 import dataclasses
 import json
@@ -23,6 +23,7 @@ from caad_sim.model import checkpoint as ckpt
 from caad_sim.model.config import PRESETS, ModelConfig
 from caad_sim.model.losses import caad_loss, ego_centric_mode, focal_loss, gaussian_nll, interaction_set
 from caad_sim.model.network import progress_of
+from caad_sim.policies import caad
 from caad_sim.policies.caad import CaADPolicy, shipped_checkpoint
 from caad_sim.policies.observation import OBSERVATION_VERSION, Observation
 from caad_sim.runner.executor import run_routes
@@ -219,19 +220,37 @@ def _observations(collected, n=5):
 
 
 def test_a_saved_and_reloaded_checkpoint_gives_the_same_plans_bit_for_bit(collected, tiny_ckpt, tmp_path):
+    caad._LOADED.clear()
     a = CaADPolicy(str(tiny_ckpt))
     ckpt.save(tmp_path / "copy", a.model, json.loads((tiny_ckpt / "config.json").read_text())["provenance"])
+    caad._LOADED.clear()  # b reads the copy from disk (the process cache would hand it a's model)
     b = CaADPolicy(str(tmp_path / "copy"))
+    assert b.model is not a.model
     for obs in _observations(collected):
         pa, pb = a.act(obs), b.act(obs)
         assert np.array_equal(pa.temporal, pb.temporal) and np.array_equal(pa.spatial, pb.spatial)
         assert np.array_equal(pa.extras["modes"], pb.extras["modes"])
         assert pa.temporal.shape == (6, 2) and pa.extras["modes"].shape[1:] == (8, 2)
-        # the traced plan is the eager network's own
+        # the traced plan, on the occupied slots, is the eager network's own on every slot
         eager = a.raw_outputs(obs)
         m = int(eager["joint_ego_logits"][0].argmax())
         assert pa.extras["selected_mode"] == m
         assert np.allclose(pa.temporal, eager["joint_ego_mu"][0, m, :6].numpy(), atol=1e-5)
+
+
+def test_a_process_reuses_a_loaded_checkpoint_only_while_its_content_is_the_same(collected, tiny_ckpt, tmp_path):
+    folder = tmp_path / "ck"
+    shutil.copytree(tiny_ckpt, folder)
+    obs = _observations(collected)[0]
+    first = CaADPolicy(str(folder))
+    before = first.act(obs)
+    assert CaADPolicy(str(folder)).model is first.model  # the next route's policy: loaded and traced once
+    state = _in_memory(folder / "model.safetensors")
+    state = {k: v * 0.5 if v.is_floating_point() else v for k, v in state.items()}
+    save_file(state, str(folder / "model.safetensors"))  # retrained into the same folder
+    again = CaADPolicy(str(folder))
+    assert again.model is not first.model
+    assert not np.array_equal(again.act(obs).temporal, before.temporal)
 
 
 def _in_memory(path):

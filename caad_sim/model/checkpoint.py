@@ -6,6 +6,7 @@ used on user files. Every mismatch is one SpecError naming the file, before any 
 
 from __future__ import annotations
 
+import hashlib
 import json
 import struct
 from contextlib import contextmanager
@@ -104,6 +105,16 @@ def read_config(folder) -> CheckpointConfig:
     if cfg.normalisation != NORM:
         raise SpecError(path, "normalisation", f"the constants this model reads, {NORM}", cfg.normalisation)
     return cfg
+
+
+def content_digest(folder) -> str:
+    """sha256 of a checkpoint's config and weights (a missing file counts as empty): what
+    identifies a checkpoint for --resume and for a worker's cache of traced models, not its path."""
+    digest = hashlib.sha256()
+    for name in (CONFIG, WEIGHTS):
+        path = Path(folder) / name
+        digest.update(path.read_bytes() if path.is_file() else b"")
+    return digest.hexdigest()
 
 
 def load(folder, map_location: str = "cpu"):

@@ -1,5 +1,5 @@
 """The CaAD reference planner as a Policy: a checkpoint folder (default: the shipped one) read
-without unpickling, traced once with TorchScript, run on one thread per worker process."""
+without unpickling, traced once per process with TorchScript, run on one thread per worker process."""
 
 from __future__ import annotations
 
@@ -17,23 +17,19 @@ def shipped_checkpoint() -> Path:
     return data_dir("policies") / SHIPPED
 
 
-class CaADPolicy:
-    """CaAD reference planner (joint-causal, imitation-trained); --checkpoint DIR for your own."""
+class _Loaded:
+    """One checkpoint in one process: the model, its config, and the traced plan module. A worker
+    builds a policy per route; loading and tracing once per checkpoint instead saves about 0.35 s
+    a route (docs/performance.md). The traced graph does not depend on the example it was traced
+    on (no data-dependent branch in the network), so which route traced it does not matter."""
 
-    name = "caad"
-    privileged = False
-
-    def __init__(self, checkpoint: str | None = None):
+    def __init__(self, folder: Path):
         import torch
 
         from caad_sim.model.checkpoint import load
-        from caad_sim.model.features import model_inputs, observation_columns
         from caad_sim.model.network import chosen_plan
 
-        torch.set_num_threads(1)  # one process per core is faster than threads under load
-        self.checkpoint = Path(checkpoint) if checkpoint else shipped_checkpoint()
-        self.model, self.config = load(self.checkpoint)
-        self._inputs, self._columns, self._torch = model_inputs, observation_columns, torch
+        self.model, self.config = load(folder)
         joint = self.config.model.joint
 
         class _Plan(torch.nn.Module):
@@ -48,14 +44,79 @@ class CaADPolicy:
         self._plan = _Plan(self.model).eval()
         self._traced = None
 
-    def _tensors(self, obs):
+    def traced(self, x):
+        """The frozen TorchScript plan module (traced on its first input), applied to x."""
+        if self._traced is None:  # TorchScript halves the per-step cost of many small ops
+            import warnings
+
+            import torch
+
+            with warnings.catch_warnings():  # torch 2.13 marks TorchScript deprecated; it is still the fastest here
+                warnings.simplefilter("ignore")
+                self._traced = torch.jit.freeze(torch.jit.trace(self._plan, (x,), strict=False, check_trace=False))
+        return self._traced(x)
+
+
+def occupied_slots(x: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """A batch of one cut after its last valid agent and map slot (at least one of each). Empty
+    slots are masked out of every attention the ego's plan reads, so the plan is the same to
+    float rounding (the tests hold it to 1e-5 m); a step with 4 of 16 agents and 5 of 24
+    polylines costs about a third less (docs/performance.md)."""
+    def last(valid):
+        idx = np.flatnonzero(valid[0])
+        return int(idx[-1]) + 1 if len(idx) else 1
+
+    na, nm = last(x["agent_valid"]), last(x["map_valid"])
+    out = dict(x)
+    for k in ("agents", "agent_kind", "agent_valid"):
+        out[k] = x[k][:, :na]
+    for k in ("map", "map_kind", "map_valid"):
+        out[k] = x[k][:, :nm]
+    return out
+
+
+_LOADED: dict[str, _Loaded] = {}  # content digest -> the loaded checkpoint, per process
+_KEEP = 2  # checkpoints kept per process (a comparison holds two)
+
+
+def _loaded(folder: Path) -> _Loaded:
+    from caad_sim.model.checkpoint import content_digest
+
+    key = content_digest(folder)
+    if key not in _LOADED:
+        while len(_LOADED) >= _KEEP:
+            _LOADED.pop(next(iter(_LOADED)))
+        _LOADED[key] = _Loaded(folder)
+    return _LOADED[key]
+
+
+class CaADPolicy:
+    """CaAD reference planner (joint-causal, imitation-trained); --checkpoint DIR for your own."""
+
+    name = "caad"
+    privileged = False
+
+    def __init__(self, checkpoint: str | None = None):
+        import torch
+
+        from caad_sim.model.features import model_inputs, observation_columns
+
+        torch.set_num_threads(1)  # one process per core is faster than threads under load
+        self.checkpoint = Path(checkpoint) if checkpoint else shipped_checkpoint()
+        self._loaded = _loaded(self.checkpoint)
+        self.model, self.config = self._loaded.model, self._loaded.config
+        self._inputs, self._columns, self._torch = model_inputs, observation_columns, torch
+
+    def _tensors(self, obs, trim: bool = True):
         x = self._inputs(self._columns(obs), self.config.model)
+        if trim:
+            x = occupied_slots(x)
         return {k: self._torch.from_numpy(v) for k, v in x.items()}
 
     def raw_outputs(self, obs):
-        """The network's every head for one Observation (for tests and analysis)."""
+        """The network's every head for one Observation, every slot included (for tests and analysis)."""
         with self._torch.inference_mode():
-            return self.model(self._tensors(obs))
+            return self.model(self._tensors(obs, trim=False))
 
     def reset(self, episode: EpisodeInfo) -> None:
         pass
@@ -64,13 +125,7 @@ class CaADPolicy:
         torch = self._torch
         x = self._tensors(obs)
         with torch.no_grad():
-            if self._traced is None:  # TorchScript halves the per-step cost of many small ops
-                import warnings
-
-                with warnings.catch_warnings():  # torch 2.13 marks TorchScript deprecated; it is still the fastest here
-                    warnings.simplefilter("ignore")
-                    self._traced = torch.jit.freeze(torch.jit.trace(self._plan, (x,), strict=False, check_trace=False))
-            temporal, spatial, modes, scores, mode, futures = self._traced(x)
+            temporal, spatial, modes, scores, mode, futures = self._loaded.traced(x)
         valid = np.asarray(obs.agents_mask)[: futures.shape[1], -1]
         return Plan(temporal=temporal[0, :TEMPORAL_STEPS].double().numpy(), spatial=spatial[0].double().numpy(),
                     extras={"modes": modes[0].double().numpy(), "mode_scores": scores[0].double().numpy(),

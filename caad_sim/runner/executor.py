@@ -134,11 +134,9 @@ def checkpoint_identity(checkpoint: str | None) -> dict | None:
     """What --resume compares of a checkpoint: its weights' and config's content, not its path."""
     if checkpoint is None:
         return None
-    digest = hashlib.sha256()
-    for name in ("config.json", "model.safetensors"):
-        path = Path(checkpoint) / name
-        digest.update(path.read_bytes() if path.is_file() else b"")
-    return {"sha256": digest.hexdigest()}
+    from caad_sim.model.checkpoint import content_digest
+
+    return {"sha256": content_digest(checkpoint)}
 
 
 def routes_digest(entries: list[RouteEntry]) -> str:

@@ -31,6 +31,7 @@ def flow_cars(ys, speed=10.0):
 
 def plan(ctx, ego_x, ego_v, ys, speed=10.0):
     sc = scene(0, ego_x, speed=ego_v, agent_rows=flow_cars(ys, speed))
+    ctx.predictor.observe(sc.agents, sc.time)  # as the expert does each step: the forecasts place each car anew
     return blind_gap(ctx, sc, ego_x, ego_v, sc.ego)
 
 

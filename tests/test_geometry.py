@@ -3,6 +3,7 @@ import shapely
 
 from caad_sim.geometry import (
     Polyline,
+    box_clearance,
     box_corners,
     box_polygons,
     boxes_overlap,
@@ -63,3 +64,19 @@ def test_boxes_overlap_agrees_with_shapely_on_random_boxes():
     got = boxes_overlap(*a, *b)
     assert 0.2 < expected.mean() < 0.8  # both outcomes well represented
     assert np.array_equal(got, expected)
+
+
+def test_box_clearance_is_a_distance_the_boxes_keep_at_least():
+    """Positive: the boxes are at least that far apart (and exactly that far when they face each
+    other square on); zero or less: they overlap, as shapely says."""
+    assert np.isclose(box_clearance(0.0, 0.0, 0.0, 4.0, 2.0, 7.0, 0.0, 0.0, 4.0, 2.0), 3.0)  # nose to tail, 3 m
+    assert np.isclose(box_clearance(0.0, 0.0, 0.0, 4.0, 2.0, 0.0, 2.5, 0.0, 4.0, 2.0), 0.5)  # side by side
+    rng = np.random.default_rng(11)
+    n = 4000
+    a = [rng.uniform(-5, 5, n), rng.uniform(-5, 5, n), rng.uniform(-np.pi, np.pi, n), rng.uniform(0.3, 6, n), rng.uniform(0.3, 2.5, n)]
+    b = [rng.uniform(-5, 5, n), rng.uniform(-5, 5, n), rng.uniform(-np.pi, np.pi, n), rng.uniform(0.3, 6, n), rng.uniform(0.3, 2.5, n)]
+    got = box_clearance(*a, *b)
+    apart = shapely.distance(box_polygons(*a), box_polygons(*b))
+    assert np.array_equal(got <= 0.0, shapely.intersects(box_polygons(*a), box_polygons(*b)))
+    assert np.all(got[got > 0] <= apart[got > 0] + 1e-9)
+    assert (got > 0).mean() > 0.3 and np.median(got[got > 0] / apart[got > 0]) > 0.7  # a distance, not just a sign

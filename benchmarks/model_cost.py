@@ -1,8 +1,10 @@
 """What the CaAD reference planner costs on this CPU, measured in one run on one thread.
 
 For one Observation of a real route (the ego's first steps on it): the network's forward pass
-eager and traced (TorchScript), every slot and the occupied ones (as `CaADPolicy` runs it), the whole `CaADPolicy.act` (features,
-forward, Plan), and the Observation build that precedes it, each the median of many calls; and
+eager and traced (TorchScript), every slot and the occupied ones (as `CaADPolicy` runs it), the whole
+`CaADPolicy.act` (features, forward, Plan), the Observation build that precedes it, a route's new
+policy and first act with the checkpoint loaded and traced or taken from the worker's cache, each
+the median of many calls; and
 the training throughput (samples/s, batch 128, 2 threads) of the same config.
 
     python benchmarks/model_cost.py [--checkpoint DIR] [--route 2084]
@@ -20,6 +22,7 @@ from caad_sim import STEP_S
 from caad_sim.model.config import ModelConfig
 from caad_sim.model.losses import caad_loss
 from caad_sim.model.network import CaADPlanner
+from caad_sim.policies import caad as caad_policy
 from caad_sim.policies.base import Plan
 from caad_sim.policies.caad import CaADPolicy
 from caad_sim.policies.observation import ObservationBuilder
@@ -82,6 +85,14 @@ def main():
         traced_ms = median_ms(lambda: policy._loaded.traced(x))
         occupied_ms = median_ms(lambda: policy._loaded.traced(xo))
     act_ms = median_ms(lambda: policy.act(obs))
+
+    def new_route(cold: bool):  # a worker's next route: a new policy and its first step
+        if cold:
+            caad_policy._LOADED.clear()
+        CaADPolicy(args.checkpoint).act(obs)
+
+    cold_ms = median_ms(lambda: new_route(True), n=5, warm=1)
+    warm_ms = median_ms(lambda: new_route(False), n=20, warm=2)
     cfg: ModelConfig = policy.config.model
     n_params = sum(p.numel() for p in policy.model.parameters())
     # training throughput of the same config on random-but-valid batches of real Observations
@@ -111,6 +122,8 @@ def main():
     print(f"  forward, traced, occupied slots ({xo['agents'].shape[1]} agents, {xo['map'].shape[1]} polylines) "
           f"{occupied_ms:7.3f} ms   (traced / occupied = {traced_ms / occupied_ms:.2f})")
     print(f"  CaADPolicy.act         {act_ms:7.3f} ms   (features + traced forward + Plan)")
+    print(f"  a route's policy and first act: {cold_ms:7.1f} ms loading and tracing the checkpoint, "
+          f"{warm_ms:7.1f} ms from the worker's cache")
     print(f"  act / Observation build {act_ms / build_ms:6.2f}")
     print(f"  training, batch {B}, 2 threads: {train_ms:.1f} ms / step = {B / train_ms * 1e3:.0f} samples/s")
 

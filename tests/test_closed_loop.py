@@ -54,8 +54,9 @@ def test_smoke_set_touches_all_five_abilities():
 
 
 def test_expert_completes_every_smoke_route_that_leaves_a_gap(expert_smoke):
-    """2084's blind oncoming flow leaves no gap a left turn can take (docs/scenarios.md): the
-    expert waits at the line, as it should, until the tick cap; it completes every other route."""
+    """In 2084's blind oncoming flow the expert finds no gap that keeps its margins between the
+    boxes (docs/scenarios.md): it waits at the line, without touching the flow, until the tick
+    cap; it completes every other route."""
     out, summary = expert_smoke
     recs = records(out)
     assert len(recs) == len(SMOKE.routes)

@@ -1,11 +1,14 @@
-"""The expert's gap acceptance against drivers who never yield (policies/expert/gaps.py), on a
-hand-built crossing: our eastbound lane on y=0, a northbound lane on x=60 with a blind flow."""
+"""The expert's gap acceptance against drivers who never yield (policies/expert/gaps.py), on
+hand-built crossings: our eastbound lane on y=0, and a lane with a blind flow that crosses it at
+x=60, northbound (90 degrees) or up and to the left (135 degrees, a left turn's shallow crossing
+of the oncoming lane)."""
 
 import numpy as np
 import shapely
 from scenes import LANE_W, scene, straight_map, straight_route
 from shapely.geometry import LineString
 
+from caad_sim.geometry.boxes import box_clearance
 from caad_sim.policies.base import WorldView
 from caad_sim.policies.expert.context import route_context
 from caad_sim.policies.expert.gaps import blind_gap
@@ -14,11 +17,14 @@ from caad_sim.world.types import Lane, MapData
 CROSS_X = 60.0
 
 
-def crossing_context():
+def crossing_context(yaw: float = np.pi / 2):
+    """Our straight route and a flow lane through (CROSS_X, 0) heading `yaw`."""
     m = straight_map()
-    north = Lane("n_0", "n", 0, np.array([[CROSS_X, -150.0], [CROSS_X, 150.0]]), LANE_W, "driving", False, 13.9)
-    lanes = {**m.lanes, "n_0": north}
-    area = shapely.union_all([m.drivable_area, LineString(north.centreline).buffer(LANE_W / 2, cap_style="flat")])
+    d = np.array([np.cos(yaw), np.sin(yaw)])
+    c = np.array([CROSS_X, 0.0])
+    cross = Lane("n_0", "n", 0, np.array([c - 150.0 * d, c + 150.0 * d]), LANE_W, "driving", False, 13.9)
+    lanes = {**m.lanes, "n_0": cross}
+    area = shapely.union_all([m.drivable_area, LineString(cross.centreline).buffer(LANE_W / 2, cap_style="flat")])
     m = MapData(lanes=lanes, links=(), stop_lines=(), junctions={}, drivable_area=area)
     route = straight_route()
     return route_context(WorldView(scene(0, 0.0), m, route))
@@ -86,3 +92,28 @@ def test_a_driver_behind_us_in_our_lane_forbids_a_slow_merge():
                                                 "speed": 14.0}])
     g = blind_gap(ctx, sc, 50.0, 8.0, sc.ego)
     assert g is not None and g.accel > 0.0
+
+
+def test_a_shallow_crossing_leaves_gaps_that_the_boxes_fit_in():
+    """A left turn meets the oncoming lane at about 135 degrees. Cars 25 m apart at 10 m/s (2.5 s
+    from one to the next, upstream's spacing): measured along the route, a car crossing at that
+    angle counts with its whole diagonal extent and no gap was long enough. With the two boxes
+    themselves the ego waits, takes one, and crosses without touching a car."""
+    yaw = 3 * np.pi / 4
+    ctx = crossing_context(yaw)
+    d = np.array([np.cos(yaw), np.sin(yaw)])
+    x, v, stream = 40.0, 0.0, np.array([-5.0 - 25.0 * k for k in range(12)])  # m along the flow lane, from the crossing
+    clearance = []
+    for step in range(150):
+        rows = [{"id": f"fl.{k}", "role": "flow", "x": CROSS_X + s_k * d[0], "y": s_k * d[1], "yaw": yaw, "speed": 10.0}
+                for k, s_k in enumerate(stream)]
+        sc = scene(step, x, speed=v, agent_rows=rows)
+        ctx.predictor.observe(sc.agents, sc.time)
+        g = blind_gap(ctx, sc, x, v, sc.ego)
+        v = min(max(v + (g.accel if g is not None else 2.0) * 0.1, 0.0), 10.0)
+        x += v * 0.1
+        stream = stream + 1.0
+        clearance.append(box_clearance(x, 0.0, 0.0, sc.ego.length, sc.ego.width, CROSS_X + stream * d[0],
+                                       stream * d[1], yaw, 4.6, 1.85).min())
+    assert x > CROSS_X + 20.0  # across, and on its way
+    assert min(clearance) > 0.0  # never touched a car of the stream

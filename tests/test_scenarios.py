@@ -126,7 +126,7 @@ PROBE = dict(policy="cruise", controller="hipad")
 BLIND_FLOW_ROUTES = ["2084", "3086", "2201", "23901", "23695", "28087", "2115", "3936", "28099", "2050", "2273",
                      "23771", "23658"]
 # where the expert takes a gap in the flow (docs/scenarios.md lists those it cannot)
-GAP_ROUTES = ["3086", "23901", "23695", "28087", "2115", "28099", "2050"]
+GAP_ROUTES = ["3086", "23901", "23695", "28087", "2115", "28099", "2050", "3936"]
 
 
 def flow_passes(rec, within=2.0):
@@ -272,8 +272,7 @@ def test_signalised_turn_holds_the_ego_red_then_gives_green_with_the_flow(route_
         assert by_step[step].signals[ego_line.id] == "red"
         assert all(by_step[step].signals[sl.id] == "green" for sl in flow_lines)
     assert by_step[t0 + 53].signals[ego_line.id] == "green"
-    if route_id in GAP_ROUTES:  # 3936's flow leaves no gap the expert takes (docs/scenarios.md)
-        assert_expert_passes(record)
+    assert_expert_passes(record)
     _, _, blind = play(route_id, policy="cruise")
     assert blind["infractions"]["red_light"]
 

@@ -16,6 +16,7 @@ from caad_sim.world.types import LaneLink, MapData, Route, StopLine
 LOOK_BEHIND = 4.0  # m of reference path behind the ego
 LOOK_AHEAD = 90.0
 MAX_LAT_ACCEL = 2.0  # m/s^2 used to cap speed in curves
+GAP_LAT_ACCEL = 3.5  # m/s^2 in a curve while taking a gap in a blind flow: brisk, inside nuPlan's comfort bound (4.89)
 DRIVABLE_TOLERANCE = 0.3  # m, nuPlan's drivable-area tolerance
 
 
@@ -30,6 +31,7 @@ class RouteContext:
     drivable: shapely.Geometry  # the drivable area with the tolerance, prepared
     predictor: LanePredictor  # stateful: it keeps the agents' last positions (observe each step)
     target_speeds: np.ndarray = None  # (N,) target_speed at each route point: what the expert will drive at
+    gap_speeds: np.ndarray = None  # (N,) the same at GAP_LAT_ACCEL: what it drives at through a gap in a blind flow
 
 
 @dataclass(frozen=True)
@@ -40,6 +42,7 @@ class ExpertMemory:
     stopped_signs: frozenset[str] = frozenset()  # stop lines at which we have stopped
     committed: frozenset[int] = frozenset()  # junctions (index into RouteContext.junctions) we are on
     gap_open_until: float = -1.0  # s: the oncoming gap found for a pass is ours until then
+    gap_start: tuple[float, float] | None = None  # (acceleration held, time of the full-throttle start) of the blind-flow gap plan
 
 
 def route_context(world: WorldView) -> RouteContext:
@@ -66,7 +69,8 @@ def route_context(world: WorldView) -> RouteContext:
     speed_limits = np.array([m.lanes[lid].speed_limit if lid in m.lanes else 13.9 for lid in route.lane_ids])
     ctx = RouteContext(route, m, curvature, speed_limits, tuple(stop_lines), tuple(junctions), drivable,
                        LanePredictor(m))
-    return replace(ctx, target_speeds=np.array([target_speed(ctx, i, s) for i, s in enumerate(route.s)]))
+    return replace(ctx, target_speeds=np.array([target_speed(ctx, i, s) for i, s in enumerate(route.s)]),
+                   gap_speeds=np.array([target_speed(ctx, i, s, GAP_LAT_ACCEL) for i, s in enumerate(route.s)]))
 
 
 def reference(ctx: RouteContext, s_ego: float):
@@ -87,14 +91,14 @@ def reference(ctx: RouteContext, s_ego: float):
     return s_grid, xy, heading
 
 
-def target_speed(ctx: RouteContext, index: int, s_ego: float) -> float:
-    """The lane's limit, lowered so that every curve of the next 60 m is taken at MAX_LAT_ACCEL."""
+def target_speed(ctx: RouteContext, index: int, s_ego: float, lat_accel: float = MAX_LAT_ACCEL) -> float:
+    """The lane's limit, lowered so that every curve of the next 60 m is taken at `lat_accel`."""
     r = ctx.route
     ahead = (r.s >= s_ego) & (r.s <= s_ego + 60.0)
     limit = float(ctx.speed_limits[min(index, len(ctx.speed_limits) - 1)])
     if not np.any(ahead):
         return limit
-    v_curve = np.sqrt(MAX_LAT_ACCEL / np.maximum(ctx.curvature[ahead], 1e-4))
+    v_curve = np.sqrt(lat_accel / np.maximum(ctx.curvature[ahead], 1e-4))
     v_curve = np.minimum(v_curve, ctx.speed_limits[ahead])
     reachable = np.sqrt(v_curve**2 + 2.0 * 2.0 * np.maximum(r.s[ahead] - s_ego - 5.0, 0.0))
     return float(max(min(limit, reachable.min()), 2.0))

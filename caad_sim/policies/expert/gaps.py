@@ -9,9 +9,12 @@ is exact for these drivers):
 - candidate speed profiles over GAP_HORIZON s: hold an acceleration a1 for tau seconds, then go at
   full throttle; plus "stop at the waiting line" (before the first place a blind driver crosses or
   joins our route);
-- a profile is feasible if, whenever a blind driver is in our corridor, its distance along the
-  route from us keeps a margin (more behind us, where it closes at its own speed and will not brake);
-- the most progress among the feasible profiles wins; with none feasible (we are already in the
+- a profile is feasible if a blind driver that crosses or comes towards us keeps a margin from
+  our box, box against box, with our box on the path our pure pursuit drives (driven_path); and if
+  one going our way keeps its margin along the route (more behind us, where it closes at its own
+  speed and will not brake);
+- the most progress among the feasible profiles wins, but the last step's plan stands while it
+  stays feasible and nothing gets much further; with none feasible (we are already in the
   stream), the one that keeps the largest margin.
 
 The expert then takes the lower of this acceleration and its own (lights, stop signs, the other
@@ -20,10 +23,13 @@ blind leader included: the profiles keep the margin behind it too, at most at th
 
 from __future__ import annotations
 
+import bisect
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
+from caad_sim.geometry.boxes import box_clearance
 from caad_sim.geometry.frames import wrap_angle
 from caad_sim.policies.expert.context import RouteContext
 from caad_sim.policies.idm import IDMParams, idm_accel
@@ -37,11 +43,14 @@ ACCEL_TAU = BicycleParams().accel_tau  # s: how fast the car's acceleration foll
 PHASE_ACCELS = np.array([-4.0, -3.0, -2.0, -1.0, 0.0, 1.0, 2.0])  # m/s^2 held before the start
 PHASE_TIMES = np.arange(0.0, 3.01, 0.5)  # s they are held for: a later start is into a gap not yet seen
 CORRIDOR_MARGIN = 0.3  # m beside our box within which a driver is on our path
-CROSS_MARGIN = 0.5  # m kept along the route from a driver crossing or joining ahead of us
+CROSS_MARGIN = 0.5  # m kept along the route from a driver joining ahead of us
+BOX_MARGIN = 0.35  # m kept between our box and a crossing or oncoming driver's, at the start of a plan
+KEEP_SLACK = 0.3  # m of that margin a plan under way may use up
 FOLLOWER_MARGIN = 1.5  # m kept ahead of a driver behind us in our lane ...
 FOLLOWER_HEADWAY = 0.3  # ... plus this many seconds of its speed
 ALIGNED = 0.6  # rad between a driver's heading and the route's: it goes our way
 WAIT_BUFFER = 0.5  # m more than the margin, where we wait
+KEEP_GAIN = 5.0  # m more progress at the horizon for which a profile replaces the one the last step chose
 LINE_LOOKAHEAD = 60.0  # m ahead of our front bumper searched for the waiting line
 WAIT_IDM = IDMParams(min_gap=0.3, headway=0.5, accel=2.0, decel=3.5)  # the approach to the waiting line
 
@@ -53,10 +62,16 @@ class GapPlan:
     waiting: bool  # the chosen profile is the stop at the waiting line
     handled: frozenset[str]  # blind drivers this step planned against: left out of the rest of the planning
     progress: np.ndarray | None = None  # m the chosen profile travels by each of the label times (PROGRESS_AT)
+    start: tuple[float, float] | None = None  # (acceleration held, scene time of its full-throttle start); None: waiting
+    slack: float = np.inf  # m: the chosen profile's least margin to a blind driver (negative: it comes too near)
 
 
-def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego) -> GapPlan | None:
-    """The speed plan against the blind drivers near our route, or None when none comes onto it."""
+def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
+              kept: tuple[float, float] | None = None) -> GapPlan | None:
+    """The speed plan against the blind drivers near our route, or None when none comes onto it.
+    `kept` is the last step's plan (GapPlan.start): its profile, continued, is a candidate again, so
+    a plan to start into a gap in 1.3 s is not lost between the 0.5 s steps of the candidates'
+    start times (creeping each step towards a start that never comes)."""
     a = scene.agents
     near = np.hypot(a.x - ego.x, a.y - ego.y) < 150.0
     if not np.any(near & (a.role == "flow")):
@@ -86,12 +101,34 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego) -> GapPlan 
     front = s_ego + 0.5 * ego.length
     crossing = checked.any(axis=1) & is_blind
     line = waiting_line(ctx, front, ego.width, px[crossing], py[crossing], sub.length[crossing], sub.width[crossing])
-    s_e, v_e, a_first, wait_index = _profiles(ctx, s_ego, v, ego, line, v_flow, ts)
+    held = None if kept is None or kept[1] <= scene.time + 1e-9 else (kept[0], kept[1] - scene.time)
+    s_e, v_e, a_first, wait_index, phases = _profiles(ctx, s_ego, v, ego, line, v_flow, ts, held)
+    # the last step's plan, continued: a start now is every tau = 0 profile, a later one the held candidate
+    keep = None if kept is None else (wait_index - 1 if held is not None else 0)
     # margins along the route, (P, A, T): negative where a profile comes too near a driver
     d = s_k[None] - s_e[:, None, :]
     need = 0.5 * ego.length + along[None] + np.where(
         aligned[None] & (d < 0.0), FOLLOWER_MARGIN + FOLLOWER_HEADWAY * sub.speed[None, :, None], CROSS_MARGIN)
-    near = np.where(checked[None], np.abs(d) - need, np.inf)  # (P, A, T)
+    near = np.abs(d) - need
+    # a blind driver that crosses or comes towards us: the two boxes themselves, ours where the
+    # profile puts it on the path we drive. Along the route, a box that crosses at an angle counts
+    # with its whole diagonal extent, and a left turn across a shallow oncoming lane found no gap
+    # the flow leaves (1.6 s in its path where its cars leave 1.7 s)
+    # every sample of them, not only those in our corridor: a turn swings our box out of it (and
+    # the PDM rollouts, which leave these drivers to this plan, would otherwise brake in their path)
+    crossing = on_route & is_blind[:, None] & ~aligned
+    crossing[~crossing.any(axis=1) | ~(checked.any(axis=1) | (np.abs(lat) < 8.0).any(axis=1))] = False
+    checked = checked | crossing
+    handled = handled | frozenset(str(i) for i, c in zip(sub.ids, crossing.any(axis=1)) if c)
+    if np.any(crossing):
+        cols = np.flatnonzero(crossing.any(axis=1))
+        ex, ey, eh = driven_path(ctx, ego, s_ego, v_e[0], ts, s_e)  # (P, T) each
+        clear = box_clearance(ex[:, None], ey[:, None], eh[:, None], ego.length, ego.width,
+                              px[None, cols], py[None, cols], pyaw[None, cols],
+                              sub.length[None, cols, None], sub.width[None, cols, None]) - BOX_MARGIN
+        clear[wait_index] += BOX_MARGIN  # standing at the line, cars may pass close by: they do not come into us
+        near[:, cols] = np.where(crossing[None, cols], clear, near[:, cols])
+    near = np.where(checked[None], near, np.inf)  # (P, A, T)
     slack_blind, slack_other = near[:, is_blind].min(axis=(1, 2)), near[:, ~is_blind].min(axis=(1, 2), initial=np.inf)
     # a blind driver behind us in our lane at the horizon must not still be closing faster than we pull away
     behind = checked[:, -1] & aligned[:, -1] & is_blind
@@ -101,13 +138,69 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego) -> GapPlan 
         slack_blind = np.minimum(slack_blind, (gap - closing**2 / (2.0 * GO_ACCEL)).min(axis=1))
     # the most progress among the profiles that keep every margin; failing that, the blind drivers' margins
     # come first (the others brake for us), and with none kept, the profile that comes nearest to them
-    for ok in (np.minimum(slack_blind, slack_other) >= 0.0, slack_blind >= 0.0):
+    def chosen(best: int, feasible: bool) -> GapPlan:
+        a1, tau = phases[best]
+        start = None if best == wait_index else (float(a1), scene.time + float(tau))
+        return GapPlan(float(a_first[best]), feasible, best == wait_index, handled, _progress(s_e[best], s_ego, ts), start,
+                       float(slack_blind[best]))
+
+    for slack in (np.minimum(slack_blind, slack_other), slack_blind):
+        ok = slack >= 0.0
+        if keep is not None:  # the plan under way may use some of its margin (it is not driven to the centimetre)
+            ok[keep] |= slack[keep] >= -KEEP_SLACK
         if np.any(ok):
             best = int(np.argmax(np.where(ok, s_e[:, -1], -np.inf)))
-            return GapPlan(float(a_first[best]), bool(slack_other[best] >= 0.0), best == wait_index, handled,
-                           _progress(s_e[best], s_ego, ts))
-    best = int(np.argmax(slack_blind))
-    return GapPlan(float(a_first[best]), False, best == wait_index, handled, _progress(s_e[best], s_ego, ts))
+            # a plan that still keeps its margins is kept: switching each step between profiles of
+            # about the same progress drives none of them, and the exact forecasts keep a plan valid
+            if keep is not None and ok[keep] and s_e[best, -1] - s_e[keep, -1] < KEEP_GAIN:
+                best = keep
+            return chosen(best, bool(slack_other[best] >= 0.0))
+    return chosen(int(np.argmax(slack_blind)), False)
+
+
+def driven_path(ctx: RouteContext, ego, s_ego: float, v_go: np.ndarray, ts: np.ndarray, s_at: np.ndarray):
+    """Where the ego's box is when it has come to route coordinate s_at (any shape): on the path
+    that its pure pursuit drives (the expert's own steering, proposals.py, with the bicycle
+    model's steering rate) at the speeds v_go, from its pose now. Pursuit cuts a turn's corner,
+    on a left turn by up to a metre towards the oncoming lane, so the route's centreline would
+    place the box where it is not. Scalar arithmetic: this runs every step a blind flow is near."""
+    r = ctx.route
+    p = BicycleParams()
+    rs, rx, ry = r.s.tolist(), r.points[:, 0].tolist(), r.points[:, 1].tolist()
+    rh = np.unwrap(r.heading).tolist()
+    _, offset = r.polyline.project(np.array([ego.x, ego.y]))
+    offset = float(offset)
+
+    def on_route(u: float):  # the point at route coordinate u, at our offset, and the heading there
+        j = min(max(bisect.bisect_right(rs, u) - 1, 0), len(rs) - 2)
+        t = min(max((u - rs[j]) / max(rs[j + 1] - rs[j], 1e-9), 0.0), 1.0)
+        h = rh[j] + t * (rh[j + 1] - rh[j])
+        return rx[j] + t * (rx[j + 1] - rx[j]) - offset * math.sin(h), ry[j] + t * (ry[j + 1] - ry[j]) + offset * math.cos(h), h
+
+    x, y, yaw, steer, u_k = float(ego.x), float(ego.y), float(ego.yaw), float(ego.steer), s_ego
+    dt, rate = float(ts[1] - ts[0]), p.max_steer_rate * float(ts[1] - ts[0])
+    out = np.zeros((len(ts), 4))
+    for k, v in enumerate(v_go.tolist()):
+        out[k] = x, y, yaw, u_k
+        ld = min(max(0.8 * v + 4.0, 4.0), 25.0)
+        ax, ay, _ = on_route(u_k + ld)
+        alpha = (math.atan2(ay - y, ax - x) - yaw + math.pi) % (2 * math.pi) - math.pi
+        cmd = math.atan(2.0 * p.wheelbase * math.sin(alpha) / max(math.hypot(ax - x, ay - y), 1.0))
+        cmd = min(max(cmd, -p.max_steer), p.max_steer)
+        steer += min(max(cmd - steer, -rate), rate)
+        beta = math.atan(0.5 * math.tan(steer))
+        yaw_rate = v * math.cos(beta) * math.tan(steer) / p.wheelbase
+        yaw_mid = yaw + 0.5 * yaw_rate * dt
+        x, y, yaw = x + v * math.cos(yaw_mid + beta) * dt, y + v * math.sin(yaw_mid + beta) * dt, yaw + yaw_rate * dt
+        u_k += v * dt * math.cos(yaw - on_route(u_k)[2])
+    xs, ys, yaws, u = out.T
+    # past the simulated stretch: the route at the offset
+    u_at = np.maximum(s_at, u[0])
+    inside = u_at <= u[-1]
+    rxy, rhd = r.polyline.interpolate(u_at)
+    px = np.where(inside, np.interp(u_at, u, xs), rxy[..., 0] - offset * np.sin(rhd))
+    py = np.where(inside, np.interp(u_at, u, ys), rxy[..., 1] + offset * np.cos(rhd))
+    return px, py, np.where(inside, np.interp(u_at, u, yaws), rhd)
 
 
 def _progress(s_profile: np.ndarray, s_ego: float, ts: np.ndarray) -> np.ndarray:
@@ -139,13 +232,16 @@ def waiting_line(ctx: RouteContext, front: float, ego_width: float, px, py, leng
     return float(r.s[ahead[m]] - along[m][hit[m]].max()) - CROSS_MARGIN - WAIT_BUFFER
 
 
-def _profiles(ctx: RouteContext, s_ego: float, v: float, ego, line: float, v_flow: float, ts):
-    """(s (P, T), v (P, T), first acceleration (P,), index of the waiting profile) of the candidates:
-    every (a1, tau) pair, then "stop at the waiting line" (IDM towards a car standing there)."""
+def _profiles(ctx: RouteContext, s_ego: float, v: float, ego, line: float, v_flow: float, ts, held=None):
+    """(s (P, T), v (P, T), first acceleration (P,), index of the waiting profile, (a1, tau) of each)
+    of the candidates: every (a1, tau) pair, the last step's `held` (a1, tau) continued, then "stop
+    at the waiting line" (IDM towards a car standing there)."""
     r = ctx.route
-    v_limit = np.minimum(ctx.target_speeds, max(v_flow, 2.0))  # the speeds the expert will drive at, at most the flow's
-    a1 = np.append(np.repeat(PHASE_ACCELS, len(PHASE_TIMES)), 0.0)
-    tau = np.append(np.tile(PHASE_TIMES, len(PHASE_ACCELS)), 0.0)
+    v_limit = np.minimum(ctx.gap_speeds, max(v_flow, 2.0))  # the speeds it drives at through a gap, at most the flow's
+    a1, tau = np.repeat(PHASE_ACCELS, len(PHASE_TIMES)), np.tile(PHASE_TIMES, len(PHASE_ACCELS))
+    if held is not None:
+        a1, tau = np.append(a1, held[0]), np.append(tau, held[1])
+    a1, tau = np.append(a1, 0.0), np.append(tau, 0.0)
     P, T = len(a1), len(ts)
     s, vel = np.full(P, s_ego), np.full(P, max(v, 0.0))
     s_out, v_out, acc0 = np.zeros((P, T)), np.zeros((P, T)), np.zeros(P)
@@ -167,4 +263,4 @@ def _profiles(ctx: RouteContext, s_ego: float, v: float, ego, line: float, v_flo
             acc0 = np.where(vel + acc * GAP_DT > cap, np.minimum(acc, (cap - vel) / GAP_DT), np.maximum(acc, -vel / GAP_DT))
         vel = new
         s = s + vel * GAP_DT
-    return s_out, v_out, acc0, P - 1
+    return s_out, v_out, acc0, P - 1, np.stack([a1, tau], -1)

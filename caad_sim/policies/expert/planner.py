@@ -26,7 +26,14 @@ from caad_sim.geometry.frames import to_ego_frame, wrap_angle
 from caad_sim.geometry.polyline import Polyline, project
 from caad_sim.policies.base import TEMPORAL_DT, TEMPORAL_STEPS, Control, EpisodeInfo, Plan, WorldView, spatial_points
 from caad_sim.policies.expert import proposals as pr
-from caad_sim.policies.expert.context import ExpertMemory, reference, route_context, target_speed
+from caad_sim.policies.expert.context import (
+    GAP_LAT_ACCEL,
+    MAX_LAT_ACCEL,
+    ExpertMemory,
+    reference,
+    route_context,
+    target_speed,
+)
 from caad_sim.policies.expert.gaps import PROGRESS_AT, blind_gap
 from caad_sim.policies.expert.passing import LaneOptions, lane_options
 from caad_sim.policies.expert.right_of_way import blocked_exits, emergency_behind, give_way, rule_stops
@@ -78,19 +85,23 @@ class ExpertPolicy:
         make_way = emergency_behind(scene)
         # 4. proposals; making way for an emergency vehicle: a brisk lane change, and slower, so it gets past
         paths = pr.build_paths(ref_xy, ref_h, s_grid, u0, d_ego, lanes.targets, 0.4 * v if make_way else v)
-        v_target = target_speed(ctx, index, s_ego) * (0.6 if make_way else 1.0)
+        # the gaps we take in the streams that will not yield to us: through one, the turn is taken
+        # briskly (GAP_LAT_ACCEL), and every proposal runs at that speed, or it would brake in the gap
+        gap = blind_gap(ctx, scene, s_ego, v, ego, memory.gap_start) if skills.takes_gaps else None
+        memory = replace(memory, gap_start=gap.start if gap is not None else None)
+        lat_accel = GAP_LAT_ACCEL if gap is not None and not gap.waiting else MAX_LAT_ACCEL
+        v_target = target_speed(ctx, index, s_ego, lat_accel) * (0.6 if make_way else 1.0)
         K = len(lanes.targets)
         fr = np.array(pr.SPEED_FRACTIONS)
         path_of = np.repeat(np.arange(K), len(fr))
         v0 = np.tile(fr, K) * v_target
-        # 3. rules, and the gaps we take in the streams that will not yield to us
+        # 3. rules
         if skills.obeys_signals:
             stops, memory = rule_stops(ctx, scene, s_ego, v, ego, memory)
         else:  # it still keeps the junction's box clear
             stops = blocked_exits(ctx, scene, s_ego + 0.5 * ego.length, ego)
         yield_stops, hold, memory = give_way(ctx, scene, s_ego, v, ego, memory) if skills.yields else ([], {}, memory)
         stops += yield_stops
-        gap = blind_gap(ctx, scene, s_ego, v, ego) if skills.takes_gaps else None
         # agents near enough to matter; the blind drivers the gap plan covers are its alone
         a = scene.agents
         near = np.hypot(a.x - ego.x, a.y - ego.y) < AGENT_RANGE + 4.0 * v

@@ -32,6 +32,7 @@ import numpy as np
 from caad_sim.geometry.boxes import box_clearance
 from caad_sim.geometry.frames import wrap_angle
 from caad_sim.policies.expert.context import RouteContext
+from caad_sim.policies.expert.proposals import lookahead
 from caad_sim.policies.idm import IDMParams, idm_accel
 from caad_sim.vehicle.bicycle import BicycleParams
 
@@ -182,8 +183,7 @@ def driven_path(ctx: RouteContext, ego, s_ego: float, v_go: np.ndarray, ts: np.n
     out = np.zeros((len(ts), 4))
     for k, v in enumerate(v_go.tolist()):
         out[k] = x, y, yaw, u_k
-        ld = min(max(0.8 * v + 4.0, 4.0), 25.0)
-        ax, ay, _ = on_route(u_k + ld)
+        ax, ay, _ = on_route(u_k + float(lookahead(v)))
         alpha = (math.atan2(ay - y, ax - x) - yaw + math.pi) % (2 * math.pi) - math.pi
         cmd = math.atan(2.0 * p.wheelbase * math.sin(alpha) / max(math.hypot(ax - x, ay - y), 1.0))
         cmd = min(max(cmd, -p.max_steer), p.max_steer)

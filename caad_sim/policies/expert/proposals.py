@@ -28,6 +28,11 @@ class PathSet:
     targets: np.ndarray  # (K,) final lateral offset of each path
 
 
+def lookahead(v):
+    """Pure pursuit's lookahead (m) at speed v (m/s): where the expert's steering aims."""
+    return np.minimum(np.maximum(0.8 * v + 4.0, 4.0), 25.0)
+
+
 def smoothstep(x):
     x = np.clip(x, 0.0, 1.0)
     return x * x * (3.0 - 2.0 * x)
@@ -110,8 +115,7 @@ def rollout(model: BicycleModel, state0: BicycleState, paths: PathSet, path_of: 
             lead_v = np.where(take, 0.0, lead_v)
         a_cmd = idm_accel(st.speed, v0, gap, st.speed - lead_v, idm)
         # pure pursuit on the path
-        ld = np.minimum(np.maximum(0.8 * st.speed + 4.0, 4.0), 25.0)
-        aim = _interp_path(paths, path_of, u + ld)
+        aim = _interp_path(paths, path_of, u + lookahead(st.speed))
         dx, dy = aim[:, 0] - st.x, aim[:, 1] - st.y
         alpha = np.arctan2(dy, dx) - st.yaw
         alpha = (alpha + np.pi) % (2 * np.pi) - np.pi

@@ -252,8 +252,12 @@ def test_cruise_runs_the_red_light():
     assert record["infractions"]["red_light"]
 
 
-def ego_trigger_step(rec, entry):
-    return next(sc.step for sc in rec.scenes if route_coords(rec.route, sc.ego.x, sc.ego.y)[0][0] >= entry.trigger_at_m)
+def ego_trigger_step(rec):
+    """The step the scenario triggered at, as the backend records it (ScenarioState.started_at):
+    the ego's route progress reaching the route's trigger_at_m. A projection of the ego's position
+    would put it a few steps later where the ego creeps up to the trigger at about 1 m/s."""
+    started = next(sc.scenario.started_at for sc in rec.scenes if sc.scenario.started_at is not None)
+    return next(sc.step for sc in rec.scenes if sc.time >= started - 1e-6)
 
 
 # SignalizedJunctionLeftTurn, SignalizedJunctionRightTurn, SignalizedJunctionLeftTurnEnterFlow, CrossingBicycleFlow
@@ -266,7 +270,7 @@ def test_signalised_turn_holds_the_ego_red_then_gives_green_with_the_flow(route_
     rec, _, record = play(route_id)
     ego_line = next(sl for sl in rec.map.stop_lines if sl.lane_id in rec.route.lane_ids)
     flow_lines = [sl for sl in rec.map.stop_lines if rec.map.lanes[sl.lane_id].road_id in light["green_with"]]
-    t0 = ego_trigger_step(rec, entry)
+    t0 = ego_trigger_step(rec)
     by_step = {sc.step: sc for sc in rec.scenes}
     for step in range(t0 + 3, t0 + 47):  # the switch lands within two steps of the trigger
         assert by_step[step].signals[ego_line.id] == "red"

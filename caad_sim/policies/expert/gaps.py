@@ -64,7 +64,6 @@ class GapPlan:
     handled: frozenset[str]  # blind drivers this step planned against: left out of the rest of the planning
     progress: np.ndarray | None = None  # m the chosen profile travels by each of the label times (PROGRESS_AT)
     start: tuple[float, float] | None = None  # (acceleration held, scene time of its full-throttle start); None: waiting
-    slack: float = np.inf  # m: the chosen profile's least margin to a blind driver (negative: it comes too near)
 
 
 def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
@@ -114,8 +113,8 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
     # a blind driver that crosses or comes towards us: the two boxes themselves, ours where the
     # profile puts it on the path we drive. Along the route, a box that crosses at an angle counts
     # with its whole diagonal extent, and a left turn across a shallow oncoming lane found no gap
-    # the flow leaves (1.6 s in its path where its cars leave 1.7 s)
-    # every sample of them, not only those in our corridor: a turn swings our box out of it (and
+    # the flow leaves (1.6 s in its path where its cars leave 1.7 s). Every sample of them, not
+    # only those in our corridor: a turn swings our box out of it (and
     # the PDM rollouts, which leave these drivers to this plan, would otherwise brake in their path)
     crossing = on_route & is_blind[:, None] & ~aligned
     crossing[~crossing.any(axis=1) | ~(checked.any(axis=1) | (np.abs(lat) < 8.0).any(axis=1))] = False
@@ -142,8 +141,7 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
     def chosen(best: int, feasible: bool) -> GapPlan:
         a1, tau = phases[best]
         start = None if best == wait_index else (float(a1), scene.time + float(tau))
-        return GapPlan(float(a_first[best]), feasible, best == wait_index, handled, _progress(s_e[best], s_ego, ts), start,
-                       float(slack_blind[best]))
+        return GapPlan(float(a_first[best]), feasible, best == wait_index, handled, _progress(s_e[best], s_ego, ts), start)
 
     for slack in (np.minimum(slack_blind, slack_other), slack_blind):
         ok = slack >= 0.0

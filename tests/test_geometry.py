@@ -80,3 +80,21 @@ def test_box_clearance_is_a_distance_the_boxes_keep_at_least():
     assert np.array_equal(got <= 0.0, shapely.intersects(box_polygons(*a), box_polygons(*b)))
     assert np.all(got[got > 0] <= apart[got > 0] + 1e-9)
     assert (got > 0).mean() > 0.3 and np.median(got[got > 0] / apart[got > 0]) > 0.7  # a distance, not just a sign
+
+
+def test_sight_blocked_agrees_with_shapely_on_random_sight_lines():
+    from caad_sim.geometry.sight import MIN_INSIDE, sight_blocked
+
+    rng = np.random.default_rng(3)
+    boxes = [rng.uniform(-15, 15, 8), rng.uniform(-15, 15, 8), rng.uniform(-np.pi, np.pi, 8),
+             rng.uniform(0.4, 8.0, 8), rng.uniform(0.4, 2.5, 8)]
+    points = rng.uniform(-20, 20, (400, 2))
+    got = sight_blocked((0.5, -1.0), points, *boxes)
+    rays = shapely.linestrings(np.stack([np.broadcast_to([0.5, -1.0], points.shape), points], axis=1))
+    inside = shapely.length(shapely.intersection(rays[:, None], box_polygons(*boxes)[None, :]))
+    clear_cut = np.abs(inside - MIN_INSIDE) > 1e-6  # rounding decides only at the threshold itself
+    assert np.array_equal(got[clear_cut], (inside > MIN_INSIDE)[clear_cut])
+    assert 50 < got.sum() < got.size - 50  # both answers occur
+    # a sight line along a box's edge grazes it; one through its middle does not
+    edge = sight_blocked((-10.0, 1.0), [[10.0, 1.0], [10.0, 0.0]], [0.0], [0.0], [0.0], [2.0], [2.0])
+    assert edge[:, 0].tolist() == [False, True]

@@ -113,3 +113,70 @@ def test_the_vectorised_history_equals_the_per_step_reference_on_engine_scenes()
         assert checked > 100  # agents were there to compare
     finally:
         backend.close()
+
+
+def test_an_agent_hidden_behind_a_parked_car_is_left_out_until_it_emerges():
+    b = ob.ObservationBuilder(straight_map(), straight_route())
+    parked = {"id": "p", "role": "parked", "x": 30.0, "y": -3.0}
+    cone = {"id": "c", "role": "parked", "kind": "static", "type_id": "static.prop.cone", "x": 40.0, "y": -1.0,
+            "length": 0.4, "width": 0.4}
+    walker = lambda y: {"id": "w", "kind": "pedestrian", "role": "scenario", "x": 33.0, "y": y,  # noqa: E731
+                        "length": 0.5, "width": 0.5}
+    behind_cone = {"id": "k", "kind": "pedestrian", "role": "scenario", "x": 45.0, "y": -1.25, "length": 0.5, "width": 0.5}
+    seen = []
+    for k, y in enumerate((-3.5, -3.5, -3.5, -2.0, -1.0)):  # the walker steps out from behind the parked car
+        o = b.build(at(k, 10.0, [parked, cone, walker(y), behind_cone]))
+        seen.append("w" in b.slot_ids)
+        assert {"p", "c", "k"} <= set(b.slot_ids)  # the occluder itself and what a cone stands before are seen
+    assert seen == [False, False, False, True, True]
+    w = b.slot_ids.index("w")
+    # its history starts when it emerged: a camera had no track of it before
+    assert o.agents_mask[w, -2:].all() and not o.agents_mask[w, :-2].any()
+    # the privileged Scene is not touched: the hidden walker is there
+    hidden = ob.occluded_agents(agents([parked, walker(-3.5)]), EgoState(10.0, 0.0, 0.0, 5.0))
+    assert hidden.tolist() == [False, True]
+
+
+@pytest.mark.engine
+@pytest.mark.parametrize("route_id", ["17752", "3248"])  # DynamicObjectCrossing, ParkingCrossingPedestrian
+def test_the_occluded_walker_is_absent_from_the_observation_until_it_emerges(route_id):
+    """Closed loop on the real route: the walker that upstream hides behind an advertisement or a
+    parked car is in the privileged Scene from the start but in the expert's Observation only
+    once it has come out, and then before it is in the ego's lane."""
+    from caad_sim.backends.sumo import SumoBackend
+    from caad_sim.policies.registry import make_policy
+    from caad_sim.runner.episode import run_episode
+    from caad_sim.scenario.spec import load_route_set
+
+    class Probe:
+        name, privileged = "probe", True
+
+        def __init__(self):
+            self.expert, self.rows = make_policy("expert"), []
+
+        def reset(self, episode):
+            self.expert.reset(episode)
+
+        def act(self, obs, world):
+            sc = world.scene
+            walkers = np.flatnonzero(sc.agents.kind == "pedestrian")
+            if len(walkers) == 0:  # it has crossed and left
+                return self.expert.act(obs, world)
+            k = int(walkers[0])
+            lateral = float(world.route.polyline.project(np.array([[sc.agents.x[k], sc.agents.y[k]]]))[1][0])
+            near = math.hypot(sc.agents.x[k] - sc.ego.x, sc.agents.y[k] - sc.ego.y) <= ob.AGENT_RADIUS
+            in_obs = bool((obs.agents_kind == AGENT_KINDS.index("pedestrian")).any())
+            self.rows.append((near, in_obs, abs(lateral), sc.agents.speed[k] > 0))
+            return self.expert.act(obs, world)
+
+    probe = Probe()
+    entry = next(e for e in load_route_set("mini54").routes if e.id == route_id)
+    res = run_episode(entry, probe, SumoBackend())
+    assert res.failure is None and res.route_completion == 100.0, res.error
+    assert not [e for e in res.events if e.key.startswith("collisions")]
+    rows = probe.rows
+    hidden_near = [r for r in rows if r[0] and not r[1]]
+    assert len(hidden_near) > 20  # in the Scene within the Observation's radius, not in the Observation
+    first_seen = next(i for i, r in enumerate(rows) if r[1])
+    assert all(r[0] and not r[1] for r in rows[:first_seen] if r[0])
+    assert rows[first_seen][3] and rows[first_seen][2] > 1.75  # it emerged walking, before reaching the ego's lane

@@ -1,7 +1,7 @@
 """`caad_sim/Route-v0`: one Bench2Drive-protocol route as a gymnasium environment, on SUMO or
 highway-env.
 
-Observation: the Observation contract ("caad-obs-1") as a Dict space, one key per field.
+Observation: the Observation contract ("caad-obs-2") as a Dict space, one key per field.
 Action: `action_type="control"` (default) a Box [accel m/s², steer rad]; `action_type="plan"` a
 Dict {temporal (6, 2), spatial (10, 2)} ego-frame plan, tracked by the harness's controller.
 Reward: the change of the running driving score, (RC·P)_t − (RC·P)_{t−1}, over 100, where RC is

@@ -18,7 +18,7 @@ from pydantic import Field
 from caad_sim.atomic import write_text_atomic
 from caad_sim.model.config import ModelConfig
 from caad_sim.model.features import NORM
-from caad_sim.policies.observation import OBSERVATION_VERSION
+from caad_sim.policies.observation import OBSERVATION_VERSION, SAME_LAYOUT
 from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.models import Strict, validated
 
@@ -99,8 +99,8 @@ def read_config(folder) -> CheckpointConfig:
         raise SpecError(path, "format_version", f"{FORMAT_VERSION} (this caad-sim reads format version {FORMAT_VERSION})",
                         doc.get("format_version"))
     cfg = validated(CheckpointConfig, doc, path)
-    if cfg.observation_version != OBSERVATION_VERSION:
-        raise SpecError(path, "observation_version", f"{OBSERVATION_VERSION!r}, the Observation this caad-sim builds",
+    if cfg.observation_version not in SAME_LAYOUT:
+        raise SpecError(path, "observation_version", f"one of {list(SAME_LAYOUT)}, the Observations this caad-sim reads",
                         cfg.observation_version)
     if cfg.normalisation != NORM:
         raise SpecError(path, "normalisation", f"the constants this model reads, {NORM}", cfg.normalisation)

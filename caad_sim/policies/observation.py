@@ -9,11 +9,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from caad_sim.geometry.boxes import box_corners
 from caad_sim.geometry.frames import to_ego_frame, wrap_angle
+from caad_sim.geometry.sight import sight_blocked
 from caad_sim.world.progress import RouteTracker, stop_lines_on
 from caad_sim.world.types import AGENT_KINDS, LANE_KINDS, MapData, Route, Scene
 
-OBSERVATION_VERSION = "caad-obs-1"
+OBSERVATION_VERSION = "caad-obs-2"  # 2: agents a camera could not see are left out (occluded_agents)
+# Observations of these versions have the same fields and shapes; a checkpoint trained on one reads the other
+SAME_LAYOUT = ("caad-obs-1", "caad-obs-2")
 HISTORY_STEPS = 21  # 2 s at 10 Hz, the present included
 MAX_AGENTS = 32
 AGENT_RADIUS = 60.0  # m
@@ -26,6 +30,31 @@ AGENT_FEATURES = ("x", "y", "cos_yaw", "sin_yaw", "speed", "length", "width")
 LIGHT_STATES = ("none", "green", "yellow", "red")
 STOP_KINDS = ("none", "traffic_light", "stop_sign")
 STOP_LOOKAHEAD = 60.0
+# Occlusion: a roof camera 0.8 m ahead of the ego's centre (Bench2Drive's CAM_FRONT at x = 0.8 m,
+# z = 1.6 m) does not see an agent whose box corners and centre are all behind parked vehicles or
+# tall props. Cones and barriers stand lower than the camera and hide nothing.
+SENSOR_AHEAD = 0.8
+LOW_PROPS = ("static.prop.cone", "static.prop.barrier")
+
+
+def occluded_agents(agents, ego) -> np.ndarray:
+    """(n,) bool: the agents within AGENT_RADIUS that the ego's camera cannot see, because every
+    sight line to their box (four corners and the centre) runs through an occluder's box: a
+    parked vehicle or a tall static prop (role "parked"), never the agent itself."""
+    hidden = np.zeros(len(agents), dtype=bool)
+    occluder = (agents.role == "parked") & ~np.isin(agents.type_id, LOW_PROPS)
+    if not occluder.any():
+        return hidden
+    near = np.flatnonzero(np.hypot(agents.x - ego.x, agents.y - ego.y) <= AGENT_RADIUS)
+    occ = np.flatnonzero(occluder)
+    origin = (ego.x + SENSOR_AHEAD * math.cos(ego.yaw), ego.y + SENSOR_AHEAD * math.sin(ego.yaw))
+    corners = box_corners(agents.x[near], agents.y[near], agents.yaw[near], agents.length[near], agents.width[near])
+    samples = np.concatenate([corners, np.stack([agents.x[near], agents.y[near]], axis=-1)[:, None]], axis=1)
+    blocked = sight_blocked(origin, samples.reshape(-1, 2), agents.x[occ], agents.y[occ], agents.yaw[occ],
+                            agents.length[occ], agents.width[occ]).reshape(len(near), 5, len(occ))
+    blocked &= near[:, None, None] != occ[None, None, :]  # an occluder does not hide itself
+    hidden[near] = blocked.any(axis=2).all(axis=1)
+    return hidden
 
 
 @dataclass(frozen=True)
@@ -72,7 +101,9 @@ class ObservationBuilder:
 
     def build(self, scene: Scene) -> Observation:
         ego = scene.ego
-        self._remember(scene.agents)
+        hidden = occluded_agents(scene.agents, ego)
+        seen = scene.agents.select(~hidden) if hidden.any() else scene.agents
+        self._remember(seen)
         s_ego = self.tracker.update(ego.xy)
         route = self.route
         lane = route.lane_ids[self.tracker.index]
@@ -90,7 +121,7 @@ class ObservationBuilder:
         k = int(ahead[0]) if len(ahead) else len(self._target_s) - 1
         target = to_ego_frame(route.target_points[k], ego.x, ego.y, ego.yaw, c, s)
         command = int(route.command[self.tracker.index])
-        agents, agents_mask, agents_kind = self._agents(scene, c, s)
+        agents, agents_mask, agents_kind = self._agents(seen, ego, c, s)
         polylines, map_mask, map_kind = self._map(ego, c, s)
         light, kind, dist = 0, 0, -1.0
         for s_line, sl in self.stops:
@@ -116,9 +147,7 @@ class ObservationBuilder:
             rows[:, k] = column
         self.history.append((np.array([codes[a] for a in agents.ids], dtype=np.intp), rows))
 
-    def _agents(self, scene: Scene, c: float, s: float):
-        ego = scene.ego
-        now = scene.agents
+    def _agents(self, now, ego, c: float, s: float):
         out = np.zeros((MAX_AGENTS, HISTORY_STEPS, len(AGENT_FEATURES)))
         mask = np.zeros((MAX_AGENTS, HISTORY_STEPS), dtype=bool)
         kinds = np.full(MAX_AGENTS, -1, dtype=int)

@@ -233,7 +233,7 @@ routes:
     town: Town12
     weather_id: 1
     length_m: 60.8
-    turn_deg: 54.0
+    turn_deg: 89.0
     trigger_at_m: 4.0
     params: {}
     seed: 2373
@@ -242,7 +242,7 @@ routes:
     town: Town12
     weather_id: 18
     length_m: 59.7
-    turn_deg: -53.0
+    turn_deg: -90.0
     trigger_at_m: 4.0
     params: {}
     seed: 2390
@@ -251,7 +251,7 @@ routes:
     town: Town12
     weather_id: 25
     length_m: 60.5
-    turn_deg: -54.0
+    turn_deg: -90.0
     trigger_at_m: 4.0
     params: {}
     seed: 2397
@@ -260,7 +260,7 @@ routes:
     town: Town12
     weather_id: 5
     length_m: 62.2
-    turn_deg: -59.0
+    turn_deg: -93.0
     trigger_at_m: 4.0
     params: {}
     seed: 2403
@@ -269,7 +269,7 @@ routes:
     town: Town12
     weather_id: 18
     length_m: 51.8
-    turn_deg: 50.0
+    turn_deg: 90.0
     trigger_at_m: 4.0
     params: {}
     seed: 2416
@@ -539,7 +539,7 @@ routes:
     town: Town12
     weather_id: 18
     length_m: 50.7
-    turn_deg: -49.0
+    turn_deg: -90.0
     trigger_at_m: 3.9
     params: {}
     seed: 3144
@@ -548,7 +548,7 @@ routes:
     town: Town12
     weather_id: 0
     length_m: 57.9
-    turn_deg: -53.0
+    turn_deg: -87.0
     trigger_at_m: 4.0
     params: {}
     seed: 3178
@@ -557,7 +557,7 @@ routes:
     town: Town12
     weather_id: 6
     length_m: 58.2
-    turn_deg: 50.0
+    turn_deg: 87.0
     trigger_at_m: 4.0
     params: {}
     seed: 3184
@@ -566,7 +566,7 @@ routes:
     town: Town12
     weather_id: 11
     length_m: 56.7
-    turn_deg: 52.0
+    turn_deg: 90.0
     trigger_at_m: 4.0
     params: {}
     seed: 3189
@@ -881,7 +881,7 @@ routes:
     town: Town13
     weather_id: 12
     length_m: 60.2
-    turn_deg: -51.0
+    turn_deg: -87.0
     trigger_at_m: 4.0
     params: {}
     seed: 3865
@@ -890,7 +890,7 @@ routes:
     town: Town13
     weather_id: 8
     length_m: 56.8
-    turn_deg: 52.0
+    turn_deg: 93.0
     trigger_at_m: 4.0
     params: {}
     seed: 3869
@@ -899,7 +899,7 @@ routes:
     town: Town13
     weather_id: 23
     length_m: 51.3
-    turn_deg: -59.0
+    turn_deg: -90.0
     trigger_at_m: 4.0
     params: {}
     seed: 3876
@@ -908,7 +908,7 @@ routes:
     town: Town13
     weather_id: 11
     length_m: 59.1
-    turn_deg: -53.0
+    turn_deg: -90.0
     trigger_at_m: 4.0
     params: {}
     seed: 3890
@@ -917,7 +917,7 @@ routes:
     town: Town13
     weather_id: 25
     length_m: 55.2
-    turn_deg: 54.0
+    turn_deg: 90.0
     trigger_at_m: 4.0
     params: {}
     seed: 3904
@@ -926,7 +926,7 @@ routes:
     town: Town13
     weather_id: 0
     length_m: 60.4
-    turn_deg: 52.0
+    turn_deg: 90.0
     trigger_at_m: 4.0
     params: {}
     seed: 3905
@@ -1034,7 +1034,7 @@ routes:
     town: Town12
     weather_id: 25
     length_m: 53.9
-    turn_deg: 48.0
+    turn_deg: 90.0
     trigger_at_m: 4.0
     params: {}
     seed: 14842
@@ -1043,7 +1043,7 @@ routes:
     town: Town12
     weather_id: 19
     length_m: 57.2
-    turn_deg: 54.0
+    turn_deg: 93.0
     trigger_at_m: 4.0
     params: {}
     seed: 14862
@@ -1052,7 +1052,7 @@ routes:
     town: Town12
     weather_id: 14
     length_m: 55.8
-    turn_deg: 57.0
+    turn_deg: 90.0
     trigger_at_m: 4.1
     params: {}
     seed: 14909
@@ -1637,7 +1637,7 @@ routes:
     town: Town07
     weather_id: 0
     length_m: 50.8
-    turn_deg: -55.0
+    turn_deg: -93.0
     trigger_at_m: 4.0
     params: {}
     seed: 25968
@@ -1646,7 +1646,7 @@ routes:
     town: Town07
     weather_id: 8
     length_m: 48.8
-    turn_deg: -48.0
+    turn_deg: -87.0
     trigger_at_m: 4.0
     params: {}
     seed: 25975

@@ -151,7 +151,7 @@ routes:
     town: Town12
     weather_id: 1
     length_m: 60.8
-    turn_deg: 54.0
+    turn_deg: 89.0
     trigger_at_m: 4.0
     params: {}
     seed: 2373
@@ -160,7 +160,7 @@ routes:
     town: Town12
     weather_id: 18
     length_m: 59.7
-    turn_deg: -53.0
+    turn_deg: -90.0
     trigger_at_m: 4.0
     params: {}
     seed: 2390
@@ -169,7 +169,7 @@ routes:
     town: Town12
     weather_id: 18
     length_m: 51.8
-    turn_deg: 50.0
+    turn_deg: 90.0
     trigger_at_m: 4.0
     params: {}
     seed: 2416
@@ -304,7 +304,7 @@ routes:
     town: Town12
     weather_id: 25
     length_m: 53.9
-    turn_deg: 48.0
+    turn_deg: 90.0
     trigger_at_m: 4.0
     params: {}
     seed: 14842

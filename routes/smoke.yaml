@@ -35,7 +35,7 @@ routes:
     town: Town12
     weather_id: 1
     length_m: 60.8
-    turn_deg: 54.0
+    turn_deg: 89.0
     trigger_at_m: 4.0
     params: {}
     seed: 2373
@@ -44,7 +44,7 @@ routes:
     town: Town12
     weather_id: 18
     length_m: 51.8
-    turn_deg: 50.0
+    turn_deg: 90.0
     trigger_at_m: 4.0
     params: {}
     seed: 2416

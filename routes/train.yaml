@@ -1628,7 +1628,7 @@ routes:
     town: Town12
     weather_id: 26
     length_m: 58.9
-    turn_deg: -53.0
+    turn_deg: -90.0
     trigger_at_m: 4.4
     params: {}
     seed: 900180
@@ -1637,7 +1637,7 @@ routes:
     town: Town12
     weather_id: 22
     length_m: 65.4
-    turn_deg: -54.0
+    turn_deg: -90.0
     trigger_at_m: 4.8
     params: {}
     seed: 900181
@@ -1646,7 +1646,7 @@ routes:
     town: Town12
     weather_id: 4
     length_m: 59.9
-    turn_deg: -59.0
+    turn_deg: -93.0
     trigger_at_m: 4.5
     params: {}
     seed: 900182
@@ -1655,7 +1655,7 @@ routes:
     town: Town12
     weather_id: 26
     length_m: 55.3
-    turn_deg: -53.0
+    turn_deg: -87.0
     trigger_at_m: 3.2
     params: {}
     seed: 900183
@@ -1664,7 +1664,7 @@ routes:
     town: Town13
     weather_id: 17
     length_m: 54.9
-    turn_deg: -53.0
+    turn_deg: -90.0
     trigger_at_m: 4.4
     params: {}
     seed: 900184
@@ -1673,7 +1673,7 @@ routes:
     town: Town12
     weather_id: 21
     length_m: 49.3
-    turn_deg: 50.0
+    turn_deg: 90.0
     trigger_at_m: 4.7
     params: {}
     seed: 900185
@@ -1682,7 +1682,7 @@ routes:
     town: Town12
     weather_id: 17
     length_m: 55.1
-    turn_deg: 50.0
+    turn_deg: 87.0
     trigger_at_m: 4.4
     params: {}
     seed: 900186
@@ -1691,7 +1691,7 @@ routes:
     town: Town12
     weather_id: 4
     length_m: 59.6
-    turn_deg: 52.0
+    turn_deg: 90.0
     trigger_at_m: 3.3
     params: {}
     seed: 900187
@@ -1700,7 +1700,7 @@ routes:
     town: Town13
     weather_id: 14
     length_m: 56.2
-    turn_deg: 54.0
+    turn_deg: 90.0
     trigger_at_m: 3.8
     params: {}
     seed: 900188
@@ -1709,7 +1709,7 @@ routes:
     town: Town13
     weather_id: 17
     length_m: 65.1
-    turn_deg: 52.0
+    turn_deg: 90.0
     trigger_at_m: 3.7
     params: {}
     seed: 900189
@@ -1718,7 +1718,7 @@ routes:
     town: Town12
     weather_id: 26
     length_m: 58.8
-    turn_deg: 48.0
+    turn_deg: 90.0
     trigger_at_m: 3.9
     params: {}
     seed: 900190
@@ -1727,7 +1727,7 @@ routes:
     town: Town12
     weather_id: 10
     length_m: 53.8
-    turn_deg: 54.0
+    turn_deg: 93.0
     trigger_at_m: 3.3
     params: {}
     seed: 900191
@@ -1736,7 +1736,7 @@ routes:
     town: Town12
     weather_id: 4
     length_m: 50.9
-    turn_deg: 57.0
+    turn_deg: 90.0
     trigger_at_m: 4.7
     params: {}
     seed: 900192
@@ -1745,7 +1745,7 @@ routes:
     town: Town07
     weather_id: 0
     length_m: 52.3
-    turn_deg: -55.0
+    turn_deg: -93.0
     trigger_at_m: 4.2
     params: {}
     seed: 900193
@@ -1754,7 +1754,7 @@ routes:
     town: Town07
     weather_id: 0
     length_m: 49.7
-    turn_deg: -48.0
+    turn_deg: -87.0
     trigger_at_m: 3.9
     params: {}
     seed: 900194
@@ -1763,7 +1763,7 @@ routes:
     town: Town12
     weather_id: 1
     length_m: 57.1
-    turn_deg: 54.0
+    turn_deg: 89.0
     trigger_at_m: 4.3
     params: {}
     seed: 900195
@@ -1772,7 +1772,7 @@ routes:
     town: Town12
     weather_id: 11
     length_m: 54.7
-    turn_deg: -49.0
+    turn_deg: -90.0
     trigger_at_m: 3.9
     params: {}
     seed: 900196
@@ -1781,7 +1781,7 @@ routes:
     town: Town13
     weather_id: 10
     length_m: 64.2
-    turn_deg: -51.0
+    turn_deg: -87.0
     trigger_at_m: 3.3
     params: {}
     seed: 900197
@@ -1790,7 +1790,7 @@ routes:
     town: Town13
     weather_id: 9
     length_m: 57.9
-    turn_deg: 52.0
+    turn_deg: 93.0
     trigger_at_m: 4.8
     params: {}
     seed: 900198
@@ -1799,7 +1799,7 @@ routes:
     town: Town13
     weather_id: 11
     length_m: 49.3
-    turn_deg: -59.0
+    turn_deg: -90.0
     trigger_at_m: 3.8
     params: {}
     seed: 900199

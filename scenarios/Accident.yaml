@@ -3,7 +3,7 @@ summary: >
   A police car and two crashed cars block the ego's lane; the ego changes to the neighbouring lane
   to pass them.
 road: {template: road, lanes: 2, opposite_lanes: 1, speed_limit: 13.9, curve: route}
-background: {vehicles_per_hour: 150}
+background: {activity: {leave_space_m: 20}}  # LeaveSpaceInFront(distance + the cars + 20)
 actors:
   - behaviour: obstacle
     distance: $distance

@@ -3,7 +3,7 @@ summary: >
   A warning sign and construction cones close the ego's lane; the ego changes to the
   neighbouring lane to pass them.
 road: {template: road, lanes: 2, opposite_lanes: 1, speed_limit: 13.9, curve: route}
-background: {vehicles_per_hour: 150}
+background: {activity: {remove_ego_lane: true}}  # RemoveRoadLane(the obstacle's lane)
 actors:
   - behaviour: obstacle
     distance: $distance

@@ -3,7 +3,7 @@ summary: >
   A pedestrian steps out from behind a roadside advertisement and crosses in front of the ego,
   which must brake.
 road: {template: road, lanes: 1, opposite_lanes: 1, speed_limit: 13.9, curve: route, sidewalk: true}
-background: {vehicles_per_hour: 120}
+background: {activity: {leave_space_m: 20}}  # LeaveSpaceInFront
 actors:
   - behaviour: obstacle
     distance: $distance

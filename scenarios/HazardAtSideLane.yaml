@@ -2,7 +2,7 @@ type: HazardAtSideLane
 summary: >
   Two slow cyclists ride at the right edge of the ego's lane; the ego overtakes them.
 road: {template: road, lanes: 2, opposite_lanes: 1, speed_limit: 13.9, curve: route}
-background: {vehicles_per_hour: 150}
+background: {activity: {leave_space_m: 20}}  # LeaveSpaceInFront(distance + the riders + 20)
 actors:
   - behaviour: side_riders
     distance: $distance

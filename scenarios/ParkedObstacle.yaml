@@ -2,7 +2,7 @@ type: ParkedObstacle
 summary: >
   A vehicle parked badly blocks the ego's lane; the ego changes to the neighbouring lane to pass it.
 road: {template: road, lanes: 2, opposite_lanes: 1, speed_limit: 13.9, curve: route}
-background: {vehicles_per_hour: 150}
+background: {activity: {leave_space_m: 20}}  # LeaveSpaceInFront
 actors:
   - behaviour: obstacle
     distance: $distance     # m past the trigger point

@@ -3,7 +3,7 @@ summary: >
   A pedestrian walks out from behind a car parked at the roadside and crosses in front of the
   ego, which must brake.
 road: {template: road, lanes: 1, opposite_lanes: 1, speed_limit: 13.9, curve: route, parking_lane: true, sidewalk: true}
-background: {vehicles_per_hour: 120}
+background: {activity: {leave_space_m: 15}}  # LeaveSpaceInFront(the parked car + 15)
 actors:
   - behaviour: obstacle
     distance: $distance

@@ -3,7 +3,7 @@ summary: >
   A car parked beside the ego's lane pulls out into it just in front of the ego, which must brake.
 road: {template: road, lanes: 2, opposite_lanes: 1, speed_limit: 13.9, curve: route, parking_lane: true,
        left_parking_lane: true, ego_lane: {param: direction, left: 1, right: 0, default: 0}}
-background: {vehicles_per_hour: 100}
+background: {activity: {leave_space_m: 10}}  # LeaveSpaceInFront(cut-in distance + 10)
 actors:
   # upstream: a parked car 28 m past the trigger hides the one 35 m past it, which pulls out when
   # the ego is 2.35 s (or 10 m) from its spot

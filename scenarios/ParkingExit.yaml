@@ -4,7 +4,7 @@ summary: >
   the lane beside it.
 road: {template: road, lanes: 1, opposite_lanes: 1, speed_limit: 13.9, curve: route, parking_lane: true,
        ego_lane: parking, lane_changes: [{after_m: 0, to: 0, length: 9}]}  # out of the spot at once
-background: {vehicles_per_hour: 250}
+background: {activity: {spawn_dist: 25}}  # ChangeRoadBehavior(spawn_dist=25)
 actors:
   # upstream: the parked cars' centres front_/behind_vehicle_distance (9 m) from the ego's centre
   - behaviour: obstacle

@@ -4,7 +4,7 @@ summary: >
   front of it, and the ego must brake.
 road: {template: road, lanes: 2, opposite_lanes: 1, speed_limit: 13.9, curve: route,
        ego_lane: {param: direction, right: 1, left: 0, default: 1}}
-background: {vehicles_per_hour: 60}
+background: {activity: {leave_space_m: 10}}  # LeaveSpaceInFront(the parked row)
 actors:
   # upstream: two parked cars 11 m apart, the cut-in car 11 m on, three more beyond it
   - behaviour: obstacle

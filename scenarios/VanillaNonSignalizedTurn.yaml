@@ -1,5 +1,5 @@
 type: VanillaNonSignalizedTurn
 summary: >
   A plain turn at an unsignalised junction, from the major road; no adversary.
-road: {template: junction, control: priority, lanes: 1, ego_major: true, ego_turn: route, speed_limit: 13.9}
-background: {vehicles_per_hour: 150}
+road: {template: junction, control: priority, lanes: 1, ego_major: true, ego_turn: route, approach: 5, speed_limit: 13.9}
+background: {activity: {}}

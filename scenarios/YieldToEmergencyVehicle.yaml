@@ -3,7 +3,7 @@ summary: >
   An emergency vehicle with its lights on comes up behind the ego on a multi-lane road; the ego
   must change lane to let it pass.
 road: {template: road, lanes: 2, opposite_lanes: 1, speed_limit: 13.9, curve: route}
-background: {vehicles_per_hour: 100}
+background: {activity: {remove_ego_lane: true}}  # RemoveRoadLane(the ego's lane)
 actors:
   - {behaviour: emergency_vehicle, distance: $distance, speed: 20.0}
 flags: {timeout_scenario: true}

@@ -79,3 +79,31 @@ def test_every_bench220_route_builds_turns_as_its_entry_says_and_runs_in_sumo():
             scene = backend.step(EgoState(x, y, float(route.heading[min(k, len(route.points) - 1)]), 5.0))
         assert scene.step == 15
     backend.close()
+
+
+def carla_turn_and_junction(wps) -> tuple[float, float]:
+    """(heading change, left positive, in degrees; metres from the start to the junction) of a
+    Bench2Drive route's waypoints in CARLA's frame (y points right: a left turn's angle is negative
+    there). The waypoints skip the junction, so it starts at the first gap over 5 m."""
+    p = np.asarray(wps, dtype=float)
+    step = np.hypot(*np.diff(p, axis=0).T)
+    first, last = p[1] - p[0], p[-1] - p[-2]
+    turned = -np.degrees(np.arctan2(first[0] * last[1] - first[1] * last[0], first @ last))
+    gap = int(np.argmax(step > 5.0))
+    return float(turned), float(step[:gap].sum())
+
+
+def test_the_vanilla_routes_turn_and_meet_their_junction_where_the_route_xml_has_them():
+    geometry = {g["id"]: g for g in json.loads((REFERENCE.parent / "bench2drive220_geometry.json").read_text())}
+    vanilla = [e for e in load_route_set("bench220").routes if e.scenario_type.startswith("Vanilla")]
+    assert len(vanilla) == 20
+    backend = SumoBackend()
+    for e in vanilla:
+        want_turn, want_junction = carla_turn_and_junction(geometry[e.id]["wps"])
+        map_data, route, _ = backend.reset(build_scenario(e), e.seed)
+        turned = float(np.degrees(np.unwrap(route.heading)[-1] - route.heading[0]))
+        inside = [i for i, lane in enumerate(route.lane_ids) if map_data.lanes[lane].in_junction]
+        junction_at = float(route.s[inside[0]])
+        assert abs(turned - want_turn) <= 10.0, (e.id, turned, want_turn)
+        assert abs(junction_at - want_junction) <= 3.0, (e.id, junction_at, want_junction)
+    backend.close()

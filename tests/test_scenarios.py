@@ -1,6 +1,9 @@
 """Scenario types in closed loop: the defining event really happens in the episode, measured on
 the Scenes, and the expert passes the route."""
 
+import json
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -16,6 +19,7 @@ from caad_sim.vehicle.controller import DEFAULT_CONTROLLER
 pytestmark = [pytest.mark.slow, pytest.mark.engine]  # tiers: docs/testing.md
 
 MINI = {e.id: e for e in load_route_set("mini54").routes}
+GEOMETRY = Path(__file__).resolve().parent / "reference" / "bench2drive220_geometry.json"
 BENCH = {e.id: e for e in load_route_set("bench220").routes}
 ENGINES = {"sumo": SumoBackend, "highway": HighwayBackend}
 BOTH = pytest.mark.parametrize("engine", sorted(ENGINES))  # the types highway-env plays: the same test on both
@@ -58,22 +62,21 @@ def assert_expert_passes(record):
 
 
 @BOTH
-def test_hard_brake_leader_stops_just_ahead_of_the_ego(engine):
+def test_hard_break_stops_every_background_vehicle_ahead_for_ten_seconds(engine):
+    """Upstream's HardBreakRoute: at the trigger the background activity stops every vehicle
+    ahead of the ego on its road (StopFrontVehicles), holds them 10 s and lets them go."""
     rec, _, record = play("3540", engine=engine)
-    track = {}  # the leader in our lane ahead: time -> (speed, gap from the ego)
-    for sc, k, s_a, lat in scenario_agents(rec):
-        s_e = route_coords(rec.route, sc.ego.x, sc.ego.y)[0][0]
-        if abs(lat) < 1.0 and s_a > s_e:
-            track[sc.time] = (float(sc.agents.speed[k]), s_a - s_e)
-    t = np.array(sorted(track))
-    v = np.array([track[x][0] for x in t])
-    fast = int(np.argmax(v > 5.0))
-    assert v[fast] > 5.0  # it drove ahead of the ego...
-    stop = fast + int(np.argmax(v[fast:] < 0.1))
-    assert v[stop] < 0.1 and track[t[stop]][1] < 30.0  # ...then stood still close ahead of it...
-    last_fast = fast + int(np.flatnonzero(v[fast:stop] > 5.0)[-1])
-    decel = (v[last_fast] - v[stop]) / (t[stop] - t[last_fast])
-    assert t[stop] - t[last_fast] < 5.0 and decel > 2.0, decel  # ...after a hard brake
+    started = next(sc.scenario.started_at for sc in rec.scenes if sc.scenario.started_at is not None)
+    at_trigger = next(sc for sc in rec.scenes if sc.time >= started)
+    s_e = route_coords(rec.route, at_trigger.ego.x, at_trigger.ego.y)[0][0]
+    ahead = [at_trigger.agents.ids[k] for sc, k, s_a, lat in scenario_agents(
+        rec, select=lambda a: a.role == "background") if sc is at_trigger and s_a > s_e and abs(lat) < 1.0]
+    assert len(ahead) >= 2  # the road is not empty: upstream keeps two ahead of the ego in its lane
+    speed = {sc.time: dict(zip(sc.agents.ids.tolist(), sc.agents.speed.tolist())) for sc in rec.scenes}
+    times = sorted(speed)
+    held = [t for t in times if started + 4.0 <= t <= started + 9.5]
+    assert held and all(speed[t].get(vid, 0.0) < 0.1 for t in held for vid in ahead)  # all stand, from 4 s on
+    assert any(speed[t].get(vid, 0.0) > 1.0 for t in times if t > started + 10.0 for vid in ahead)  # and drive on
     assert_expert_passes(record)
 
 
@@ -214,6 +217,34 @@ def test_the_enter_flow_comes_from_the_opposite_approach_and_turns_right_into_th
     assert all(v in opposite or np.cos(y - end) > 0.9 for v, y in first.items())
     turned = {v for v in opposite if np.cos(last[v] - end) > 0.9}  # onto our exit
     assert len(turned) >= 2 and turned <= blinked
+
+
+def test_the_interurban_flow_runs_the_egos_way_from_behind_as_in_the_route_xml():
+    """InterurbanActorFlow 23901: in the route file the flow's source lies behind the ego's start
+    and its sink ahead, so the flow travels the ego's way; here every flow car heads the ego's way
+    where it drives, and the ego meets cars that come up from behind it."""
+    geometry = {g["id"]: g for g in json.loads(GEOMETRY.read_text())}
+    g = geometry["23901"]
+    wps = np.asarray(g["wps"], dtype=float)
+    heading = (wps[1] - wps[0]) / np.linalg.norm(wps[1] - wps[0])
+    loc = lambda key: np.array([float(g["params"][key]["x"]), float(g["params"][key]["y"])])  # noqa: E731
+    source, sink = loc("start_actor_flow"), loc("end_actor_flow")
+    assert (source - wps[0]) @ heading < 0 < (sink - wps[0]) @ heading  # the route file's layout
+    rec, _, _ = play("23901")
+    behind, passed = set(), set()
+    for sc in rec.scenes:
+        a = sc.agents
+        flow = np.flatnonzero(a.role == "flow")
+        s_f, _ = route_coords(rec.route, a.x[flow], a.y[flow])
+        i = np.clip(np.searchsorted(rec.route.s, s_f), 0, len(rec.route.s) - 1)
+        assert (np.cos(a.yaw[flow] - rec.route.heading[i]) > 0.8).all()  # the ego's way
+        s_e = route_coords(rec.route, sc.ego.x, sc.ego.y)[0][0]
+        for k, s in zip(flow, s_f):
+            if s < s_e - 5.0:
+                behind.add(str(a.ids[k]))
+            elif s > s_e + 5.0 and str(a.ids[k]) in behind:
+                passed.add(str(a.ids[k]))
+    assert passed  # cars that were behind the ego came by it
 
 
 def test_the_whole_flow_wakes_when_one_of_it_hits_the_ego():

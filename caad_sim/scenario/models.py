@@ -178,8 +178,48 @@ class RoadBlock(Strict):
     bike_lane: bool | None = None
 
 
+class StopFront(Strict):
+    """HardBreakRoute's StopFrontVehicles / StartFrontVehicles: at the trigger every background
+    vehicle ahead of the ego on its road brakes to a stop, stands `hold_s` and drives on."""
+    hold_s: _num(0.0, 200.0) = 10.0
+    decel: _num(0.5, 12.0) = 6.0  # m/s^2
+
+
+class Activity(Strict):
+    """Bench2Drive's BackgroundActivity (scenario_runner/srunner/scenarios/background_activity.py):
+    traffic kept around the ego instead of inserted at the network's edges. The defaults are
+    upstream's parameters."""
+    road_front: Annotated[int, Field(ge=0, le=6)] = 2  # vehicles ahead of the ego in each lane
+    road_back: Annotated[int, Field(ge=0, le=6)] = 2  # and behind
+    spawn_dist: _num(5.0, 100.0) = 15.0  # m between them
+    radius_per_mps: _num(0.0, 10.0) = 1.7  # m the road radii grow per m/s of the ego's speed
+    opposite: bool = True  # traffic on the opposite lanes
+    opposite_spawn_dist: _num(10.0, 300.0) = 40.0
+    opposite_source_dist: _num(20.0, 300.0) = 80.0  # m ahead of the ego where it comes from
+    junction: bool = True  # sources on the other entries of each junction on the route
+    junction_source_dist: _num(10.0, 200.0) = 40.0  # m before the junction
+    junction_spawn_dist: _num(5.0, 100.0) = 15.0
+    junction_source_prob: _num(0.0, 1.0) = 0.8
+    junction_max_actors: Annotated[int, Field(ge=0, le=20)] = 6  # alive per source
+    junction_detection: _num(0.0, 300.0) = 30.0  # m (plus 1.5 m per m/s) before the junction it activates
+    # The hooks upstream's scenarios call when they start (at the trigger):
+    # LeaveSpaceInFront: the vehicles ahead in the ego's lane move on until the nearest is this
+    # many m past the farthest scenario actor ahead
+    leave_space_m: _num(0.0, 500.0) | None = None
+    remove_ego_lane: bool = False  # RemoveRoadLane: the ego's lane is emptied and gets no more vehicles
+    clear_ego_entry: bool = False  # HandleJunctionScenario(clear_ego_entry): none ahead of the ego before the junction
+    stop_front: StopFront | None = None  # StopFrontVehicles
+
+
 class Background(Strict):
-    vehicles_per_hour: _num(0.0, 5000.0) | None = None
+    vehicles_per_hour: _num(0.0, 5000.0) | None = None  # the flow model: inserted at the network's edges
+    activity: Activity | None = None  # the activity model (replaces the flows)
+
+    @model_validator(mode="after")
+    def _one_model(self):
+        if self.activity is not None and self.vehicles_per_hour:
+            raise ValueError("give either vehicles_per_hour (flows) or activity, not both")
+        return self
 
 
 class Flags(Strict):
@@ -305,6 +345,12 @@ class ActorFlowSpec(Strict):
         return self
 
 
+class FrozenLight(Strict):
+    """One entry of a traffic light's frozen sequence: the ego's light, every other red, for `s` seconds (none: for good)."""
+    ego: Literal["red", "green"]
+    s: _num(0.0, 200.0) | None = None
+
+
 class TrafficLightSpec(Strict):
     behaviour: Literal["traffic_light"]
     state: Literal["red", "green"] = "red"
@@ -313,6 +359,8 @@ class TrafficLightSpec(Strict):
     green_with: EdgeList | None = None
     red_s: _numref(0.0, 200.0) = 0.0
     ego_green: Literal["g", "G"] = "g"
+    freeze: Annotated[list[FrozenLight], Field(max_length=8)] | None = None
+    from_start: bool = False  # the freeze from the route's first step, not the trigger
 
 
 class InvadingFlowSpec(Strict):

@@ -226,7 +226,9 @@ def junction_template(block: dict, entry) -> RoadLayout:
     n = int(block.get("lanes", 1))
     speed = float(block.get("speed_limit", 13.9))
     length = float(entry.length_m)
-    approach = max(float(block.get("approach", 0.45 * length)), 15.0)
+    # m from the route's start to the junction: a type's own (the Vanilla routes start 4-7 m before
+    # it), or 0.45 of the route and at least 15 m
+    approach = max(float(block["approach"]), 3.0) if "approach" in block else max(0.45 * length, 15.0)
     arm = max(float(block.get("arm_length", 0.0)), approach + BACK_MARGIN, length - approach + FRONT_MARGIN, 80.0)
     ego_from = block.get("ego_approach", "W" if block.get("ego_major", False) else "S")
     turn = turn_of(block, entry)

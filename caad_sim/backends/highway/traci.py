@@ -164,7 +164,8 @@ class _VehicleDomain(_Domain):
     def setLaneChangeMode(self, vid, mode):
         v = self._v(vid)
         if hasattr(v, "enable_lane_change"):
-            v.enable_lane_change = mode != 0
+            # MOBIL's changes are all discretionary: only a mode with more than SUMO's strategic bit allows them
+            v.enable_lane_change = (int(mode) & ~1) != 0
 
     def setSpeedMode(self, vid, mode):
         self._v(vid).speed_mode = int(mode)

@@ -325,7 +325,12 @@ class TrafficLightEvent(Actor):
     and `red_s` reproduce: at the trigger the ego's light is red and those edges' green for
     `red_s` seconds (the scenario's `green_light_delay`), then the ego's light turns green too, by
     default as a permissive green ('g': it yields to them where their paths cross; `ego_green: G`
-    where it merges behind them instead), and every other light stays red."""
+    where it merges behind them instead), and every other light stays red.
+
+    `freeze` plays a fixed sequence from the trigger instead, as the Vanilla types' TrafficLightFreezer:
+    [{ego: red|green, s: seconds}, ...], every other light red; after the last timed entry the signal
+    program runs on, and an entry without `s` holds for good; `from_start` plays it from the route's
+    first step instead of the trigger."""
 
     def setup(self):
         ctx = self.ctx
@@ -346,7 +351,9 @@ class TrafficLightEvent(Actor):
         self.green_with = set(self.spec.get("green_with", []) or [])
         self.red_s = float(self.get("red_s", 0.0))
         self.switch_at = None
-        if self.green_with:
+        self.freeze = list(self.spec.get("freeze") or [])
+        self.frozen_at = None
+        if self.green_with or self.freeze:
             roads = {lane.road_id for lane in ctx.map.lanes.values() if not lane.road_id.startswith(":")}
             if not self.green_with <= roads:
                 raise RuntimeError(f"traffic_light green_with: expected edges of this road ({', '.join(sorted(roads))}), "
@@ -362,6 +369,9 @@ class TrafficLightEvent(Actor):
         start = self.spec.get("initial", "green" if self.state == "red" else "red")
         init = [k for k, st in enumerate(states) if (st[i] in "Gg") == (start == "green")]
         ctx.ls.trafficlight.setPhase(self.link.tls_id, init[0])
+        if self.freeze and self.spec.get("from_start", False):
+            self.triggered = True
+            return self._next_frozen(0.0)
         return []
 
     def _clear_entry_and_junction(self):
@@ -375,8 +385,24 @@ class TrafficLightEvent(Actor):
             if vid.startswith("bg.") and (road == entry or road.startswith(":")):
                 ls.vehicle.remove(vid)
 
+    def _next_frozen(self, time) -> list[str]:
+        tl, tls = self.ctx.ls.trafficlight, self.link.tls_id
+        if not self.freeze:
+            self.frozen_at = None
+            tl.setProgram(tls, "0")  # the signal program runs on from where it is
+            return [f"light {tls} runs its program again"]
+        step = self.freeze.pop(0)
+        ego = str(step.get("ego", "red"))
+        tl.setRedYellowGreenState(tls, self.frozen_red if ego == "red" else self.frozen_green)
+        hold = step.get("s")
+        self.frozen_at = None if hold is None else time + float(hold)
+        return [f"light {tls} frozen: {ego} for the ego" + (f" for {float(hold):g} s" if hold is not None else "")
+                + ", red for the others"]
+
     def update(self, progress, time):
         tl, tls = self.ctx.ls.trafficlight, self.link.tls_id
+        if self.frozen_at is not None and time >= self.frozen_at - 1e-6:
+            return self._next_frozen(time)
         if self.switch_at is not None and time >= self.switch_at - 1e-6:
             self.switch_at = None
             tl.setRedYellowGreenState(tls, self.frozen_green)
@@ -384,6 +410,8 @@ class TrafficLightEvent(Actor):
         if self.triggered or progress < self.ctx.entry.trigger_at_m:
             return []
         self.triggered = True
+        if self.freeze:
+            return self._next_frozen(time)
         if self.green_with:
             self._clear_entry_and_junction()
             tl.setRedYellowGreenState(tls, self.frozen_red)

@@ -13,6 +13,7 @@ import numpy as np
 from caad_sim import EGO_LENGTH, EGO_WIDTH, STEP_S
 from caad_sim.backends.base import EngineError
 from caad_sim.backends.sumo.actors import BEHAVIOURS, BLIND_PREFIX, SumoContext, sumo_pose
+from caad_sim.backends.sumo.background import BackgroundActivity, activity_topology
 from caad_sim.backends.sumo.mapdata import build_map, build_route
 from caad_sim.backends.sumo.netgen import build_network
 from caad_sim.scenario.builder import Scenario
@@ -37,6 +38,9 @@ VTYPES = """
   <vType id="bg_car" vClass="passenger" length="4.6" width="1.85" accel="2.6" decel="4.5" emergencyDecel="9.0" sigma="0.5"/>
   <vType id="bg_truck" vClass="truck" length="8.0" width="2.4" accel="1.3" decel="4.0" emergencyDecel="8.0" sigma="0.5"/>
   <vTypeDistribution id="bg" vTypes="bg_car bg_truck" probabilities="0.9 0.1"/>
+  <vType id="ba_car" vClass="passenger" length="4.6" width="1.85" accel="2.6" decel="4.5" emergencyDecel="9.0" sigma="0.5" impatience="1.0"/>
+  <vType id="ba_truck" vClass="truck" length="8.0" width="2.4" accel="1.3" decel="4.0" emergencyDecel="8.0" sigma="0.5" impatience="1.0"/>
+  <vTypeDistribution id="ba" vTypes="ba_car ba_truck" probabilities="0.9 0.1"/>
   <vType id="sc_car" vClass="passenger" length="4.6" width="1.85" accel="2.6" decel="4.5" emergencyDecel="9.0" sigma="0"/>
   <vType id="parked_car" vClass="custom1" length="4.6" width="1.85" sigma="0"/>
   <vType id="parked_truck" vClass="custom1" length="7.5" width="2.4" sigma="0"/>
@@ -56,6 +60,8 @@ VTYPES = """
 def background_flows(layout, spec) -> list[tuple[list[str], float]]:
     """(edge route, insertion probability per second) of each background flow: the scenario's
     vehicles/hour per driving lane, shared among the flows that start on the same edge."""
+    if spec.background.get("activity") is not None:
+        return []  # the activity model keeps the traffic around the ego instead (background.py)
     vph = float(spec.background.get("vehicles_per_hour", 300.0))
     flows = []
     for edges in layout.traffic_edges:
@@ -122,7 +128,13 @@ class SumoBackend:
             self.actors = [BEHAVIOURS[a["behaviour"]](a, self.ctx, i)
                            for i, a in enumerate(spec.actors)]
             setup_events = [m for a in self.actors for m in a.setup()]
-            self._clear_start(route.points[0], [p for a in self.actors for p in a.protected_points()])
+            protected = [p for a in self.actors for p in a.protected_points()]
+            self._clear_start(route.points[0], protected)
+            self.background = None
+            if spec.background.get("activity") is not None:
+                self.background = BackgroundActivity(self.ctx, spec.background["activity"],
+                                                     *activity_topology(net, layout, ego_edges), protected)
+                setup_events += self.background.setup(route.points[0])
             self._tls_lanes()
             x, y = route.points[0]
             yaw = float(route.heading[0])
@@ -217,6 +229,8 @@ class SumoBackend:
             events = []
             for a in self.actors:
                 events += a.update(self.progress, t)
+            if self.background is not None:
+                events += self.background.update(self.progress, t, ego)
             if self.triggered_at is None and self.progress >= self.entry.trigger_at_m:
                 self.triggered_at = t
                 events.append(f"scenario {self.entry.scenario_name} triggered")

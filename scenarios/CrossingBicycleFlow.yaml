@@ -1,8 +1,9 @@
 type: CrossingBicycleFlow
 summary: >
   The ego turns left at a junction across a bike lane with a continuous flow of oncoming cyclists,
-  and must yield to them. At a signalised junction, as upstream: the cyclists have green, the ego's
-  light is red for 5 s after the trigger, then a permissive green.
+  and must yield to them. At a signalised junction: the cyclists have green, the ego's light is
+  red for 5 s after the trigger, then a permissive green. (Upstream's cyclists ignore the lights:
+  there every light is red for 5 s, then only the ego's turns green.)
 road: {template: junction, control: traffic_light, lanes: 1, ego_major: true, ego_turn: route, speed_limit: 13.9, bike_lane: true}
 background: {vehicles_per_hour: 60}
 actors:

@@ -3,7 +3,7 @@ summary: >
   Two slow cyclists ride at the right edge of the ego's lane on a two-lane road; the ego overtakes
   them, using the oncoming lane when there is no room, between oncoming vehicles.
 road: {template: road, front_margin: 160, lanes: 1, opposite_lanes: 1, speed_limit: 13.9, curve: route}
-background: {vehicles_per_hour: 0}
+background: {activity: {opposite: false, leave_space_m: 20}}  # LeaveSpaceInFront; ChangeOppositeBehavior(active=False)
 actors:
   - behaviour: side_riders
     distance: $distance

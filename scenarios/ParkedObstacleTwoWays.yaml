@@ -3,7 +3,7 @@ summary: >
   A badly parked vehicle blocks the ego's lane on a two-lane road; the ego must pass through the
   oncoming lane, between oncoming vehicles spaced by the route's frequency.
 road: {template: road, front_margin: 160, lanes: 1, opposite_lanes: 1, speed_limit: 13.9, curve: route}
-background: {vehicles_per_hour: 0}
+background: {activity: {opposite: false, leave_space_m: 20}}  # LeaveSpaceInFront; ChangeOppositeBehavior(active=False)
 actors:
   - behaviour: obstacle
     distance: $distance

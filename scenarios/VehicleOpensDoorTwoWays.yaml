@@ -4,7 +4,7 @@ summary: >
   near; the ego must pass through the oncoming lane, between oncoming vehicles.
 road: {template: road, front_margin: 160, lanes: 1, opposite_lanes: 1, speed_limit: 13.9, curve: route,
        parking_lane: true}
-background: {vehicles_per_hour: 0}
+background: {activity: {opposite: false, leave_space_m: 20}}  # LeaveSpaceInFront; ChangeOppositeBehavior(active=False)
 actors:
   - behaviour: obstacle
     distance: $distance

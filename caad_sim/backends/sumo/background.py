@@ -49,7 +49,8 @@ class BackgroundActivity:
         actor starts, kept clear."""
         self.ctx, self.ls, self.map, self.route = ctx, ctx.ls, ctx.map, ctx.route
         self.p = Activity.model_validate(activity)
-        self.rng = np.random.default_rng(ctx.rng.integers(2**32))  # its own stream: actors' draws stay as they were
+        # its own stream, seeded once from the episode's: its many draws do not shift the actors' later ones
+        self.rng = np.random.default_rng(ctx.rng.integers(2**32))
         self.ego_edges = list(ctx.ego_edges)
         self.opposite_of, self.opposite_routes = opposite_of, opposite_routes
         self.protected = [np.asarray(p, dtype=float) for p in protected]

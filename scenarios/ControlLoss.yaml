@@ -1,8 +1,9 @@
 type: ControlLoss
 summary: >
-  On a two-lane road the ego loses control for a few seconds: noise shakes its steering and
-  throttle, and it must stay in its lane.
+  On a two-lane road the ego drives over three patches of debris; on each its steering and
+  throttle are shaken, each time to one side, and it must stay in its lane.
 road: {template: road, lanes: 1, opposite_lanes: 1, speed_limit: 13.9, curve: route}
 background: {activity: {}}
 actors:
-  - {behaviour: control_loss, duration: 6.0, steer: 0.05, accel: 0.8, period: 0.5}
+  # control_loss.py: debris at 14, 48 and 74 m; noise while within 2 m of each (AddNoiseToRouteEgo)
+  - {behaviour: control_loss, at: [14, 48, 74], within_m: 2}

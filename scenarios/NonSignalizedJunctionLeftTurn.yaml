@@ -11,4 +11,5 @@ actors:
     speed: $flow_speed
     gap: $source_dist_interval
     blind: true
+    prefill: false
 flags: {timeout_scenario: true}

@@ -6,5 +6,5 @@ road: {template: junction, control: traffic_light, lanes: 1, ego_turn: route, sp
 background: {vehicles_per_hour: 60}
 actors:
   - {behaviour: traffic_light, state: green, initial: green, hold_s: 60}
-  - {behaviour: priority_runner, kind: emergency, direction: $direction, speed: 16.7, spawn_within_s: 3.5}
+  - {behaviour: priority_runner, kind: emergency, direction: $direction, speed: 16.7, stand_m: 30, start_tta_s: 2.2, start_within_m: 12}
 flags: {timeout_scenario: true}

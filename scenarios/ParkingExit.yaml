@@ -15,4 +15,6 @@ actors:
     items:
       - {kind: car, ahead: $front_vehicle_distance, lateral: 0.0}
       - {kind: car, ahead: $behind_vehicle_distance, sign: -1, lateral: 0.0}
+  # the car on the driving lane beside the ego's spot, which drives off on autopilot (50 m, then gone)
+  - {behaviour: drive_off, drive_m: 50}
 flags: {timeout_scenario: true, end_after_trigger_m: 30}

@@ -5,5 +5,6 @@ summary: >
 road: {template: road, lanes: 2, opposite_lanes: 1, speed_limit: 13.9, curve: route}
 background: {activity: {remove_ego_lane: true}}  # RemoveRoadLane(the ego's lane)
 actors:
-  - {behaviour: emergency_vehicle, distance: $distance, speed: 20.0}
+  # yield_to_emergency_vehicle.py: `distance` behind, at the ego's speed + 25 km/h (AdaptiveConstantVelocityAgent)
+  - {behaviour: emergency_vehicle, distance: $distance, speed_over_ego: 6.94}
 flags: {timeout_scenario: true}

@@ -93,7 +93,8 @@ def test_cruise_scores_clearly_lower_with_infractions_recorded(expert_smoke, cru
     _, expert = expert_smoke
     out, cruise = cruise_smoke
     assert cruise["driving_score"] < expert["driving_score"] - 5.0
-    assert cruise["success_rate"] <= expert["success_rate"] - 2 * 100.0 / len(SMOKE.routes) + 1e-6  # 2 routes fewer
+    # 2 routes fewer (the summaries round to 4 decimals)
+    assert cruise["success_rate"] <= expert["success_rate"] - 2 * 100.0 / len(SMOKE.routes) + 1e-3
     msgs = {k: [m for r in records(out) for m in r["infractions"][k]] for k in ("collisions_vehicle", "red_light")}
     assert any(m.startswith("Agent collided against object with type=vehicle.") for m in msgs["collisions_vehicle"])
     assert any(m.startswith("Agent ran a red light ") for m in msgs["red_light"])

@@ -161,9 +161,10 @@ def nearest_flow_in_time(rec):
 def test_the_flows_keep_their_speed_through_the_egos_path_and_cruise_hits_them():
     """Upstream's ActorFlow: constant speed, no yielding, no car-following, until its first
     collision. On every route every flow vehicle drives at one speed until cruise hits one, and
-    cruise hits one on all but three, where it hits a background car first: on 2084 and 23901 it
-    then crosses the flow between two cars; on 28099 it runs its red and, turning wide, clips a
-    car at the stop line of the road it turns onto."""
+    cruise hits one on all but four: on 2084 and 23901 it hits a background car first and then
+    crosses the flow between two cars; on 28099 it runs its red and, turning wide, clips a car at
+    the stop line of the road it turns onto; on 3936 it is through the junction before the first
+    car of the flow, which is not prefilled, as upstream's."""
     missed = []
     for route_id in BLIND_FLOW_ROUTES:
         rec, res, _ = play(route_id, **PROBE)
@@ -180,7 +181,7 @@ def test_the_flows_keep_their_speed_through_the_egos_path_and_cruise_hits_them()
         assert speeds, route_id
         for vid, v in speeds.items():
             assert max(v) - min(v) < 0.05, (route_id, vid, min(v), max(v))  # never slowed, not even for the ego
-    assert set(missed) <= {"2084", "23901", "28099"}, missed
+    assert set(missed) <= {"2084", "23901", "28099", "3936"}, missed
 
 
 @pytest.mark.parametrize("route_id", GAP_ROUTES)
@@ -216,7 +217,7 @@ def test_the_enter_flow_comes_from_the_opposite_approach_and_turns_right_into_th
     opposite = {v for v, y in first.items() if np.cos(y - start) < -0.9}
     assert all(v in opposite or np.cos(y - end) > 0.9 for v, y in first.items())
     turned = {v for v in opposite if np.cos(last[v] - end) > 0.9}  # onto our exit
-    assert len(turned) >= 2 and turned <= blinked
+    assert turned and turned <= blinked  # (the flow is not prefilled, as upstream's: one car may be all the ego meets)
 
 
 def test_the_interurban_flow_runs_the_egos_way_from_behind_as_in_the_route_xml():
@@ -291,8 +292,8 @@ def ego_trigger_step(rec):
     return next(sc.step for sc in rec.scenes if sc.time >= started - 1e-6)
 
 
-# SignalizedJunctionLeftTurn, SignalizedJunctionRightTurn, SignalizedJunctionLeftTurnEnterFlow, CrossingBicycleFlow
-@pytest.mark.parametrize("route_id", ["3936", "2050", "28099", "3086"])
+# SignalizedJunctionLeftTurn, SignalizedJunctionRightTurn, SignalizedJunctionLeftTurnEnterFlow
+@pytest.mark.parametrize("route_id", ["3936", "2050", "28099"])
 def test_signalised_turn_holds_the_ego_red_then_gives_green_with_the_flow(route_id):
     """CARLA's freeze: from the trigger, the ego's light red for 5 s while the flow's is green,
     then both green; a blind cruise policy arrives inside those 5 s and runs the red."""
@@ -310,6 +311,30 @@ def test_signalised_turn_holds_the_ego_red_then_gives_green_with_the_flow(route_
     assert_expert_passes(record)
     _, _, blind = play(route_id, policy="cruise")
     assert blind["infractions"]["red_light"]
+
+
+def test_the_bicycle_flow_ignores_the_lights_and_never_wakes():
+    """CrossingBicycleFlow 3086 as upstream's cross_bicycle_flow.py: from the trigger every light is
+    red for 5 s, then only the ego's turns green; the cyclists (BicycleFlow: BasicAgents that
+    ignore lights and vehicles) ride through their red at one speed, and when blind cruise hits
+    one, the others ride on as before: the flow never wakes."""
+    rec, _, record = play("3086")
+    ego_line = next(sl for sl in rec.map.stop_lines if sl.lane_id in rec.route.lane_ids)
+    t0 = ego_trigger_step(rec)
+    by_step = {sc.step: sc for sc in rec.scenes}
+    for step in range(t0 + 3, t0 + 47):
+        assert set(by_step[step].signals.values()) == {"red"}, step  # every light
+    after = by_step[t0 + 53].signals
+    ego_road = rec.map.lanes[ego_line.lane_id].road_id
+    assert after[ego_line.id] == "green"
+    assert all(after[sl.id] == "red" for sl in rec.map.stop_lines if rec.map.lanes[sl.lane_id].road_id != ego_road)
+    assert_expert_passes(record)
+    rec, res, _ = play("3086", **PROBE)
+    hit = next(e for e in res.events if e.key == "collisions_vehicle" and e.other_id.startswith("fl."))
+    flow_speed = float(MINI["3086"].params["flow_speed"])
+    later = [float(sc.agents.speed[k]) for sc in rec.scenes if sc.step > hit.step + 10
+             for k in np.flatnonzero((sc.agents.role == "flow") & (sc.agents.ids != hit.other_id))]
+    assert later and min(later) > flow_speed - 0.05  # nobody slowed: not for the crash, not for a red
 
 
 def test_each_approach_gets_its_own_green_and_the_cycle_start_follows_the_seed():
@@ -360,6 +385,37 @@ def test_cut_in_enters_the_ego_lane_close_ahead(route_id, engine):
     # close ahead of a moving ego: under 2 s of its speed (upstream starts the cut-ins on 2.35-2.7 s
     # of time to arrival, and the car takes 2.5-3 s to come across)
     assert gap / speed < 2.0 and speed > 4.0, (step, gap, speed)
+    assert_expert_passes(record)
+
+
+@BOTH
+def test_the_highway_cut_in_comes_down_the_ramp_in_sync_with_the_ego_and_cuts_in_at_80_percent(engine):
+    """HighwayCutIn 2286 as highway_cut_in.py: the car stands on the on-ramp until the trigger,
+    then times its run to be 10 m past the merge when the ego reaches the merge
+    (SyncArrivalWithAgent), cuts into the ego's lane at 80 % of the ego's speed then, and is gone
+    after 0.3 + 2 + 3 s."""
+    rec, _, record = play("2286", engine=engine)
+    lanes = rec.map.lanes
+    track = {sc.step: k for sc in rec.scenes for k in np.flatnonzero(sc.agents.ids.astype(str) == "sc.cut0")}
+    by_step = {sc.step: sc for sc in rec.scenes}
+    first = by_step[min(track)]
+    assert first.agents.speed[track[first.step]] == 0.0  # standing on the ramp
+    on_ramp = rec.map.nearest_lane((first.agents.x[track[first.step]], first.agents.y[track[first.step]]))[0]
+    assert on_ramp.road_id == "ramp"
+    # the Scene where the ego's route first runs on the merged-into edge: the car 10 m past the merge
+    s_merge = float(rec.route.s[next(i for i, ln in enumerate(rec.route.lane_ids) if lanes[ln].road_id == "weave")])
+    at = next(sc for sc in rec.scenes if route_coords(rec.route, sc.ego.x, sc.ego.y)[0][0] >= s_merge)
+    k = track[at.step]
+    along = float(lanes["weave_0"].polyline.project(np.array([at.agents.x[k], at.agents.y[k]]))[0])
+    assert along == pytest.approx(10.0, abs=2.5), along
+    # from then on it drives at one speed, 80 % of the ego's when it began the cut-in
+    after = [(sc.step, float(sc.agents.speed[track[sc.step]])) for sc in rec.scenes
+             if sc.step > at.step + 1 and sc.step in track]
+    assert after and max(v for _, v in after) - min(v for _, v in after) < 0.05
+    assert after[0][1] == pytest.approx(0.8 * by_step[at.step].ego.speed, abs=0.8)
+    gone_after = (max(track) - at.step) * 0.1
+    ended_first = max(track) == rec.scenes[-1].step  # the ego finished the route before it went
+    assert gone_after == pytest.approx(5.3, abs=0.5) or (gone_after < 5.3 and ended_first)  # then gone
     assert_expert_passes(record)
 
 
@@ -435,10 +491,24 @@ def test_sequential_lane_changes_end_two_lanes_over(engine):
 
 
 @BOTH
-def test_control_loss_shakes_the_controls(engine):
+def test_control_loss_shakes_the_controls_on_three_debris_patches(engine):
+    """Upstream's ControlLoss: noise on the ego's controls while it is within 2 m of debris 14,
+    48 and 74 m past the trigger, drawn anew every step around a mean with a sign of its own."""
     rec, _, record = play("3561", engine=engine)
-    noisy = [sc.scenario.control_noise for sc in rec.scenes if sc.scenario.control_noise != (0.0, 0.0)]
-    assert len(noisy) >= 20 and len({n for n in noisy}) >= 3  # seconds of changing noise
+    runs, last = [], None
+    for sc in rec.scenes:
+        if sc.scenario.control_noise != (0.0, 0.0):
+            if last is None or sc.step != last + 1:
+                runs.append([])
+            runs[-1].append((route_coords(rec.route, sc.ego.x, sc.ego.y)[0][0], *sc.scenario.control_noise))
+            last = sc.step
+    assert len(runs) == 3
+    trigger = MINI["3561"].trigger_at_m
+    for run, at in zip(runs, (14.0, 48.0, 74.0)):
+        s, accel, steer = (np.array(c) for c in zip(*run))
+        assert abs(np.median(s) - (trigger + at)) < 2.5 and np.ptp(s) <= 4.5  # within 2 m of the patch
+        assert len(set(steer.tolist())) == len(steer)  # a new draw every step...
+        assert abs(abs(steer.mean()) - 0.0385) < 0.015 and (np.sign(steer) == np.sign(steer.mean())).mean() > 0.9
     assert_expert_passes(record)
 
 
@@ -501,6 +571,59 @@ def test_a_door_opens_into_the_ego_lane_and_the_ego_passes_it_between_oncoming_c
     assert blind["infractions"]["collisions_layout"]
 
 
+def opposite_flow_start(rec):
+    """(time the opposite flow started, as the script says, the time and route s where its first
+    car appeared and the top speed it reached, and the background opposite vehicles seen before
+    and after the start)."""
+    t_start = next(sc.time for sc in rec.scenes if any("opposite flow starts" in m for m in sc.scenario_events))
+    first, top = None, 0.0
+    before, after = set(), set()
+    for sc in rec.scenes:
+        a = sc.agents
+        ids = a.ids.astype(str)
+        k = np.flatnonzero(np.char.startswith(ids, "sc.flow"))
+        if first is None and len(k):  # measured along the route, straight on past its end
+            s_k = rec.route.polyline.project(np.array([[a.x[k[0]], a.y[k[0]]]]), extend=True)[0][0]
+            first = (sc.time, float(s_k), ids[k[0]])
+        if first is not None:
+            top = max([top, *a.speed[ids == first[2]].tolist()])
+        bg = np.flatnonzero((a.role == "background") & (np.cos(a.yaw - sc.ego.yaw) < -0.8))  # heading at us
+        (before if sc.time < t_start else after).update(ids[bg])
+    return t_start, (*first[:2], top), before, after
+
+
+@pytest.mark.parametrize("route_id", ["1852", "2664", "1825"])  # AccidentTwoWays, ParkedObstacleTwoWays, Construction...
+def test_the_opposite_flow_starts_5_s_after_the_ego_is_within_50_m_and_replaces_the_opposite_traffic(route_id):
+    """Upstream's TwoWays obstacles: until the ego is within 50 m of the obstacle the opposite lane
+    has the background activity's traffic; 5 s later that traffic stops coming and
+    OppositeActorFlow starts, 1.5 m per km/h of the speed limit plus 30 m beyond the obstacle,
+    at the limit (50 km/h here: 105 m, 13.9 m/s)."""
+    entry = MINI[route_id]
+    rec, _, _ = play(route_id)
+    s_obstacle = entry.trigger_at_m + float(entry.params["distance"])
+    t_near = next(sc.time for sc in rec.scenes if route_coords(rec.route, sc.ego.x, sc.ego.y)[0][0] >= s_obstacle - 50.0)
+    t_start, (t_first, s_first, top), before, after = opposite_flow_start(rec)
+    assert t_start - t_near == pytest.approx(5.0, abs=0.3)  # (the script's progress runs a step or two ahead)
+    assert t_first - t_start < 0.5  # its first car enters at once, standing...
+    assert s_first - s_obstacle == pytest.approx(1.5 * 13.9 * 3.6 + 30.0, abs=4.0)  # ...105 m beyond the obstacle
+    assert top == pytest.approx(13.9, abs=0.5)  # and drives at the limit
+    assert before  # oncoming background traffic before the flow...
+    assert not (after - before)  # ...and no new one after it
+
+
+def test_the_door_opens_on_time_to_arrival_and_the_oncoming_flow_starts_5_s_later():
+    """VehicleOpensDoorTwoWays 3464 as vehicle_opens_door.py: the door opens when the ego, at its
+    present speed, would reach it within 3 s or is within 10 m; OppositeActorFlow starts 5 s later."""
+    rec, _, _ = play("3464")
+    opened = next(i for i, sc in enumerate(rec.scenes) if np.any(sc.agents.door_open))
+    at = rec.scenes[opened - 1]  # the Scene of the step it opened in
+    door = rec.scenes[opened].agents.select(rec.scenes[opened].agents.door_open)
+    gap = float(route_coords(rec.route, door.x, door.y)[0][0] - route_coords(rec.route, at.ego.x, at.ego.y)[0][0])
+    assert gap <= max(3.0 * at.ego.speed, 10.0) + 1.0 and gap > 3.0 * at.ego.speed - 2.5, (gap, at.ego.speed)
+    t_start, _, _, _ = opposite_flow_start(rec)
+    assert t_start - at.time == pytest.approx(5.0, abs=0.15)
+
+
 def test_oncoming_drivers_brake_for_the_ego_in_their_lane():
     """TwoWays flows react to a car in their lane, as CARLA's traffic manager does: while the ego
     passes the obstacle, some oncoming car slows down for it, and none touches it."""
@@ -559,6 +682,27 @@ def test_the_priority_runner_goes_straight_across_the_egos_path_and_cruise_hits_
     assert on_route and rec.map.junctions["C"].buffer(1.0).contains(on_route[0])  # where the paths meet
     hits = [e for e in res.events if e.key == "collisions_vehicle" and e.other_id.startswith("sc.run")]
     assert hits, [e.message for e in res.events]
+
+
+@pytest.mark.parametrize("route_id", ["2127", "2844"])  # TakingPriority from the right, RunningRedLight from the right
+def test_the_runner_stands_in_sight_from_the_trigger_and_starts_on_time_to_arrival(route_id):
+    """Upstream's OppositeVehicleJunction: at the trigger the emergency vehicle stands 30 m before
+    the junction on its approach, where a sensor sees it; it starts at 60 km/h when the ego is 2.2 s
+    (or 12 m) from where their paths cross, so it reaches the ego's path about 2 s later."""
+    from shapely.geometry import LineString, Point
+
+    rec, _, _ = play(route_id, policy="cruise")
+    t0 = next(sc.scenario.started_at for sc in rec.scenes if sc.scenario.started_at is not None)
+    rows = [(sc.time, sc.agents.x[k], sc.agents.y[k], sc.agents.speed[k]) for sc in rec.scenes
+            for k in np.flatnonzero(np.char.startswith(sc.agents.ids.astype(str), "sc.run"))]
+    assert rows[0][0] - t0 < 0.25 and rows[0][3] == 0.0  # there, standing, from the trigger
+    junction = rec.map.junctions["C"]
+    assert 28.0 < junction.distance(Point(rows[0][1], rows[0][2])) < 36.0
+    start = next(t for t, _, _, v in rows if v > 0.0)
+    assert start - rows[0][0] > 0.5  # it stood in sight
+    route = LineString(rec.route.points)
+    reach = next(t for t, x, y, _ in rows if route.distance(Point(x, y)) < 1.0)
+    assert 1.5 < reach - start < 3.0, (start, reach)
 
 
 @pytest.mark.parametrize("route_id", ["2082", "2127"])
@@ -640,6 +784,17 @@ def test_parking_exit_starts_between_two_parked_cars():
     in_row = np.abs(beside) < 1.0  # the same parking lane
     gap = float(BENCH["1956"].params["front_vehicle_distance"])  # upstream: centre to centre, about 4.3 m of kerb
     assert np.any(in_row & (np.abs(ahead - gap) < 0.5)) and np.any(in_row & (np.abs(ahead + gap) < 0.5)), ahead
+    # upstream's side actor: on the driving lane beside the ego, driving off on autopilot, gone 50 m on
+    ids = first.agents.ids.astype(str)
+    k = int(np.flatnonzero(np.char.startswith(ids, "sc.off"))[0])
+    a = first.agents
+    ahead_k = (a.x[k] - ego.x) * np.cos(ego.yaw) + (a.y[k] - ego.y) * np.sin(ego.yaw)
+    _, dist_k, _ = rec.map.nearest_lane((a.x[k], a.y[k]), kinds=("driving",))
+    assert abs(ahead_k) < 1.0 and dist_k < 0.5
+    track = [(sc.time, sc.agents.x[j], sc.agents.y[j]) for sc in rec.scenes
+             for j in np.flatnonzero(sc.agents.ids.astype(str) == ids[k])]
+    assert np.hypot(track[-1][1] - a.x[k], track[-1][2] - a.y[k]) > 40.0  # it drove off...
+    assert track[-1][0] < rec.scenes[-1].time  # ...and went
     end = rec.scenes[-1].ego
     assert rec.map.nearest_lane((end.x, end.y), kinds=("driving",))[1] < 1.0  # out on the driving lane
     assert_expert_passes(record)
@@ -688,3 +843,53 @@ def test_the_walker_starts_on_time_to_arrival_whatever_the_egos_speed(route_id, 
             assert_expert_passes(record)
     assert gaps["cruise"][1] != pytest.approx(gaps["expert"][1], abs=0.5)  # two speeds...
     assert gaps["cruise"][0] / gaps["cruise"][1] == pytest.approx(gaps["expert"][0] / gaps["expert"][1], abs=0.3)  # ...one time
+
+
+def test_the_pedestrian_group_starts_on_time_to_arrival_each_walker_at_its_own_pace():
+    """PedestrianCrossing 14194 as pedestrian_crossing.py: the group is released when the ego, at
+    its present speed, would reach the crosswalk within 3.5 s or is within 12 m; each walker then
+    waits its own 0-1.5 s and walks at its own 1.3-2.0 m/s."""
+    rec, res, record = play("14194")
+    k, said = next((k, m) for k, sc in enumerate(rec.scenes) for m in sc.scenario_events if "starts crossing" in m)
+    at, start = rec.scenes[k - 1], rec.scenes[k]  # the ego as the step that released them saw it
+    gap = float(said.split(" crossing ")[1].split(" m ")[0])
+    assert gap <= max(3.5 * at.ego.speed, 12.0) + 1.0 and gap > 3.5 * at.ego.speed - 2.5, (gap, at.ego.speed)
+    moved, speed = {}, {}
+    for sc in rec.scenes:
+        for k in np.flatnonzero((sc.agents.role == "scenario") & (sc.agents.kind == "pedestrian")):
+            vid = str(sc.agents.ids[k])
+            if sc.agents.speed[k] > 0:
+                moved.setdefault(vid, sc.time)
+                speed[vid] = float(sc.agents.speed[k])
+    assert len(speed) == 3 and all(1.3 <= v <= 2.0 for v in speed.values()) and len(set(speed.values())) == 3
+    assert all(start.time <= t <= start.time + 1.5 + 0.2 for t in moved.values()) and len(set(moved.values())) > 1
+    assert_expert_passes(record)
+
+
+def test_the_advanced_interurban_ego_comes_off_a_ramp_across_flow_1_into_the_lane_beyond_as_in_the_route_xml():
+    """InterurbanAdvancedActorFlow 23695: in the route file the ego starts about 20 m right of
+    flow 1's line, meets it at the route's turn and ends 3.5 m to its left with its heading. Here
+    the ego starts on an on-ramp well right of flow 1's lane, crosses it and ends one lane to its
+    left, parallel to it, between flows both running its way; blind cruise hits them."""
+    geometry = {g["id"]: g for g in json.loads(GEOMETRY.read_text())}
+    g = geometry["23695"]
+    flip = np.array([1.0, -1.0])  # CARLA's left-handed frame to a right-handed one
+    wps = np.asarray(g["wps"], dtype=float) * flip
+    loc = lambda key: np.array([float(g["params"][key]["x"]), float(g["params"][key]["y"])]) * flip  # noqa: E731
+    source, sink = loc("start_actor_flow"), loc("end_actor_flow")
+    f = (sink - source) / np.linalg.norm(sink - source)
+    left = np.array([-f[1], f[0]])
+    assert (wps[0] - source) @ left < -15.0 and 2.5 < (wps[-1] - source) @ left < 4.5  # the route file's layout
+    assert (wps[-1] - wps[-2]) @ f / np.linalg.norm(wps[-1] - wps[-2]) > 0.99
+    rec, _, record = play("23695")
+    end = rec.route.points[-1]
+    h = rec.route.heading[-1]
+    fwd, lft = np.array([np.cos(h), np.sin(h)]), np.array([-np.sin(h), np.cos(h)])
+    flow1 = [float((np.array([sc.agents.x[k], sc.agents.y[k]]) - end) @ lft) for sc in rec.scenes
+             for k in np.flatnonzero(np.char.startswith(sc.agents.ids.astype(str), "fl.flow0."))
+             if float((np.array([sc.agents.x[k], sc.agents.y[k]]) - end) @ fwd) > -60.0]
+    line = float(np.median(flow1))  # flow 1's lane, in the frame of the route's end
+    assert 2.5 < -line < 4.5  # the ego ends one lane left of it
+    assert float((rec.route.points[0] - end) @ lft) - line < -15.0  # and started well right of it
+    assert np.cos(rec.route.heading[-1] - rec.route.heading[0]) < np.cos(np.deg2rad(15.0))  # off a ramp at an angle
+    assert_expert_passes(record)

@@ -30,8 +30,9 @@ LADDER = {
     "expert-no-vulnerable": Expectation(("Emergency_Brake",), (
         "PedestrianCrossing", "DynamicObjectCrossing", "ParkingCrossingPedestrian", "VehicleTurningRoutePedestrian",
         "CrossingBicycleFlow")),
-    "expert-no-signals": Expectation(("Traffic_Signs",), (
-        "VanillaSignalizedTurnEncounterRedLight", "VanillaNonSignalizedTurnEncounterStopsign")),
+    # not VanillaNonSignalizedTurnEncounterStopsign: its route starts at the stop line, from a
+    # standstill that counts as the stop (as upstream's), so ignoring the sign costs nothing there
+    "expert-no-signals": Expectation(("Traffic_Signs",), ("VanillaSignalizedTurnEncounterRedLight",)),
     "expert-no-lane-change": Expectation(("Overtaking",), (
         "Accident", "ConstructionObstacle", "ParkedObstacle", "HazardAtSideLane", "AccidentTwoWays",
         "ConstructionObstacleTwoWays", "ParkedObstacleTwoWays", "VehicleOpensDoorTwoWays")),

@@ -34,16 +34,22 @@ class Strict(BaseModel):
 
 # ----------------------------------------------------------------------------- route sets
 
-class Interval(Strict):
-    """A gap drawn uniformly from [from, to] metres (Bench2Drive's source_dist_interval)."""
-    lo: _num(3.0, 1000.0) = Field(alias="from")
-    hi: _num(3.0, 1000.0) = Field(alias="to")
+class Span(Strict):
+    """A value drawn uniformly from [from, to] (a walker's speed, an idle time)."""
+    lo: _num(0.0, 1000.0) = Field(alias="from")
+    hi: _num(0.0, 1000.0) = Field(alias="to")
 
     @model_validator(mode="after")
     def _ordered(self):
         if self.lo > self.hi:
             raise ValueError(f"'from' ({self.lo:g}) must not exceed 'to' ({self.hi:g})")
         return self
+
+
+class Interval(Span):
+    """A gap drawn uniformly from [from, to] metres (Bench2Drive's source_dist_interval)."""
+    lo: _num(3.0, 1000.0) = Field(alias="from")
+    hi: _num(3.0, 1000.0) = Field(alias="to")
 
 
 class Location(Strict):
@@ -160,7 +166,7 @@ class RoadBlock(Strict):
     arm_length: _num(0.0, 2000.0) | None = None
     weave_length: _num(10.0, 2000.0) | None = None
     ramp_length: _num(10.0, 2000.0) | None = None
-    ramp_angle_deg: _num(0.0, 60.0) | None = None
+    ramp_angle_deg: _num(0.0, 70.0) | Literal["route"] | None = None  # route: the ramp meets the motorway at minus the route's turn
     exit_angle_deg: _num(0.0, 90.0) | None = None
     merge_at: _num(0.0, 2000.0) | None = None
     ego_lane: Literal["parking"] | Annotated[int, Field(strict=True, ge=0, le=5)] | LaneChoice | None = None
@@ -168,6 +174,7 @@ class RoadBlock(Strict):
     ego_approach: Literal["N", "S", "E", "W"] | None = None
     ego_major: bool | None = None
     ego_on: Literal["main", "ramp"] | None = None
+    ego_end_lane: Annotated[int, Field(strict=True, ge=0, le=5)] | None = None  # highway: the motorway lane a ramp start ends on
     control: Literal["priority", "priority_stop", "traffic_light", "allway_stop", "right_before_left"] | None = None
     arms: Annotated[list[Literal["N", "S", "E", "W"]], Field(min_length=2, max_length=4)] | None = None
     lane_changes: Annotated[list[LaneChange], Field(max_length=8)] | None = None
@@ -183,6 +190,13 @@ class StopFront(Strict):
     vehicle ahead of the ego on its road brakes to a stop, stands `hold_s` and drives on."""
     hold_s: _num(0.0, 200.0) = 10.0
     decel: _num(0.5, 12.0) = 6.0  # m/s^2
+
+
+class OppositeNear(Strict):
+    """ChangeOppositeBehavior(spawn_dist) once the ego is near the scenario (HazardAtSideLaneTwoWays)."""
+    within_m: _num(0.0, 200.0) = 50.0  # of the first scenario actor ahead...
+    idle_s: _num(0.0, 60.0) = 5.0  # ...and this long after
+    spawn_dist: _numref(10.0, 300.0) = 40.0
 
 
 class Activity(Strict):
@@ -209,6 +223,7 @@ class Activity(Strict):
     remove_ego_lane: bool = False  # RemoveRoadLane: the ego's lane is emptied and gets no more vehicles
     clear_ego_entry: bool = False  # HandleJunctionScenario(clear_ego_entry): none ahead of the ego before the junction
     stop_front: StopFront | None = None  # StopFrontVehicles
+    opposite_near: OppositeNear | None = None  # ChangeOppositeBehavior(spawn_dist) near the scenario
 
 
 class Background(Strict):
@@ -226,6 +241,16 @@ class Flags(Strict):
     timeout_scenario: bool = False
     opposite_lane_allowed: bool = False
     end_after_trigger_m: _num(0.0, 1000.0) | None = None
+    # the scenario ends this many m past its farthest actor (upstream's WaitUntilInFrontPosition(end_wp))
+    end_past_actors_m: _num(0.0, 1000.0) | None = None
+
+
+class NearTrigger(Strict):
+    """Upstream's InTriggerDistanceToLocation (or, with tta_s, InTimeToArrivalToLocation as well,
+    whichever comes first) on a reference point, then Idle(idle_s)."""
+    within_m: _num(0.0, 200.0) = 50.0
+    tta_s: _num(0.0, 20.0) | None = None
+    idle_s: _num(0.0, 60.0) = 5.0
 
 
 class ObstacleItem(Strict):
@@ -246,7 +271,7 @@ class ObstacleSpec(Strict):
     along: Literal["route", "start_lane"] = "route"
     release_after_s: _num(0.0, 200.0) | None = None  # a blocker drives off this long after...
     release_within_m: _num(0.0, 200.0) = 13.0  # ...the ego first comes this close
-    door_gap: _numref(0.0, 200.0) = 20.0
+    door_opens: NearTrigger = Field(default_factory=lambda: NearTrigger(within_m=20.0, idle_s=0.0))  # when a `door: true` item opens (VehicleOpensDoorTwoWays: TTA 3 s or 10 m)
     from_: Literal["trigger", "start", "junction_exit"] = Field("trigger", alias="from")
 
 
@@ -258,7 +283,8 @@ class CrossingSpec(Strict):
     distance: _numref(0.0, 500.0) = 40.0
     direction: Side | Literal["outside_of_turn"] = "right"  # outside_of_turn: a right turn's walker comes from the left
     crossing_angle: _numref(-90.0, 90.0) = 0.0
-    speed: _numref(0.1, 15.0) | None = None
+    speed: _numref(0.1, 15.0) | Span | None = None  # a span: drawn for each walker
+    idle_s: _num(0.0, 30.0) | Span = 0.0  # each walker's wait after the trigger (drawn for each)
     start_gap: _numref(0.0, 200.0) = 22.0
     start_tta_s: _num(0.0, 20.0) | None = None  # time-to-arrival trigger (upstream's reaction time)
     start_tta_per_5deg_s: _num(0.0, 2.0) = 0.0
@@ -272,9 +298,7 @@ class CutInSpec(Strict):
     behaviour: Literal["cut_in"]
     direction: Side = "right"
     lateral: _num(0.0, 10.0) = 3.5
-    mode: Literal["static", "sync"] = "static"  # sync: paced beside the ego until it cuts in
     distance: _numref(0.0, 500.0) = 30.0
-    lead: _num(0.0, 200.0) = 8.0
     speed: _numref(0.0, 45.0) = 6.0
     duration: _num(0.5, 20.0) = 2.5
     start_gap: _numref(0.0, 200.0) = 16.0
@@ -295,33 +319,48 @@ class EmergencyVehicleSpec(Strict):
     behaviour: Literal["emergency_vehicle"]
     distance: _numref(0.0, 500.0) = 27.0
     speed: _numref(1.0, 45.0) = 16.0
+    # upstream's AdaptiveConstantVelocityAgent: the ego's speed plus this (m/s), every step, instead of `speed`
+    speed_over_ego: _num(0.0, 30.0) | None = None
 
 
 class ControlLossSpec(Strict):
     behaviour: Literal["control_loss"]
-    duration: _numref(0.0, 60.0) = 6.0
-    accel: _numref(0.0, 5.0) = 0.6
-    steer: _numref(0.0, 0.5) = 0.05
-    period: _numref(0.05, 10.0) = 0.5
+    at: Annotated[list[_num(0.0, 1000.0)], Field(min_length=1, max_length=10)] = [14.0, 48.0, 74.0]  # m past the trigger
+    within_m: _num(0.0, 50.0) = 2.0
+    # upstream's 0.055 +- 0.015 of full lock and 0.03 +- 0.01 of full throttle, as rad (of the
+    # bicycle model's 0.7 rad lock) and m/s^2 (of about 3.3 m/s^2 at full throttle)
+    steer_mean: _num(0.0, 0.5) = 0.0385
+    steer_std: _num(0.0, 0.5) = 0.0105
+    accel_mean: _num(0.0, 5.0) = 0.1
+    accel_std: _num(0.0, 5.0) = 0.03
 
 
 class PriorityRunnerSpec(Strict):
     behaviour: Literal["priority_runner"]
     kind: Literal["car", "emergency"] = "car"
     direction: Literal["left", "right", "opposite"] | Ref = "right"
-    speed: _numref(1.0, 45.0) = 12.0
-    spawn_within_s: _num(0.1, 30.0) = 4.0
-    lead_s: _num(-10.0, 10.0) = 0.0  # s it reaches the meeting point after the ego's centre
+    speed: _numref(1.0, 45.0) = 16.7
+    stand_m: _num(0.0, 200.0) = 30.0  # m before the junction where it stands from the trigger on
+    start_tta_s: _num(0.0, 20.0) = 2.2  # it starts on the ego's time to arrival at the crossing point...
+    start_within_m: _num(0.0, 100.0) = 12.0  # ...or distance to it
 
 
-class HardBrakeSpec(Strict):
-    behaviour: Literal["hard_brake"]
-    ahead: _numref(0.0, 500.0) = 25.0
-    speed: _numref(0.0, 45.0) = 10.0
-    decel: _numref(0.1, 12.0) = 6.0
-    hold_s: _numref(0.0, 200.0) = 10.0
-    brake_after_m: _numref(0.0, 1000.0) = 30.0
-    gap: _numref(0.0, 200.0) = 12.0
+class RampCutInSpec(Strict):
+    behaviour: Literal["ramp_cut_in"]
+    path: Annotated[list[Annotated[str, Field(pattern=r"^[A-Za-z0-9_]{1,40}$")]], Field(min_length=1, max_length=4)] = \
+        ["ramp_0", "weave_0"]  # lanes it drives, the last the one it merges into
+    ahead: _num(-100.0, 300.0) = 22.0  # m past the trigger where it waits (other_actor_location)
+    lead: _num(0.0, 100.0) = 10.0  # m past the merge it reaches with the ego at the merge
+    speed_perc: _num(10.0, 200.0) = 80.0
+    same_lane_s: _num(0.0, 20.0) = 0.3
+    change_s: _num(0.5, 20.0) = 2.0
+    other_lane_s: _num(0.0, 60.0) = 3.0
+
+
+class DriveOffSpec(Strict):
+    behaviour: Literal["drive_off"]
+    ahead: _num(-50.0, 50.0) = 0.0  # m along its lane from beside the ego's start
+    drive_m: _num(1.0, 1000.0) = 50.0
 
 
 class ActorFlowSpec(Strict):
@@ -335,6 +374,7 @@ class ActorFlowSpec(Strict):
     prefill: bool = True
     brake_for_ego: bool = False
     blind: bool = False  # Bench2Drive's ActorFlow: constant speed, ignores the ego until it hits it
+    wakes: bool = True  # a blind flow drives as SUMO's drivers do once it hit the ego (BicycleFlow: never)
 
     @model_validator(mode="after")
     def _lane_per_edge(self):
@@ -343,6 +383,15 @@ class ActorFlowSpec(Strict):
         if self.lanes is not None and len(self.lanes) != len(self.edges):
             raise ValueError(f"'lanes' gives one lane per edge ({len(self.edges)} edges, {len(self.lanes)} lanes)")
         return self
+
+
+class OppositeFlowSpec(Strict):
+    behaviour: Literal["opposite_flow"]
+    edges: EdgeList
+    lane: Annotated[int, Field(ge=0, le=5)] = 0
+    at: _numref(0.0, 500.0) = 0.0  # m past the trigger: the reference point (the obstacle)
+    start: NearTrigger = Field(default_factory=NearTrigger)
+    gap: Gap = Interval(lo=20.0, hi=100.0)  # upstream's `frequency` default
 
 
 class FrozenLight(Strict):
@@ -366,17 +415,15 @@ class TrafficLightSpec(Strict):
 class InvadingFlowSpec(Strict):
     behaviour: Literal["invading_flow"]
     lane: Annotated[str, Field(pattern=r"^[A-Za-z0-9_]{1,40}$")] = "road_back_0"
-    offset: _numref(-5.0, 5.0) = 0.3
-    speed: _numref(0.0, 45.0) = 8.0
-    count: Annotated[int, Field(ge=0, le=50)] = 4
-    distance: _numref(0.0, 500.0) = 60.0
-    ego_speed_estimate: _num(0.5, 45.0) = 7.0
-    gap: Gap = Interval(lo=18.0, hi=26.0)
+    offset: _numref(-5.0, 5.0) = 0.25
+    speed: _numref(0.0, 45.0) | None = None  # default: the ego lane's speed limit
+    distance: _numref(0.0, 500.0) = 100.0
+    gap: _num(5.0, 500.0) = 40.0  # m between its cars at the source
 
 
 ACTOR_MODELS = {m.model_fields["behaviour"].annotation.__args__[0]: m for m in (
     ObstacleSpec, CrossingSpec, CutInSpec, SideRidersSpec, EmergencyVehicleSpec, ControlLossSpec, PriorityRunnerSpec,
-    HardBrakeSpec, ActorFlowSpec, TrafficLightSpec, InvadingFlowSpec)}
+    ActorFlowSpec, OppositeFlowSpec, TrafficLightSpec, InvadingFlowSpec, DriveOffSpec, RampCutInSpec)}
 BEHAVIOUR_NAMES = tuple(ACTOR_MODELS)
 ActorSpec = Annotated[Union[tuple(ACTOR_MODELS.values())], Field(discriminator="behaviour")]  # noqa: UP007 (a tuple of models)
 

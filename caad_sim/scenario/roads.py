@@ -276,6 +276,9 @@ def junction_template(block: dict, entry) -> RoadLayout:
                             "roles": {k: v for k, v in junction_roles(ego_from, ego_to).items() if v in arms}})
 
 
+MERGE_STEP = 35.0  # m between a ramp start's lane changes across the motorway
+
+
 def highway_template(block: dict, entry) -> RoadLayout:
     """A motorway with an on-ramp: main_in (N lanes) -> weave (N+1, lane 0 an acceleration lane that
     ends) -> main_out (N). The ego starts on the ramp unless `ego_on: main`."""
@@ -288,7 +291,9 @@ def highway_template(block: dict, entry) -> RoadLayout:
     ramp_len = float(block.get("ramp_length", max(0.35 * length, 40.0)))
     main_len = ramp_len + BACK_MARGIN
     out_len = max(length - ramp_len - weave, 0.0) + FRONT_MARGIN + 40.0
-    angle = np.deg2rad(float(block.get("ramp_angle_deg", 8.0)))
+    angle_deg = block.get("ramp_angle_deg", 8.0)
+    # "route": the ramp meets the motorway at the route's turn, so that the ego ends parallel to it
+    angle = np.deg2rad(float(np.clip(-float(entry.turn_deg), 3.0, 70.0)) if angle_deg == "route" else float(angle_deg))
     # The ramp's shape (its lane's left edge) meets the weave's lane 0 and runs parallel to the
     # motorway for its last 15 m, so netconvert needs no odd junction shape.
     lateral = n * width
@@ -324,7 +329,11 @@ def highway_template(block: dict, entry) -> RoadLayout:
     change_at = float(block.get("merge_at", 0.45 * weave))
     # The ego starts ramp_len m before the merge: on the ramp, or on the motorway beside it.
     if on_ramp:
-        legs = [Leg("ramp", 0), Leg("weave", 0, until=change_at), Leg("weave", 1), Leg("main_out", 0)]
+        # onto the motorway's lane 0, then one lane at a time every MERGE_STEP m up to `ego_end_lane`
+        end = int(block.get("ego_end_lane", 0))
+        legs = [Leg("ramp", 0), Leg("weave", 0, until=change_at)]
+        legs += [Leg("weave", k, until=change_at + k * MERGE_STEP) for k in range(1, end + 1)]
+        legs += [Leg("weave", end + 1), Leg("main_out", end)]
     else:
         k = int(block.get("ego_lane", 0))
         legs = [Leg("main_in", k), Leg("weave", k + 1), Leg("main_out", k)]

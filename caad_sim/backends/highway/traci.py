@@ -156,6 +156,9 @@ class _VehicleDomain(_Domain):
             v.speed = float(speed)
             v.target_speed = max(float(speed), 1.0)
 
+    def setPreviousSpeed(self, vid, speed):
+        self._v(vid).speed = float(speed)  # its speed now, whatever its acceleration allows
+
     def setMaxSpeed(self, vid, speed):
         v = self._v(vid)
         if hasattr(v, "target_speed"):

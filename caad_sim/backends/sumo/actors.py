@@ -10,7 +10,7 @@ import numpy as np
 
 from caad_sim import STEP_S
 from caad_sim.backends.base import JunctionTraci
-from caad_sim.geometry import boxes_overlap
+from caad_sim.geometry import box_corners, boxes_overlap
 from caad_sim.geometry.polyline import Polyline, offset_polyline
 from caad_sim.scenario.spec import RouteEntry, param
 from caad_sim.world.types import MapData, Route
@@ -56,6 +56,7 @@ def _gap(value, rng) -> float:
 
 class Actor:
     triggered = False
+    ends_opposite_traffic = False  # set once it takes over the opposite lane (upstream's ChangeOppositeBehavior)
 
     def __init__(self, spec: dict, ctx: SumoContext, index: int):
         self.spec, self.ctx, self.index = spec, ctx, index
@@ -82,69 +83,6 @@ class Actor:
         return {}
 
 
-class HardBrakeLeader(Actor):
-    """A vehicle ahead of the ego in its lane; once the ego is `brake_after_m` past the trigger it
-    brakes at `decel` to a stop, stands for `hold_s` and drives on (Bench2Drive's HardBreakRoute)."""
-
-    def setup(self):
-        ls, ctx = self.ctx.ls, self.ctx
-        lane_id, pos, xy, _ = route_lane_position(ctx, float(self.get("ahead", 25.0)))
-        edge = ctx.map.lanes[lane_id].road_id
-        self.id = f"sc.lead{self.index}"
-        edges = ctx.ego_edges[ctx.ego_edges.index(edge):]
-        ls.route.add(f"{self.id}.route", edges)
-        ls.vehicle.add(self.id, f"{self.id}.route", typeID="sc_car", departLane=str(ctx.map.lanes[lane_id].index),
-                       departPos=f"{pos:.2f}", departSpeed="0")
-        ls.vehicle.setLaneChangeMode(self.id, 0)
-        self.speed = float(self.get("speed", 10.0))
-        ls.vehicle.setMaxSpeed(self.id, self.speed)
-        self.decel = float(self.get("decel", 6.0))
-        self.hold_s = float(self.get("hold_s", 10.0))
-        self.brake_at = ctx.entry.trigger_at_m + float(self.get("brake_after_m", 30.0))
-        self.gap = float(self.get("gap", 12.0))
-        self.start_s = float(self.get("ahead", 25.0))
-        self.state, self.t_state = "driving", 0.0
-        self.xy = xy
-        return []
-
-    def update(self, progress, time):
-        ls = self.ctx.ls
-        if self.id not in ls.vehicle.getIDList():
-            return []
-        v = ls.vehicle.getSpeed(self.id)
-        if self.state == "driving":
-            if progress < self.brake_at:
-                self._pace(progress)
-                return []
-            self.state, self.t_state = "braking", time
-            ls.vehicle.setDecel(self.id, self.decel)
-            ls.vehicle.setSpeed(self.id, 0.0)
-            return [f"{self.id} brakes hard ({self.decel:.1f} m/s^2) from {v:.1f} m/s"]
-        if self.state == "braking" and v < 0.1:
-            self.state, self.t_state = "stopped", time
-            ls.vehicle.setSpeed(self.id, 0.0)
-            return [f"{self.id} stopped; stands {self.hold_s:.0f} s"]
-        if self.state == "stopped" and time - self.t_state >= self.hold_s:
-            self.state = "resumed"
-            ls.vehicle.setDecel(self.id, 4.5)
-            ls.vehicle.setSpeed(self.id, -1)
-            return [f"{self.id} drives on"]
-        return []
-
-    def _pace(self, progress):
-        """Until it brakes, the leader paces itself a following distance ahead of the ego, whatever
-        the ego's speed, so that every policy meets the hard braking from the same short gap."""
-        ls = self.ctx.ls
-        ego_v = ls.vehicle.getSpeed("ego") if "ego" in ls.vehicle.getIDList() else 0.0
-        lead_s = ls.vehicle.getDistance(self.id) + self.start_s
-        gap = lead_s - progress
-        desired = self.gap + 0.8 * ego_v
-        ls.vehicle.setSpeed(self.id, float(np.clip(ego_v - 0.5 * (gap - desired), 0.0, self.speed)))
-
-    def protected_points(self):
-        return [self.xy]
-
-
 # SUMO speed mode with every check off; bit 5 set, because 0 still yields to foes already on the junction
 IGNORE_EVERYONE = 32
 BLIND_PREFIX = "fl."  # vehicles of a blind flow: the Scene gives them the role "flow"
@@ -161,8 +99,47 @@ def _box_of(ls, vid: str) -> np.ndarray:
 
 EGO_LOOKAHEAD = 70.0  # m ahead within which a flow driver reacts to the ego in its lane
 EGO_STANDOFF = 30.0  # m it stops short of the ego's front: room to finish a pass round an obstacle
-EGO_INTRUSION = 0.3  # m the ego's body must reach into the lane before it counts
+PASSING_MARGIN = 0.3  # m a driver keeps each side when it squeezes past an ego that reaches into its lane
 FLOW_DECEL = 4.0  # m/s^2 it brakes at, within SUMO's default 4.5
+
+
+class BrakeForEgo:
+    """Drivers that brake for an ego reaching into their lane ahead of them, head-on included, as
+    CARLA's traffic manager and BasicAgents do for anything on their path (SUMO's own drivers only
+    see vehicles going their way): each such driver slows to stop EGO_STANDOFF m short of the
+    ego's front, at most at FLOW_DECEL, measured along its lane (so on curves too); the others
+    drive on freely. One that still has room beside the ego's body squeezes by."""
+
+    def __init__(self, ctx: SumoContext):
+        self.ctx, self.braking = ctx, set()
+        self._lines: dict[str, Polyline] = {}
+
+    def update(self, vids, top_speed) -> None:
+        """`vids`: the drivers to look after; `top_speed(vid)`: the speed each may brake from."""
+        ls, lanes = self.ctx.ls, self.ctx.map.lanes
+        if "ego" not in ls.vehicle.getIDList():
+            return
+        fx, fy = ls.vehicle.getPosition("ego")
+        yaw = np.radians(90.0 - ls.vehicle.getAngle("ego"))
+        half_l, half_w = 0.5 * ls.vehicle.getLength("ego"), 0.5 * ls.vehicle.getWidth("ego")
+        centre = np.array([fx - half_l * np.cos(yaw), fy - half_l * np.sin(yaw)])
+        for vid in vids:
+            lane_id = ls.vehicle.getLaneID(vid)
+            if lane_id not in lanes:
+                continue  # on a junction's internal lane
+            if lane_id not in self._lines:
+                self._lines[lane_id] = Polyline(lanes[lane_id].centreline)
+            s_ego, side = self._lines[lane_id].project(centre)
+            ahead = float(s_ego) - ls.vehicle.getLanePosition(vid)
+            # how far the ego's body reaches into the lane; a driver with room left beside it goes by
+            reach = 0.5 * lanes[lane_id].width + half_w - abs(float(side))
+            if 0.0 < ahead < EGO_LOOKAHEAD and reach > lanes[lane_id].width - ls.vehicle.getWidth(vid) - 2 * PASSING_MARGIN:
+                room = max(ahead - half_l - EGO_STANDOFF, 0.0)
+                ls.vehicle.setSpeed(vid, min(float(np.sqrt(2.0 * FLOW_DECEL * room)), top_speed(vid)))
+                self.braking.add(vid)
+            elif vid in self.braking:
+                ls.vehicle.setSpeed(vid, -1)  # back to its own car-following
+                self.braking.discard(vid)
 
 
 class ActorFlow(Actor):
@@ -184,13 +161,14 @@ class ActorFlow(Actor):
         self.edges = list(self.spec["edges"])
         self.blind = bool(self.spec.get("blind", False))
         self.awake = False  # a blind flow wakes up (drives as SUMO's drivers do) when one of it hits the ego
-        self.braking: set[str] = set()
-        self._lane_lines: dict[str, Polyline] = {}
+        self.ego_braking = BrakeForEgo(ctx)
         self.lane = int(self.spec.get("lane", 0))
         self.speed = float(self.get("speed", 10.0))
         self.gap_spec = self.get("gap", {"from": 15, "to": 25})
         self.count = 0
         self.last = None
+        self.source_pos = 0.0  # m along the first edge's lane where vehicles enter
+        self.depart_speed = None  # m/s they enter at (None: the flow's speed)
         self.prefilled: list[str] = []
         self.next_gap = _gap(self.gap_spec, ctx.rng)
         self.route_ids = {}
@@ -230,13 +208,14 @@ class ActorFlow(Actor):
         lanes = self.spec.get("lanes")
         return int(lanes[k]) if lanes else self.lane
 
-    def _spawn(self, k: int, pos: float, speed: float):
+    def _spawn(self, k: int, pos: float, speed: float, depart: float | None = None):
         ls = self.ctx.ls
         vid = f"{BLIND_PREFIX if self.blind else 'sc.'}flow{self.index}.{self.count}"
         self.count += 1
         speed = min(speed, ls.vehicletype.getMaxSpeed(self.spec.get("vtype", "sc_car")))
+        depart = speed if depart is None else depart
         ls.vehicle.add(vid, self.route_ids[k], typeID=self.spec.get("vtype", "sc_car"), departLane=str(self._lane_on(k)),
-                       departPos=f"{max(pos, 0.0):.2f}", departSpeed=f"{speed:.2f}")
+                       departPos=f"{max(pos, 0.0):.2f}", departSpeed=f"{depart:.2f}")
         ls.vehicle.setMaxSpeed(vid, speed)
         ls.vehicle.setLaneChangeMode(vid, 0)
         if self.blind and not self.awake:
@@ -258,15 +237,16 @@ class ActorFlow(Actor):
             self.prefilled = []
         ids = set(ls.vehicle.getIDList())
         if self.spec.get("brake_for_ego"):
-            self._brake_for_ego(sorted(ids))
-        elif self.blind:
+            prefix = f"sc.flow{self.index}."
+            self.ego_braking.update([vid for vid in sorted(ids) if vid.startswith(prefix)], lambda vid: self.speed)
+        elif self.blind and self.spec.get("wakes", True):
             self._wake_on_collision(sorted(ids))
         if self.last is not None and self.last in ids and ls.vehicle.getRoadID(self.last) == self.edges[0]:
-            if ls.vehicle.getLanePosition(self.last) < self.next_gap:
+            if ls.vehicle.getLanePosition(self.last) < self.source_pos + self.next_gap:
                 return []
         elif self.last is not None and self.last not in ids and self.last in ls.simulation.getPendingVehicles():
             return []  # still waiting to be inserted
-        self._spawn(0, 0.0, self.speed)
+        self._spawn(0, self.source_pos, self.speed, self.depart_speed)
         self.next_gap = _gap(self.gap_spec, self.ctx.rng)
         return []
 
@@ -288,33 +268,53 @@ class ActorFlow(Actor):
                 ls.vehicle.setSpeedMode(vid, 31)
                 ls.vehicle.setSpeed(vid, -1)  # SUMO's car-following from here on
 
-    def _brake_for_ego(self, ids):
-        """Each driver whose lane the ego's body reaches into ahead of it (measured along the lane,
-        so on curves too) slows to stop EGO_STANDOFF m short of the ego, at most at FLOW_DECEL;
-        the others drive on freely."""
-        ls, lanes = self.ctx.ls, self.ctx.map.lanes
-        fx, fy = ls.vehicle.getPosition("ego")
-        yaw = np.radians(90.0 - ls.vehicle.getAngle("ego"))
-        half_l, half_w = 0.5 * ls.vehicle.getLength("ego"), 0.5 * ls.vehicle.getWidth("ego")
-        centre = np.array([fx - half_l * np.cos(yaw), fy - half_l * np.sin(yaw)])
-        prefix = f"sc.flow{self.index}."
-        for vid in ids:
-            if not vid.startswith(prefix):
-                continue
-            lane_id = ls.vehicle.getLaneID(vid)
-            if lane_id not in lanes:
-                continue  # on a junction's internal lane
-            if lane_id not in self._lane_lines:
-                self._lane_lines[lane_id] = Polyline(lanes[lane_id].centreline)
-            s_ego, side = self._lane_lines[lane_id].project(centre)
-            ahead = float(s_ego) - ls.vehicle.getLanePosition(vid)
-            if 0.0 < ahead < EGO_LOOKAHEAD and abs(float(side)) < 0.5 * lanes[lane_id].width + half_w - EGO_INTRUSION:
-                room = max(ahead - half_l - EGO_STANDOFF, 0.0)
-                ls.vehicle.setSpeed(vid, min(float(np.sqrt(2.0 * FLOW_DECEL * room)), self.speed))
-                self.braking.add(vid)
-            elif vid in self.braking:
-                ls.vehicle.setSpeed(vid, -1)  # back to its own car-following
-                self.braking.discard(vid)
+OPPOSITE_TIME_DISTANCE = 1.5  # upstream's OppositeActorFlow: its source lies 1.5 m per km/h of the
+OPPOSITE_BASE_DISTANCE = 30.0  # speed limit plus 30 m beyond the reference point, along the opposite lane
+
+
+class OppositeActorFlow(ActorFlow):
+    """Bench2Drive's OppositeActorFlow (the TwoWays types): the oncoming flow the ego must pass
+    through. It starts once the ego is `start.within_m` of the reference point `at` m past the
+    trigger (or, with `start.tta_s`, would reach it within that time), plus `start.idle_s`; then
+    the background activity's opposite traffic stops (ChangeOppositeBehavior(active=False)) and
+    vehicles enter the opposite lane 1.5 m per km/h of the ego's speed limit plus 30 m beyond the
+    reference point, at that limit, `gap` m apart, with no prefill. Its drivers brake for the ego
+    in their lane, as upstream's BasicAgents do."""
+
+    def setup(self):
+        ctx = self.ctx
+        self.spec = {**self.spec, "prefill": False, "brake_for_ego": True, "lane": self.spec.get("lane", 0)}
+        limit = ctx.map.lanes[ctx.route.lane_ids[0]].speed_limit
+        self.spec.setdefault("speed", limit)
+        super().setup()
+        self.s_ref = ctx.entry.trigger_at_m + float(self.get("at", 0.0))
+        start = dict(self.spec.get("start") or {})
+        self.within_m, self.tta_s = float(start.get("within_m", 50.0)), start.get("tta_s")
+        self.idle_s = float(start.get("idle_s", 5.0))
+        lane = ctx.map.lanes[f"{self.edges[0]}_{self.lane}"]
+        beyond = OPPOSITE_TIME_DISTANCE * limit * 3.6 + OPPOSITE_BASE_DISTANCE
+        source_xy, _ = _route_pose(ctx, self.s_ref + beyond, 0.0)
+        self.source_pos = float(np.clip(lane.polyline.project(source_xy)[0], 0.0, lane.polyline.length - 1.0))
+        self.depart_speed = 0.0  # upstream spawns them standing; their BasicAgents drive off
+        self.started_at = None
+        self.near_at = None
+        return [f"opposite flow {self.index}: from {beyond:.0f} m beyond the reference point at {self.speed:.1f} m/s, "
+                f"gaps {self.gap_spec}"]
+
+    def update(self, progress, time):
+        if self.started_at is None:
+            gap = self.s_ref - progress
+            near = arrives_within(self.ctx.ls, gap, float(self.tta_s), self.within_m) if self.tta_s is not None \
+                else gap <= self.within_m
+            if self.near_at is None and near:
+                self.near_at = time
+            if self.near_at is None or time - self.near_at < self.idle_s - 1e-6:
+                return []
+            self.started_at = time
+            self.ends_opposite_traffic = True
+            super().update(progress, time)
+            return [f"the opposite flow starts, {self.idle_s:g} s after the ego came near"]
+        return super().update(progress, time)
 
 
 class TrafficLightEvent(Actor):
@@ -422,57 +422,91 @@ class TrafficLightEvent(Actor):
         return [f"light {tls} turns {self.state} for the ego for {self.hold_s:.0f} s"]
 
 
+INVADE_CONSTANT = 0.7  # m: upstream's offset formula, offset + lane width / 2 - 0.7
+INVADING_DETECTION = (10.0, 2.0)  # m + s: an invading driver brakes for the ego this far ahead, plus per m/s
+INVADING_DECEL = 6.0  # m/s^2: BasicAgent's emergency stop
+
+
 class InvadingFlow(Actor):
-    """Oncoming vehicles on the opposite lane, shifted towards the ego's lane by
-    offset + lane_width / 2 - 0.7 m (Bench2Drive's InvadingTurn, `offset` from the route). They are
-    placed every step (moveToXY) so the shift is exact whatever SUMO's lateral model."""
+    """Bench2Drive's InvadingTurn: from the trigger, an oncoming flow on the opposite lane, shifted
+    towards the ego's lane by offset + lane_width / 2 - 0.7 m, from `distance` + 30 m past the
+    trigger to the trigger, a car each time the last is `gap` m (40) from the source, at the ego
+    lane's speed limit; its drivers stop hard for the ego on their path within 10 m plus 2 s of
+    their speed (upstream's BasicAgents). Cones every 5 m on the far edge of the opposite lane,
+    from 10 m past the source over half of `distance`, push them over. The cars are placed every
+    step (moveToXY), so the shift is exact whatever SUMO's lateral model."""
 
     def setup(self):
         ctx = self.ctx
         lane = ctx.map.lanes[self.spec.get("lane", "road_back_0")]
-        shift = float(self.get("offset", 0.3)) + 0.5 * lane.width - 0.7
-        self.path = Polyline(offset_polyline(lane.centreline, shift))
+        self.shift = float(self.get("offset", 0.25)) + 0.5 * lane.width - INVADE_CONSTANT
+        self.path = Polyline(offset_polyline(lane.centreline, self.shift))
         self.edge, self.lane_index = lane.road_id, lane.index
-        self.speed = float(self.get("speed", 8.0))
-        count = int(self.get("count", 4))
-        # Time them so that the first meets the ego around trigger + distance.
-        meet = ctx.entry.trigger_at_m + float(self.get("distance", 60))
-        _, _, meet_xy, _ = route_lane_position(ctx, meet)
-        s_meet, _ = self.path.project(meet_xy)
-        s0 = float(s_meet) - self.speed * meet / float(self.get("ego_speed_estimate", 7.0))
+        self.speed = float(self.get("speed", ctx.map.lanes[ctx.route.lane_ids[0]].speed_limit))
+        distance = float(self.get("distance", 100.0))
+        t = ctx.entry.trigger_at_m
+        self.s_source = float(self.path.project(_route_pose(ctx, t + distance + 30.0, 0.0)[0])[0])
+        self.s_sink = float(self.path.project(_route_pose(ctx, t, 0.0)[0])[0])
+        self.gap = float(self.get("gap", 40.0))
+        self.width = ctx.ls.vehicletype.getWidth("sc_car")
         ctx.ls.route.add(f"sc.inv{self.index}.route", [self.edge])
-        self.pending, self.active = [], []
-        for k in range(count):
-            self.pending.append([f"sc.inv{self.index}.{k}", s0])
-            s0 -= _gap(self.get("gap", {"from": 18, "to": 26}), ctx.rng)
-        self._place()
-        return [f"{count} oncoming vehicles invade the ego lane by {shift:.2f} m"]
+        self.active: list[list] = []  # [id, s along the shifted path, speed]
+        self.count = 0
+        # the cones, on the opposite lane's own right (away from us), 0.8 of its half width out
+        cone_lateral = 0.5 * lane.width + 0.5 * lane.width + 0.8 * 0.5 * lane.width  # from our route's centre
+        start = t + distance + 30.0 - 10.0
+        items = [{"kind": "cone", "ahead": -5.0 * k, "lateral": cone_lateral} for k in range(1, int(0.5 * distance / 5) + 1)]
+        self.cones = Obstacle({"behaviour": "obstacle", "distance": start - t, "direction": "left", "items": items},
+                              ctx, self.index + 100) if items else None
+        said = self.cones.setup() if self.cones else []
+        return [*said, f"an invading flow every {self.gap:g} m at {self.speed:.1f} m/s, {self.shift:.2f} m over"]
 
-    def _place(self):
+    def update(self, progress, time):
         ls = self.ctx.ls
-        while self.pending and self.pending[0][1] >= 0.0:
-            vid, s = self.pending.pop(0)
+        if self.cones:
+            self.cones.update(progress, time)
+        if progress < self.ctx.entry.trigger_at_m:
+            return []
+        events = []
+        if not self.active or self.active[-1][1] - self.s_source >= self.gap:
+            vid = f"sc.inv{self.index}.{self.count}"
+            self.count += 1
             ls.vehicle.add(vid, f"sc.inv{self.index}.route", typeID="sc_car", departLane=str(self.lane_index),
                            departPos="0", departSpeed="0")
             ls.vehicle.setSpeedMode(vid, 0)
             ls.vehicle.setLaneChangeMode(vid, 0)
-            self.active.append([vid, s])
-        for v in list(self.active):
-            vid, s = v
-            if s > self.path.length - 1.0:
+            self.active.append([vid, self.s_source, self.speed])
+        ego = _box_of(ls, "ego") if "ego" in ls.vehicle.getIDList() else None
+        for car in list(self.active):
+            vid, s_car, v = car
+            if s_car >= self.s_sink or s_car > self.path.length - 1.0:
                 ls.vehicle.remove(vid)
-                self.active.remove(v)
+                self.active.remove(car)
                 continue
-            xy, heading = self.path.interpolate(s)
+            v = self._speed_for_ego(s_car, v, ego)
+            car[2] = v
+            car[1] = s_car + v * STEP_S
+            xy, heading = self.path.interpolate(car[1])
             fx, fy, angle = sumo_pose(xy[0], xy[1], float(heading), 4.6)
             ls.vehicle.moveToXY(vid, self.edge, self.lane_index, fx, fy, angle, keepRoute=2)
-            ls.vehicle.setSpeed(vid, self.speed)
+            ls.vehicle.setSpeed(vid, v)
+        return events
 
-    def update(self, progress, time):
-        for v in self.pending + self.active:
-            v[1] += self.speed * STEP_S
-        self._place()
-        return []
+    def _speed_for_ego(self, s_car: float, v: float, ego) -> float:
+        """The speed it drives this step: an emergency stop while the ego's body is on its path
+        (within its half width) less than 10 m plus 2 s of its speed ahead, else the limit."""
+        if ego is not None:
+            corners = box_corners(*ego)
+            s_e, lat_e = self.path.project(corners)
+            ahead = np.asarray(s_e) - s_car
+            on_path = (np.abs(np.asarray(lat_e)) < 0.5 * self.width + 0.2) & (ahead > 0.0)
+            reach = INVADING_DETECTION[0] + INVADING_DETECTION[1] * v + 2.3
+            if np.any(on_path & (ahead < reach)):
+                return max(v - INVADING_DECEL * STEP_S, 0.0)
+        return min(v + 2.0 * STEP_S, self.speed) if v < self.speed else self.speed
+
+    def protected_points(self):
+        return self.cones.protected_points() if self.cones else []
 
 
 def _route_pose(ctx: SumoContext, s: float, lateral: float):
@@ -481,8 +515,11 @@ def _route_pose(ctx: SumoContext, s: float, lateral: float):
     if s < 0.0:  # behind the route's start: straight back along its first heading
         heading = float(r.heading[0])
         xy = r.points[0] + s * np.array([np.cos(heading), np.sin(heading)])
+    elif s > r.s[-1]:  # past its end: straight on along its last heading
+        heading = float(r.heading[-1])
+        xy = r.points[-1] + (s - r.s[-1]) * np.array([np.cos(heading), np.sin(heading)])
     else:
-        xy, heading = r.polyline.interpolate(min(s, r.s[-1]))
+        xy, heading = r.polyline.interpolate(s)
         heading = float(heading)
     return xy + lateral * np.array([-np.sin(heading), np.cos(heading)]), heading
 
@@ -585,9 +622,12 @@ class Obstacle(Actor):
         ls = self.ctx.ls
         first = self.items[0]
         gap = self.s_first - progress
-        if any(it["door"] for it in self.items) and not self.door_open and gap < float(self.get("door_gap", 20.0)):
-            self.door_open = True
-            events.append("a parked car opens its door into the lane")
+        if any(it["door"] for it in self.items) and not self.door_open:
+            opens = self.spec.get("door_opens") or {}
+            tta = opens.get("tta_s")
+            if arrives_within(ls, gap, 0.0 if tta is None else float(tta), float(opens.get("within_m", 20.0))):
+                self.door_open = True
+                events.append(f"a parked car opens its door into the lane, {gap:.0f} m ahead of the ego")
         if self.release_after is not None and not first["released"]:
             self._clear_before_blocker(progress)
             # upstream's BlockedIntersection: the blocker drives off `release_after_s` after the ego
@@ -674,14 +714,18 @@ class Crossing(Actor):
         self.p0, self.dir = p0, rot @ (d / np.linalg.norm(d))
         self.length = float(np.linalg.norm(d)) + 2.0
         self.kind = self.spec.get("kind", "pedestrian")
-        self.speed = float(self.get("speed", 1.8 if self.kind == "pedestrian" else 4.0))
+        self.count = int(self.spec.get("count", 1))
+        # upstream's PedestrianCrossing draws each walker's speed and idle time
+        speed = self.get("speed", 1.8 if self.kind == "pedestrian" else 4.0)
+        self.speeds = [_gap(speed, ctx.rng) for _ in range(self.count)]
+        self.idles = [_gap(self.spec.get("idle_s", 0.0), ctx.rng) for _ in range(self.count)]
+        self.speed = max(self.speeds)
         self.start_gap = float(self.get("start_gap", 22.0))
         self.tta = self.spec.get("start_tta_s")
         if self.tta is not None:
             steps = np.floor(float(self.get("crossing_angle", 0.0) or 0.0) / 5.0)
             self.tta = float(self.tta) + float(self.spec.get("start_tta_per_5deg_s", 0.0)) * steps
         self.start_within = float(self.spec.get("start_within_m", 6.0))
-        self.count = int(self.spec.get("count", 1))
         self.t0, self.done, self.now = None, False, 0.0
         self.size = (0.5, 0.5) if self.kind == "pedestrian" else (1.8, 0.7)
         return []
@@ -696,27 +740,68 @@ class Crossing(Actor):
         if self.t0 is None and self._starts(progress):
             self.t0 = time
             return [f"{self.kind} starts crossing {self.s_cross - progress:.0f} m ahead of the ego"]
-        if self.t0 is not None and not self.done and (time - self.t0) * self.speed > self.length + 2.0 * self.count:
+        if self.t0 is not None and not self.done and all(
+                self._walked(k, time) > self.length + 1.2 * k for k in range(self.count)):
             self.done = True
         self.now = time
         return []
 
+    def _walked(self, k: int, time: float) -> float:
+        """m walker k has covered by `time` (it waits its idle time after the start)."""
+        return 0.0 if self.t0 is None else max(time - self.t0 - self.idles[k], 0.0) * self.speeds[k]
+
     def agent_rows(self):
         if self.done:
             return []
-        travelled = 0.0 if self.t0 is None else (self.now - self.t0) * self.speed
         rows = []
         normal = np.array([-self.dir[1], self.dir[0]])
         for k in range(self.count):
-            lag = 1.2 * k  # a group walks a little apart
-            xy = self.p0 + self.dir * max(travelled - lag, 0.0) + normal * (0.8 * (k % 2) - 0.4 * (k > 0))
-            moving = self.t0 is not None and travelled > lag
+            back = 1.2 * k  # a group stands a little apart, the later ones farther out on the kerb
+            travelled = self._walked(k, self.now)
+            xy = self.p0 + self.dir * (travelled - back) + normal * (0.8 * (k % 2) - 0.4 * (k > 0))
+            moving = travelled > 0.0
             rows.append({"id": f"sc.cross{self.index}.{k}", "kind": self.kind,
                          "type_id": "walker.pedestrian" if self.kind == "pedestrian" else "vehicle.bicycle",
                          "role": "scenario", "x": xy[0], "y": xy[1], "yaw": float(np.arctan2(self.dir[1], self.dir[0])),
-                         "speed": self.speed if moving else 0.0, "length": self.size[0], "width": self.size[1],
+                         "speed": self.speeds[k] if moving else 0.0, "length": self.size[0], "width": self.size[1],
                          "emergency_lights": False, "door_open": False})
         return rows
+
+
+class DriveOff(Actor):
+    """A car on the driving lane beside the ego's start that drives off on the first step, as
+    SUMO's drivers do, and is removed `drive_m` m on (ParkingExit's side actor: autopilot on,
+    DriveDistance(50), then out of the way)."""
+
+    def setup(self):
+        ctx, ls = self.ctx, self.ctx.ls
+        lane_id = next((ln for ln in ctx.route.lane_ids if ctx.map.lanes[ln].kind == "driving"
+                        and not ctx.map.lanes[ln].in_junction), None)
+        if lane_id is None:
+            raise RuntimeError("drive_off needs a route that joins a driving lane")
+        lane = ctx.map.lanes[lane_id]
+        pos = float(lane.polyline.project(ctx.route.points[0])[0]) + float(self.get("ahead", 0.0))
+        self.id = f"sc.off{self.index}"
+        edges = ctx.ego_edges[ctx.ego_edges.index(lane.road_id):]
+        ls.route.add(f"{self.id}.route", edges)
+        length = ls.vehicletype.getLength("sc_car")
+        ls.vehicle.add(self.id, f"{self.id}.route", typeID="sc_car", departLane=str(lane.index),
+                       departPos=f"{min(max(pos + 0.5 * length, length), lane.polyline.length):.2f}", departSpeed="0")
+        ls.vehicle.setLaneChangeMode(self.id, 0)
+        self.xy = lane.polyline.interpolate(max(pos, 0.0))[0]
+        self.drive_m, self.gone = float(self.get("drive_m", 50.0)), False
+        return [f"{self.id} stands beside the ego on lane {lane_id} and drives off"]
+
+    def update(self, progress, time):
+        ls = self.ctx.ls
+        if not self.gone and self.id in ls.vehicle.getIDList() and ls.vehicle.getDistance(self.id) >= self.drive_m:
+            ls.vehicle.remove(self.id)
+            self.gone = True
+            return [f"{self.id} has driven {self.drive_m:g} m and leaves"]
+        return []
+
+    def protected_points(self):
+        return [self.xy]
 
 
 class ScriptedVehicle(Actor):
@@ -741,20 +826,15 @@ class ScriptedVehicle(Actor):
 
 
 class CutIn(ScriptedVehicle):
-    """A vehicle beside the ego's lane (`lateral` m, e.g. a parking spot or the next lane) that
-    pulls into the ego's lane just ahead of it. `mode: static` waits standing until the ego is
-    `start_gap` m behind it; `mode: sync` (HighwayCutIn) first drives `lead` m ahead of the ego at
-    its speed, then cuts in once the ego is `distance` m past the trigger. With `start_tta_s` a
-    static one starts on the ego's time to arrival at its spot (upstream's InTimeToArrivalToLocation)."""
+    """A vehicle beside the ego's lane (`lateral` m: a parking spot, a queue) that waits standing
+    and pulls into the ego's lane just ahead of it once the ego is `start_gap` m behind it, or, with
+    `start_tta_s`, on the ego's time to arrival at its spot (upstream's InTimeToArrivalToLocation)."""
 
     def setup(self):
         ctx = self.ctx
         side = -1.0 if self.get("direction", "right") == "right" else 1.0
         self.lat0 = side * float(self.spec.get("lateral", 3.5))
-        self.mode = self.spec.get("mode", "static")
         self.s = ctx.entry.trigger_at_m + float(self.get("distance", 30)) + float(self.spec.get("ahead", 0.0))
-        if self.mode == "sync":
-            self.s = float(self.spec.get("lead", 8.0)) + 5.0
         self.id = f"sc.cut{self.index}"
         self._add(self.id, "sc_car", self.s, self.lat0)
         self.speed_after = float(self.get("speed", 6.0))
@@ -772,16 +852,10 @@ class CutIn(ScriptedVehicle):
         ls = self.ctx.ls
         if self.id not in ls.vehicle.getIDList():
             return []
-        ego_v = _ego_state(ls) or 0.0
         events = []
         dt = STEP_S
         if self.state == "waiting":
-            if self.mode == "sync":
-                self.v = ego_v
-                self.s = max(self.s, progress + float(self.spec.get("lead", 8.0)))
-                self.s += self.v * dt
-                go = progress >= self.ctx.entry.trigger_at_m + float(self.get("distance", 30))
-            elif self.tta is not None:  # upstream: time to arrival at the point where it cuts in
+            if self.tta is not None:  # upstream: time to arrival at the point where it cuts in
                 go = arrives_within(ls, self.s - progress, float(self.tta), self.start_within)
             else:
                 go = self.s - progress <= self.start_gap
@@ -791,13 +865,12 @@ class CutIn(ScriptedVehicle):
         elif self.state == "cutting":
             frac = min((time - self.t) / self.duration, 1.0)
             self.lat = self.lat0 * (1.0 - frac * frac * (3 - 2 * frac))
-            target = self.speed_after if self.mode == "static" else max(self.v, self.speed_after)
-            self.v = min(self.v + 2.5 * dt, target) if self.v < target else target
+            self.v = min(self.v + 2.5 * dt, self.speed_after)
             self.s += self.v * dt
             if frac >= 1.0:
                 self.state = "following"
         else:
-            self.v = min(self.v + 1.5 * dt, self.speed_after if self.mode == "static" else max(self.v, self.speed_after))
+            self.v = min(self.v + 1.5 * dt, self.speed_after)
             self.s += self.v * dt
             if self.s >= self.ctx.route.s[-1] - 1.0:
                 ls.vehicle.remove(self.id)
@@ -805,6 +878,79 @@ class CutIn(ScriptedVehicle):
         yaw = 0.0
         if self.state == "cutting":
             yaw = -np.sign(self.lat0) * 0.3
+        self.xy = self._place(self.id, self.s, self.lat, self.v, yaw_extra=yaw)
+        return events
+
+    def protected_points(self):
+        return [self.xy]
+
+
+class RampCutIn(ScriptedVehicle):
+    """Bench2Drive's HighwayCutIn: at the trigger a car stands on the on-ramp `ahead` m past the
+    trigger; it times its run down `path` (the ramp's lane, then the lane it merges into) to reach
+    `lead` m past the merge when the ego reaches the merge (SyncArrivalWithAgent), then cuts into
+    the ego's lane at `speed_perc` % of the ego's speed: `same_lane_s` in its lane, the change over
+    `change_s`, `other_lane_s` in the ego's lane, and is gone (CutIn, then ActorDestroy)."""
+
+    def setup(self):
+        ctx = self.ctx
+        lanes = [ctx.map.lanes[ln] for ln in self.spec.get("path", ["ramp_0", "weave_0"])]
+        self.path = Polyline(np.vstack([ln.centreline for ln in lanes]))
+        merge = float(self.path.project(lanes[-1].centreline[0])[0])
+        self.s_target = merge + float(self.get("lead", 10.0))
+        # the ego reaches the merge where its route first runs on the merged-into lane's edge
+        edge = lanes[-1].road_id
+        first = next((i for i, ln in enumerate(ctx.route.lane_ids) if ctx.map.lanes[ln].road_id == edge), 0)
+        self.s_ego_merge = float(ctx.route.s[first])
+        start_xy, _ = _route_pose(ctx, ctx.entry.trigger_at_m + float(self.get("ahead", 22.0)), 0.0)
+        self.s = min(float(self.path.project(start_xy)[0]), self.s_target - 1.0)
+        self.id = f"sc.cut{self.index}"
+        self._add(self.id, "sc_car", 0.0, 0.0)
+        self.state, self.t, self.v, self.lat, self.lat0 = "waiting", 0.0, 0.0, 0.0, 0.0
+        self.perc = float(self.get("speed_perc", 80.0)) / 100.0
+        self.xy = self._place_on_path()
+        return [f"{self.id} waits on the on-ramp, {self.s_target - self.s:.0f} m from its meeting point"]
+
+    def _place_on_path(self):
+        xy, heading = self.path.interpolate(self.s)
+        fx, fy, angle = sumo_pose(xy[0], xy[1], float(heading), 4.6)
+        self.ctx.ls.vehicle.moveToXY(self.id, "", -1, fx, fy, angle, keepRoute=2)
+        self.ctx.ls.vehicle.setSpeed(self.id, max(self.v, 0.0))
+        return np.asarray(xy)
+
+    def update(self, progress, time):
+        ls = self.ctx.ls
+        if self.id not in ls.vehicle.getIDList():
+            return []
+        ego_v = _ego_state(ls) or 0.0
+        events = []
+        if self.state == "waiting" and progress >= self.ctx.entry.trigger_at_m:
+            self.state = "sync"
+        if self.state == "sync":
+            to_go, ego_to_go = self.s_target - self.s, self.s_ego_merge - progress
+            if to_go > 0.0 and ego_to_go > 0.5:  # arrive together: its speed from the ego's time to the merge
+                self.v = float(np.clip(to_go * max(ego_v, 0.5) / ego_to_go, 0.0, 30.0))
+                self.s += self.v * STEP_S
+                self.xy = self._place_on_path()
+                return events
+            # from here on it moves in the ego route's frame, from where it is
+            s_r, lat = self.ctx.route.polyline.project(self.xy)
+            self.s, self.lat0, self.lat = float(s_r), float(lat), float(lat)
+            self.state, self.t = "cutting", time
+            self.v = self.perc * ego_v  # upstream's BasicAgent keeps the speed it was given at the start
+            events.append(f"{self.id} cuts in {self.s - progress:.1f} m ahead of the ego at {self.v:.1f} m/s")
+        if self.state == "waiting":
+            self.xy = self._place_on_path()
+            return events
+        self.s += self.v * STEP_S
+        change_from = self.t + float(self.get("same_lane_s", 0.3))
+        change_s = float(self.get("change_s", 2.0))
+        frac = float(np.clip((time - change_from) / change_s, 0.0, 1.0))
+        self.lat = self.lat0 * (1.0 - frac * frac * (3 - 2 * frac))
+        if time - change_from > change_s + float(self.get("other_lane_s", 3.0)) or self.s >= self.ctx.route.s[-1] - 1.0:
+            ls.vehicle.remove(self.id)
+            return [*events, f"{self.id} has cut in and is gone"]
+        yaw = -np.sign(self.lat0) * 0.15 if 0.0 < frac < 1.0 else 0.0
         self.xy = self._place(self.id, self.s, self.lat, self.v, yaw_extra=yaw)
         return events
 
@@ -875,10 +1021,10 @@ class EmergencyVehicle(Actor):
             pos = max(ls.vehicle.getLanePosition("ego") - float(self.get("distance", 27)), 0.0)
             edge = lane.rsplit("_", 1)[0]
             ls.route.add(f"{self.id}.route", ctx.ego_edges[ctx.ego_edges.index(edge):])
-            speed = float(self.get("speed", 16.0))
+            speed = self._speed(ls)
             ls.vehicle.add(self.id, f"{self.id}.route", typeID="emergency", departLane=lane.rsplit("_", 1)[1],
                            departPos=f"{pos:.2f}", departSpeed=f"{min(speed, ls.vehicle.getSpeed('ego') + 4.0):.2f}")
-            ls.vehicle.setMaxSpeed(self.id, speed)
+            ls.vehicle.setMaxSpeed(self.id, 45.0 if self.spec.get("speed_over_ego") is not None else speed)
             ls.vehicle.setLaneChangeMode(self.id, 0)
             # a commanded speed overrides SUMO's keep-right speed adaptation (safe gaps still hold)
             ls.vehicle.setSpeed(self.id, speed)
@@ -890,6 +1036,7 @@ class EmergencyVehicle(Actor):
             # SUMO's keep-right rules make it hold back beside a car on its left lane; an emergency
             # vehicle with a clear lane ahead passes, so drop the safe-speed rule until a leader shows up
             ls.vehicle.setSpeedMode(self.id, 7 if ls.vehicle.getLeader(self.id, 60.0) else 6)
+            ls.vehicle.setSpeed(self.id, self._speed(ls))
             ex, ey = ls.vehicle.getPosition("ego")
             vx, vy = ls.vehicle.getPosition(self.id)
             a = np.radians(ls.vehicle.getAngle(self.id))
@@ -898,32 +1045,46 @@ class EmergencyVehicle(Actor):
                 return ["the emergency vehicle has passed the ego"]
         return []
 
+    def _speed(self, ls) -> float:
+        over = self.spec.get("speed_over_ego")
+        return float(self.get("speed", 16.0)) if over is None else (_ego_state(ls) or 0.0) + float(over)
+
     def scenario_state(self):
         return {"emergency_vehicle": self.id} if self.added and not self.done else {}
 
 
 class ControlLoss(Actor):
-    """Noise on the ego's steering and acceleration for `duration` s after the trigger,
-    a new random offset every `period` s (Bench2Drive's ControlLoss)."""
+    """Bench2Drive's ControlLoss: debris `at` m past the trigger (14, 48, 74); while the ego's centre
+    is within `within_m` (2) of one, noise is added to its controls every step, drawn from a
+    normal law whose mean has a sign drawn once per debris (AddNoiseToRouteEgo). Upstream's steer
+    0.055 ± 0.015 and throttle 0.03 ± 0.01 are fractions of full lock and full throttle; here
+    they are given in rad of road-wheel angle and m/s^2 (`steer_mean`, `accel_mean`, ...)."""
 
     def setup(self):
-        self.t0, self.noise = None, (0.0, 0.0)
-        self.next_change = 0.0
-        return []
+        rng = self.ctx.rng
+        self.debris = [_route_pose(self.ctx, self.ctx.entry.trigger_at_m + float(d), 0.0)[0]
+                       for d in self.spec.get("at", [14.0, 48.0, 74.0])]
+        # the signs are drawn now, in order, so the episode's stream does not depend on the ego's path
+        self.signs = [(float(rng.choice([-1.0, 1.0])), float(rng.choice([-1.0, 1.0]))) for _ in self.debris]
+        self.noise_rng = np.random.default_rng(rng.integers(2**32))
+        self.noise, self.inside = (0.0, 0.0), None
+        return [f"{len(self.debris)} debris patches, noise within {float(self.get('within_m', 2.0)):g} m of each"]
 
     def update(self, progress, time):
+        ego_xy, _ = _route_pose(self.ctx, progress, 0.0)
+        within = float(self.get("within_m", 2.0))
+        near = next((k for k, d in enumerate(self.debris) if np.hypot(*(ego_xy - d)) < within), None)
         events = []
-        if self.t0 is None and progress >= self.ctx.entry.trigger_at_m:
-            self.t0 = time
-            events.append("the ego loses control: noise on steering and throttle")
-        if self.t0 is not None and time - self.t0 <= float(self.get("duration", 6.0)):
-            if time >= self.next_change:
-                rng = self.ctx.rng
-                self.noise = (float(rng.uniform(-1, 1)) * float(self.get("accel", 0.6)),
-                              float(rng.uniform(-1, 1)) * float(self.get("steer", 0.05)))
-                self.next_change = time + float(self.get("period", 0.5))
-        else:
+        if near is not None and near != self.inside:
+            events.append(f"the ego is on debris {near + 1}: noise on its steering and throttle")
+        self.inside = near
+        if near is None:
             self.noise = (0.0, 0.0)
+            return events
+        sign_a, sign_s = self.signs[near]
+        r = self.noise_rng
+        self.noise = (float(r.normal(sign_a * float(self.get("accel_mean", 0.1)), float(self.get("accel_std", 0.03)))),
+                      float(r.normal(sign_s * float(self.get("steer_mean", 0.0385)), float(self.get("steer_std", 0.0105)))))
         return events
 
     def scenario_state(self):
@@ -931,9 +1092,11 @@ class ControlLoss(Actor):
 
 
 class PriorityRunner(Actor):
-    """A vehicle that goes straight across the junction ignoring the light and the right of way,
-    timed to reach the point where its path crosses the ego's route together with the ego, at
-    the ego's present speed (OppositeVehicleRunningRedLight / TakingPriority)."""
+    """Bench2Drive's OppositeVehicleJunction (RunningRedLight, TakingPriority): at the trigger a
+    vehicle stands `stand_m` m before the junction on the approach `direction` names, in sight;
+    when the ego, at its present speed, would reach the point where their paths cross within
+    `start_tta_s` (or is within `start_within_m` of it), it goes straight across at `speed`
+    (ConstantVelocityAgent), ignoring the lights, the right of way and everyone."""
 
     def setup(self):
         from caad_sim.scenario.roads import LEFT_OF, OPPOSITE, RIGHT_OF
@@ -947,47 +1110,61 @@ class PriorityRunner(Actor):
         dst = OPPOSITE[src]
         self.edges = [f"{src}_in", f"{dst}_out"]
         self.id = f"sc.run{self.index}"
-        self.speed = float(self.get("speed", 12.0))
+        self.speed = float(self.get("speed", 16.7))
         # no bluelight device: with one, SUMO slows an emergency vehicle to a crawl at a red light
         self.vtype = "emergency_runner" if self.spec.get("kind") == "emergency" else "sc_car"
-        j = np.flatnonzero(ctx.route.in_junction)
-        self.s_meet = float(ctx.route.s[j[0]]) if len(j) else ctx.route.s[-1] / 2
-        self.beyond_lane = 0.0  # m from the end of its approach lane to where it meets the ego's route
-        lanes = ctx.map.lanes
-        src_lane, dst_lane = lanes.get(f"{src}_in_0"), lanes.get(f"{dst}_out_0")
+        # upstream's collision location: where the line on from the ego's junction entry meets the
+        # runner's line on from its own entry (get_geometric_linear_intersection)
+        r = ctx.route
+        j = np.flatnonzero(r.in_junction)
+        i = max(int(j[0]) - 1, 0) if len(j) else len(r.s) // 2
+        self.meet = r.points[i]
+        src_lane, dst_lane = ctx.map.lanes.get(f"{src}_in_0"), ctx.map.lanes.get(f"{dst}_out_0")
         if src_lane is not None and dst_lane is not None:
-            from shapely.geometry import LineString, Point
+            p, q = r.points[i], src_lane.centreline[-1]
+            d1 = np.array([np.cos(r.heading[i]), np.sin(r.heading[i])])
+            d2 = (src_lane.centreline[-1] - src_lane.centreline[-2]) / np.linalg.norm(
+                src_lane.centreline[-1] - src_lane.centreline[-2])
+            den = d1[0] * d2[1] - d1[1] * d2[0]
+            if abs(den) > np.sin(np.radians(20.0)):
+                self.meet = p + ((q[0] - p[0]) * d2[1] - (q[1] - p[1]) * d2[0]) / den * d1
+            else:  # head-on (the ego turns across it): where its straight path first crosses the ego's route
+                from shapely.geometry import LineString
 
-            a, b = src_lane.centreline[-1], dst_lane.centreline[0]
-            cross = LineString([a, b]).intersection(LineString(ctx.route.points))
-            if isinstance(cross, Point):
-                self.s_meet = float(ctx.route.polyline.project(np.array([cross.x, cross.y]))[0])
-                self.beyond_lane = float(np.hypot(cross.x - a[0], cross.y - a[1]))
-        self.added = False
+                cross = LineString([q, dst_lane.centreline[0]]).intersection(LineString(r.points))
+                if not cross.is_empty:
+                    pts = np.array([c for g in getattr(cross, "geoms", [cross]) for c in g.coords])
+                    self.meet = pts[int(np.argmin(r.polyline.project(pts)[0]))]
+        self.state = "hidden"
         return []
 
     def update(self, progress, time):
         ls, ctx = self.ctx.ls, self.ctx
-        if self.added or progress < ctx.entry.trigger_at_m:
-            return []
-        v = max(_ego_state(ls) or 0.0, 5.0)
-        t_ego = (self.s_meet - progress) / v
-        if t_ego > float(self.spec.get("spawn_within_s", 4.0)):
-            return []
-        self.added = True
-        lane = f"{self.edges[0]}_{ctx.map.lanes[f'{self.edges[0]}_0'].index if f'{self.edges[0]}_0' in ctx.map.lanes else 0}"
-        length = ls.lane.getLength(lane)
-        pos = max(length + self.beyond_lane - self.speed * (t_ego + float(self.spec.get("lead_s", 0.0))), 0.0)
-        for vid in ls.edge.getLastStepVehicleIDs(self.edges[0]):  # as upstream clears the runner's entry:
-            if vid.startswith("bg."):  # a car queued at its red would keep it from being inserted
-                ls.vehicle.remove(vid)
-        ls.route.add(f"{self.id}.route", self.edges)
-        ls.vehicle.add(self.id, f"{self.id}.route", typeID=self.vtype, departLane="best", departPos=f"{pos:.2f}",
-                       departSpeed=f"{self.speed:.2f}")
-        # ignores lights, right of way and everyone (bit 5: not even foes already on the junction)
-        ls.vehicle.setSpeedMode(self.id, IGNORE_EVERYONE)
-        ls.vehicle.setSpeed(self.id, self.speed)
-        return [f"{self.id} runs through the junction from the {self.get('direction', 'right')}"]
+        if self.state == "hidden" and progress >= ctx.entry.trigger_at_m:
+            self.state = "standing"
+            lane = f"{self.edges[0]}_0"
+            pos = max(ls.lane.getLength(lane) - float(self.get("stand_m", 30.0)), 0.0)
+            for vid in ls.edge.getLastStepVehicleIDs(self.edges[0]):  # upstream clears the runner's entry
+                if vid.startswith("bg."):
+                    ls.vehicle.remove(vid)
+            ls.route.add(f"{self.id}.route", self.edges)
+            ls.vehicle.add(self.id, f"{self.id}.route", typeID=self.vtype, departLane="0", departPos=f"{pos:.2f}",
+                           departSpeed="0")
+            # ignores lights, right of way and everyone (bit 5: not even foes already on the junction)
+            ls.vehicle.setSpeedMode(self.id, IGNORE_EVERYONE)
+            ls.vehicle.setLaneChangeMode(self.id, 0)
+            ls.vehicle.setSpeed(self.id, 0.0)
+            return [f"{self.id} stands {float(self.get('stand_m', 30.0)):g} m before the junction, on the "
+                    f"{self.get('direction', 'right')}"]
+        ego_xy, _ = _route_pose(ctx, progress, 0.0)
+        if self.state == "standing" and self.id in ls.vehicle.getIDList() and arrives_within(
+                ls, float(np.hypot(*(self.meet - ego_xy))), float(self.get("start_tta_s", 2.2)),
+                float(self.get("start_within_m", 12.0))):
+            self.state = "running"
+            ls.vehicle.setPreviousSpeed(self.id, self.speed)  # a constant-velocity agent: at speed at once
+            ls.vehicle.setSpeed(self.id, self.speed)
+            return [f"{self.id} runs through the junction from the {self.get('direction', 'right')}"]
+        return []
 
 
 BEHAVIOURS = {
@@ -998,8 +1175,10 @@ BEHAVIOURS = {
     "emergency_vehicle": EmergencyVehicle,
     "control_loss": ControlLoss,
     "priority_runner": PriorityRunner,
-    "hard_brake": HardBrakeLeader,
     "actor_flow": ActorFlow,
+    "opposite_flow": OppositeActorFlow,
     "traffic_light": TrafficLightEvent,
     "invading_flow": InvadingFlow,
+    "drive_off": DriveOff,
+    "ramp_cut_in": RampCutIn,
 }

@@ -25,8 +25,10 @@ import math
 
 import numpy as np
 
+from caad_sim.backends.sumo.actors import BrakeForEgo
 from caad_sim.geometry.polyline import Polyline
 from caad_sim.scenario.models import Activity
+from caad_sim.scenario.spec import param
 
 PREFIX = "bg.ba."  # "bg." makes them background in the Scene
 STRATEGIC_ONLY = 1  # TraCI lane change mode: strategic changes only, no overtaking or keep-right
@@ -67,6 +69,12 @@ class BackgroundActivity:
                     self.sources.append({"entry": entry, "routes": routes, "alive": []})
         self.stopped_until = None
         self.triggered = False
+        self.opposite_active = self.p.opposite  # ChangeOppositeBehavior(active=False) turns it off
+        self.opposite_spacing = self.p.opposite_spawn_dist  # ChangeOppositeBehavior(spawn_dist) changes it
+        self.opposite_braking = BrakeForEgo(ctx)  # the opposite drivers brake for an ego in their lane
+        self.near_at: float | None = None  # when the ego came within opposite_near.within_m of the first actor
+        self._last_opposite: dict[str, str] = {}  # opposite lane -> the vehicle its source last spawned
+        self.space_end_s: float | None = None  # route s up to which LeaveSpaceInFront keeps the lane free
         self._routes: set[str] = set()
         self.closed_lanes: set[int] = set()  # SUMO lane indices RemoveRoadLane closed
         self.road_ids: set[str] = set()  # the road behaviour's vehicles (not the junction's or opposite ones)
@@ -142,11 +150,14 @@ class BackgroundActivity:
                   [-k * p.spawn_dist for k in range(1, p.road_back + 1)]
         for d in offsets:
             placed += self._road_vehicle_at(d, others, "0")
-        if p.opposite:
+        if p.opposite:  # from behind the ego up to the source, so that the last placed is the source's
             d = p.opposite_source_dist
+            ds = []
             while d >= -p.opposite_source_dist / 2:
-                placed += self._opposite_vehicle_at(d, others, "0")
+                ds.append(d)
                 d -= p.opposite_spawn_dist
+            for d in reversed(ds):
+                placed += self._opposite_vehicle_at(d, others, "0")
         return [f"background activity: {placed} vehicles placed around the ego"]
 
     def _road_vehicle_at(self, d: float, others, speed="max", lanes=None) -> int:
@@ -166,7 +177,9 @@ class BackgroundActivity:
                 n += 1
         return n
 
-    def _opposite_vehicle_at(self, d: float, others, speed="max") -> int:
+    def _opposite_vehicle_at(self, d: float, others, speed="max", spaced: bool = False) -> int:
+        """Opposite vehicles d m ahead of the ego; `spaced` (the source): only on a lane whose last
+        one has gone `opposite_spacing` m on from here, as upstream's source spawns."""
         # upstream's opposite sources stay on the ego's road: not past a junction still ahead, whose
         # own sources play the traffic coming out of it
         if self.junction_xy is not None and self.ego_s < self.junction_s:
@@ -177,9 +190,17 @@ class BackgroundActivity:
         edge = self.opposite_of[slot[0]]
         xy = self.route.points[int(np.clip(np.searchsorted(self.route.s, self.ego_s + d), 0, len(self.route.s) - 1))]
         n = 0
+        alive = set(self.ls.vehicle.getIDList()) if spaced else set()
         for lane_id in self._driving_lanes(edge):
+            last = self._last_opposite.get(lane_id)
+            if spaced and last in alive and float(np.hypot(*(np.asarray(self.ls.vehicle.getPosition(last)) - xy))) \
+                    < self.opposite_spacing:
+                continue
             pos = float(self._line(lane_id).project(xy[None])[0][0])
-            n += self._spawn(edge, lane_id, pos, self.opposite_routes[edge], speed, others) is not None
+            vid = self._spawn(edge, lane_id, pos, self.opposite_routes[edge], speed, others)
+            if vid is not None:
+                self._last_opposite[lane_id] = vid
+                n += 1
         return n
 
     def _positions(self):
@@ -220,12 +241,17 @@ class BackgroundActivity:
                     behind += d < 0
                 elif edge in self.opposite_of.values() and d < -OPPOSITE_REMOVE_BEHIND:
                     v.remove(vid)
+        opposite, alive = set(self.opposite_of.values()), set(v.getIDList())
+        self.opposite_braking.update([ids[k] for k in ours if ids[k] in alive and v.getRoadID(ids[k]) in opposite],
+                                     self._lane_speed)
+        events += self._opposite_near(progress, time)
         # the hooks upstream's scenarios call when they start
         if not self.triggered and progress >= self.ctx.entry.trigger_at_m:
             self.triggered = True
             if p.leave_space_m is not None:
                 beyond = self.actor_s[self.actor_s > progress]
                 space = (float(beyond.max()) - progress if len(beyond) else 0.0) + p.leave_space_m
+                self.space_end_s = progress + space
                 road, said = self._leave_space(road, space, xy, ids, ego)
                 events += said
             if p.remove_ego_lane:
@@ -253,11 +279,13 @@ class BackgroundActivity:
                 v.setDecel(vid, self.ls.vehicletype.getDecel(v.getTypeID(vid)))
         # road vehicles ahead wait for the ego at the max radius; not past a junction the ego has
         # still to cross, where standing cars would block the junction's own traffic
+        # (and not inside the space LeaveSpaceInFront made: none waits there for the ego to pass)
         if self.stopped_until is None:
             across = self.junction_xy is not None and progress < self.junction_s
+            shift = max(self.space_end_s - progress - min_r, 0.0) if self.space_end_s is not None else 0.0
             for vid, d in road:
-                wait = d > min_r and not (across and progress + d > self.junction_s)
-                cap = max(0.0, (max_r - d) / (max_r - min_r)) * self._lane_speed(vid) if wait else -1.0
+                wait = d > min_r + shift and not (across and progress + d > self.junction_s)
+                cap = max(0.0, (max_r + shift - d) / (max_r - min_r)) * self._lane_speed(vid) if wait else -1.0
                 if vid not in self._capped or abs(self._capped[vid] - cap) > 0.25:
                     v.setSpeed(vid, cap)
                     self._capped[vid] = cap
@@ -266,8 +294,8 @@ class BackgroundActivity:
         lanes = max(len(self._driving_lanes(self._ego_edge())) - len(self.closed_lanes), 1)
         if p.road_back > 0 and behind < p.road_back * lanes and len(road) < (p.road_front + p.road_back) * lanes:
             self._road_vehicle_at(-max_r, others)
-        if p.opposite:
-            self._opposite_vehicle_at(p.opposite_source_dist, others)
+        if self.opposite_active:
+            self._opposite_vehicle_at(p.opposite_source_dist, others, spaced=True)
         if self.sources and self._junction_active(ego, speed, progress):
             alive = set(ids)
             for src in self.sources:
@@ -281,6 +309,21 @@ class BackgroundActivity:
                     if vid:
                         src["alive"].append(vid)
         return events
+
+    def _opposite_near(self, progress: float, time: float) -> list[str]:
+        """HazardAtSideLaneTwoWays' ChangeOppositeBehavior(spawn_dist=frequency): `opposite_near.idle_s`
+        after the ego comes within `within_m` of the first scenario actor ahead, the opposite
+        sources space their vehicles `spawn_dist` apart."""
+        near = self.p.opposite_near
+        if near is None or self.near_at == -1.0 or not len(self.actor_s):
+            return []
+        if self.near_at is None and float(self.actor_s.min()) - progress <= near.within_m:
+            self.near_at = time
+        if self.near_at is None or time - self.near_at < near.idle_s - 1e-6:
+            return []
+        self.near_at = -1.0  # done
+        self.opposite_spacing = float(param(self.ctx.entry, near.spawn_dist, self.opposite_spacing))
+        return [f"background activity: opposite vehicles now {self.opposite_spacing:g} m apart"]
 
     def _junction_active(self, ego, speed, progress) -> bool:
         near = math.hypot(ego.x - self.junction_xy[0], ego.y - self.junction_xy[1]) <= \

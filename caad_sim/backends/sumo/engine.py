@@ -129,6 +129,9 @@ class SumoBackend:
                            for i, a in enumerate(spec.actors)]
             setup_events = [m for a in self.actors for m in a.setup()]
             protected = [p for a in self.actors for p in a.protected_points()]
+            pts = np.array(protected, dtype=float).reshape(-1, 2)
+            # route s of the farthest actor: upstream ends most obstacle scenarios a set distance past it
+            self.actors_end_s = float(route.polyline.project(pts)[0].max()) if len(pts) else float(route.s[-1])
             self._clear_start(route.points[0], protected)
             self.background = None
             if spec.background.get("activity") is not None:
@@ -230,6 +233,9 @@ class SumoBackend:
             for a in self.actors:
                 events += a.update(self.progress, t)
             if self.background is not None:
+                if self.background.opposite_active and any(a.ends_opposite_traffic for a in self.actors):
+                    self.background.opposite_active = False
+                    events.append("background activity: no more opposite traffic (a scenario's flow takes the lane)")
                 events += self.background.update(self.progress, t, ego)
             if self.triggered_at is None and self.progress >= self.entry.trigger_at_m:
                 self.triggered_at = t
@@ -244,8 +250,9 @@ class SumoBackend:
     def _scenario_state(self) -> ScenarioState:
         flags = self.spec.flags
         started = self.triggered_at is not None
-        end_after = flags.get("end_after_trigger_m")
-        ended = started and end_after is not None and self.progress >= self.entry.trigger_at_m + float(end_after)
+        end_after, end_past = flags.get("end_after_trigger_m"), flags.get("end_past_actors_m")
+        ended = started and ((end_after is not None and self.progress >= self.entry.trigger_at_m + float(end_after))
+                             or (end_past is not None and self.progress >= self.actors_end_s + float(end_past)))
         running = started and not ended
         updates = {}
         for a in self.actors:

@@ -16,9 +16,9 @@ PASS_RETURN = 10.0  # m past the last obstacle where we are back in our lane
 PASS_ACCEL = 2.0  # m/s^2 we pull out with
 PASS_SPARE_S = 3.0  # s to spare before the next oncoming car reaches the end of the pass
 ONCOMING_STANDOFF = 5.0  # m short of the end of our pass where an oncoming driver braking for us stops
-ONCOMING_REACTION_S = 1.0  # s before it brakes
+ONCOMING_REACTION_S = 0.5  # s before it brakes
 GAP_HOLD_S = 3.0  # s an oncoming gap, once judged long enough, stays ours
-FOE_COMFORT_DECEL = 3.0  # m/s^2 an oncoming driver may be asked to brake at
+FOE_COMFORT_DECEL = 4.0  # m/s^2 an oncoming driver may be asked to brake at
 
 
 @dataclass(frozen=True)

@@ -21,6 +21,7 @@ MAX_STOP_DECEL = 6.0  # m/s^2: a car that would need more than this cannot stop 
 SIGNAL_S = 8.0  # s: a blinker this far (at the car's speed) from the lane's end announces that junction's turn
 SIGNAL_M = 10.0  # m more (SUMO blinks 7 s before the junction; a blinker farther off is a lane change)
 TURNING = 0.35  # rad: a link that turns less than this is not a turn the blinker can mean
+MERGE_S = 2.0  # s over which a car on a lane that ends beside another (an acceleration lane) is forecast to merge
 
 
 class LanePredictor:
@@ -28,6 +29,7 @@ class LanePredictor:
         self.map = map_data
         self.horizon_m = horizon_m
         self._chains: dict[tuple[str, int], Polyline] = {}
+        self._chain_last: dict[tuple[str, int], str] = {}  # the lane each chain ends on
         self._last = None  # (time, {id: (x, y)})
         self._velocity: dict = {}
         self._accel: dict = {}
@@ -81,7 +83,23 @@ class LanePredictor:
             length += Polyline(cur.centreline).length
         poly = Polyline(np.vstack(pts))
         self._chains[key] = poly
+        self._chain_last[key] = cur.id
         return poly
+
+    def _continuing_neighbour(self, lane) -> str | None:
+        """The neighbour lane (left first) that goes on where this one ends, if any."""
+        for nid in (lane.left_neighbour, lane.right_neighbour):
+            if nid in self.map.lanes and self.map.lanes[nid].successors:
+                return nid
+        return None
+
+    def _merge_lane(self, lane_id: str) -> str | None:
+        """The lane a car on `lane_id` must merge into: its neighbour (left first) that goes on
+        where `lane_id` ends without a successor, or None."""
+        lane = self.map.lanes[lane_id]
+        if lane.successors or lane.in_junction:
+            return None
+        return self._continuing_neighbour(lane)
 
     def _turn_of(self, lane_id: str, end_h: float) -> tuple[float, float]:
         """How far a link turns from `end_h`: judged by the first normal lane it leads to, over its
@@ -173,6 +191,7 @@ class LanePredictor:
                 continue
             lane_id, turn, s0, lat = placed
             chain, v = self._chain(lane_id, turn), float(agents.speed[i])
+
             travel = agents.speed[i] * times
             if agents.ids[i] in hold:
                 travel = np.minimum(travel, max(hold[agents.ids[i]], 0.0))
@@ -187,6 +206,14 @@ class LanePredictor:
             pts, hd = chain.interpolate(s)
             normal = np.stack([-np.sin(hd), np.cos(hd)], -1)
             pts = pts + float(lat) * normal
+            last = self._chain_last[(lane_id, turn)]
+            merge_into = self._merge_lane(last)
+            if merge_into is not None:  # bound for an acceleration lane: it may merge as soon as it is on it
+                other = self._chain(merge_into)
+                target, _ = other.interpolate(np.asarray(other.project(pts)[0]))
+                on_last = chain.length - self.map.lanes[last].polyline.length
+                w = np.clip((times - max(on_last - float(s0), 0.0) / max(v, 0.1)) / MERGE_S, 0.0, 1.0)
+                pts = pts + (w * w * (3.0 - 2.0 * w))[:, None] * (target - pts)
             beyond = s > chain.length
             if np.any(beyond):  # past the chain: straight on
                 h_end = hd[~beyond][-1] if np.any(~beyond) else hd[0]

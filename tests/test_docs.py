@@ -1,0 +1,29 @@
+"""The audit table of docs/scenarios.md ("Type by type") against the shipped scenario types."""
+
+import re
+from pathlib import Path
+
+from caad_sim.scenario.spec import available_scenarios
+
+DOC = Path(__file__).resolve().parents[1] / "docs" / "scenarios.md"
+
+
+def audit_rows() -> tuple[dict[str, str], str]:
+    text = DOC.read_text()
+    section = text[text.index("### Type by type"):text.index("## Gallery")]
+    rows = {}
+    for line in section.splitlines():
+        m = re.match(r"^\| (\w+) \| ([FSD]) \|", line)
+        if m:
+            assert m.group(1) not in rows, f"{m.group(1)} twice"
+            rows[m.group(1)] = m.group(2)
+    return rows, section
+
+
+def test_the_audit_has_every_type_once_and_counts_what_it_lists():
+    rows, section = audit_rows()
+    assert set(rows) == set(available_scenarios())
+    count = re.search(r"\*\*Count: (\d+) F, (\d+) S, (\d+) D\*\*", section)
+    assert count and tuple(int(g) for g in count.groups()) == tuple(
+        sum(v == k for v in rows.values()) for k in "FSD")
+    assert int(count.group(1)) >= 40 and int(count.group(3)) == 0  # issue 25's bar

@@ -543,8 +543,10 @@ def test_two_ways_pass_through_the_oncoming_lane_between_oncoming_cars(route_id)
         assert got_past_every(rec, lambda a: (a.kind == "bicycle") & (a.role == "scenario"))
     else:  # the ego's centre crossed into the oncoming lane
         assert max(lat for _, lat in ego_lateral(rec)) > 0.5 * lane_w
-    oncoming = sum(1 for sc, k, _, lat in scenario_agents(rec, lambda a: (a.role == "scenario") & (a.speed > 3.0))
-                   if 0.5 * lane_w < lat < 1.5 * lane_w
+    # the scenario's flow or, on HazardAtSideLaneTwoWays, the background activity's opposite traffic
+    moving = lambda a: np.isin(a.role, ["scenario", "background"]) & (a.speed > 3.0)  # noqa: E731
+    oncoming = sum(1 for sc, k, _, lat in scenario_agents(rec, moving)
+                   if 0.5 * lane_w < lat < 1.5 * lane_w and np.cos(sc.agents.yaw[k] - sc.ego.yaw) < -0.8
                    and np.hypot(sc.agents.x[k] - sc.ego.x, sc.agents.y[k] - sc.ego.y) < 40.0)
     assert oncoming > 10  # oncoming vehicles came by while the ego was there
     assert_expert_passes(record)
@@ -573,8 +575,8 @@ def test_a_door_opens_into_the_ego_lane_and_the_ego_passes_it_between_oncoming_c
 
 def opposite_flow_start(rec):
     """(time the opposite flow started, as the script says, the time and route s where its first
-    car appeared and the top speed it reached, and the background opposite vehicles seen before
-    and after the start)."""
+    car appeared and the top speed its cars reached, and the background opposite vehicles seen
+    before and after the start)."""
     t_start = next(sc.time for sc in rec.scenes if any("opposite flow starts" in m for m in sc.scenario_events))
     first, top = None, 0.0
     before, after = set(), set()
@@ -585,8 +587,7 @@ def opposite_flow_start(rec):
         if first is None and len(k):  # measured along the route, straight on past its end
             s_k = rec.route.polyline.project(np.array([[a.x[k[0]], a.y[k[0]]]]), extend=True)[0][0]
             first = (sc.time, float(s_k), ids[k[0]])
-        if first is not None:
-            top = max([top, *a.speed[ids == first[2]].tolist()])
+        top = max([top, *a.speed[np.char.startswith(ids, "sc.flow")].tolist()])
         bg = np.flatnonzero((a.role == "background") & (np.cos(a.yaw - sc.ego.yaw) < -0.8))  # heading at us
         (before if sc.time < t_start else after).update(ids[bg])
     return t_start, (*first[:2], top), before, after
@@ -606,7 +607,7 @@ def test_the_opposite_flow_starts_5_s_after_the_ego_is_within_50_m_and_replaces_
     assert t_start - t_near == pytest.approx(5.0, abs=0.3)  # (the script's progress runs a step or two ahead)
     assert t_first - t_start < 0.5  # its first car enters at once, standing...
     assert s_first - s_obstacle == pytest.approx(1.5 * 13.9 * 3.6 + 30.0, abs=4.0)  # ...105 m beyond the obstacle
-    assert top == pytest.approx(13.9, abs=0.5)  # and drives at the limit
+    assert top == pytest.approx(13.9, abs=0.5)  # and they drive at the limit
     assert before  # oncoming background traffic before the flow...
     assert not (after - before)  # ...and no new one after it
 

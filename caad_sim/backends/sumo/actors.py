@@ -283,7 +283,9 @@ class OppositeActorFlow(ActorFlow):
 
     def setup(self):
         ctx = self.ctx
-        self.spec = {**self.spec, "prefill": False, "brake_for_ego": True, "lane": self.spec.get("lane", 0)}
+        # a BasicAgent drives its target speed: a vType without SUMO's spread of desired speeds
+        self.spec = {**self.spec, "prefill": False, "brake_for_ego": True, "lane": self.spec.get("lane", 0),
+                     "vtype": "sc_agent"}
         limit = ctx.map.lanes[ctx.route.lane_ids[0]].speed_limit
         self.spec.setdefault("speed", limit)
         super().setup()

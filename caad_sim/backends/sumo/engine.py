@@ -42,6 +42,7 @@ VTYPES = """
   <vType id="ba_truck" vClass="truck" length="8.0" width="2.4" accel="1.3" decel="4.0" emergencyDecel="8.0" sigma="0.5" impatience="1.0"/>
   <vTypeDistribution id="ba" vTypes="ba_car ba_truck" probabilities="0.9 0.1"/>
   <vType id="sc_car" vClass="passenger" length="4.6" width="1.85" accel="2.6" decel="4.5" emergencyDecel="9.0" sigma="0"/>
+  <vType id="sc_agent" vClass="passenger" length="4.6" width="1.85" accel="2.6" decel="4.5" emergencyDecel="9.0" sigma="0" speedDev="0"/>
   <vType id="parked_car" vClass="custom1" length="4.6" width="1.85" sigma="0"/>
   <vType id="parked_truck" vClass="custom1" length="7.5" width="2.4" sigma="0"/>
   <vType id="police" vClass="custom1" length="4.9" width="1.9" sigma="0"/>

@@ -11,5 +11,4 @@ actors:
     speed: $flow_speed
     gap: $source_dist_interval
     blind: true
-    prefill: false
 flags: {timeout_scenario: true}

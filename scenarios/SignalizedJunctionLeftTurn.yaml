@@ -6,5 +6,5 @@ road: {template: junction, control: traffic_light, lanes: 1, ego_turn: route, sp
 background: {vehicles_per_hour: 60}
 actors:
   - {behaviour: traffic_light, state: green, green_with: [opposite_in], red_s: 5}
-  - {behaviour: actor_flow, edges: [opposite_in, approach_out], lane: 0, speed: $flow_speed, gap: $source_dist_interval, blind: true, prefill: false}
+  - {behaviour: actor_flow, edges: [opposite_in, approach_out], lane: 0, speed: $flow_speed, gap: $source_dist_interval, blind: true}
 flags: {timeout_scenario: true}

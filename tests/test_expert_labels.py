@@ -23,10 +23,9 @@ class Plans(EpisodeObserver):
 
 
 def test_the_experts_label_waits_while_it_waits_for_a_gap():
-    # a signalised left turn across a blind flow: the expert waits out the red, then for a gap
-    entry = {e.id: e for e in load_route_set("mini54").routes}["3936"]
+    entry = {e.id: e for e in load_route_set("mini54").routes}["2084"]  # a left turn across a blind flow
     obs = Plans()
-    run_episode(entry, make_policy("expert"), SumoBackend(), observer=obs, max_steps=400)
+    run_episode(entry, make_policy("expert"), SumoBackend(), observer=obs, max_steps=400)  # it waits from ~12 s
     steps = np.array([r[0] for r in obs.rows])
     speed = np.array([r[1] for r in obs.rows])
     reach = np.array([r[2] for r in obs.rows])

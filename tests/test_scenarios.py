@@ -161,10 +161,9 @@ def nearest_flow_in_time(rec):
 def test_the_flows_keep_their_speed_through_the_egos_path_and_cruise_hits_them():
     """Upstream's ActorFlow: constant speed, no yielding, no car-following, until its first
     collision. On every route every flow vehicle drives at one speed until cruise hits one, and
-    cruise hits one on all but four: on 2084 and 23901 it hits a background car first and then
-    crosses the flow between two cars; on 28099 it runs its red and, turning wide, clips a car at
-    the stop line of the road it turns onto; on 3936 it is through the junction before the first
-    car of the flow, which is not prefilled, as upstream's."""
+    cruise hits one on all but three, where it hits a background car first: on 2084 and 23901 it
+    then crosses the flow between two cars; on 28099 it runs its red and, turning wide, clips a
+    car at the stop line of the road it turns onto."""
     missed = []
     for route_id in BLIND_FLOW_ROUTES:
         rec, res, _ = play(route_id, **PROBE)
@@ -181,7 +180,7 @@ def test_the_flows_keep_their_speed_through_the_egos_path_and_cruise_hits_them()
         assert speeds, route_id
         for vid, v in speeds.items():
             assert max(v) - min(v) < 0.05, (route_id, vid, min(v), max(v))  # never slowed, not even for the ego
-    assert set(missed) <= {"2084", "23901", "28099", "3936"}, missed
+    assert set(missed) <= {"2084", "23901", "28099"}, missed
 
 
 @pytest.mark.parametrize("route_id", GAP_ROUTES)
@@ -217,7 +216,7 @@ def test_the_enter_flow_comes_from_the_opposite_approach_and_turns_right_into_th
     opposite = {v for v, y in first.items() if np.cos(y - start) < -0.9}
     assert all(v in opposite or np.cos(y - end) > 0.9 for v, y in first.items())
     turned = {v for v in opposite if np.cos(last[v] - end) > 0.9}  # onto our exit
-    assert turned and turned <= blinked  # (the flow is not prefilled, as upstream's: one car may be all the ego meets)
+    assert len(turned) >= 2 and turned <= blinked
 
 
 def test_the_interurban_flow_runs_the_egos_way_from_behind_as_in_the_route_xml():

@@ -469,7 +469,6 @@ class InvadingFlow(Actor):
             self.cones.update(progress, time)
         if progress < self.ctx.entry.trigger_at_m:
             return []
-        events = []
         if not self.active or self.active[-1][1] - self.s_source >= self.gap:
             vid = f"sc.inv{self.index}.{self.count}"
             self.count += 1
@@ -492,7 +491,7 @@ class InvadingFlow(Actor):
             fx, fy, angle = sumo_pose(xy[0], xy[1], float(heading), 4.6)
             ls.vehicle.moveToXY(vid, self.edge, self.lane_index, fx, fy, angle, keepRoute=2)
             ls.vehicle.setSpeed(vid, v)
-        return events
+        return []
 
     def _speed_for_ego(self, s_car: float, v: float, ego) -> float:
         """The speed it drives this step: an emergency stop while the ego's body is on its path
@@ -721,7 +720,6 @@ class Crossing(Actor):
         speed = self.get("speed", 1.8 if self.kind == "pedestrian" else 4.0)
         self.speeds = [_gap(speed, ctx.rng) for _ in range(self.count)]
         self.idles = [_gap(self.spec.get("idle_s", 0.0), ctx.rng) for _ in range(self.count)]
-        self.speed = max(self.speeds)
         self.start_gap = float(self.get("start_gap", 22.0))
         self.tta = self.spec.get("start_tta_s")
         if self.tta is not None:
@@ -1158,10 +1156,9 @@ class PriorityRunner(Actor):
             ls.vehicle.setSpeed(self.id, 0.0)
             return [f"{self.id} stands {float(self.get('stand_m', 30.0)):g} m before the junction, on the "
                     f"{self.get('direction', 'right')}"]
-        ego_xy, _ = _route_pose(ctx, progress, 0.0)
         if self.state == "standing" and self.id in ls.vehicle.getIDList() and arrives_within(
-                ls, float(np.hypot(*(self.meet - ego_xy))), float(self.get("start_tta_s", 2.2)),
-                float(self.get("start_within_m", 12.0))):
+                ls, float(np.hypot(*(self.meet - _route_pose(ctx, progress, 0.0)[0]))),
+                float(self.get("start_tta_s", 2.2)), float(self.get("start_within_m", 12.0))):
             self.state = "running"
             ls.vehicle.setPreviousSpeed(self.id, self.speed)  # a constant-velocity agent: at speed at once
             ls.vehicle.setSpeed(self.id, self.speed)

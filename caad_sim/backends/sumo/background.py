@@ -223,7 +223,8 @@ class BackgroundActivity:
         speed = max(float(ego.speed), 0.0)
         min_r = p.road_front * p.spawn_dist + p.radius_per_mps * speed
         max_r = (p.road_front + 1) * p.spawn_dist + p.radius_per_mps * speed
-        road, behind = [], 0
+        road, behind, oncoming = [], 0, []
+        opposite = set(self.opposite_of.values())
         if ours:
             s, lat = self.route.polyline.project(xy[ours], extend=True)
             ego_edges = set(self.ego_edges)
@@ -239,11 +240,12 @@ class BackgroundActivity:
                         continue
                     road.append((vid, d))
                     behind += d < 0
-                elif edge in self.opposite_of.values() and d < -OPPOSITE_REMOVE_BEHIND:
-                    v.remove(vid)
-        opposite, alive = set(self.opposite_of.values()), set(v.getIDList())
-        self.opposite_braking.update([ids[k] for k in ours if ids[k] in alive and v.getRoadID(ids[k]) in opposite],
-                                     self._lane_speed)
+                elif edge in opposite:
+                    if d < -OPPOSITE_REMOVE_BEHIND:
+                        v.remove(vid)
+                    else:
+                        oncoming.append(vid)
+        self.opposite_braking.update(oncoming, self._lane_speed)
         events += self._opposite_near(progress, time)
         # the hooks upstream's scenarios call when they start
         if not self.triggered and progress >= self.ctx.entry.trigger_at_m:

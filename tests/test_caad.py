@@ -104,7 +104,8 @@ def _joint_out(agent_modes_err):
     fut = torch.zeros(B, A, T, 2)
     out = {
         "plan_temporal": gt[:, None].repeat(1, 2, 1, 1), "plan_spatial": EGO_PATH[:, None].repeat(1, 2, 1, 1),
-        "plan_logits": torch.zeros(B, 2), "plan_anchors": torch.stack([progress_of(gt[0]), 2 * progress_of(gt[0])]),
+        "plan_logits": torch.zeros(B, 2), "plan_anchors": torch.stack([progress_of(gt[0]), 2 * progress_of(gt[0])])[None],
+        "joint_anchors": torch.stack([2 * progress_of(gt[0]), progress_of(gt[0])])[None],  # the expert's is mode 1
         "agent_traj": torch.stack([torch.stack([EGO_TRAJ[0] * 0 + torch.tensor([4.0, 0.5])]),
                                    torch.stack([EGO_TRAJ[0] * 0 + torch.tensor([4.0, 30.0])])])[None],
         "agent_logits": torch.zeros(B, A, 1),
@@ -123,8 +124,10 @@ def test_ego_centric_assignment_supervises_selected_agents_at_the_ego_mode():
     # and best in mode 1. Offsets are per coordinate, so the L1 error per step is 2 * offset.
     out, batch = _joint_out([[0.0, 1.0], [2.0, 0.5]])
     assert ego_centric_mode(out["joint_ego_mu"], batch["gt_temporal"]).tolist() == [1]
-    cfg = ModelConfig(**{**PRESETS["tiny"]["model"], "joint": True, "ego_centric": True})
+    cfg = ModelConfig(**{**PRESETS["tiny"]["model"], "joint": True, "ego_centric": True, "joint_loss": "wta-nll"})
     _, parts = caad_loss(out, batch, cfg)
+    # the robust loss assigns m* by the speed anchors (mode 1 holds the expert's progress): the same mode here
+    assert caad_loss(out, batch, cfg.model_copy(update={"joint_loss": "robust"}))[1]["joint_agent_reg"] == pytest.approx(1.5)
     assert parts["selected_agents"] == 1.0
     # agent 0 at m* = 1 (error 2 * 1.0), agent 1 at its own best mode 1 (2 * 0.5): mean 1.5
     assert parts["joint_agent_reg"] == pytest.approx((2.0 + 1.0) / 2)
@@ -283,7 +286,7 @@ def _mutations():
 
     first = lambda s: sorted(s)[0]  # noqa: E731
     return {
-        "format_version": (cfg_edit(format_version=2), "config.json", "format_version"),
+        "format_version": (cfg_edit(format_version=99), "config.json", "format_version"),
         "observation_version": (cfg_edit(observation_version="caad-obs-0"), "config.json", "observation_version"),
         "normalisation": (cfg_edit(normalisation={"position_m": 1.0}), "config.json", "normalisation"),
         "unknown_key": (cfg_edit(extra_field=1), "config.json", "extra_field"),

@@ -4,7 +4,9 @@ reference table (a maintainer tool: the product only ships the YAML it writes).
     python tools/make_route_sets.py ../shared/reference/bench2drive220_routes.csv ../shared/research/bench2drive.md
 
 The second file gives each route's weather id (its appendix table); routes without one get 0.
-Training routes vary every scenario type's parameters and never reuse an evaluation seed.
+`train` holds procedurally drawn routes, outside an exclusion zone round every evaluation route
+(caad_sim/scenario/generate.py); `train-twins` keeps the old ±20 % variations of evaluation routes,
+named as such, for comparison. Neither reuses an evaluation seed.
 """
 
 from __future__ import annotations
@@ -17,9 +19,14 @@ from pathlib import Path
 
 import numpy as np
 
+from caad_sim.scenario.generate import generate, route_set_yaml
+from caad_sim.scenario.spec import load_route_set
+
 OUT = Path(__file__).resolve().parent.parent / "routes"
-TRAIN_PER_TYPE = 5
-TRAIN_SEED_BASE = 900_000  # far above every Bench2Drive route id
+TRAIN_PER_TYPE = 6
+TWINS_PER_TYPE = 5
+TRAIN_SEED = 0
+TWIN_SEED_BASE = 900_000  # far above every Bench2Drive route id
 
 
 def weather_ids(md_path: str | None) -> dict[str, int]:
@@ -84,17 +91,26 @@ def main(csv_path: str, md_path: str | None = None) -> None:
     for r in rows:
         by_type.setdefault(r["scenario_type"], []).append(r)
     for t in sorted(by_type):
-        for i in range(TRAIN_PER_TYPE):
+        for i in range(TWINS_PER_TYPE):
             base = by_type[t][i % len(by_type[t])]
             p = vary(json.loads(base["params"]), rng)
             r = dict(base)
             r["length_m"] = f"{float(base['length_m']) * rng.uniform(0.9, 1.1):.1f}"
             r["trigger_at_m"] = f"{float(base['trigger_at_m']) * rng.uniform(0.8, 1.2):.1f}"
-            seed = TRAIN_SEED_BASE + k
-            train.append(entry_lines(r, int(rng.integers(0, 27)), seed, rid=f"train_{t}_{i}", params=p))
+            seed = TWIN_SEED_BASE + k
+            train.append(entry_lines(r, int(rng.integers(0, 27)), seed, rid=f"twin_{t}_{i}", params=p))
             k += 1
-    write("train", f"Training routes for data collection: {TRAIN_PER_TYPE} variations of every scenario type, parameters\n"
-          "scaled by up to 20 % and seeds that no evaluation route uses.", train)
+    write("train-twins", f"Twins of evaluation routes, for comparison only: {TWINS_PER_TYPE} per scenario type, each an\n"
+          "evaluation route with its numbers scaled by up to 20 %. A model trained on these is tested on\n"
+          "near-copies of its training routes.", train)
+    reference = list(load_route_set(str(OUT / "bench220.yaml")).routes)
+    drawn = [e for k, t in enumerate(sorted(by_type))
+             for e in generate(t, TRAIN_PER_TYPE, TRAIN_SEED, reference, seed_offset=TRAIN_PER_TYPE * k)]
+    (OUT / "train.yaml").write_text(route_set_yaml(
+        "train", f"Training routes: {TRAIN_PER_TYPE} per scenario type, drawn from the type's whole range "
+        f"(caad-sim routes generate, seed {TRAIN_SEED}),\n"
+        "each outside the exclusion zone of every bench220 route of its type (no route within 10 % on\n"
+        "every numeric parameter and 10 degrees of turn); seeds that no evaluation route uses.", drawn))
 
 
 if __name__ == "__main__":

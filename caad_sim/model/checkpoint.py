@@ -16,14 +16,15 @@ from typing import Any, Literal
 from pydantic import Field
 
 from caad_sim.atomic import write_text_atomic
-from caad_sim.model.config import ModelConfig
+from caad_sim.model.config import LEGACY, ModelConfig
 from caad_sim.model.features import NORM
 from caad_sim.policies.observation import OBSERVATION_VERSION, SAME_LAYOUT
 from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.models import Strict, validated
 
 FORMAT = "caad-sim-checkpoint"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2  # 2: the driving head, speed anchors, the robust joint loss and the collision re-score are in the config
+READS = (1, 2)
 CONFIG, WEIGHTS = "config.json", "model.safetensors"
 MODEL_CLASSES = ("CaADPlanner",)
 MAX_HEADER = 16 * 1024 * 1024
@@ -95,9 +96,12 @@ def read_config(folder) -> CheckpointConfig:
         raise SpecError(path, "<root>", f"a JSON object ({e})") from None
     if not isinstance(doc, dict):
         raise SpecError(path, "<root>", "a JSON object", type(doc).__name__)
-    if doc.get("format_version") != FORMAT_VERSION:
-        raise SpecError(path, "format_version", f"{FORMAT_VERSION} (this caad-sim reads format version {FORMAT_VERSION})",
+    if doc.get("format_version") not in READS:
+        raise SpecError(path, "format_version", f"one of {list(READS)} (the format versions this caad-sim reads)",
                         doc.get("format_version"))
+    if doc["format_version"] == 1 and isinstance(doc.get("model"), dict):  # drives as it was trained to
+        m = doc["model"]
+        doc = {**doc, "model": {**LEGACY, "drive": "joint" if m.get("joint", True) else "marginal", **m}}
     cfg = validated(CheckpointConfig, doc, path)
     if cfg.observation_version not in SAME_LAYOUT:
         raise SpecError(path, "observation_version", f"one of {list(SAME_LAYOUT)}, the Observations this caad-sim reads",

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from caad_sim.scenario.models import Strict
 
@@ -33,12 +33,27 @@ class ModelConfig(Strict):
     selection: Literal["spatial", "temporal"] = "spatial"  # the ego cue that selects interacting agents
     ego_centric: bool = True  # m* by the ego's error alone (False: all-agent winner-takes-all)
     interaction_radius: Annotated[float, Field(gt=0.0, le=10.0)] = 2.5  # m: "collision" with the ego cue
+    # --- how it drives and trains (checkpoint format 2; a format-1 checkpoint reads as LEGACY) ---
+    drive: Literal["marginal", "joint"] = "marginal"  # the paper drives on the marginal head; "joint": mu of the joint head (ablation)
+    anchors: Literal["speed", "progress"] = "speed"  # speed: acceleration profiles from the ego's own speed; progress: absolute (format 1)
+    joint_loss: Literal["robust", "wta-nll"] = "robust"  # robust: anchor-assigned modes, L1 on mu, NLL on a detached mu, softplus sigma
+    collision_rescore: bool = True  # HiP-AD: a mode that meets an agent's forecast is passed over (if another does not)
     # --- loss weights (HiP-AD: classification 0.5, regression 1.0) ---
     w_cls: Annotated[float, Field(ge=0.0, le=10.0)] = 0.5
     w_reg: Annotated[float, Field(ge=0.0, le=10.0)] = 1.0
     w_agents: Annotated[float, Field(ge=0.0, le=10.0)] = 0.5
     w_joint: Annotated[float, Field(ge=0.0, le=10.0)] = 1.0
     focal_gamma: Annotated[float, Field(ge=0.0, le=5.0)] = 2.0
+
+    @model_validator(mode="after")
+    def _joint_head_exists(self):
+        if self.drive == "joint" and not self.joint:
+            raise ValueError("drive 'joint' needs the joint module (joint: true)")
+        return self
+
+
+# What a checkpoint of format 1 (before these switches) was: read with these values, it drives as it did
+LEGACY = {"anchors": "progress", "joint_loss": "wta-nll", "collision_rescore": False}
 
 
 class TrainConfig(Strict):
@@ -53,6 +68,9 @@ class TrainConfig(Strict):
     grad_clip: Annotated[float, Field(gt=0.0, le=100.0)] = 5.0
     heldout_fraction: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.1  # of train's routes, for selection
     seed: _int(0, 2**31 - 1) = 0
+    # Rows where the expert pulls away from a standstill or brakes hard from speed are rare and decide
+    # closed-loop success: drawn this many times as often as the others (1: uniform)
+    oversample: Annotated[float, Field(ge=1.0, le=50.0)] = 4.0
     threads: _int(1, 64) = 2
 
 
@@ -60,6 +78,7 @@ class TrainConfig(Strict):
 PRESETS: dict[str, dict] = {
     "caad-small": {},
     "base": {"model": {"joint": False}},  # Base: no joint module
+    "joint-drives": {"model": {"drive": "joint"}},  # the joint head's mu drives (not the paper's inference)
     "temporal-selection": {"model": {"selection": "temporal"}},  # Model B: temporal cue
     "no-ego-centric": {"model": {"ego_centric": False}},  # Model C: all-agent winner-takes-all
     "tiny": {"epochs": 1, "batch_size": 16, "warmup_steps": 0,

@@ -62,8 +62,9 @@ def ego_centric_mode(ego_mu: torch.Tensor, gt_temporal: torch.Tensor) -> torch.T
 
 
 def anchor_mode(anchors: torch.Tensor, gt_temporal: torch.Tensor) -> torch.Tensor:
-    """The index of the speed-profile anchor (M, T) nearest the trajectory's own progress (B,)."""
-    return (anchors[None] - progress_of(gt_temporal)[:, None]).abs().mean(-1).argmin(-1)
+    """The index of the speed-profile anchor (B, M, T), as metres travelled, nearest the
+    trajectory's own progress (B,)."""
+    return (anchors - progress_of(gt_temporal)[:, None]).abs().mean(-1).argmin(-1)
 
 
 def caad_loss(out: dict, batch: dict, cfg: ModelConfig) -> tuple[torch.Tensor, dict[str, float]]:
@@ -95,14 +96,20 @@ def caad_loss(out: dict, batch: dict, cfg: ModelConfig) -> tuple[torch.Tensor, d
                                    cfg.interaction_radius)
         jade = _masked_ade(out["joint_agent_traj"], fut[:, :, None], fmask[:, :, None])  # (B, A, M)
         ego_err = torch.linalg.vector_norm(out["joint_ego_mu"] - gt_t[:, None], dim=-1).mean(-1)  # (B, M)
+        robust = cfg.joint_loss == "robust"
         if cfg.ego_centric:
-            m_star = ego_err.argmin(-1)
+            # robust: the mode of the ego's speed anchor, a target that does not move with the
+            # predictions (winner-takes-all on them let a mode that won early win for good)
+            m_star = anchor_mode(out["joint_anchors"], gt_t) if robust else ego_err.argmin(-1)
         else:  # the conventional rule: the mode best for the ego and the selected agents together
             m_star = (ego_err + (jade * selected[..., None]).sum(1)).argmin(-1)
         own = jade.argmin(-1)  # non-selected agents: their own best mode
         mode = torch.where(selected, m_star[:, None], own)
-        ego_nll = gaussian_nll(_pick(out["joint_ego_mu"], m_star, 1), _pick(out["joint_ego_log_sigma"], m_star, 1), gt_t)
-        parts["joint_ego_nll"] = ego_nll.mean()
+        mu, log_sigma = _pick(out["joint_ego_mu"], m_star, 1), _pick(out["joint_ego_log_sigma"], m_star, 1)
+        if robust:  # L1 moves mu; the NLL on a detached mu only fits sigma (its 1/sigma^2 cannot blow up mu)
+            parts["joint_ego_nll"] = (mu - gt_t).abs().mean() + 0.1 * gaussian_nll(mu.detach(), log_sigma, gt_t).mean()
+        else:
+            parts["joint_ego_nll"] = gaussian_nll(mu, log_sigma, gt_t).mean()
         parts["joint_ego_path"] = (_pick(out["joint_ego_spatial"], m_star, 1) - gt_s).abs().mean()
         parts["joint_ego_cls"] = focal_loss(out["joint_ego_logits"], m_star, g).mean()
         jerr = ((_pick(out["joint_agent_traj"], mode, 2) - fut).abs().sum(-1) * fmask).sum(-1) / fmask.sum(-1).clamp(min=1.0)

@@ -23,7 +23,12 @@ from caad_sim.model.features import AGENT_FRAME_FEATURES, EGO_FEATURES, FRAMES, 
 from caad_sim.policies.observation import ROUTE_POINTS
 
 POS_SCALE = 10.0  # m per unit of a head's output
-LOG_SIGMA = (-3.0, 3.0)  # clamp of the ego head's log sigma (metres)
+LOG_SIGMA = (-3.0, 3.0)  # clamp of the ego head's log sigma (metres), joint_loss "wta-nll"
+SIGMA_FLOOR = 0.05  # m: the joint head's sigma is softplus + this floor, so the NLL's 1/sigma^2 stays bounded
+PLAN_DT = 0.5  # s between temporal waypoints
+FULL_BRAKE = 6.0  # m/s^2: the speed anchors always hold a stop at this deceleration, from any speed
+COLLISION_RADIUS = 2.0  # m between centres at one time: a mode meeting an agent's forecast
+BEHIND_M = -1.0  # agents whose centre is this far behind the ego's are not the ego's to avoid
 
 
 ANCHOR_RESIDUAL = 2.0  # m per unit of the progress head's output, around its mode's anchor
@@ -49,6 +54,17 @@ def along_path(spatial: torch.Tensor, progress: torch.Tensor) -> torch.Tensor:
     return torch.gather(path[..., :-1, :], -2, i2) + t[..., None] * torch.gather(seg, -2, i2)
 
 
+def anchor_progress(accel: torch.Tensor, speed: torch.Tensor) -> torch.Tensor:
+    """Speed anchors (M, T) of accelerations (m/s^2 over each 0.5 s) from the ego's speed (B,):
+    the distance travelled at each 0.5 s (B, M, T); a speed that would fall below 0 stays 0."""
+    v, d, out = speed[:, None].expand(-1, accel.shape[0]), torch.zeros_like(accel[None, :, 0]), []
+    for k in range(accel.shape[-1]):
+        v = (v + accel[None, :, k] * PLAN_DT).clamp(min=0.0)
+        d = d + v * PLAN_DT
+        out.append(d)
+    return torch.stack(out, -1)
+
+
 def _ego_plan(raw: torch.Tensor, prior: torch.Tensor, anchors: torch.Tensor):
     """A plan head's raw output (B, M, PLAN_OUT) -> (temporal, spatial). The spatial path is the
     route ahead plus a residual. The temporal waypoints lie along that path, at the progress of
@@ -57,7 +73,7 @@ def _ego_plan(raw: torch.Tensor, prior: torch.Tensor, anchors: torch.Tensor):
     B, M = raw.shape[:2]
     T2, S2 = PLAN_STEPS * 2, PATH_POINTS * 2
     spatial = prior[:, None] + raw[..., :S2].reshape(B, M, PATH_POINTS, 2) * POS_SCALE
-    progress = (anchors[None] + raw[..., S2 : S2 + PLAN_STEPS] * ANCHOR_RESIDUAL).clamp(min=0.0)
+    progress = (anchors + raw[..., S2 : S2 + PLAN_STEPS] * ANCHOR_RESIDUAL).clamp(min=0.0)  # anchors (B, M, T)
     residual = raw[..., S2 + PLAN_STEPS : S2 + PLAN_STEPS + T2].reshape(B, M, PLAN_STEPS, 2)
     return along_path(spatial, progress) + residual, spatial
 
@@ -88,7 +104,8 @@ class CaADPlanner(nn.Module):
         self.ego_in = _mlp(EGO_FEATURES, d, 2 * d)
         self.token_type = nn.Embedding(4, d)  # ego, route, agent, map
         self.encoder = nn.TransformerEncoder(_layer(d, h), cfg.encoder_layers, enable_nested_tensor=False)
-        # speed-profile anchors (m travelled at each 0.5 s), fitted to the training data and saved with the weights
+        # speed-profile anchors, fitted to the training data and saved with the weights: accelerations
+        # over each 0.5 s applied to the ego's speed (anchors "speed"), or metres travelled (format 1)
         self.register_buffer("plan_anchors", torch.zeros(cfg.ego_modes, PLAN_STEPS))
         self.register_buffer("joint_anchors", torch.zeros(cfg.joint_modes if cfg.joint else 1, PLAN_STEPS))
         self.anchor_in = _mlp(PLAN_STEPS, d, d)
@@ -124,16 +141,22 @@ class CaADPlanner(nn.Module):
         valid = torch.cat([always, x["agent_valid"], x["map_valid"]], 1)
         return self.encoder(tokens, src_key_padding_mask=~valid), valid
 
-    def _joint(self, ego: torch.Tensor, agents: torch.Tensor, agent_valid: torch.Tensor):
+    def anchors_for(self, anchors: torch.Tensor, x: dict[str, torch.Tensor]) -> torch.Tensor:
+        """A head's anchors as metres travelled (B, M, T) for this batch's ego speeds."""
+        if self.cfg.anchors == "progress":
+            return anchors[None].expand(len(x["ego"]), -1, -1)
+        return anchor_progress(anchors, x["ego"][:, 0] * NORM["speed_mps"])
+
+    def _joint(self, ego: torch.Tensor, agents: torch.Tensor, agent_valid: torch.Tensor, anchors: torch.Tensor):
         """Agent-Mode Attention along each entity's (1+M) stack, then attention across the entities
         of each scene mode. Returns the updated embeddings and the mode tokens (B, 1+A, M, d)."""
         B, A, d = agents.shape
         M = self.cfg.joint_modes
         ent = torch.cat([ego[:, None], agents], 1)  # (B, 1+A, d)
-        ego_modes = self.ego_joint_modes + self.anchor_in(self.joint_anchors / 10.0)
-        modes = torch.cat([ego_modes[None],
-                           self.agent_joint_modes[None].expand(A, M, d)], 0)  # (1+A, M, d)
-        stack = torch.cat([ent[:, :, None], ent[:, :, None] + modes[None]], 2)  # (B, 1+A, 1+M, d)
+        ego_modes = self.ego_joint_modes + self.anchor_in(anchors / 10.0)  # (B, M, d)
+        modes = torch.cat([ego_modes[:, None],
+                           self.agent_joint_modes[None, None].expand(B, A, M, d)], 1)  # (B, 1+A, M, d)
+        stack = torch.cat([ent[:, :, None], ent[:, :, None] + modes], 2)  # (B, 1+A, 1+M, d)
         stack = self.agent_mode_attn(stack.reshape(B * (1 + A), 1 + M, d)).reshape(B, 1 + A, 1 + M, d)
         updated, mode_tok = stack[:, :, 0], stack[:, :, 1:]
         ent_valid = torch.cat([torch.ones(B, 1, dtype=torch.bool, device=agents.device), agent_valid], 1)
@@ -151,22 +174,27 @@ class CaADPlanner(nn.Module):
         out: dict[str, torch.Tensor] = {}
         here = x["agents"][:, :, -1, None, None, :2] * NORM["position_m"]  # each agent's present position (m)
         if cfg.joint:
-            updated, mode_tok = self._joint(ego, agents, x["agent_valid"])
+            joint_anchors = self.anchors_for(self.joint_anchors, x)
+            updated, mode_tok = self._joint(ego, agents, x["agent_valid"], joint_anchors)
             ego, agents = updated[:, 0], updated[:, 1:]
             je = self.joint_ego_head(mode_tok[:, 0])  # (B, M, .)
-            out["joint_ego_mu"], out["joint_ego_spatial"] = _ego_plan(je[..., :PLAN_OUT], x["route_prior"],
-                                                                      self.joint_anchors)
-            out["joint_ego_log_sigma"] = je[..., PLAN_OUT:-1].reshape(B, -1, PLAN_STEPS, 2).clamp(*LOG_SIGMA)
+            out["joint_ego_mu"], out["joint_ego_spatial"] = _ego_plan(je[..., :PLAN_OUT], x["route_prior"], joint_anchors)
+            out["joint_anchors"] = joint_anchors
+            raw_sigma = je[..., PLAN_OUT:-1].reshape(B, -1, PLAN_STEPS, 2)
+            out["joint_ego_log_sigma"] = (raw_sigma.clamp(*LOG_SIGMA) if cfg.joint_loss == "wta-nll"
+                                          else torch.log(nn.functional.softplus(raw_sigma) + SIGMA_FLOOR))
             out["joint_ego_logits"] = je[..., -1]
             ja = self.joint_agent_head(mode_tok[:, 1:])  # (B, A, M, .)
             out["joint_agent_traj"] = here + ja[..., :-1].reshape(B, A, -1, FUTURE_STEPS, 2) * POS_SCALE
             out["joint_agent_logits"] = ja[..., -1]
-        queries = (self.plan_queries + self.anchor_in(self.plan_anchors / 10.0))[None].expand(B, -1, -1) + ego[:, None]
+        plan_anchors = self.anchors_for(self.plan_anchors, x)
+        queries = self.plan_queries + self.anchor_in(plan_anchors / 10.0) + ego[:, None]
         q = self.plan_decoder(queries, memory, memory_key_padding_mask=~valid)
         p = self.plan_head(q)
-        out["plan_temporal"], out["plan_spatial"] = _ego_plan(p[..., :-1], x["route_prior"], self.plan_anchors)
+        out["plan_temporal"], out["plan_spatial"] = _ego_plan(p[..., :-1], x["route_prior"], plan_anchors)
         out["plan_logits"] = p[..., -1]
-        out["plan_anchors"] = self.plan_anchors
+        out["plan_anchors"] = plan_anchors
+        out["agent_ahead"] = x["agent_valid"] & (x["agents"][:, :, -1, 0] * NORM["position_m"] > BEHIND_M)
         a = self.agent_head(agents).reshape(B, A, cfg.agent_modes, FUTURE_STEPS * 2 + 1)
         out["agent_traj"] = here + a[..., :-1].reshape(B, A, cfg.agent_modes, FUTURE_STEPS, 2) * POS_SCALE
         out["agent_logits"] = a[..., -1]
@@ -179,16 +207,29 @@ def pick(x: torch.Tensor, idx: torch.Tensor, dim: int) -> torch.Tensor:
     return torch.take_along_dim(x, idx.reshape(shape), dim).squeeze(dim)
 
 
-def chosen_plan(out: dict[str, torch.Tensor], joint: bool) -> dict[str, torch.Tensor]:
-    """The plan a policy follows: mu of the most likely joint scene mode (or, for the Base model,
-    the most likely planning mode), with every mode and the agents' futures in that mode."""
-    if joint:
+def mode_collisions(modes: torch.Tensor, futures: torch.Tensor, agents: torch.Tensor) -> torch.Tensor:
+    """(B, M) bool: ego mode m (B, M, T, 2) comes within COLLISION_RADIUS of some agent in
+    `agents` (B, A) at the same time of its forecast (B, A, T, 2)."""
+    d = torch.linalg.vector_norm(modes[:, :, None] - futures[:, None], dim=-1)  # (B, M, A, T)
+    return ((d < COLLISION_RADIUS).any(-1) & agents[:, None]).any(-1)
+
+
+def chosen_plan(out: dict[str, torch.Tensor], cfg: ModelConfig) -> dict[str, torch.Tensor]:
+    """The plan a policy follows: the most likely planning mode of the marginal head, as the paper
+    drives, passed over for the next most likely when it meets an agent's most likely forecast and
+    another mode does not (HiP-AD's collision re-score, `collision_rescore`); or, with drive "joint",
+    mu of the most likely joint scene mode. Every mode and the agents' futures come with it."""
+    if cfg.drive == "joint":
         m = out["joint_ego_logits"].argmax(-1)
         return {"temporal": pick(out["joint_ego_mu"], m, 1), "spatial": pick(out["joint_ego_spatial"], m, 1), "mode": m,
                 "modes": out["joint_ego_mu"], "scores": out["joint_ego_logits"].softmax(-1),
                 "agent_futures": pick(out["joint_agent_traj"], m, 2)}
-    m = out["plan_logits"].argmax(-1)
     k = out["agent_logits"].argmax(-1)  # (B, A): each agent's most likely marginal mode
     futures = torch.take_along_dim(out["agent_traj"], k[..., None, None, None], 2)[:, :, 0]
+    logits = out["plan_logits"]
+    if cfg.collision_rescore:
+        hit = mode_collisions(out["plan_temporal"], futures, out["agent_ahead"])
+        logits = logits - 1e4 * (hit & ~hit.all(-1, keepdim=True)).float()
+    m = logits.argmax(-1)
     return {"temporal": pick(out["plan_temporal"], m, 1), "spatial": pick(out["plan_spatial"], m, 1), "mode": m,
-            "modes": out["plan_temporal"], "scores": out["plan_logits"].softmax(-1), "agent_futures": futures}
+            "modes": out["plan_temporal"], "scores": logits.softmax(-1), "agent_futures": futures}

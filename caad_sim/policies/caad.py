@@ -30,7 +30,7 @@ class _Loaded:
         from caad_sim.model.network import chosen_plan
 
         self.model, self.config = load(folder)
-        joint = self.config.model.joint
+        model_cfg = self.config.model
 
         class _Plan(torch.nn.Module):
             def __init__(self, net):
@@ -38,7 +38,7 @@ class _Loaded:
                 self.net = net
 
             def forward(self, x):
-                p = chosen_plan(self.net(x), joint)
+                p = chosen_plan(self.net(x), model_cfg)
                 return p["temporal"], p["spatial"], p["modes"], p["scores"], p["mode"], p["agent_futures"]
 
         self._plan = _Plan(self.model).eval()

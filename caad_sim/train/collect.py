@@ -29,6 +29,7 @@ from caad_sim.scenario.errors import SpecError
 from caad_sim.train.data import DATA_VERSION, file_hash, read_manifest, write_manifest, write_table
 
 FUTURE_STRIDE = 5  # steps between future labels: 0.5 s
+DEPART_ACCEL = 0.3  # m/s^2: the expert's command that counts as pulling away
 
 
 @dataclass(frozen=True)
@@ -39,6 +40,10 @@ class CollectSettings:
     burst_steps: tuple[int, int] = (5, 15)
     steer_offset: float = 0.12  # rad, the largest steering offset of a burst
     accel_sigma: float = 1.2  # m/s^2
+    # Departures: a standing ego whose expert pulls away is held back for a burst now and then, so
+    # the data has many "standing, and the plan says go" rows (without them the model stays put)
+    hold_rate: float = 0.05  # chance per departing step that a hold starts
+    hold_decel: float = 4.0  # m/s^2 taken off the expert's acceleration while held
     student: str | None = None  # a checkpoint folder: DAgger, the student drives
     run_seed: int = 0
     max_steps: int = 2000  # a student stuck at a line gives the same label again and again: cap it
@@ -53,11 +58,14 @@ class _Noise:
     def __init__(self, s: CollectSettings, seed: int):
         self.s, self.rng, self.left, self.offset = s, np.random.default_rng(seed), 0, (0.0, 0.0)
 
-    def __call__(self, speed: float) -> tuple[float, float] | None:
+    def __call__(self, speed: float, departing: bool) -> tuple[float, float] | None:
         if self.left == 0 and speed > 1.0 and self.rng.random() < self.s.noise_rate:
             self.left = int(self.rng.integers(self.s.burst_steps[0], self.s.burst_steps[1] + 1))
             self.offset = (float(self.rng.normal(0.0, self.s.accel_sigma)),
                            float(self.rng.uniform(-self.s.steer_offset, self.s.steer_offset)))
+        elif self.left == 0 and speed <= 1.0 and departing and self.rng.random() < self.s.hold_rate:
+            self.left = int(self.rng.integers(self.s.burst_steps[0], self.s.burst_steps[1] + 1))
+            self.offset = (-self.s.hold_decel, 0.0)
         if self.left == 0:
             return None
         self.left -= 1
@@ -96,7 +104,8 @@ def collect_route(entry, out_dir: str, settings: CollectSettings) -> dict:
         agents_at.append({aid: (float(x), float(y)) for aid, x, y in zip(scene.agents.ids, scene.agents.x, scene.agents.y)})
         label = expert.act(obs, episode.world())
         plan = label.plan if isinstance(label, Control) else label
-        offset = noise(scene.ego.speed) if noise else None
+        departing = isinstance(label, Control) and label.accel > DEPART_ACCEL
+        offset = noise(scene.ego.speed, departing) if noise else None
         if episode.step % settings.stride == 0 and plan is not None and "modes" in plan.extras:
             modes = np.asarray(plan.extras["modes"])
             row = {f: np.asarray(getattr(obs, f)) for f in OBS_FIELDS}

@@ -240,7 +240,7 @@ def grpo_step(model, opt, batch: dict, rows: np.ndarray, cache: RewardCache, cfg
     from caad_sim.model.losses import caad_loss
 
     params = params or PDMParams()
-    joint = model.cfg.joint
+    joint = model.cfg.drive == "joint"  # the head that drives is the one the policy gradient moves
     with torch.no_grad():
         out = model(batch)
         mu, sigma = policy_heads(out, joint, cfg.base_sigma)
@@ -292,7 +292,7 @@ def heldout_reward(model, x: dict, idx: np.ndarray, cache: RewardCache, params=N
         for s in range(0, len(idx), batch_size):
             rows = idx[s : s + batch_size]
             b = {k: v[torch.from_numpy(rows)] for k, v in x.items()}
-            plan = chosen_plan(model(b), model.cfg.joint)["temporal"].double().numpy()
+            plan = chosen_plan(model(b), model.cfg)["temporal"].double().numpy()
             fut, valid = b["agent_future"].double().numpy(), b["agent_future_mask"].numpy()
             ade.extend(np.linalg.norm(plan - b["gt_temporal"].double().numpy(), axis=-1).mean(-1).tolist())
             for j, i in enumerate(rows):

@@ -17,7 +17,7 @@ import numpy as np
 from caad_sim import __version__, logs
 from caad_sim.atomic import staged_folder, write_json_atomic
 from caad_sim.model.config import PRESETS, TrainConfig
-from caad_sim.model.features import model_inputs
+from caad_sim.model.features import NORM, model_inputs
 from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.models import validated
 from caad_sim.train.data import load_dataset, read_manifest
@@ -65,21 +65,58 @@ def build_tensors(cols: dict, cfg) -> dict:
     return x
 
 
-def fit_anchors(gt_temporal: np.ndarray, k: int, seed: int, iters: int = 30) -> np.ndarray:
-    """k speed-profile anchors (k, T): k-means (k-means++ start, seeded) of the distance the expert
-    travels at each 0.5 s, sorted from the slowest to the fastest."""
-    pts = np.concatenate([np.zeros_like(gt_temporal[:, :1]), gt_temporal], 1)
-    prog = np.cumsum(np.linalg.norm(np.diff(pts, axis=1), axis=-1), -1).astype(np.float64)
+def _kmeans(feats: np.ndarray, k: int, seed: int, iters: int) -> np.ndarray:
+    """k centres (k, F) of the rows of feats: k-means under L1, with a seeded k-means++ start."""
     rng = np.random.default_rng(seed)
-    centres = [prog[rng.integers(len(prog))]]
+    centres = [feats[rng.integers(len(feats))]]
     for _ in range(1, k):
-        d = np.min([np.abs(prog - c).sum(-1) ** 2 for c in centres], axis=0)
-        centres.append(prog[rng.choice(len(prog), p=d / d.sum())] if d.sum() > 0 else prog[rng.integers(len(prog))])
+        d = np.min([np.abs(feats - c).sum(-1) ** 2 for c in centres], axis=0)
+        centres.append(feats[rng.choice(len(feats), p=d / d.sum())] if d.sum() > 0 else feats[rng.integers(len(feats))])
     c = np.array(centres)
     for _ in range(iters):
-        label = np.abs(prog[:, None] - c[None]).sum(-1).argmin(-1)
-        c = np.array([prog[label == j].mean(0) if np.any(label == j) else c[j] for j in range(k)])
+        label = np.abs(feats[:, None] - c[None]).sum(-1).argmin(-1)
+        c = np.array([feats[label == j].mean(0) if np.any(label == j) else c[j] for j in range(k)])
+    return c
+
+
+def _progress(gt_temporal: np.ndarray) -> np.ndarray:
+    pts = np.concatenate([np.zeros_like(gt_temporal[:, :1]), gt_temporal], 1)
+    return np.cumsum(np.linalg.norm(np.diff(pts, axis=1), axis=-1), -1).astype(np.float64)
+
+
+def fit_anchors(gt_temporal: np.ndarray, k: int, seed: int, iters: int = 30) -> np.ndarray:
+    """k speed-profile anchors (k, T) as metres travelled at each 0.5 s (format 1): k-means of the
+    expert's, sorted from the slowest to the fastest."""
+    c = _kmeans(_progress(gt_temporal), k, seed, iters)
     return c[np.argsort(c[:, -1])].astype(np.float32)
+
+
+def fit_speed_anchors(gt_temporal: np.ndarray, speed: np.ndarray, k: int, seed: int, iters: int = 30) -> np.ndarray:
+    """k speed anchors (k, T) as accelerations over each 0.5 s, applied to the ego's own speed: a
+    stop at FULL_BRAKE, and k-1 k-means centres of the expert's acceleration profiles, sorted from
+    the hardest braking to the hardest acceleration. Relative to the speed, "brake to a stop" is
+    a mode at every speed, where absolute progress profiles hold it only at the speeds it was seen."""
+    from caad_sim.model.network import FULL_BRAKE, PLAN_DT
+
+    seg = np.diff(np.concatenate([np.zeros((len(gt_temporal), 1)), _progress(gt_temporal)], 1), axis=1) / PLAN_DT
+    accel = np.diff(np.concatenate([speed[:, None].astype(np.float64), seg], 1), axis=1) / PLAN_DT
+    accel = np.clip(accel, -2 * FULL_BRAKE, 2 * FULL_BRAKE)  # a label's kink is not an anchor
+    c = _kmeans(accel, max(k - 1, 1), seed, iters)[: k - 1]
+    c = c[np.argsort(c.sum(-1))]
+    return np.concatenate([np.full((1, accel.shape[1]), -FULL_BRAKE), c])[:k].astype(np.float32)
+
+
+DEPART_SPEED, DEPART_GO_M = 1.0, 2.0  # m/s, m in 4 s: a standing ego the expert pulls away
+BRAKE_SPEED, BRAKE_RATIO = 5.0, 0.5  # m/s, and the last 0.5 s below half the speed: a hard brake
+
+
+def rare_rows(gt_temporal: np.ndarray, speed: np.ndarray) -> np.ndarray:
+    """(N,) bool: rows whose label departs from a standstill or brakes hard from speed."""
+    prog = _progress(gt_temporal)
+    last_speed = (prog[:, -1] - prog[:, -2]) / 0.5
+    depart = (speed < DEPART_SPEED) & (prog[:, -1] > DEPART_GO_M)
+    brake = (speed > BRAKE_SPEED) & (last_speed < BRAKE_RATIO * speed)
+    return depart | brake
 
 
 def split_routes(routes: np.ndarray, fraction: float, seed: int) -> np.ndarray:
@@ -108,9 +145,9 @@ def open_loop_metrics(model, x: dict, idx, batch_size: int = 512) -> dict[str, f
             b = {k: v[idx[i : i + batch_size]] for k, v in x.items()}
             out = model(b)
             loss, _ = caad_loss(out, b, model.cfg)
-            p = chosen_plan(out, model.cfg.joint)
+            p = chosen_plan(out, model.cfg)
             err = torch.linalg.vector_norm(p["temporal"] - b["gt_temporal"], dim=-1)
-            modes = out["joint_ego_mu"] if model.cfg.joint else out["plan_temporal"]
+            modes = out["joint_ego_mu"] if model.cfg.drive == "joint" else out["plan_temporal"]
             best = torch.linalg.vector_norm(modes - b["gt_temporal"][:, None], dim=-1).mean(-1).argmin(-1)
             fm = b["agent_future_mask"].float()
             has = b["agent_valid"] & (fm.sum(-1) > 0)
@@ -210,9 +247,11 @@ def _train(data: list[str], config: str, out: str, *, progress: bool, seed: int 
     torch.manual_seed(cfg.seed)
     model = CaADPlanner(cfg.model)
     gt = x["gt_temporal"][torch.from_numpy(train_idx)].numpy()
-    model.plan_anchors.copy_(torch.from_numpy(fit_anchors(gt, cfg.model.ego_modes, cfg.seed)))
-    if cfg.model.joint:
-        model.joint_anchors.copy_(torch.from_numpy(fit_anchors(gt, cfg.model.joint_modes, cfg.seed)))
+    speed = x["ego"][torch.from_numpy(train_idx), 0].numpy() * NORM["speed_mps"]
+    for name, k in (("plan_anchors", cfg.model.ego_modes), ("joint_anchors", cfg.model.joint_modes if cfg.model.joint else 0)):
+        if k:
+            a = fit_anchors(gt, k, cfg.seed) if cfg.model.anchors == "progress" else fit_speed_anchors(gt, speed, k, cfg.seed)
+            getattr(model, name).copy_(torch.from_numpy(a))
     if init:
         start, start_cfg = ckpt.load(init)
         if start_cfg.model != cfg.model:
@@ -235,9 +274,16 @@ def _train(data: list[str], config: str, out: str, *, progress: bool, seed: int 
     best = (math.inf, None, -1)
     step = 0
     train_t = torch.from_numpy(train_idx)
+    rare = rare_rows(gt, speed)
+    weights = torch.from_numpy(np.where(rare, cfg.oversample, 1.0))
+    log.info(f"{int(rare.sum())} of {len(rare)} training rows depart or brake hard"
+             + (f", drawn {cfg.oversample:g}x as often" if cfg.oversample > 1.0 else ""))
     with logs.progress(progress, total=total, unit="step", desc=f"train {config}") as bar:
         for epoch in range(cfg.epochs):
-            order = train_t[torch.randperm(len(train_t), generator=gen)]
+            if cfg.oversample > 1.0:
+                order = train_t[torch.multinomial(weights, len(train_t), replacement=True, generator=gen)]
+            else:
+                order = train_t[torch.randperm(len(train_t), generator=gen)]
             running = []
             for i in range(steps_per_epoch):
                 b = {k: v[order[i * cfg.batch_size : (i + 1) * cfg.batch_size]] for k, v in x.items()}
@@ -271,7 +317,7 @@ def _train(data: list[str], config: str, out: str, *, progress: bool, seed: int 
     provenance = {
         "caad_sim": __version__, "commit": _commit(), "data": [str(Path(d).name) for d in data],
         "data_sha256": data_hash, "route_set": "+".join(sorted({read_manifest(d)["route_set"] for d in data})),
-        "samples": int(len(train_idx)),
+        "samples": int(len(train_idx)), "rare_samples": int(rare.sum()),
         "heldout_samples": int(len(held_idx)), "heldout_routes": sorted(set(routes[held].tolist())),
         "seed": cfg.seed, "threads": cfg.threads, "config": config, "train": cfg.model_dump(exclude={"model"}),
         "epoch_selected": best[2], "heldout": {k: v for k, v in chosen.items() if k not in ("epoch", "step")},

@@ -1,0 +1,117 @@
+"""The CaAD model's driving head and its robust parts on hand-built tensors: the marginal head
+drives unless switched, HiP-AD's collision re-score passes over a mode that meets a forecast, the
+speed anchors hold a stop from 15 m/s, the joint loss stays finite with sigma at its floor, and a
+format-1 checkpoint reads as the model it was."""
+
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from caad_sim.model import checkpoint as ckpt
+from caad_sim.model.config import PRESETS, ModelConfig
+from caad_sim.model.features import AGENT_FRAME_FEATURES, EGO_FEATURES, FRAMES
+from caad_sim.model.losses import caad_loss
+from caad_sim.model.network import SIGMA_FLOOR, CaADPlanner, anchor_progress, chosen_plan
+from caad_sim.policies.observation import POLYLINE_POINTS, ROUTE_POINTS
+from caad_sim.train.imitation import fit_speed_anchors
+
+TINY = ModelConfig(**PRESETS["tiny"]["model"])
+B, T = 3, 8
+
+
+def inputs(cfg: ModelConfig, speed: float = 10.0) -> dict:
+    g = torch.Generator().manual_seed(0)
+    A, P = cfg.max_agents, cfg.max_polylines
+    ego = torch.zeros(B, EGO_FEATURES)
+    ego[:, 0] = speed / 15.0
+    agents = torch.randn(B, A, len(FRAMES), AGENT_FRAME_FEATURES, generator=g) * 0.2
+    agents[..., -1] = 1.0
+    return {"ego": ego, "route": torch.randn(B, ROUTE_POINTS * 3, generator=g),
+            "route_prior": torch.stack([torch.arange(1, 11) * 2.0, torch.zeros(10)], -1).expand(B, 10, 2),
+            "agents": agents, "agent_kind": torch.zeros(B, A, dtype=torch.long),
+            "agent_valid": torch.ones(B, A, dtype=torch.bool),
+            "map": torch.randn(B, P, POLYLINE_POINTS, 3, generator=g).abs(),
+            "map_kind": torch.zeros(B, P, dtype=torch.long), "map_valid": torch.ones(B, P, dtype=torch.bool)}
+
+
+def labels(cfg: ModelConfig) -> dict:
+    gt = torch.stack([torch.arange(1, T + 1) * 5.0, torch.zeros(T)], -1).expand(B, T, 2)
+    return {"gt_temporal": gt, "gt_spatial": torch.stack([torch.arange(1, 11) * 2.0, torch.zeros(10)], -1).expand(B, 10, 2),
+            "agent_future": torch.zeros(B, cfg.max_agents, T, 2),
+            "agent_future_mask": torch.ones(B, cfg.max_agents, T, dtype=torch.bool),
+            "agent_valid": torch.ones(B, cfg.max_agents, dtype=torch.bool)}
+
+
+def test_the_marginal_head_drives_unless_switched():
+    torch.manual_seed(0)
+    net = CaADPlanner(TINY.model_copy(update={"joint": True, "collision_rescore": False})).eval()
+    with torch.no_grad():
+        out = net(inputs(net.cfg))
+    p = chosen_plan(out, net.cfg)
+    m = out["plan_logits"].argmax(-1)
+    assert torch.equal(p["temporal"], out["plan_temporal"][torch.arange(B), m])
+    j = chosen_plan(out, net.cfg.model_copy(update={"drive": "joint"}))
+    mj = out["joint_ego_logits"].argmax(-1)
+    assert torch.equal(j["temporal"], out["joint_ego_mu"][torch.arange(B), mj])
+    assert not torch.allclose(p["temporal"], j["temporal"])
+    with pytest.raises(ValueError, match="joint module"):
+        ModelConfig(joint=False, drive="joint")
+
+
+def _rescore_out(agent_x: float):
+    """Two modes straight ahead, the likelier at 10 m/s (5 ... 40 m), the other at 5 m/s (2.5 ... 20 m);
+    one agent forecast to stand at agent_x on the ego's line."""
+    t = torch.arange(1, T + 1) * 0.5
+    modes = torch.stack([torch.stack([t * v, torch.zeros(T)], -1) for v in (10.0, 5.0)])[None]
+    futures = torch.tensor([agent_x, 0.0]).expand(1, 1, 1, T, 2).clone()
+    return {"plan_temporal": modes, "plan_spatial": torch.zeros(1, 2, 10, 2), "plan_logits": torch.tensor([[2.0, 1.0]]),
+            "agent_traj": futures, "agent_logits": torch.zeros(1, 1, 1), "agent_ahead": torch.tensor([[True]])}
+
+
+def test_the_collision_rescore_passes_over_a_mode_that_meets_a_forecast():
+    cfg = TINY.model_copy(update={"collision_rescore": True})
+    out = _rescore_out(35.0)  # only the fast mode gets there (at 3.5 s)
+    assert chosen_plan(out, cfg)["mode"].tolist() == [1]
+    assert chosen_plan(out, cfg.model_copy(update={"collision_rescore": False}))["mode"].tolist() == [0]
+    out["agent_ahead"] = torch.tensor([[False]])  # an agent behind the ego is not the ego's to avoid
+    assert chosen_plan(out, cfg)["mode"].tolist() == [0]
+    assert chosen_plan(_rescore_out(10.0), cfg)["mode"].tolist() == [0]  # both meet it: the scores decide
+
+
+def test_the_speed_anchors_hold_a_stop_from_15_mps_and_the_expert_s_profiles():
+    rng = np.random.default_rng(0)
+    speed = rng.uniform(0, 15, 400)
+    t = np.arange(1, T + 1) * 0.5
+    gt = np.stack([np.stack([v * t, np.zeros(T)], -1) for v in speed])  # the expert keeps its speed
+    anchors = torch.from_numpy(fit_speed_anchors(gt, speed, 6, seed=0))
+    prog = anchor_progress(anchors, torch.tensor([15.0]))[0]  # (M, T) metres
+    stops = (prog[:, -1] - prog[:, -2] < 1e-6) & (prog[:, -1] < 15.0 * 4 / 2)
+    assert stops.any(), prog
+    keeps = (prog - torch.from_numpy(15.0 * t)).abs().amax(-1) < 1.0
+    assert keeps.any()  # the expert's own constant speed is a mode too
+
+
+def test_the_joint_loss_stays_finite_with_sigma_at_its_floor():
+    cfg = TINY.model_copy(update={"joint": True})
+    torch.manual_seed(0)
+    net = CaADPlanner(cfg)
+    with torch.no_grad():  # drive the sigma outputs far below the floor
+        net.joint_ego_head[-1].bias[-1 - 2 * T : -1] = -1e4
+    out = net(inputs(cfg))
+    assert torch.allclose(out["joint_ego_log_sigma"].exp(), torch.tensor(SIGMA_FLOOR), atol=1e-6)
+    loss, parts = caad_loss(out, {**inputs(cfg), **labels(cfg)}, cfg)
+    loss.backward()
+    assert torch.isfinite(loss) and all(np.isfinite(v) for v in parts.values())
+    assert all(torch.isfinite(p.grad).all() for p in net.parameters() if p.grad is not None)
+
+
+def test_a_format_1_checkpoint_reads_as_the_model_it_was(tmp_path):
+    ckpt.save(tmp_path, CaADPlanner(TINY.model_copy(update={"anchors": "progress"})), {})
+    doc = json.loads((tmp_path / ckpt.CONFIG).read_text())
+    for k in ("drive", "anchors", "joint_loss", "collision_rescore"):
+        doc["model"].pop(k)
+    (tmp_path / ckpt.CONFIG).write_text(json.dumps({**doc, "format_version": 1}))
+    m = ckpt.read_config(tmp_path).model
+    assert (m.drive, m.anchors, m.joint_loss, m.collision_rescore) == ("joint", "progress", "wta-nll", False)

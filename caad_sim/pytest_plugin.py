@@ -52,10 +52,37 @@ def pytest_collection_modifyitems(session, config, items) -> None:
         _, routes, abilities = _baseline(config)
     except SpecError as e:
         raise pytest.UsageError(f"--caad-baseline: {e}") from None
+    _check_policy_ref(config.getoption("caad_policy"))
     parent = GateCollector.from_parent(session, name="caad-gate")
     items.append(GateItem.from_parent(parent, name="driving_score", question=("ds", None)))
     items += [GateItem.from_parent(parent, name=f"ability[{a}]", question=("ability", a)) for a in abilities]
     items += [GateItem.from_parent(parent, name=f"route[{r}]", question=("route", r)) for r in routes]
+
+
+def _check_policy_ref(ref: str) -> None:
+    """A policy that cannot be found or imported is one usage error, not a failure per gate test."""
+    from caad_sim.policies import registry
+    from caad_sim.scenario.errors import SpecError
+
+    try:
+        registry.check_reference(ref)
+        if registry.FACTORY_REF.match(ref):
+            registry._factory(ref)  # the import the user asked for; its factory runs later, in a worker
+    except SpecError as e:
+        raise pytest.UsageError(f"--caad-policy: {e}") from None
+
+
+@pytest.fixture
+def caad_run(request) -> dict:
+    """The gated run for a team's own asserts: {"summary": its summary.json, "gate": the gate's
+    result, "folder": its results folder}. The run is the one the gate's tests use (made once)."""
+    import json
+
+    if not request.config.getoption("caad_policy"):
+        raise pytest.UsageError("the caad_run fixture needs --caad-policy, --caad-baseline and --caad-routes")
+    g = _gate(request.config)
+    folder = Path(g["new_folder"])
+    return {"summary": json.loads((folder / "summary.json").read_text()), "gate": g, "folder": folder}
 
 
 def _gate(config) -> dict:
@@ -70,12 +97,13 @@ def _gate(config) -> dict:
     settings, route_ids, _ = _baseline(config)
     route_set = load_route_set(config.getoption("caad_routes"))
     out = config.getoption("caad_out") or tempfile.mkdtemp(prefix="caad-sim-gate-")
-    jobs = config.getoption("caad_jobs") or max(1, os.cpu_count() or 1)
+    cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    jobs = config.getoption("caad_jobs") or cpus  # the CPUs this process may run on, not the machine's
     run_routes(route_set, config.getoption("caad_policy"), out, jobs=jobs,
                seed=settings["seed"], backend=settings["backend"], route_ids=route_ids, progress=False,
                checkpoint=config.getoption("caad_checkpoint"), reps=settings["reps"] or 1,
                controller=settings["controller"])
-    result = gate(base, out, load_config(config.getoption("caad_gate_config"), {}))
+    result = {**gate(base, out, load_config(config.getoption("caad_gate_config"), {})), "new_folder": str(out)}
     config.stash[_RESULT] = result
     return result
 

@@ -1,11 +1,13 @@
-"""The audit table of docs/scenarios.md ("Type by type") against the shipped scenario types."""
+"""The docs against what they describe: the audit table of docs/scenarios.md ("Type by type")
+against the shipped scenario types, and the example CI workflow."""
 
 import re
 from pathlib import Path
 
 from caad_sim.scenario.spec import available_scenarios
 
-DOC = Path(__file__).resolve().parents[1] / "docs" / "scenarios.md"
+REPO = Path(__file__).resolve().parents[1]
+DOC = REPO / "docs" / "scenarios.md"
 
 
 def audit_rows() -> tuple[dict[str, str], str]:
@@ -27,3 +29,14 @@ def test_the_audit_has_every_type_once_and_counts_what_it_lists():
     assert count and tuple(int(g) for g in count.groups()) == tuple(
         sum(v == k for v in rows.values()) for k in "FSD")
     assert int(count.group(1)) >= 40 and int(count.group(3)) == 0  # issue 25's bar
+
+
+def test_the_example_ci_workflow_stays_inside_its_workspace_and_reports_on_the_run_page():
+    import yaml
+
+    text = (REPO / "examples" / "ci" / "caad-gate.yml").read_text()
+    steps = yaml.safe_load(text)["jobs"]["gate"]["steps"]
+    runs = [s.get("run", "") for s in steps] + [str(s.get("with", {})) for s in steps]
+    assert not any("../" in r for r in runs)  # hashFiles() and the cache see the workspace only
+    assert any("GITHUB_STEP_SUMMARY" in r for r in runs)
+    assert not re.search(r"pip install caad-sim\b", text)  # not on PyPI: installed from the checkout

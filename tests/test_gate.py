@@ -225,10 +225,16 @@ pytest_plugins = ["pytester"]
 
 @pytest.mark.parametrize("policy, outcome", [("cruise", "failed"), ("idm", "passed")])
 def test_the_pytest_plugin_turns_the_gate_into_test_results(base, pytester, policy, outcome):
+    # a team's own assert on the gated run, through the caad_run fixture (the same run the gate scores)
+    pytester.makepyfile(test_team="""
+def test_our_own_bar(caad_run):
+    assert caad_run["summary"]["routes_evaluated"] >= caad_run["gate"]["routes"] > 0
+    assert (caad_run["folder"] / "summary.md").is_file()
+""")
     result = pytester.runpytest_subprocess("-p", "no:cacheprovider", "--caad-policy", policy, "--caad-baseline",
                                            str(base), "--caad-routes", "smoke", "--caad-jobs", "2", timeout=600)
     counts = result.parseoutcomes()
-    n_cases = 1 + 3 + len(ROUTES)  # DS, the abilities the routes test (Merging, Emergency_Brake, Traffic_Signs), each route
+    n_cases = 1 + 3 + len(ROUTES) + 1  # DS, the abilities the routes test (Merging, Emergency_Brake, Traffic_Signs), each route, the team's
     assert sum(counts.get(k, 0) for k in ("passed", "failed")) == n_cases, result.stdout.str()
     if outcome == "failed":  # inconclusive on three routes (see above): the session ends as the CLI does, 3
         assert counts.get("failed", 0) == 1 and result.ret == 3
@@ -236,6 +242,15 @@ def test_the_pytest_plugin_turns_the_gate_into_test_results(base, pytester, poli
     else:
         assert counts.get("passed") == n_cases and not counts.get("failed")
     result.stdout.fnmatch_lines(["*caad-sim gate*"])
+
+
+def test_the_pytest_plugin_says_once_that_a_policy_does_not_import(base, pytester):
+    result = pytester.runpytest_subprocess("-p", "no:cacheprovider", "--caad-policy", "no_such_module:make",
+                                           "--caad-baseline", str(base), "--caad-routes", "smoke", timeout=120)
+    assert result.ret == pytest.ExitCode.USAGE_ERROR
+    err = result.stderr.str()
+    assert err.count("--caad-policy") == 1 and "no_such_module" in err and "PYTHONPATH" in err
+    assert "caad-gate::" not in result.stdout.str()
 
 
 # -------------------------------------------------------------------------------------- scores in Rerun

@@ -68,7 +68,8 @@ def test_cross_engine_report_pairs_each_route(highway_mini, tmp_path, capsys):
     assert main(["compare", str(sumo), str(out), "--out", str(tmp_path / "report.json")]) == 0
     report = json.loads((tmp_path / "report.json").read_text())
     assert [r["route_id"] for r in report["routes"]] == ids
-    assert report["a"]["label"] == "expert on sumo" and report["b"]["label"] == "expert on highway"
+    assert report["a"]["label"] == "sumo (expert on sumo)"
+    assert report["b"]["label"] == f"{out.name} (expert on highway)"  # columns by folder: two runs of one policy differ
     assert f"| {ids[0]} | " in capsys.readouterr().out
 
 
@@ -160,3 +161,20 @@ def test_list_scenarios_names_the_engines(capsys):
     lines = {ln.split()[0]: ln.split()[1] for ln in capsys.readouterr().out.splitlines() if ln.strip()}
     assert {t for t, engines in lines.items() if engines == "sumo+highway"} == set(SUPPORTED_TYPES)
     assert len(lines) == 44 and set(lines.values()) == {"sumo", "sumo+highway"}
+
+
+def test_a_second_sumo_env_in_one_process_is_refused_and_a_bad_route_named():
+    first = gym.make(ENV, routes="mini54", route_id="1773", backend="sumo")
+    second = gym.make(ENV, routes="mini54", route_id="1711", backend="sumo")
+    try:
+        first.reset(seed=0)
+        first.step(np.zeros(2))
+        second.reset(seed=0)  # libsumo now runs the second's simulation: the first must not step on in it
+        with pytest.raises(RuntimeError, match="one SUMO env per process"):
+            first.step(np.zeros(2))
+        second.step(np.zeros(2))
+        with pytest.raises(SpecError, match=r"options\['route_id'\].*no_such_route"):
+            first.reset(seed=0, options={"route_id": "no_such_route"})
+    finally:
+        first.close()
+        second.close()

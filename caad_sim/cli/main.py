@@ -162,7 +162,7 @@ def format_summary(s: dict, out: str) -> str:
         f"  Success Rate (%)     {fmt(s['success_rate'])}{sd('success_rate')}",
         f"  Efficiency           {fmt(s['efficiency'])}{sd('efficiency')}",
         f"  Comfortness (B2D)    {fmt(s['comfortness'])}{sd('comfortness')}",
-        f"  Comfortness (fixed)  {fmt(s['comfortness_corrected'])}{sd('comfortness_corrected')}",
+        f"  Comfortness (corr.)  {fmt(s['comfortness_corrected'])}{sd('comfortness_corrected')}",
     ]
     rows += [f"  {k:<20} {fmt(v)}{sd(None, k)}" for k, v in s["abilities"].items()]
     rows.append("\n  per type                                      routes     DS     SR")

@@ -27,6 +27,11 @@ from caad_sim.scenario.spec import load_route_set
 from caad_sim.world.types import AGENT_KINDS, COMMANDS, LANE_KINDS
 
 MAX_ACCEL, MAX_DECEL, MAX_STEER = 4.0, 9.0, 0.7
+# libsumo runs one simulation per process: a SUMO env's reset replaces any other's simulation. The
+# env whose episode libsumo holds now; another one's step is refused instead of failing obscurely.
+_SUMO_HOLDER: list = []
+ONE_SUMO = ("caad-sim: another SUMO RouteEnv in this process has reset since this one did, and libsumo runs one "
+            "simulation per process: use one SUMO env per process (gymnasium.vector.AsyncVectorEnv for several)")
 BIG = 1e4
 
 
@@ -109,10 +114,18 @@ class RouteEnv(gym.Env):
         super().reset(seed=seed)
         options = options or {}
         if "route_id" in options:
-            entry = next(e for e in self.entries if e.id == str(options["route_id"]))
+            entry = next((e for e in self.entries if e.id == str(options["route_id"])), None)
+            if entry is None:
+                from caad_sim.scenario.errors import SpecError
+
+                raise SpecError(self.route_set.path, "options['route_id']", f"a route of this set that "
+                                f"{self.backend_name} plays ({', '.join(e.id for e in self.entries[:5])}, ...)",
+                                options["route_id"])
         else:
             entry = self.entries[int(self.np_random.integers(len(self.entries)))]
         run_seed = int(self.np_random.integers(2**31)) if seed is not None else self.run_seed
+        if self.backend_name == "sumo":
+            _SUMO_HOLDER[:] = [self]
         self.episode = Episode(entry, self.backend, run_seed)
         obs = self.episode.start()
         if self.episode.done:
@@ -129,6 +142,8 @@ class RouteEnv(gym.Env):
         ep = self.episode
         if ep is None or ep.done:
             raise RuntimeError("step() on a finished episode: call reset()")
+        if self.backend_name == "sumo" and self not in _SUMO_HOLDER:
+            raise RuntimeError(ONE_SUMO)
         if isinstance(action, (Plan, Control)):
             out = action
         elif self.action_type == "control":
@@ -156,5 +171,9 @@ class RouteEnv(gym.Env):
         return self._last_obs, reward, not truncated, truncated, info
 
     def close(self):
-        if self.backend is not None:
+        # libsumo is the process's: only the env whose episode it holds may close it
+        if self.backend is not None and (self.backend_name != "sumo" or self in _SUMO_HOLDER):
             self.backend.close()
+        if self in _SUMO_HOLDER:
+            _SUMO_HOLDER.clear()
+        self.backend = None

@@ -66,6 +66,8 @@ def available_policies() -> dict[str, str]:
             out[name] = cfg.description or f"{cfg.kind} with {params}"
         except SpecError as e:
             out[name] = f"(unusable: {e})"
+    for name, ep in sorted(_entry_points().items()):  # installed packages' policies, without importing them
+        out.setdefault(name, f"entry point {ep.value}")
     return out
 
 
@@ -86,7 +88,11 @@ def _factory(ref: str):
         try:
             module = importlib.import_module(module_name)
         except ImportError as e:
-            raise SpecError("--policy", "policy", f"an importable module:factory ({e})", ref) from None
+            hint = ""
+            if isinstance(e, ModuleNotFoundError) and e.name == module_name.split(".")[0]:
+                hint = ("; the caad-sim command does not look in the current folder: run it with PYTHONPATH=. "
+                        "(or the module's folder), or install the module")
+            raise SpecError("--policy", "policy", f"an importable module:factory ({e}{hint})", ref) from None
         factory = getattr(module, attr, None)
         if not callable(factory):
             raise SpecError("--policy", "policy", f"a callable '{attr}' in module {module_name}", ref)

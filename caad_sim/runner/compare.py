@@ -26,7 +26,9 @@ def _key(record: dict) -> str:
 
 
 def _label(run: dict, folder) -> str:
-    return f"{run.get('policy', '?')} on {run.get('backend', '?')}" if run else str(folder)
+    """A column's name: the folder (two runs of one policy are told apart), then what ran in it."""
+    name = Path(folder).name or str(folder)
+    return f"{name} ({run.get('policy', '?')} on {run.get('backend', '?')})" if run else name
 
 
 def compare(a: str | Path, b: str | Path) -> dict:

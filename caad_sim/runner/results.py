@@ -152,7 +152,7 @@ def summary_markdown(summary: dict, run: dict) -> str:
         f"| {fmt(summary['comfortness'])} | {fmt(summary['comfortness_corrected'])} |", "",
         "| " + " | ".join(summary["abilities"]) + " |", "|" + "---:|" * len(summary["abilities"]),
         "| " + " | ".join(fmt(v) for v in summary["abilities"].values()) + " |", "",
-        *reps_markdown(summary.get("repetitions")),
+        *reps_markdown(summary.get("repetitions"), run["seed"]),
         "## Per scenario type", "", "| type | routes | DS | SR (%) |", "|---|---:|---:|---:|",
     ]
     for t, v in summary["per_type"].items():
@@ -164,14 +164,14 @@ def summary_markdown(summary: dict, run: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def reps_markdown(reps: dict | None) -> list[str]:
-    """The spread over repetitions: one row per headline number."""
+def reps_markdown(reps: dict | None, seed: int) -> list[str]:
+    """The spread over repetitions (traffic seeds seed ... seed + reps - 1): one row per headline number."""
     if not reps:
         return []
     names = {"driving_score": "Driving Score", "success_rate": "Success Rate (%)", "efficiency": "Efficiency",
              "comfortness": "Comfortness (B2D)", "comfortness_corrected": "Comfortness (corrected)",
              "ability_mean": "Ability mean"}
-    lines = [f"## Over {reps['reps']} repetitions (traffic seeds seed … seed+{reps['reps'] - 1})", "",
+    lines = [f"## Over {reps['reps']} repetitions (traffic seeds {seed} to {seed + reps['reps'] - 1})", "",
              "| | mean | std | min | max |", "|---|---:|---:|---:|---:|"]
     for key, name in names.items():
         s = reps["spread"].get(key)

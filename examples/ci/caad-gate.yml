@@ -23,7 +23,7 @@ jobs:
           python-version: "3.11"
           cache: pip
       # the CPU build of torch first, so that caad-sim's torch==2.13.0 does not pull a CUDA build
-      - run: pip install torch==2.13.0 --index-url https://download.pytorch.org/whl/cpu && pip install caad-sim -e .
+      - run: pip install torch==2.13.0 --index-url https://download.pytorch.org/whl/cpu && pip install -e .
 
       # SUMO networks that netconvert built on an earlier run (content-addressed, safe to share)
       - uses: actions/cache@v4
@@ -34,20 +34,23 @@ jobs:
 
       # main's checkpoint, scored once and kept until main's checkpoint or the caad-sim version changes
       - name: main's checkpoint
-        run: git worktree add ../main origin/${{ github.base_ref }}
+        # inside the workspace: hashFiles() and the cache only see files under it
+        run: git worktree add .caad-base origin/${{ github.base_ref }}
       - id: baseline
         uses: actions/cache@v4
         with:
           path: results/base
-          key: caad-base-${{ env.ROUTES }}-reps${{ env.REPS }}-${{ hashFiles('../main/ckpt/**', '**/pyproject.toml') }}
+          key: caad-base-${{ env.ROUTES }}-reps${{ env.REPS }}-${{ hashFiles('.caad-base/ckpt/**', 'pyproject.toml') }}
       - if: steps.baseline.outputs.cache-hit != 'true'
-        run: caad-sim run --routes $ROUTES --reps $REPS --policy $POLICY --checkpoint ../main/ckpt --out results/base --quiet
+        run: caad-sim run --routes $ROUTES --reps $REPS --policy $POLICY --checkpoint .caad-base/ckpt --out results/base --quiet
 
       - name: this pull request's checkpoint
         run: caad-sim run --routes $ROUTES --reps $REPS --policy $POLICY --checkpoint ckpt --out results/new --quiet --rerun
 
       - name: gate   # exit 1 regression, 3 inconclusive (not enough evidence): either fails the job
         run: caad-sim compare results/base results/new --gate --out gate.md --junit gate.xml --json gate.json --rerun gate.rrd
+      - if: always()   # the verdict on the run's own page too
+        run: cat gate.md >> "$GITHUB_STEP_SUMMARY"
 
       - if: always()
         uses: actions/upload-artifact@v4

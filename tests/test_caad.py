@@ -22,7 +22,7 @@ from caad_sim.cli.main import main
 from caad_sim.model import checkpoint as ckpt
 from caad_sim.model.config import PRESETS, ModelConfig
 from caad_sim.model.losses import caad_loss, ego_centric_mode, focal_loss, gaussian_nll, interaction_set
-from caad_sim.model.network import progress_of
+from caad_sim.model.network import chosen_plan, progress_of
 from caad_sim.policies import caad
 from caad_sim.policies.caad import CaADPolicy, shipped_checkpoint
 from caad_sim.policies.observation import OBSERVATION_VERSION, Observation
@@ -236,9 +236,9 @@ def test_a_saved_and_reloaded_checkpoint_gives_the_same_plans_bit_for_bit(collec
         assert pa.temporal.shape == (6, 2) and pa.extras["modes"].shape[1:] == (8, 2)
         # the traced plan, on the occupied slots, is the eager network's own on every slot
         eager = a.raw_outputs(obs)
-        m = int(eager["joint_ego_logits"][0].argmax())
-        assert pa.extras["selected_mode"] == m
-        assert np.allclose(pa.temporal, eager["joint_ego_mu"][0, m, :6].numpy(), atol=1e-5)
+        chosen = chosen_plan(eager, a.config.model)  # the marginal head, re-scored against the forecasts
+        assert pa.extras["selected_mode"] == int(chosen["mode"][0])
+        assert np.allclose(pa.temporal, chosen["temporal"][0, :6].numpy(), atol=1e-5)
 
 
 def test_a_process_reuses_a_loaded_checkpoint_only_while_its_content_is_the_same(collected, tiny_ckpt, tmp_path):

@@ -18,8 +18,10 @@ import statistics
 import sys
 from pathlib import Path
 
+from caad_sim.metrics.record import is_success
 from caad_sim.runner.compare import _load
 from caad_sim.runner.gate import bootstrap_mean_ci
+from caad_sim.scenario.spec import load_route_set
 
 METRICS = [("DS", "driving_score"), ("SR (%)", "success_rate"), ("Efficiency", "efficiency"),
            ("Comfortness", "comfortness")]
@@ -34,6 +36,20 @@ def _cell(v: list[float]) -> str:
 
 def _seed(folder: Path) -> int:
     return int(json.loads((folder / "run.json").read_text()).get("seed", 0))
+
+
+def outside_table(name: str, groups: dict[str, list[Path]], leave_out: set[str]) -> list[str]:
+    """DS and SR over the routes of `name` that are not in `leave_out`, from each run's records."""
+    out = [f"### {name} without the mini54 routes", "", "| policy | seeds | routes | DS | SR (%) |", "|---|---:|---:|---:|---:|"]
+    for policy, folders in groups.items():
+        ds, sr, n = [], [], 0
+        for f in folders:
+            recs = [r for k, r in _load(f)[1].items() if k.split(" ")[0] not in leave_out]
+            n = len(recs)
+            ds.append(statistics.mean(r["scores"]["score_composed"] for r in recs))
+            sr.append(100.0 * statistics.mean(is_success(r) for r in recs))
+        out.append(f"| `{policy}` | {len(folders)} | {n} | {_cell(ds)} | {_cell(sr)} |")
+    return out + [""]
 
 
 def table(name: str, groups: dict[str, list[Path]], against: str | None, commit: str) -> list[str]:
@@ -90,8 +106,11 @@ def main(argv: list[str]) -> int:
              "than quoting its own copy.", ""]
     if args.intro:
         lines += [Path(args.intro).read_text().rstrip(), ""]
+    mini = {e.id for e in load_route_set("mini54").routes}
     for rset, groups in sets.items():
         lines += table(rset, groups, args.against, args.commit)
+        if rset == "bench220":
+            lines += outside_table(rset, groups, mini)
     Path(args.out).write_text("\n".join(lines).rstrip() + "\n")
     return 0
 

@@ -35,3 +35,25 @@ def test_list_policies_shows_the_installed_entry_points(monkeypatch):
     listed = registry.available_policies()
     assert "team-planner" in listed and "team_pkg.planner:make_policy" in listed["team-planner"]
     assert "expert" in listed
+
+
+def test_types_and_abilities_select_the_routes_of_a_set(capsys):
+    import pytest
+
+    from caad_sim.cli.main import main, selected_route_ids
+    from caad_sim.metrics.abilities import abilities_of
+    from caad_sim.scenario.errors import SpecError
+    from caad_sim.scenario.spec import load_route_set
+
+    mini = load_route_set("mini54")
+    turns = selected_route_ids(mini, None, "ParkingExit,HardBreakRoute", None)
+    assert turns and {e.scenario_type for e in mini.routes if e.id in turns} == {"ParkingExit", "HardBreakRoute"}
+    merging = selected_route_ids(mini, None, None, "Merging")
+    assert merging == [e.id for e in mini.routes if "Merging" in abilities_of(e.scenario_type)]
+    assert 0 < len(merging) < len(mini.routes)
+    assert selected_route_ids(mini, merging[:2], None, "Merging") == merging[:2]  # --route-ids narrows further
+    assert selected_route_ids(mini, ["1711"], None, None) == ["1711"]
+    with pytest.raises(SpecError, match="--types.*FlyingCar"):
+        selected_route_ids(mini, None, "FlyingCar", None)
+    assert main(["run", "--routes", "mini54", "--abilities", "Parking", "--out", "x"]) == 2
+    assert "--abilities" in capsys.readouterr().err

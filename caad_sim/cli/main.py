@@ -56,11 +56,37 @@ def _error(msg: str) -> int:
     return EXIT_BAD_INPUT
 
 
+def selected_route_ids(route_set, route_ids, types: str | None, abilities: str | None) -> list[str] | None:
+    """The route ids --route-ids, --types and --abilities leave of the set (all three must hold),
+    or None when none is given. An unknown type or ability, or a selection that leaves nothing, is
+    bad input naming the option."""
+    from caad_sim.metrics.abilities import ABILITIES, SCENARIO_TYPES, abilities_of
+    from caad_sim.scenario.errors import SpecError
+
+    if not (types or abilities):
+        return route_ids
+    want_t = [t.strip() for t in types.split(",") if t.strip()] if types else []
+    want_a = [a.strip() for a in abilities.split(",") if a.strip()] if abilities else []
+    for flag, given, known in (("--types", want_t, SCENARIO_TYPES), ("--abilities", want_a, list(ABILITIES))):
+        bad = [x for x in given if x not in known]
+        if bad:
+            raise SpecError(flag, flag, f"comma-separated names from {', '.join(known[:6])}, ... "
+                            f"(`caad-sim list scenarios`)", bad[0])
+    keep = [e.id for e in route_set.routes
+            if (not want_t or e.scenario_type in want_t) and (not want_a or set(abilities_of(e.scenario_type)) & set(want_a))
+            and (not route_ids or e.id in route_ids)]
+    if not keep:
+        raise SpecError(route_set.path, "--types/--abilities", "a selection that leaves at least one route of the set",
+                        ",".join(want_t + want_a))
+    return keep
+
+
 def cmd_run(args) -> int:
     from caad_sim.runner.executor import run_routes
     from caad_sim.scenario.spec import load_route_set
 
     route_set = load_route_set(args.routes)
+    args.route_ids = selected_route_ids(route_set, args.route_ids, args.types, args.abilities)
     if args.out is not None and not args.out.strip():
         return _error("--out: expected a folder path, got ''")
     if args.address and args.executor != "ray":
@@ -368,6 +394,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--resume", action="store_true", help="continue a results folder, skipping routes already scored")
     run.add_argument("--seed", type=int, default=0, help="run seed, combined with each route's own seed (default: 0)")
     run.add_argument("--route-ids", nargs="+", metavar="ID", help="run only these route ids of the set")
+    run.add_argument("--types", metavar="T1,T2", help="run only the routes of these scenario types")
+    run.add_argument("--abilities", metavar="A1,A2", help="run only the routes that test these abilities "
+                     "(Overtaking, Merging, Emergency_Brake, Give_Way, Traffic_Signs)")
     run.add_argument("--reps", type=_at_most(MAX_REPS), default=1, metavar="K",
                      help="run every route K times, repetition k with traffic seed --seed + k, recorded as the "
                           "leaderboard's RouteScenario_<id>_rep<k>; summaries give the mean and spread (default: 1)")

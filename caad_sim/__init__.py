@@ -10,3 +10,13 @@ MAX_STEPS = 2000  # Bench2Drive's tick cap: 4000 ticks at 20 Hz = 200 s of simul
 # Default wall-clock limit of one route (`--route-timeout`): the slowest expert route takes ~30 s here,
 # so a learned policy 20x slower still fits; only a hang reaches it.
 ROUTE_TIMEOUT_S = 1200.0
+
+
+def __getattr__(name: str):
+    """`caad_sim.run`, `caad_sim.compare`, `caad_sim.gate` (caad_sim/api.py), imported on first
+    use: `import caad_sim` stays as light as its constants."""
+    if name in ("run", "compare", "gate", "RunResult"):
+        from caad_sim import api
+
+        return getattr(api, name)
+    raise AttributeError(f"module 'caad_sim' has no attribute {name!r}")

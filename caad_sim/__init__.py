@@ -12,6 +12,14 @@ MAX_STEPS = 2000  # Bench2Drive's tick cap: 4000 ticks at 20 Hz = 200 s of simul
 ROUTE_TIMEOUT_S = 1200.0
 
 
+def usable_cpus() -> int:
+    """The CPUs this process may run on (its affinity, which a container or CI job limits), not
+    the machine's count: the default number of worker processes."""
+    import os
+
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+
+
 def __getattr__(name: str):
     """`caad_sim.run`, `caad_sim.compare`, `caad_sim.gate` (caad_sim/api.py), imported on first
     use: `import caad_sim` stays as light as its constants."""

@@ -12,9 +12,6 @@ never has to be pickled. An already built policy object cannot cross into a work
 from __future__ import annotations
 
 import inspect
-import json
-import os
-import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -59,29 +56,23 @@ def policy_reference(policy) -> str:
                     "(a built policy object cannot cross into the worker processes)", type(policy).__name__)
 
 
-def _cpus() -> int:
-    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
-
-
 def run(routes: str = "mini54", policy="expert", *, out: str | Path | None = None, jobs: int | None = None,
         seed: int = 0, reps: int = 1, route_ids: list[str] | None = None, types: str | None = None,
         abilities: str | None = None, checkpoint: str | None = None, backend: str = "sumo",
         controller: str | None = None, resume: bool = False, rerun: bool = False, progress: bool = False) -> RunResult:
     """`caad-sim run` as a function. Bad input raises SpecError (its message is the CLI's one line)."""
-    from caad_sim.cli.main import selected_route_ids
-    from caad_sim.runner.executor import DEFAULT_CONTROLLER, run_routes
+    from caad_sim import usable_cpus
+    from caad_sim.runner.executor import DEFAULT_CONTROLLER, default_out, run_routes, selected_route_ids
     from caad_sim.runner.readback import CHECKPOINT, checkpoint_records, read_json
     from caad_sim.scenario.spec import load_route_set
 
     ref = policy_reference(policy)
     route_set = load_route_set(routes)
     ids = selected_route_ids(route_set, route_ids, types, abilities)
-    slug = re.sub(r"[^A-Za-z0-9_.-]+", "-", ref).strip("-.") or "policy"
-    folder = Path(out) if out is not None else Path("results") / f"{route_set.name}_{slug}_seed{seed}"
-    run_routes(route_set, ref, str(folder), jobs=jobs or _cpus(), seed=seed, backend=backend, resume=resume,
-               route_ids=ids, progress=progress, rerun=rerun, checkpoint=checkpoint, reps=reps,
-               controller=controller or DEFAULT_CONTROLLER)
-    summary = json.loads((folder / "summary.json").read_text())
+    folder = Path(out) if out is not None else default_out(route_set.name, ref, seed)
+    summary = run_routes(route_set, ref, str(folder), jobs=jobs or usable_cpus(), seed=seed, backend=backend,
+                         resume=resume, route_ids=ids, progress=progress, rerun=rerun, checkpoint=checkpoint,
+                         reps=reps, controller=controller or DEFAULT_CONTROLLER)
     records = checkpoint_records(read_json(folder / CHECKPOINT, "checkpoint"), folder / CHECKPOINT)
     return RunResult(folder, summary, records)
 

@@ -10,7 +10,6 @@ regression, 3 inconclusive (the Driving Score's test fails with "not enough evid
 
 from __future__ import annotations
 
-import os
 import tempfile
 from pathlib import Path
 
@@ -89,6 +88,7 @@ def _gate(config) -> dict:
     """Run the new policy on the baseline's routes once, and gate it."""
     if _RESULT in config.stash:
         return config.stash[_RESULT]
+    from caad_sim import usable_cpus
     from caad_sim.runner.executor import run_routes
     from caad_sim.runner.gate import gate, load_config
     from caad_sim.scenario.spec import load_route_set
@@ -97,8 +97,7 @@ def _gate(config) -> dict:
     settings, route_ids, _ = _baseline(config)
     route_set = load_route_set(config.getoption("caad_routes"))
     out = config.getoption("caad_out") or tempfile.mkdtemp(prefix="caad-sim-gate-")
-    cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
-    jobs = config.getoption("caad_jobs") or cpus  # the CPUs this process may run on, not the machine's
+    jobs = config.getoption("caad_jobs") or usable_cpus()
     run_routes(route_set, config.getoption("caad_policy"), out, jobs=jobs,
                seed=settings["seed"], backend=settings["backend"], route_ids=route_ids, progress=False,
                checkpoint=config.getoption("caad_checkpoint"), reps=settings["reps"] or 1,

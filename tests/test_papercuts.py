@@ -40,8 +40,9 @@ def test_list_policies_shows_the_installed_entry_points(monkeypatch):
 def test_types_and_abilities_select_the_routes_of_a_set(capsys):
     import pytest
 
-    from caad_sim.cli.main import main, selected_route_ids
+    from caad_sim.cli.main import main
     from caad_sim.metrics.abilities import abilities_of
+    from caad_sim.runner.executor import selected_route_ids
     from caad_sim.scenario.errors import SpecError
     from caad_sim.scenario.spec import load_route_set
 

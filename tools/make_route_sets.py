@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from caad_sim.scenario.generate import generate, route_set_yaml
-from caad_sim.scenario.spec import load_route_set
+from caad_sim.scenario.spec import RouteEntry, load_route_set
 
 OUT = Path(__file__).resolve().parent.parent / "routes"
 TRAIN_PER_TYPE = 6
@@ -40,26 +40,16 @@ def weather_ids(md_path: str | None) -> dict[str, int]:
     return out
 
 
-def entry_lines(r: dict, weather: int, seed: int, rid: str | None = None, params=None) -> list[str]:
-    p = json.loads(r["params"]) if params is None else params
-    return [
-        f'  - id: "{rid or r["route_id"]}"',
-        f"    scenario_type: {r['scenario_type']}",
-        f"    town: {r['town']}",
-        f"    weather_id: {weather}",
-        f"    length_m: {float(r['length_m'])}",
-        f"    turn_deg: {float(r['turn_deg'])}",
-        f"    trigger_at_m: {float(r['trigger_at_m'])}",
-        f"    params: {json.dumps(p, sort_keys=True)}",
-        f"    seed: {seed}",
-    ]
+def entry_of(r: dict, weather: int, seed: int, rid: str | None = None, params=None) -> RouteEntry:
+    """A reference-table row as a route entry (the YAML is caad_sim.scenario.generate's)."""
+    return RouteEntry(id=rid or r["route_id"], scenario_type=r["scenario_type"], town=r["town"], weather_id=weather,
+                      length_m=float(r["length_m"]), turn_deg=float(r["turn_deg"]),
+                      trigger_at_m=float(r["trigger_at_m"]), params=json.loads(r["params"]) if params is None else params,
+                      seed=seed)
 
 
-def write(name: str, description: str, blocks: list[list[str]]) -> None:
-    lines = [f"name: {name}", "description: >", *(f"  {ln}" for ln in description.splitlines()), "routes:"]
-    for b in blocks:
-        lines += b
-    (OUT / f"{name}.yaml").write_text("\n".join(lines) + "\n")
+def write(name: str, description: str, entries: list[RouteEntry]) -> None:
+    (OUT / f"{name}.yaml").write_text(route_set_yaml(name, description, entries))
 
 
 def vary(params: dict, rng) -> dict:
@@ -79,12 +69,12 @@ def vary(params: dict, rng) -> dict:
 def main(csv_path: str, md_path: str | None = None) -> None:
     rows = list(csv.DictReader(open(csv_path)))
     weather = weather_ids(md_path)
-    bench = [entry_lines(r, weather.get(r["route_id"], 0), int(r["route_id"])) for r in rows]
+    bench = [entry_of(r, weather.get(r["route_id"], 0), int(r["route_id"])) for r in rows]
     write("bench220", "All 220 Bench2Drive evaluation routes (leaderboard/data/bench2drive220.xml), in file order;\n"
           "each entry carries its route's type, length, turn, trigger distance and parameters.", bench)
     mini = sorted((r for r in rows if r["in_mini54"] == "True"), key=lambda r: int(r["mini54_order"]))
     write("mini54", "The 54 routes of the CaAD paper's Bench2Drive-mini split (table A1), in that order.",
-          [entry_lines(r, weather.get(r["route_id"], 0), int(r["route_id"])) for r in mini])
+          [entry_of(r, weather.get(r["route_id"], 0), int(r["route_id"])) for r in mini])
     rng = np.random.default_rng(2026)
     train, k = [], 0
     by_type = {}
@@ -98,7 +88,7 @@ def main(csv_path: str, md_path: str | None = None) -> None:
             r["length_m"] = f"{float(base['length_m']) * rng.uniform(0.9, 1.1):.1f}"
             r["trigger_at_m"] = f"{float(base['trigger_at_m']) * rng.uniform(0.8, 1.2):.1f}"
             seed = TWIN_SEED_BASE + k
-            train.append(entry_lines(r, int(rng.integers(0, 27)), seed, rid=f"twin_{t}_{i}", params=p))
+            train.append(entry_of(r, int(rng.integers(0, 27)), seed, rid=f"twin_{t}_{i}", params=p))
             k += 1
     write("train-twins", f"Twins of evaluation routes, for comparison only: {TWINS_PER_TYPE} per scenario type, each an\n"
           "evaluation route with its numbers scaled by up to 20 %. A model trained on these is tested on\n"
@@ -106,11 +96,10 @@ def main(csv_path: str, md_path: str | None = None) -> None:
     reference = list(load_route_set(str(OUT / "bench220.yaml")).routes)
     drawn = [e for k, t in enumerate(sorted(by_type))
              for e in generate(t, TRAIN_PER_TYPE, TRAIN_SEED, reference, seed_offset=TRAIN_PER_TYPE * k)]
-    (OUT / "train.yaml").write_text(route_set_yaml(
-        "train", f"Training routes: {TRAIN_PER_TYPE} per scenario type, drawn from the type's whole range "
+    write("train", f"Training routes: {TRAIN_PER_TYPE} per scenario type, drawn from the type's whole range "
         f"(caad-sim routes generate, seed {TRAIN_SEED}),\n"
         "each outside the exclusion zone of every bench220 route of its type (no route within 10 % on\n"
-        "every numeric parameter and 10 degrees of turn); seeds that no evaluation route uses.", drawn))
+        "every numeric parameter and 10 degrees of turn); seeds that no evaluation route uses.", drawn)
 
 
 if __name__ == "__main__":

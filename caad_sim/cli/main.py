@@ -3,12 +3,10 @@
 from __future__ import annotations
 
 import argparse
-import os
-import re
 import sys
 from pathlib import Path
 
-from caad_sim import ROUTE_TIMEOUT_S, __version__, logs
+from caad_sim import ROUTE_TIMEOUT_S, __version__, logs, usable_cpus
 
 EXIT_BAD_INPUT = 2
 EXIT_INTERRUPTED = 130  # Ctrl-C
@@ -48,7 +46,7 @@ def _at_most(most: int):
 
 
 MAX_REPS = 1000
-DEFAULT_JOBS = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+DEFAULT_JOBS = usable_cpus()
 
 
 def _error(msg: str) -> int:
@@ -56,33 +54,8 @@ def _error(msg: str) -> int:
     return EXIT_BAD_INPUT
 
 
-def selected_route_ids(route_set, route_ids, types: str | None, abilities: str | None) -> list[str] | None:
-    """The route ids --route-ids, --types and --abilities leave of the set (all three must hold),
-    or None when none is given. An unknown type or ability, or a selection that leaves nothing, is
-    bad input naming the option."""
-    from caad_sim.metrics.abilities import ABILITIES, SCENARIO_TYPES, abilities_of
-    from caad_sim.scenario.errors import SpecError
-
-    if not (types or abilities):
-        return route_ids
-    want_t = [t.strip() for t in types.split(",") if t.strip()] if types else []
-    want_a = [a.strip() for a in abilities.split(",") if a.strip()] if abilities else []
-    for flag, given, known in (("--types", want_t, SCENARIO_TYPES), ("--abilities", want_a, list(ABILITIES))):
-        bad = [x for x in given if x not in known]
-        if bad:
-            raise SpecError(flag, flag, f"comma-separated names from {', '.join(known[:6])}, ... "
-                            f"(`caad-sim list scenarios`)", bad[0])
-    keep = [e.id for e in route_set.routes
-            if (not want_t or e.scenario_type in want_t) and (not want_a or set(abilities_of(e.scenario_type)) & set(want_a))
-            and (not route_ids or e.id in route_ids)]
-    if not keep:
-        raise SpecError(route_set.path, "--types/--abilities", "a selection that leaves at least one route of the set",
-                        ",".join(want_t + want_a))
-    return keep
-
-
 def cmd_run(args) -> int:
-    from caad_sim.runner.executor import run_routes
+    from caad_sim.runner.executor import default_out, run_routes, selected_route_ids
     from caad_sim.scenario.spec import load_route_set
 
     route_set = load_route_set(args.routes)
@@ -91,8 +64,7 @@ def cmd_run(args) -> int:
         return _error("--out: expected a folder path, got ''")
     if args.address and args.executor != "ray":
         return _error("--address: expected --executor ray with it (the local pool has no cluster address)")
-    policy_slug = re.sub(r"[^A-Za-z0-9_.-]+", "-", args.policy).strip("-.") or "policy"
-    out = args.out or str(Path("results") / f"{route_set.name}_{policy_slug}_seed{args.seed}")
+    out = args.out or str(default_out(route_set.name, args.policy, args.seed))
     summary = run_routes(route_set, args.policy, out, jobs=args.jobs, seed=args.seed, backend=args.backend,
                          resume=args.resume, route_ids=args.route_ids, progress=not args.quiet,
                          rerun=args.rerun, route_timeout=args.route_timeout or None, checkpoint=args.checkpoint,
@@ -154,14 +126,14 @@ def cmd_train(args) -> int:
 
 
 def cmd_pdms(args) -> int:
+    from caad_sim.runner.executor import policy_slug
     from caad_sim.runner.openloop import run_pdms
     from caad_sim.scenario.spec import load_route_set
 
     route_set = load_route_set(args.routes)
     if args.route_ids:
         route_set = route_set.subset(args.route_ids)
-    policy_slug = re.sub(r"[^A-Za-z0-9_.-]+", "-", args.policy).strip("-.") or "policy"
-    out = Path(args.out or Path("results") / f"pdms_{route_set.name}_{policy_slug}_seed{args.seed}")
+    out = Path(args.out or Path("results") / f"pdms_{route_set.name}_{policy_slug(args.policy)}_seed{args.seed}")
     frames = Path(args.frames or Path("results") / "pdms_frames" / f"{route_set.name}_seed{args.seed}")
     s = run_pdms(route_set, args.policy, out, frames, checkpoint=args.checkpoint, jobs=args.jobs, run_seed=args.seed,
                  progress=not args.quiet, route_timeout=args.route_timeout or None)
@@ -313,12 +285,13 @@ def cmd_gate(args) -> int:
 
 
 def cmd_sequential_gate(args) -> int:
+    from caad_sim.runner.executor import policy_slug
     from caad_sim.runner.gate import VERDICT_EXIT
     from caad_sim.runner.sequential import run_gate
 
     cfg = _gate_config(args)
     if args.results is None:
-        args.results = str(Path("results") / f"gate_{re.sub(r'[^A-Za-z0-9_.-]+', '-', args.policy).strip('-.') or 'policy'}")
+        args.results = str(Path("results") / f"gate_{policy_slug(args.policy)}")
     for key in ("out", "junit", "json"):  # reports go into the gate's folder unless asked elsewhere
         if getattr(args, key) is None:
             setattr(args, key, str(Path(args.results) / {"out": "gate.md", "junit": "gate.xml", "json": "gate.json"}[key]))

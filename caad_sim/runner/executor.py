@@ -6,6 +6,7 @@ import hashlib
 import json
 import logging
 import math
+import re
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -207,6 +208,40 @@ def check_policy(policy_name: str, checkpoint: str | None, timeout: float | None
         raise SpecError("--policy", "policy", f"a policy whose constructor returns (its process ended: "
                         f"{o.died or short(o.error or o.garbled)})", policy_name)
     return o.payload
+
+
+def policy_slug(policy: str) -> str:
+    """A policy reference as a folder-name part (`my_pkg.planner:make` -> `my_pkg.planner-make`)."""
+    return re.sub(r"[^A-Za-z0-9_.-]+", "-", policy).strip("-.") or "policy"
+
+
+def default_out(route_set: str, policy: str, seed: int) -> Path:
+    """Where a run goes without --out: results/<set>_<policy>_seed<S>."""
+    return Path("results") / f"{route_set}_{policy_slug(policy)}_seed{seed}"
+
+
+def selected_route_ids(route_set, route_ids, types: str | None, abilities: str | None) -> list[str] | None:
+    """The route ids --route-ids, --types and --abilities leave of the set (all three must hold),
+    or None when none is given. An unknown type or ability, or a selection that leaves nothing, is
+    bad input naming the option."""
+    from caad_sim.metrics.abilities import ABILITIES, SCENARIO_TYPES
+
+    if not (types or abilities):
+        return route_ids
+    want_t = [t.strip() for t in types.split(",") if t.strip()] if types else []
+    want_a = [a.strip() for a in abilities.split(",") if a.strip()] if abilities else []
+    for flag, given, known in (("--types", want_t, SCENARIO_TYPES), ("--abilities", want_a, list(ABILITIES))):
+        bad = [x for x in given if x not in known]
+        if bad:
+            raise SpecError(flag, flag, f"comma-separated names from {', '.join(known[:6])}, ... "
+                            f"(`caad-sim list scenarios`)", bad[0])
+    keep = [e.id for e in route_set.routes
+            if (not want_t or e.scenario_type in want_t) and (not want_a or set(abilities_of(e.scenario_type)) & set(want_a))
+            and (not route_ids or e.id in route_ids)]
+    if not keep:
+        raise SpecError(route_set.path, "--types/--abilities", "a selection that leaves at least one route of the set",
+                        ",".join(want_t + want_a))
+    return keep
 
 
 def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1, seed: int = 0,

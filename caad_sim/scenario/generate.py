@@ -148,10 +148,10 @@ def _text(x: float) -> str:
 
 
 def _entry(rid: str, stype: str, town: str, weather: int, seed: int, turn: float, nums: dict, cats: dict,
-           rng_keys: TypeRange) -> RouteEntry:
+           span: TypeRange) -> RouteEntry:
     params: dict = {}
-    for k in rng_keys.has_params:
-        if k in rng_keys.intervals:
+    for k in span.has_params:
+        if k in span.intervals:
             params[k] = {"from": _text(nums[f"{k}.from"]), "to": _text(nums[f"{k}.to"])}
         elif k in cats:
             params[k] = cats[k]
@@ -170,15 +170,15 @@ def generate(stype: str, n: int, seed: int, reference: list[RouteEntry], *, pref
     refs = [r for r in reference if r.scenario_type == stype]
     if not refs:
         raise ValueError(f"no reference route of type {stype!r} to draw its range from")
-    rng_keys = TypeRange.of(refs)
+    span = TypeRange.of(refs)
     towns = sorted({r.town for r in refs})
     rng = np.random.default_rng([seed, *stype.encode()])  # one stream per type: a type's routes do not move when another's do
     out: list[RouteEntry] = []
     for i in range(n):
         for _ in range(MAX_DRAWS):
-            turn, nums, cats = rng_keys.draw(rng)
+            turn, nums, cats = span.draw(rng)
             e = _entry(f"{prefix}_{stype}_{i}", stype, towns[int(rng.integers(len(towns)))],
-                       int(rng.integers(WEATHERS)), SEED_BASE + seed_offset + i, turn, nums, cats, rng_keys)
+                       int(rng.integers(WEATHERS)), SEED_BASE + seed_offset + i, turn, nums, cats, span)
             if nearest(e, refs)[0] > 1.0:
                 break
         else:

@@ -75,7 +75,7 @@ def read_manifest(folder) -> dict:
     return m
 
 
-def load_dataset(folders, drop_failed_demos: bool = True) -> tuple[dict[str, np.ndarray], np.ndarray, str]:
+def load_dataset(folders) -> tuple[dict[str, np.ndarray], np.ndarray, str]:
     """Every route file of one or more data folders, concatenated: (columns, route id per row,
     data hash). A file whose hash differs from its manifest is refused. A route the expert itself
     drove and did not complete (stuck at the cap, say) is left out: it is a demonstration of
@@ -86,7 +86,7 @@ def load_dataset(folders, drop_failed_demos: bool = True) -> tuple[dict[str, np.
         m = read_manifest(folder)
         by_expert = not (m.get("settings") or {}).get("student")
         for rid, info in sorted(m["routes"].items()):
-            if drop_failed_demos and by_expert and info.get("status", "Completed") != "Completed":
+            if by_expert and info.get("status", "Completed") != "Completed":
                 continue
             path = Path(folder) / info["file"]
             if not path.is_file() or file_hash(path) != info["sha256"]:

@@ -101,9 +101,11 @@ def fit_speed_anchors(gt_temporal: np.ndarray, speed: np.ndarray, k: int, seed: 
     seg = np.diff(np.concatenate([np.zeros((len(gt_temporal), 1)), _progress(gt_temporal)], 1), axis=1) / PLAN_DT
     accel = np.diff(np.concatenate([speed[:, None].astype(np.float64), seg], 1), axis=1) / PLAN_DT
     accel = np.clip(accel, -2 * FULL_BRAKE, 2 * FULL_BRAKE)  # a label's kink is not an anchor
-    c = _kmeans(accel, max(k - 1, 1), seed, iters)[: k - 1]
-    c = c[np.argsort(c.sum(-1))]
-    return np.concatenate([np.full((1, accel.shape[1]), -FULL_BRAKE), c])[:k].astype(np.float32)
+    stop = np.full((1, accel.shape[1]), -FULL_BRAKE)
+    if k == 1:
+        return stop.astype(np.float32)
+    c = _kmeans(accel, k - 1, seed, iters)
+    return np.concatenate([stop, c[np.argsort(c.sum(-1))]]).astype(np.float32)
 
 
 DEPART_SPEED, DEPART_GO_M = 1.0, 2.0  # m/s, m in 4 s: a standing ego the expert pulls away
@@ -112,8 +114,10 @@ BRAKE_SPEED, BRAKE_RATIO = 5.0, 0.5  # m/s, and the last 0.5 s below half the sp
 
 def rare_rows(gt_temporal: np.ndarray, speed: np.ndarray) -> np.ndarray:
     """(N,) bool: rows whose label departs from a standstill or brakes hard from speed."""
+    from caad_sim.model.network import PLAN_DT
+
     prog = _progress(gt_temporal)
-    last_speed = (prog[:, -1] - prog[:, -2]) / 0.5
+    last_speed = (prog[:, -1] - prog[:, -2]) / PLAN_DT
     depart = (speed < DEPART_SPEED) & (prog[:, -1] > DEPART_GO_M)
     brake = (speed > BRAKE_SPEED) & (last_speed < BRAKE_RATIO * speed)
     return depart | brake

@@ -53,20 +53,17 @@ def test_smoke_set_touches_all_five_abilities():
     assert len({e.scenario_type for e in SMOKE.routes}) >= 6
 
 
-def test_expert_completes_every_smoke_route_that_leaves_a_gap(expert_smoke):
-    """In 2084's blind oncoming flow the expert finds no gap that keeps its margins between the
-    boxes (docs/scenarios.md): it waits at the line, without touching the flow, until the tick
-    cap; it completes every other route."""
+def test_expert_completes_every_smoke_route(expert_smoke):
+    """2084's blind oncoming flow included: the gap plan also plans against the background cars
+    that cross its route (gaps.py), so it stops at its waiting line instead of braking hard past
+    it, and takes a gap in the flow from there without touching it."""
     out, summary = expert_smoke
     recs = records(out)
     assert len(recs) == len(SMOKE.routes)
     for r in recs:
-        rid = r["route_id"].split("_")[1]
-        if rid == "2084":
-            assert r["status"] == "Failed - TickRuntime" and not r["infractions"]["collisions_vehicle"]
-            continue
         assert r["status"] in ("Completed", "Perfect"), (r["route_id"], r["status"])
         assert r["scores"]["score_route"] == 100.0
+        assert not r["infractions"]["collisions_vehicle"], r["route_id"]
     assert summary["driving_score"] >= 90.0
 
 

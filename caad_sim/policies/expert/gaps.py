@@ -71,12 +71,18 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
     """The speed plan against the blind drivers near our route, or None when none comes onto it.
     `kept` is the last step's plan (GapPlan.start): its profile, continued, is a candidate again, so
     a plan to start into a gap in 1.3 s is not lost between the 0.5 s steps of the candidates'
-    start times (creeping each step towards a start that never comes)."""
+    start times (creeping each step towards a start that never comes).
+
+    Every other driver that crosses our route or comes towards us is planned against as a blind
+    one too: a gap timed in the flow that a driver with the right of way then closes is lost at
+    the last moment, with the ego braking hard past its waiting line (2084: a background car on
+    the flow's road, which right_of_way.give_way first expects to yield and then, once the ego
+    slows for the turn, expects to pass first)."""
     a = scene.agents
     near = np.hypot(a.x - ego.x, a.y - ego.y) < 150.0
     if not np.any(near & (a.role == "flow")):
         return None
-    # the other drivers count as leaders only: the gap must not need a start that a car ahead in our lane blocks
+    # the other drivers: leaders (the gap must not need a start that a car ahead in our lane blocks) and crossers
     sub = a.select(near & ((a.role == "flow") | ((a.kind != "pedestrian") & (a.speed > 0.3))))
     is_blind = sub.role == "flow"
     ts = np.arange(0.0, GAP_HORIZON + 1e-9, GAP_DT)
@@ -92,14 +98,17 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
     if not np.any(in_corr):
         return None
     aligned = np.abs(theta) < ALIGNED
-    in_corr &= is_blind[:, None] | (aligned & (s_k > s_ego))
+    # the drivers planned against as ones who will not give way: the blind ones, and every other that
+    # crosses or comes towards us (one going our way is a leader ahead or a follower, as before)
+    firm = is_blind | ~aligned[:, 0]
+    in_corr &= is_blind[:, None] | (aligned & (s_k > s_ego)) | (firm[:, None] & ~aligned)
     if not np.any(in_corr[is_blind]):
         return None
     handled = frozenset(str(i) for i, c in zip(sub.ids, in_corr.any(axis=1) & is_blind) if c)
     checked = in_corr
     v_flow = float(np.max(sub.speed[checked.any(axis=1) & is_blind]))
     front = s_ego + 0.5 * ego.length
-    crossing = checked.any(axis=1) & is_blind
+    crossing = checked.any(axis=1) & firm
     line = waiting_line(ctx, front, ego.width, px[crossing], py[crossing], sub.length[crossing], sub.width[crossing])
     held = None if kept is None or kept[1] <= scene.time + 1e-9 else (kept[0], kept[1] - scene.time)
     s_e, v_e, a_first, wait_index, phases = _profiles(ctx, s_ego, v, ego, line, v_flow, ts, held)
@@ -116,7 +125,7 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
     # the flow leaves (1.6 s in its path where its cars leave 1.7 s). Every sample of them, not
     # only those in our corridor: a turn swings our box out of it (and
     # the PDM rollouts, which leave these drivers to this plan, would otherwise brake in their path)
-    crossing = on_route & is_blind[:, None] & ~aligned
+    crossing = on_route & firm[:, None] & ~aligned
     crossing[~crossing.any(axis=1) | ~(checked.any(axis=1) | (np.abs(lat) < 8.0).any(axis=1))] = False
     checked = checked | crossing
     handled = handled | frozenset(str(i) for i, c in zip(sub.ids, crossing.any(axis=1)) if c)
@@ -129,7 +138,7 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
         clear[wait_index] += BOX_MARGIN  # standing at the line, cars may pass close by: they do not come into us
         near[:, cols] = np.where(crossing[None, cols], clear, near[:, cols])
     near = np.where(checked[None], near, np.inf)  # (P, A, T)
-    slack_blind, slack_other = near[:, is_blind].min(axis=(1, 2)), near[:, ~is_blind].min(axis=(1, 2), initial=np.inf)
+    slack_blind, slack_other = near[:, firm].min(axis=(1, 2)), near[:, ~firm].min(axis=(1, 2), initial=np.inf)
     # a blind driver behind us in our lane at the horizon must not still be closing faster than we pull away
     behind = checked[:, -1] & aligned[:, -1] & is_blind
     if np.any(behind):

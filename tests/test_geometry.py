@@ -98,3 +98,33 @@ def test_sight_blocked_agrees_with_shapely_on_random_sight_lines():
     # a sight line along a box's edge grazes it; one through its middle does not
     edge = sight_blocked((-10.0, 1.0), [[10.0, 1.0], [10.0, 0.0]], [0.0], [0.0], [0.0], [2.0], [2.0])
     assert edge[:, 0].tolist() == [False, True]
+
+
+def test_pruned_nearest_segment_search_gives_the_direct_search_bit_for_bit(monkeypatch):
+    """Many points on a long polyline skip the blocks of segments that cannot hold the nearest one
+    (geometry/polyline.py); the projection must be the very numbers of measuring every pair, ties
+    (grid coordinates) and zero-length segments (repeated points) included."""
+    from caad_sim.geometry import polyline
+
+    rng = np.random.default_rng(11)
+    for trial in range(120):
+        m = int(rng.integers(2, 260))
+        if trial % 3 == 0:  # a smooth route at 1 m spacing
+            heading = np.cumsum(rng.normal(0.0, 0.05, m))
+            pts = np.cumsum(np.stack([np.cos(heading), np.sin(heading)], -1), axis=0)
+        elif trial % 3 == 1:  # integer steps: many equally near segments
+            pts = np.cumsum(rng.integers(-1, 2, size=(m, 2)), axis=0).astype(float)
+        else:  # every point twice: zero-length segments
+            pts = np.repeat(np.cumsum(rng.normal(size=(m // 2 + 1, 2)), axis=0), 2, axis=0)[:m]
+        n = int(rng.integers(100, 2000))
+        xy = pts[rng.integers(0, len(pts), n)] + rng.normal(0.0, rng.choice([0.01, 1.0, 10.0, 100.0]), size=(n, 2))
+        if trial % 3 == 1:
+            xy = np.round(xy)
+        line = Polyline(pts)
+        for extend in (False, True):
+            monkeypatch.setattr(polyline, "DIRECT_PAIRS", 0)
+            pruned = line.project(xy, extend=extend)
+            monkeypatch.setattr(polyline, "DIRECT_PAIRS", 10**12)
+            direct = line.project(xy, extend=extend)
+            for a, b in zip(pruned, direct):
+                assert np.array_equal(a, b), (trial, extend)

@@ -72,32 +72,80 @@ class Polyline:
         return project(self.points, self.s, xy, extend)
 
 
+BLOCK = 16  # segments per block of the pruned nearest-segment search
+DIRECT_PAIRS = 20_000  # point-segment pairs up to which every pair is measured (the pruning costs more)
+
+
+def _nearest_segment(px, py, ax, ay, dx, dy, seg_len2):
+    """Index of the segment nearest to each point, the lowest index among equals: np.argmin over
+    every segment's squared distance. Many points on a long polyline (a forecast of every agent
+    against the route) measure only the segments of the blocks that can hold the nearest one:
+    a block's bounding box is at most as near as any of its segments, so a block whose box lies
+    farther than the nearest segment of the point's most promising block is skipped. The
+    distances measured are the same floating-point numbers as the direct form's."""
+
+    def dist2(i, j):  # squared distance from points i to segments j (same shape)
+        rx, ry = px[i] - ax[j], py[i] - ay[j]
+        t = np.clip((rx * dx[j] + ry * dy[j]) / seg_len2[j], 0.0, 1.0)
+        ex, ey = rx - t * dx[j], ry - t * dy[j]
+        return ex * ex + ey * ey
+
+    n, m = len(px), len(ax)
+    if n * m <= DIRECT_PAIRS:
+        rows = np.arange(n)[:, None]
+        return np.argmin(dist2(rows, np.arange(m)[None]), axis=1)
+    nb = -(-m // BLOCK)
+    ends = np.minimum(np.arange(nb) * BLOCK + BLOCK, m)  # one past each block's last segment
+    bx, by = np.append(ax, ax[-1] + dx[-1]), np.append(ay, ay[-1] + dy[-1])  # the vertices
+    starts = np.arange(nb) * BLOCK
+    lo_x, hi_x = np.minimum.reduceat(bx[:-1], starts), np.maximum.reduceat(bx[:-1], starts)
+    lo_y, hi_y = np.minimum.reduceat(by[:-1], starts), np.maximum.reduceat(by[:-1], starts)
+    lo_x, hi_x = np.minimum(lo_x, bx[ends]), np.maximum(hi_x, bx[ends])  # each block's last segment ends there
+    lo_y, hi_y = np.minimum(lo_y, by[ends]), np.maximum(hi_y, by[ends])
+    gx = np.maximum(np.maximum(lo_x[None] - px[:, None], px[:, None] - hi_x[None]), 0.0)
+    gy = np.maximum(np.maximum(lo_y[None] - py[:, None], py[:, None] - hi_y[None]), 0.0)
+    box2 = gx * gx + gy * gy  # (n, nb): no segment of the block is nearer
+    seed = np.argmin(box2, axis=1)
+    cols = np.minimum(seed[:, None] * BLOCK + np.arange(BLOCK)[None], m - 1)
+    bound = dist2(np.arange(n)[:, None], cols).min(axis=1)
+    # rounding slack: a block whose box is as near as the bound, to the last bits, is measured too
+    pi, bi = np.nonzero(box2 <= bound[:, None] * (1.0 + 1e-9) + 1e-12)
+    seg = (bi[:, None] * BLOCK + np.arange(BLOCK)[None]).ravel()
+    pt = np.repeat(pi, BLOCK)
+    keep = seg < m
+    pt, seg = pt[keep], seg[keep]  # in point order, then segment order
+    d = dist2(pt, seg)
+    first = np.flatnonzero(np.r_[True, pt[1:] != pt[:-1]])
+    best = np.minimum.reduceat(d, first)
+    hit = np.flatnonzero(d == np.repeat(best, np.diff(np.r_[first, len(pt)])))
+    lowest = hit[np.r_[True, pt[hit][1:] != pt[hit][:-1]]]  # the first equal one of each point
+    return seg[lowest]
+
+
 def project(points: np.ndarray, s_at: np.ndarray, xy, extend: bool = False):
     """Polyline.project on a polyline given by its points and the arc coordinate of each point
     (its own length, or another path's coordinate such as the route's s on a resampled piece)."""
     xy = np.asarray(xy, dtype=float)
     flat = xy.reshape(-1, 2)
-    # (points, segments) arrays of x and y apart: numpy is slow on reductions over a last axis of 2,
-    # and this runs for every forecast sample of every agent on every step
+    # x and y apart: numpy is slow on reductions over a last axis of 2, and this runs for every
+    # forecast sample of every agent on every step
+    px, py = flat[:, 0], flat[:, 1]
     ax, ay = points[:-1, 0], points[:-1, 1]
     dx, dy = points[1:, 0] - ax, points[1:, 1] - ay
     seg_len2 = np.maximum(dx * dx + dy * dy, 1e-12)
-    rx = flat[:, :1] - ax[None]
-    ry = flat[:, 1:] - ay[None]
-    t_raw = (rx * dx + ry * dy) / seg_len2
+    k = _nearest_segment(px, py, ax, ay, dx, dy, seg_len2)
+    rx, ry = px - ax[k], py - ay[k]
+    t_raw = (rx * dx[k] + ry * dy[k]) / seg_len2[k]
     t = np.clip(t_raw, 0.0, 1.0)
-    ex, ey = rx - t * dx, ry - t * dy
-    dist2 = ex * ex + ey * ey
-    k = np.argmin(dist2, axis=1)
-    rows = np.arange(len(flat))
+    ex, ey = rx - t * dx[k], ry - t * dy[k]
     seg_len = np.sqrt(seg_len2[k])
-    s = s_at[k] + t[rows, k] * seg_len
-    cross = dx[k] * ry[rows, k] - dy[k] * rx[rows, k]
-    lateral = np.sign(cross) * np.sqrt(dist2[rows, k])
+    s = s_at[k] + t * seg_len
+    cross = dx[k] * ry - dy[k] * rx
+    lateral = np.sign(cross) * np.sqrt(ex * ex + ey * ey)
     if extend:
         last = len(dx) - 1
-        for j, beyond in ((0, (k == 0) & (t_raw[:, 0] < 0.0)), (last, (k == last) & (t_raw[:, last] > 1.0))):
+        for j, beyond in ((0, (k == 0) & (t_raw < 0.0)), (last, (k == last) & (t_raw > 1.0))):
             if np.any(beyond):
-                s[beyond] = s_at[j] + t_raw[beyond, j] * seg_len[beyond]
+                s[beyond] = s_at[j] + t_raw[beyond] * seg_len[beyond]
                 lateral[beyond] = cross[beyond] / seg_len[beyond]
     return s.reshape(xy.shape[:-1]), lateral.reshape(xy.shape[:-1])

@@ -120,3 +120,21 @@ def test_idm_is_vectorised():
     batch = idm_accel(v, 10.0, np.array([np.inf, 20.0, 3.0]), np.array([0.0, 1.0, 5.0]), p)
     single = [float(idm_accel(v[i], 10.0, [np.inf, 20.0, 3.0][i], [0.0, 1.0, 5.0][i], p)) for i in range(3)]
     assert batch.tolist() == single
+
+
+def test_scalar_idm_is_the_vectorised_one_to_the_last_bit():
+    """The gap plan's waiting profile calls IDM once per sample on floats (gaps._profiles): it must
+    give the vectorised model's number for that one sample exactly, or the expert's plans would move
+    with the speed-up. (On whole arrays numpy may take a SIMD power that rounds differently.)"""
+    import math
+
+    from caad_sim.policies.idm import IDMParams, idm_accel, idm_accel_scalar
+
+    rng = np.random.default_rng(5)
+    for p in (IDMParams(), IDMParams(min_gap=0.3, headway=0.5, accel=2.0, decel=3.5)):
+        v = rng.uniform(0.0, 20.0, 20000) * rng.choice([1.0, 0.0, 1e-3], 20000)
+        v0, gap, dv = rng.uniform(0.0, 20.0, 20000), rng.uniform(-1.0, 60.0, 20000), rng.uniform(-5.0, 5.0, 20000)
+        for k in range(len(v)):
+            one = float(idm_accel(v[k], v0[k], gap[k], dv[k], p))
+            got = idm_accel_scalar(float(v[k]), float(v0[k]), float(gap[k]), float(dv[k]), p)
+            assert got == one or (math.isnan(got) and math.isnan(one)), k

@@ -3,7 +3,7 @@ and what it remembers from one step to the next (`ExpertMemory`, passed in and r
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import shapely
@@ -32,6 +32,9 @@ class RouteContext:
     predictor: LanePredictor  # stateful: it keeps the agents' last positions (observe each step)
     target_speeds: np.ndarray = None  # (N,) target_speed at each route point: what the expert will drive at
     gap_speeds: np.ndarray = None  # (N,) the same at GAP_LAT_ACCEL: what it drives at through a gap in a blind flow
+    # the gap plan's last speed profiles and driven path, with their inputs: a waiting ego plans the
+    # same ones step after step (gaps.reused)
+    repeats: dict = field(default_factory=dict)
 
 
 @dataclass(frozen=True)

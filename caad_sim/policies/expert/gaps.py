@@ -33,7 +33,7 @@ from caad_sim.geometry.boxes import box_clearance
 from caad_sim.geometry.frames import wrap_angle
 from caad_sim.policies.expert.context import RouteContext
 from caad_sim.policies.expert.proposals import lookahead
-from caad_sim.policies.idm import IDMParams, idm_accel
+from caad_sim.policies.idm import IDMParams, idm_accel_scalar
 from caad_sim.vehicle.bicycle import BicycleParams
 
 PROGRESS_AT = np.arange(1, 9) * 0.5  # s: the times of a plan's 4 s label (the expert's Plan.extras["modes"])
@@ -111,7 +111,9 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
     crossing = checked.any(axis=1) & firm
     line = waiting_line(ctx, front, ego.width, px[crossing], py[crossing], sub.length[crossing], sub.width[crossing])
     held = None if kept is None or kept[1] <= scene.time + 1e-9 else (kept[0], kept[1] - scene.time)
-    s_e, v_e, a_first, wait_index, phases = _profiles(ctx, s_ego, v, ego, line, v_flow, ts, held)
+    key = (s_ego, v, float(ego.acc_lon), float(ego.length), line, v_flow, held)
+    s_e, v_e, a_first, wait_index, phases = reused(ctx, "profiles", key,
+                                                   lambda: _profiles(ctx, s_ego, v, ego, line, v_flow, ts, held))
     # the last step's plan, continued: a start now is every tau = 0 profile, a later one the held candidate
     keep = None if kept is None else (wait_index - 1 if held is not None else 0)
     # margins along the route, (P, A, T): negative where a profile comes too near a driver
@@ -130,13 +132,13 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
     checked = checked | crossing
     handled = handled | frozenset(str(i) for i, c in zip(sub.ids, crossing.any(axis=1)) if c)
     if np.any(crossing):
-        cols = np.flatnonzero(crossing.any(axis=1))
+        ai, ti = np.nonzero(crossing)  # only the samples where a driver crosses are measured
         ex, ey, eh = driven_path(ctx, ego, s_ego, v_e[0], ts, s_e)  # (P, T) each
-        clear = box_clearance(ex[:, None], ey[:, None], eh[:, None], ego.length, ego.width,
-                              px[None, cols], py[None, cols], pyaw[None, cols],
-                              sub.length[None, cols, None], sub.width[None, cols, None]) - BOX_MARGIN
+        clear = box_clearance(ex[:, ti], ey[:, ti], eh[:, ti], ego.length, ego.width,
+                              px[ai, ti][None], py[ai, ti][None], pyaw[ai, ti][None],
+                              sub.length[ai][None], sub.width[ai][None]) - BOX_MARGIN
         clear[wait_index] += BOX_MARGIN  # standing at the line, cars may pass close by: they do not come into us
-        near[:, cols] = np.where(crossing[None, cols], clear, near[:, cols])
+        near[:, ai, ti] = clear
     near = np.where(checked[None], near, np.inf)  # (P, A, T)
     slack_blind, slack_other = near[:, firm].min(axis=(1, 2)), near[:, ~firm].min(axis=(1, 2), initial=np.inf)
     # a blind driver behind us in our lane at the horizon must not still be closing faster than we pull away
@@ -166,6 +168,18 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
     return chosen(int(np.argmax(slack_blind)), False)
 
 
+def reused(ctx: RouteContext, name: str, key: tuple, compute):
+    """compute(), or what it returned last time for the same key. The key holds every input that
+    varies within an episode, so the value is the one compute() would give: a waiting ego (the
+    same pose, speed and waiting line step after step) plans the same profiles and path again."""
+    last = ctx.repeats.get(name)
+    if last is not None and last[0] == key:
+        return last[1]
+    value = compute()
+    ctx.repeats[name] = (key, value)
+    return value
+
+
 def driven_path(ctx: RouteContext, ego, s_ego: float, v_go: np.ndarray, ts: np.ndarray, s_at: np.ndarray):
     """Where the ego's box is when it has come to route coordinate s_at (any shape): on the path
     that its pure pursuit drives (the expert's own steering, proposals.py, with the bicycle
@@ -179,13 +193,34 @@ def driven_path(ctx: RouteContext, ego, s_ego: float, v_go: np.ndarray, ts: np.n
     _, offset = r.polyline.project(np.array([ego.x, ego.y]))
     offset = float(offset)
 
-    def on_route(u: float):  # the point at route coordinate u, at our offset, and the heading there
+    def at(u: float):  # the segment of route coordinate u, and how far along it
         j = min(max(bisect.bisect_right(rs, u) - 1, 0), len(rs) - 2)
-        t = min(max((u - rs[j]) / max(rs[j + 1] - rs[j], 1e-9), 0.0), 1.0)
+        return j, min(max((u - rs[j]) / max(rs[j + 1] - rs[j], 1e-9), 0.0), 1.0)
+
+    def on_route(u: float):  # the point at route coordinate u, at our offset, and the heading there
+        j, t = at(u)
         h = rh[j] + t * (rh[j + 1] - rh[j])
         return rx[j] + t * (rx[j + 1] - rx[j]) - offset * math.sin(h), ry[j] + t * (ry[j + 1] - ry[j]) + offset * math.cos(h), h
 
-    x, y, yaw, steer, u_k = float(ego.x), float(ego.y), float(ego.yaw), float(ego.steer), s_ego
+    def heading(u: float):
+        j, t = at(u)
+        return rh[j] + t * (rh[j + 1] - rh[j])
+
+    x, y, yaw, steer = float(ego.x), float(ego.y), float(ego.yaw), float(ego.steer)
+    out = reused(ctx, "driven_path", (x, y, yaw, steer, s_ego, v_go.tobytes()),
+                 lambda: _pursuit(x, y, yaw, steer, s_ego, v_go, ts, on_route, heading, p))
+    xs, ys, yaws, u = out.T
+    # past the simulated stretch: the route at the offset
+    u_at = np.maximum(s_at, u[0])
+    inside = u_at <= u[-1]
+    rxy, rhd = r.polyline.interpolate(u_at)
+    px = np.where(inside, np.interp(u_at, u, xs), rxy[..., 0] - offset * np.sin(rhd))
+    py = np.where(inside, np.interp(u_at, u, ys), rxy[..., 1] + offset * np.cos(rhd))
+    return px, py, np.where(inside, np.interp(u_at, u, yaws), rhd)
+
+
+def _pursuit(x: float, y: float, yaw: float, steer: float, u_k: float, v_go, ts, on_route, heading, p: BicycleParams):
+    """(T, 4): x, y, yaw and route coordinate of the pursuit at the speeds v_go, from the pose given."""
     dt, rate = float(ts[1] - ts[0]), p.max_steer_rate * float(ts[1] - ts[0])
     out = np.zeros((len(ts), 4))
     for k, v in enumerate(v_go.tolist()):
@@ -199,15 +234,8 @@ def driven_path(ctx: RouteContext, ego, s_ego: float, v_go: np.ndarray, ts: np.n
         yaw_rate = v * math.cos(beta) * math.tan(steer) / p.wheelbase
         yaw_mid = yaw + 0.5 * yaw_rate * dt
         x, y, yaw = x + v * math.cos(yaw_mid + beta) * dt, y + v * math.sin(yaw_mid + beta) * dt, yaw + yaw_rate * dt
-        u_k += v * dt * math.cos(yaw - on_route(u_k)[2])
-    xs, ys, yaws, u = out.T
-    # past the simulated stretch: the route at the offset
-    u_at = np.maximum(s_at, u[0])
-    inside = u_at <= u[-1]
-    rxy, rhd = r.polyline.interpolate(u_at)
-    px = np.where(inside, np.interp(u_at, u, xs), rxy[..., 0] - offset * np.sin(rhd))
-    py = np.where(inside, np.interp(u_at, u, ys), rxy[..., 1] + offset * np.cos(rhd))
-    return px, py, np.where(inside, np.interp(u_at, u, yaws), rhd)
+        u_k += v * dt * math.cos(yaw - heading(u_k))
+    return out
 
 
 def _progress(s_profile: np.ndarray, s_ego: float, ts: np.ndarray) -> np.ndarray:
@@ -256,13 +284,15 @@ def _profiles(ctx: RouteContext, s_ego: float, v: float, ego, line: float, v_flo
     # plan that assumed full throttle at once would find itself short of the gap, and brake in it
     actual = np.full(P, float(ego.acc_lon))
     follow = 1.0 - np.exp(-GAP_DT / ACCEL_TAU)
-    for k, t in enumerate(ts):
+    commands = np.where(ts[:, None] < tau[None] - 1e-9, a1[None], GO_ACCEL)  # (T, P): hold a1, then full throttle
+    for k in range(T):
         s_out[:, k], v_out[:, k] = s, vel
         cap = np.interp(s, r.s, v_limit)
-        acc = np.where(t < tau - 1e-9, a1, GO_ACCEL)
-        room = line - s[-1] - 0.5 * ego.length
+        acc = commands[k]
+        room = line - float(s[-1]) - 0.5 * ego.length
         # at the line, stand: IDM's floor on the gap would let us creep on into their path
-        acc[-1] = float(idm_accel(vel[-1], cap[-1], room, vel[-1], WAIT_IDM)) if room > WAIT_IDM.min_gap else -8.0
+        w = float(vel[-1])
+        acc[-1] = idm_accel_scalar(w, float(cap[-1]), room, w, WAIT_IDM) if room > WAIT_IDM.min_gap else -8.0
         actual = actual + follow * (acc - actual)
         new = np.clip(vel + actual * GAP_DT, 0.0, np.maximum(cap, vel - 8.0 * GAP_DT))
         actual = np.where((new <= 0.0) & (actual < 0.0), 0.0, actual)  # a stopped car does not roll back

@@ -117,3 +117,76 @@ def test_a_shallow_crossing_leaves_gaps_that_the_boxes_fit_in():
                                        stream * d[1], yaw, 4.6, 1.85).min())
     assert x > CROSS_X + 20.0  # across, and on its way
     assert min(clearance) > 0.0  # never touched a car of the stream
+
+
+def test_a_crossing_driver_outside_the_flow_is_planned_against_as_one_that_will_not_yield():
+    """A background car crosses in the flow's wide gap, 30 m short of our path at 10 m/s: going at
+    full throttle would meet it there. The gap plan counts it like the flow's cars (a timed gap that
+    such a driver then closes was lost at the last moment on 2084, with a hard brake past the
+    waiting line) and does not start into it."""
+    ctx = crossing_context()
+    rows = flow_cars([5.0, -80.0]) + [{"id": "bg.0", "role": "background", "x": CROSS_X, "y": -30.0,
+                                       "yaw": np.pi / 2, "speed": 10.0}]
+    sc = scene(0, 40.0, speed=5.0, agent_rows=rows)
+    ctx.predictor.observe(sc.agents, sc.time)
+    g = blind_gap(ctx, sc, 40.0, 5.0, sc.ego)
+    assert "bg.0" in g.handled
+    assert g.accel < 2.0  # not the full-throttle start of the wide gap alone
+    ctx = crossing_context()
+    alone = plan(ctx, 40.0, 5.0, [5.0, -80.0])
+    assert alone.accel > 2.0  # which it would take without the background car
+
+
+def _waiting_line_everywhere(route, front, ego_width, px, py, length, width):
+    """gaps.waiting_line measuring every route point ahead against every path segment: the plain
+    form that its pruning must agree with."""
+    from caad_sim.geometry.frames import wrap_angle
+    from caad_sim.policies.expert import gaps
+
+    ahead = np.flatnonzero((route.s > front) & (route.s < front + gaps.LINE_LOOKAHEAD))
+    if not len(ahead):
+        return np.inf
+    pts, heading = route.points[ahead], route.heading[ahead]
+    a = np.stack([px[:, :-1], py[:, :-1]], -1)
+    d = np.stack([px[:, 1:], py[:, 1:]], -1) - a
+    rel = pts[:, None, None, :] - a[None]
+    t = np.clip(np.einsum("makj,akj->mak", rel, d) / np.maximum(np.einsum("akj,akj->ak", d, d), 1e-9), 0.0, 1.0)
+    dist = np.linalg.norm(rel - t[..., None] * d[None], axis=-1)
+    theta = wrap_angle(np.arctan2(d[..., 1], d[..., 0])[None] - heading[:, None, None])
+    across = np.abs(np.sin(theta)) * length[None, :, None] / 2 + np.abs(np.cos(theta)) * width[None, :, None] / 2
+    along = np.abs(np.cos(theta)) * length[None, :, None] / 2 + np.abs(np.sin(theta)) * width[None, :, None] / 2
+    hit = dist < 0.5 * ego_width + across + gaps.CORRIDOR_MARGIN
+    first = np.flatnonzero(hit.any(axis=(1, 2)))
+    if not len(first):
+        return np.inf
+    m = first[0]
+    return float(route.s[ahead[m]] - along[m][hit[m]].max()) - gaps.CROSS_MARGIN - gaps.WAIT_BUFFER
+
+
+def test_the_waiting_line_measures_only_what_can_reach_the_route_and_finds_the_same_line():
+    """waiting_line skips the route points and drivers whose paths' boxes lie out of reach of each
+    other: on random routes and straight forecast paths it gives the plain form's line exactly."""
+    from types import SimpleNamespace
+
+    from caad_sim.geometry.polyline import Polyline
+    from caad_sim.policies.expert.gaps import waiting_line
+
+    rng = np.random.default_rng(3)
+    found = 0
+    for _ in range(300):
+        n = int(rng.integers(20, 150))
+        heading = np.cumsum(rng.normal(0.0, 0.05, n))
+        route = Polyline(np.cumsum(np.stack([np.cos(heading), np.sin(heading)], -1), axis=0))
+        agents = int(rng.integers(1, 8))
+        start = route.points[rng.integers(0, n, agents)] + rng.normal(0.0, 15.0, (agents, 2))
+        yaw, speed = rng.uniform(-np.pi, np.pi, agents), rng.uniform(0.0, 2.0, agents)
+        steps = np.arange(101)[None]
+        px = start[:, :1] + (np.cos(yaw) * speed)[:, None] * steps
+        py = start[:, 1:] + (np.sin(yaw) * speed)[:, None] * steps
+        length, width = rng.uniform(1.0, 6.0, agents), rng.uniform(0.5, 2.5, agents)
+        front = float(rng.uniform(0.0, route.length))
+        want = _waiting_line_everywhere(route, front, 1.84, px, py, length, width)
+        got = waiting_line(SimpleNamespace(route=route), front, 1.84, px, py, length, width)
+        assert got == want or (np.isinf(got) and np.isinf(want))
+        found += np.isfinite(want)
+    assert found > 100  # most cases have a line to find

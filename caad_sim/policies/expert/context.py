@@ -16,7 +16,7 @@ from caad_sim.world.types import LaneLink, MapData, Route, StopLine
 LOOK_BEHIND = 4.0  # m of reference path behind the ego
 LOOK_AHEAD = 90.0
 MAX_LAT_ACCEL = 2.0  # m/s^2 used to cap speed in curves
-GAP_LAT_ACCEL = 3.5  # m/s^2 in a curve while taking a gap in a blind flow: brisk, inside nuPlan's comfort bound (4.89)
+GAP_LAT_ACCEL = 4.5  # m/s^2 in a curve while taking a gap in a blind flow: brisk, inside nuPlan's comfort bound (4.89)
 DRIVABLE_TOLERANCE = 0.3  # m, nuPlan's drivable-area tolerance
 
 

@@ -50,7 +50,7 @@ KEEP_SLACK = 0.3  # m of that margin a plan under way may use up
 FOLLOWER_MARGIN = 1.5  # m kept ahead of a driver behind us in our lane ...
 FOLLOWER_HEADWAY = 0.3  # ... plus this many seconds of its speed
 ALIGNED = 0.6  # rad between a driver's heading and the route's: it goes our way
-WAIT_BUFFER = 0.5  # m more than the margin, where we wait
+WAIT_BUFFER = 4.5  # m more than the margin, where we wait: room to be at gap speed when the gap comes (a rolling start)
 KEEP_GAIN = 5.0  # m more progress at the horizon for which a profile replaces the one the last step chose
 LINE_LOOKAHEAD = 60.0  # m ahead of our front bumper searched for the waiting line
 WAIT_IDM = IDMParams(min_gap=0.3, headway=0.5, accel=2.0, decel=3.5)  # the approach to the waiting line
@@ -250,6 +250,17 @@ def waiting_line(ctx: RouteContext, front: float, ego_width: float, px, py, leng
     ahead = np.flatnonzero((r.s > front) & (r.s < front + LINE_LOOKAHEAD))
     if not len(ahead) or px.shape[1] < 2:
         return np.inf
+    # only the route points within reach of a driver's path, and only the drivers within reach of
+    # one of them: the box round a path, widened by the most any corridor can reach, holds every hit
+    reach = 0.5 * ego_width + 0.5 * np.hypot(length, width) + CORRIDOR_MARGIN + 1e-6  # (A,)
+    pts = r.points[ahead]
+    gx = np.maximum(np.maximum(px.min(axis=1)[None] - pts[:, :1], pts[:, :1] - px.max(axis=1)[None]), 0.0)
+    gy = np.maximum(np.maximum(py.min(axis=1)[None] - pts[:, 1:], pts[:, 1:] - py.max(axis=1)[None]), 0.0)
+    near = gx * gx + gy * gy <= reach[None] ** 2  # (M, A)
+    rows, cols = np.flatnonzero(near.any(axis=1)), np.flatnonzero(near.any(axis=0))
+    if not len(rows):
+        return np.inf
+    ahead, px, py, length, width = ahead[rows], px[cols], py[cols], length[cols], width[cols]
     pts, heading = r.points[ahead], r.heading[ahead]
     a = np.stack([px[:, :-1], py[:, :-1]], -1)  # (A, T-1, 2) segment starts
     d = np.stack([px[:, 1:], py[:, 1:]], -1) - a

@@ -1,5 +1,6 @@
 """Draws docs/img/scenarios/<Type>.png: one real expert episode per scenario type (its first
-mini54 route, else its first bench220 route), top-down, with the scenario's events marked.
+mini54 route, else its first bench220 route), top-down, with the scenario's events marked, and
+writes each drawn type's paragraph in docs/gallery.md (what the expert did there).
 
     python tools/draw_scenarios.py [--jobs 2] [--types ParkingCutIn ...]
 """
@@ -14,7 +15,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "docs" / "img" / "scenarios"
 DOC = ROOT / "docs" / "scenarios.md"
-GALLERY = "## Gallery"
+GALLERY_DOC = ROOT / "docs" / "gallery.md"
+GALLERY = "# Gallery: every scenario type, driven by the expert"
 TABLE_HEAD = "| type | abilities | road | actors | what happens |"
 
 
@@ -56,8 +58,7 @@ def main():
         rows = pool.map(draw_type, args.types, chunksize=1)
     for r in rows:
         print(json.dumps(r))
-    if set(args.types) == set(SCENARIO_TYPES):
-        write_gallery(rows)
+    write_gallery(rows)
 
 
 def road_label(road: dict) -> str:
@@ -89,30 +90,34 @@ def write_table() -> None:
 
 
 def write_gallery(rows: list[dict]) -> None:
-    """docs/scenarios.md from the `## Gallery` heading on: a paragraph and the picture per type."""
+    """docs/gallery.md: a paragraph and the picture per type, in SCENARIO_TYPES order; the types
+    drawn this time are written anew, the others kept as they were."""
     from caad_sim.backends.highway import SUPPORTED_TYPES
-    from caad_sim.metrics.abilities import abilities_of
+    from caad_sim.metrics.abilities import SCENARIO_TYPES, abilities_of
     from caad_sim.scenario.spec import load_scenario
 
-    lines = [GALLERY, "",
-             "Each picture is one real expert episode on SUMO, drawn by `tools/draw_scenarios.py` with",
-             "`caad_sim.viz.topdown`: the drivable area and lanes (grey), the route (pale green), the ego's",
-             "path (blue, from the dot), the scenario actors (red, boxes where they started), the background",
-             "traffic (pale blue), and numbered stars where the scenario's events happened (listed under the",
-             "picture).", ""]
+    kept = {}
+    if GALLERY_DOC.exists():
+        for part in GALLERY_DOC.read_text().split("\n### ")[1:]:
+            kept[part.split("\n", 1)[0].strip()] = "### " + part.rstrip() + "\n"
     for r in rows:
         spec = load_scenario(r["type"])
         engines = "SUMO and highway-env" if r["type"] in SUPPORTED_TYPES else "SUMO"
         outcome = "the expert completes it without infraction" if not r["failure"] and not r["infractions"] \
             and r["completion"] >= 100 else (f"the expert does not pass it here ({r['failure'] or ', '.join(r['infractions'])}, "
                                              f"route completion {r['completion']:.0f} %)")
-        lines += [f"### {r['type']}", "",
-                  f"{' '.join(spec.summary.split())} Abilities: {', '.join(abilities_of(r['type']))}. "
-                  f"Engines: {engines}. Drawn from route {r['route']} ({r['set']}); {outcome}.", "",
-                  f"![{r['type']}](img/scenarios/{r['type']}.png)", ""]
-    text = DOC.read_text()
-    head = text.split(GALLERY)[0].rstrip() + "\n\n"
-    DOC.write_text(head + "\n".join(lines))
+        kept[r["type"]] = "\n".join([f"### {r['type']}", "",
+                                     f"{' '.join(spec.summary.split())} Abilities: {', '.join(abilities_of(r['type']))}. "
+                                     f"Engines: {engines}. Drawn from route {r['route']} ({r['set']}); {outcome}.", "",
+                                     f"![{r['type']}](img/scenarios/{r['type']}.png)", ""])
+    lines = [GALLERY, "",
+             "Each picture is one real expert episode on SUMO, drawn by `tools/draw_scenarios.py` with",
+             "`caad_sim.viz.topdown`: the drivable area and lanes (grey), the route (pale green), the ego's",
+             "path (blue, from the dot), the scenario actors (red, boxes where they started), the background",
+             "traffic (pale blue), and numbered stars where the scenario's events happened (listed under the",
+             "picture).", ""]
+    lines += [kept[t] for t in SCENARIO_TYPES if t in kept]
+    GALLERY_DOC.write_text("\n".join(lines).rstrip() + "\n")
 
 
 if __name__ == "__main__":

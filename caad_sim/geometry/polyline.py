@@ -73,7 +73,7 @@ class Polyline:
 
 
 BLOCK = 16  # segments per block of the pruned nearest-segment search
-DIRECT_PAIRS = 20_000  # point-segment pairs up to which every pair is measured (the pruning costs more)
+DIRECT_PAIRS = 40_000  # point-segment pairs up to which every pair is measured (the pruning costs more: benchmarks/projection_cost.py)
 
 
 def _nearest_segment(px, py, ax, ay, dx, dy, seg_len2):

@@ -76,6 +76,14 @@ BLOCK = 16  # segments per block of the pruned nearest-segment search
 DIRECT_PAIRS = 40_000  # point-segment pairs up to which every pair is measured (the pruning costs more: benchmarks/projection_cost.py)
 
 
+def _dist2(px, py, ax, ay, dx, dy, seg_len2):
+    """Squared distance from points to segments (start a, direction d), elementwise over broadcast arrays."""
+    rx, ry = px - ax, py - ay
+    t = np.clip((rx * dx + ry * dy) / seg_len2, 0.0, 1.0)
+    ex, ey = rx - t * dx, ry - t * dy
+    return ex * ex + ey * ey
+
+
 def _nearest_segment(px, py, ax, ay, dx, dy, seg_len2):
     """Index of the segment nearest to each point, the lowest index among equals: np.argmin over
     every segment's squared distance. Many points on a long polyline (a forecast of every agent
@@ -84,16 +92,12 @@ def _nearest_segment(px, py, ax, ay, dx, dy, seg_len2):
     farther than the nearest segment of the point's most promising block is skipped. The
     distances measured are the same floating-point numbers as the direct form's."""
 
-    def dist2(i, j):  # squared distance from points i to segments j (same shape)
-        rx, ry = px[i] - ax[j], py[i] - ay[j]
-        t = np.clip((rx * dx[j] + ry * dy[j]) / seg_len2[j], 0.0, 1.0)
-        ex, ey = rx - t * dx[j], ry - t * dy[j]
-        return ex * ex + ey * ey
+    def dist2(i, j):  # squared distance from the points i to the segments j (index arrays of one shape)
+        return _dist2(px[i], py[i], ax[j], ay[j], dx[j], dy[j], seg_len2[j])
 
     n, m = len(px), len(ax)
-    if n * m <= DIRECT_PAIRS:
-        rows = np.arange(n)[:, None]
-        return np.argmin(dist2(rows, np.arange(m)[None]), axis=1)
+    if n * m <= DIRECT_PAIRS:  # the common case: broadcast, no index arrays
+        return np.argmin(_dist2(px[:, None], py[:, None], ax, ay, dx, dy, seg_len2), axis=1)
     nb = -(-m // BLOCK)
     ends = np.minimum(np.arange(nb) * BLOCK + BLOCK, m)  # one past each block's last segment
     bx, by = np.append(ax, ax[-1] + dx[-1]), np.append(ay, ay[-1] + dy[-1])  # the vertices

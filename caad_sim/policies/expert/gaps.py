@@ -188,8 +188,9 @@ def driven_path(ctx: RouteContext, ego, s_ego: float, v_go: np.ndarray, ts: np.n
     place the box where it is not. Scalar arithmetic: this runs every step a blind flow is near."""
     r = ctx.route
     p = BicycleParams()
-    rs, rx, ry = r.s.tolist(), r.points[:, 0].tolist(), r.points[:, 1].tolist()
-    rh = np.unwrap(r.heading).tolist()
+    # the route as Python floats for the scalar loop: the same every step of the episode
+    rs, rx, ry, rh = reused(ctx, "route_floats", (), lambda: (r.s.tolist(), r.points[:, 0].tolist(),
+                                                               r.points[:, 1].tolist(), np.unwrap(r.heading).tolist()))
     _, offset = r.polyline.project(np.array([ego.x, ego.y]))
     offset = float(offset)
 

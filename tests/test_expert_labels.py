@@ -34,3 +34,34 @@ def test_the_experts_label_waits_while_it_waits_for_a_gap():
     waiting = (speed < 0.1) & (later < 0.1)
     assert waiting.sum() > 50  # the route makes it wait
     assert np.median(reach[waiting]) < 2.0, np.percentile(reach[waiting], [50, 90])
+
+
+class Braking(EpisodeObserver):
+    """The expert's commands beside the plans it returns with them."""
+
+    def __init__(self, policy):
+        self.policy, self.rows = policy, []  # (speed, commanded accel, the plan's 0.5 s waypoint ahead)
+        act = policy.act
+
+        def recorded(obs, world):
+            control = act(obs, world)
+            self.rows.append((float(world.scene.ego.speed), control.accel, float(control.plan.temporal[0][0])))
+            return control
+
+        policy.act = recorded
+
+
+def test_the_experts_plan_brakes_in_full_where_it_brakes_in_full():
+    # on this pass every proposal collides for a moment (an oncoming car fills the gap): the expert
+    # brakes at 8 m/s^2, and the plan a student imitates (and expert-plan drives) must say so,
+    # not carry the gentler speed of the proposal that collides latest
+    entry = {e.id: e for e in load_route_set("mini54").routes}["2668"]
+    policy = make_policy("expert")
+    rec = Braking(policy)
+    run_episode(entry, policy, SumoBackend(), max_steps=120)
+    rows = np.array(rec.rows)
+    full = (rows[:, 1] <= -policy.model.params.max_decel + 1e-9) & (rows[:, 0] > 1.5)
+    assert full.sum() >= 3
+    # 0.5 s of a full stop through the 0.2 s actuator lag averages over 4 m/s^2 at these speeds
+    implied = 2.0 * (rows[full, 0] * 0.5 - rows[full, 2]) / 0.25
+    assert np.all(implied > 4.0), implied

@@ -83,7 +83,7 @@ def test_a_90_degree_turn_at_6_m_s_stays_on_its_path():
     path = turn_path()
     rows, planned = drive("tracker", path, lambda t: 6.0 * t, 9.0, 6.0)
     _, lateral = path.project(rows[:, 1:3])
-    assert np.max(np.abs(lateral)) < 0.4
+    assert np.max(np.abs(lateral)) < 0.1  # pursuit from the rear axle 3 m ahead cut it by 0.17 m
     assert abs(np.rad2deg(rows[-1, 3]) - 90.0) < 3.0  # leaves the turn on the new heading
     assert np.max(np.hypot(*(rows[:, 1:3] - planned).T)) < 0.8  # and on time
 
@@ -94,3 +94,28 @@ def test_a_creeping_speed_from_rest_is_held(creep):
     late = rows[:, 0] > 2.0
     assert np.all(np.abs(rows[late, 4] - creep) < 0.1)
     assert np.max(np.abs(rows[:, 1] - planned[:, 0])) < 0.3
+
+
+def swerve_path(offset: float = 2.5, start: float = 10.0, length: float = 10.0) -> Polyline:
+    """Out of the lane round a parked car, as a TwoWays pass starts: 2.5 m sideways in 10 m."""
+    x = np.linspace(0.0, 200.0, 2001)
+    w = np.clip((x - start) / length, 0.0, 1.0)
+    return Polyline(np.stack([x, offset * w * w * (3.0 - 2.0 * w)], -1))
+
+
+@pytest.mark.parametrize("speed", [2.0, 5.0])
+def test_a_slow_swerve_round_an_obstacle_is_driven_as_deep_as_planned(speed):
+    # pursuit 3 m ahead from the rear axle ran 0.24 m inside this swerve and 0.04 m past its end
+    path = swerve_path()
+    rows, _ = drive("tracker", path, lambda t: speed * t, 30.0 / speed, speed)
+    _, lateral = path.project(rows[:, 1:3])
+    assert np.max(np.abs(lateral)) < 0.1
+    assert abs(rows[-1, 2] - 2.5) < 0.02
+
+
+def test_the_steering_does_not_ring_from_step_to_step():
+    # taking the slip angle from the present wheels instead of solving for it rings at two steps
+    # a period (about 9 deg/s of yaw rate from step to step on this lane change)
+    rows, _ = drive("tracker", lane_change_path(), lambda t: 10.0 * t, 9.0, 10.0)
+    yaw_rate = np.diff(rows[:, 3]) / STEP_S
+    assert np.rad2deg(np.mean(np.abs(np.diff(yaw_rate)))) < 1.0

@@ -2,12 +2,16 @@
 
 - `tracker` (the default): executes the plan as planned. The acceleration is the one that, held
   through the actuator's first-order lag, puts the car where the plan's first temporal waypoint
-  is at its time; the steering is pure pursuit from the rear axle on the spatial path, as the
-  open-loop tracker of `caad-sim pdms` steers (vehicle/tracker.py).
-  The policy replans every step, so tracking the next 0.5 s of each plan tracks the whole plan.
+  is at its time. The steering is pure pursuit of the spatial path from the car's centre, the
+  point the plan's path traces: the road-wheel angle whose arc (the centre moves at the bicycle's
+  slip angle to its heading) runs through the path's point AIM_LEAD_S of speed ahead (at least
+  MIN_AIM_M), read off a cubic spline through the path's 2 m samples. Solving for the angle that
+  is consistent with its own slip angle, rather than taking the slip from the present wheels,
+  keeps the steering from ringing step to step. The policy replans every step, so tracking the
+  next 0.5 s of each plan tracks the whole plan (docs/policies.md, "The controller's ceiling").
 - `hipad`: HiP-AD's Bench2Drive agent, speed from the temporal trajectory's mean over 3 s and
   steering towards a point a second ahead, each through a windowed PID (constants: research
-  pdms_caad B.2). It trails a plan that changes speed (docs/policies.md, "The controller's ceiling").
+  pdms_caad B.2). It trails a plan that changes speed.
 
 HiP-AD outputs CARLA throttle/brake/steer; the bicycle model takes an acceleration and a road-wheel
 angle, so its three mappings are ours (docs/architecture.md, "Controller"):
@@ -21,12 +25,12 @@ from __future__ import annotations
 from collections import deque
 
 import numpy as np
+from scipy.interpolate import CubicSpline
+from scipy.optimize import brentq
 
 from caad_sim import STEP_S
-from caad_sim.geometry.polyline import Polyline
 from caad_sim.policies.base import TEMPORAL_DT  # s between temporal waypoints
 from caad_sim.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
-from caad_sim.vehicle.tracker import pursuit_steer
 
 BRAKE_SPEED = 0.4  # m/s: below this desired speed, brake
 BRAKE_RATIO = 1.1  # brake when speed / desired > this
@@ -37,6 +41,11 @@ STEER_SCALE = np.deg2rad(70.0)
 AIM_TIME_S = 1.0  # look-ahead: current speed x 1 s
 MIN_AIM_DIST = 3.0  # m, so that the aim point never collapses onto the car at standstill
 DRAG = (0.05, 0.0012)  # rolling and aero drag, m/s^2 and 1/m, felt by the throttle loop
+# the tracker's aim on the spatial path: short, because the plan is replanned from the car every
+# step (a longer aim cuts a swerve's depth); these two fit the canonical plans of
+# tests/test_plan_execution.py, not any route
+AIM_LEAD_S = 0.2  # s of the car's speed
+MIN_AIM_M = 1.0
 
 
 class WindowPID:
@@ -119,9 +128,42 @@ class TrackingController:
         planned = float(np.hypot(*first)) * (1.0 if first[0] >= 0.0 else -1.0)
         a_cmd = (planned - speed * TEMPORAL_DT - self.lag[1] * accel) / self.lag[0]
         out = float(np.clip(a_cmd, -p.max_decel, p.max_accel)) if speed > 0 or a_cmd > 0 else 0.0
-        path = Polyline(np.vstack([np.zeros((1, 2)), np.asarray(spatial, dtype=float)]))
-        steer = pursuit_steer(path, np.zeros(2), 0.0, speed, p)
-        return out, 0.0 if steer is None else steer
+        return out, centre_pursuit(spatial, speed, p)
+
+
+def centre_pursuit(spatial, speed: float, params: BicycleParams) -> float:
+    """The road-wheel angle that drives the car's centre (the origin, heading +x) along the
+    ego-frame path that starts there and runs through `spatial`."""
+    pts = np.vstack([np.zeros((1, 2)), np.asarray(spatial, dtype=float)])
+    pts = pts[np.concatenate([[True], np.linalg.norm(np.diff(pts, axis=0), axis=1) > 1e-3])]
+    if len(pts) < 2:
+        return 0.0
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(pts, axis=0), axis=1))])
+    reach = min(max(AIM_LEAD_S * speed, MIN_AIM_M), float(s[-1]))
+    aim = CubicSpline(s, pts, bc_type="natural")(reach) if len(pts) >= 3 else pts[1] * reach / s[-1]
+    dist = float(np.hypot(*aim))
+    if dist < 0.5:
+        return 0.0
+    return steer_through(float(np.arctan2(aim[1], aim[0])), dist, params)
+
+
+def steer_through(bearing: float, dist: float, params: BicycleParams) -> float:
+    """The road-wheel angle delta whose arc takes the centre through the point at `bearing` and
+    `dist`. The centre moves at the slip angle beta = atan(tan(delta) / 2) to the heading (rear axle
+    half a wheelbase behind), on a circle of curvature cos(beta) tan(delta) / wheelbase; the arc
+    tangent to that motion through the point has curvature 2 sin(bearing - beta) / dist. The
+    difference falls as delta grows, so the root is unique; past the steering's reach, its limit."""
+
+    def excess(delta: float) -> float:
+        beta = np.arctan(0.5 * np.tan(delta))
+        return 2.0 * np.sin(bearing - beta) / dist - np.cos(beta) * np.tan(delta) / params.wheelbase
+
+    lo, hi = -params.max_steer, params.max_steer
+    if excess(lo) <= 0.0:
+        return lo
+    if excess(hi) >= 0.0:
+        return hi
+    return float(brentq(excess, lo, hi, xtol=1e-9))
 
 
 CONTROLLERS = {"tracker": TrackingController, "hipad": HipadController}

@@ -5,8 +5,9 @@ makes up for it, but held to one 4 s plan it cuts tight corners and stops late. 
 the trajectory where it is at each instant:
 - speed: the reference speed 0.3 s ahead, plus the along-track position error;
 - steering: pure pursuit from the rear axle to the trajectory's path, 0.5 s of the car's speed
-  (at least 3 m) beyond where the car is on it (`pursuit_steer`, which the closed-loop
-  controller steers with too). Steering on the path, not on the timed point,
+  (at least 3 m) beyond where the car is on it (`pursuit_steer`). The closed-loop controller
+  (controller.py) aims shorter and from the centre, because there the policy replans from the
+  car every step; here one plan is held while the car drifts off it. Steering on the path, not on the timed point,
   keeps a car that lags behind its plan (a plan that asks for 8 m/s at once) from cutting
   across the corner towards where it should be."""
 

@@ -163,8 +163,11 @@ class ExpertPolicy:
             accel = gap.accel if unhindered else min(accel, gap.accel)
         self.memory = memory
         # where the gap plan sets the speed, the plan says so: the labels a learned planner imitates
-        # must wait where the expert waits and start where it starts
+        # must wait where the expert waits and start where it starts; where every proposal
+        # collides, the plan brakes in full as the expert does (not at its chosen proposal's speed)
         gap_progress = gap.progress if gap is not None and gap_drives else None
+        if not np.any(valid):
+            gap_progress = braking_progress(self.model, v, float(ego.acc_lon))
         return Control(accel=accel, steer=steer,
                        plan=self._plan(roll, best, paths, path_of, ego, scores, futures, gap_progress))
 
@@ -196,6 +199,17 @@ class ExpertPolicy:
         return Plan(temporal=modes[best][:TEMPORAL_STEPS], spatial=spatial_points(Polyline(path)),
                     extras={"modes": modes, "mode_scores": np.asarray(scores, dtype=float), "selected_mode": best,
                             "agent_ids": np.asarray(ids), "agent_futures": agent_futures})
+
+
+def braking_progress(model: BicycleModel, speed: float, accel: float) -> np.ndarray:
+    """Metres the ego covers by each of PROGRESS_AT under full braking from `speed`, its realised
+    acceleration now `accel` (through the actuator's lag, as the rollouts brake)."""
+    st = BicycleState(0.0, 0.0, 0.0, speed, 0.0, accel)
+    xs = [0.0]
+    for _ in range(round(PROGRESS_AT[-1] / pr.DT)):
+        st = model.step(st, -model.params.max_decel, 0.0, pr.DT)
+        xs.append(float(st.x))
+    return np.interp(PROGRESS_AT, np.arange(len(xs)) * pr.DT, xs)
 
 
 class ExpertPlanPolicy(ExpertPolicy):

@@ -47,6 +47,8 @@ AGENT_RANGE = 70.0  # m (plus 4 s of our travel) within which agents are forecas
 LABEL_STEPS = len(PROGRESS_AT)  # 4 s of modes at 0.5 s
 GAP_OVERRIDE = 0.5  # m/s^2 below the free-road acceleration: something other than the gap holds us back
 STATIC_STANDOFF = 5.0  # m of extra room kept behind parked cars and props, to steer round them
+PATH_TRACE_M = 12.0  # m: a rollout shorter than this hands the plan's path to _path_trace
+PATH_TRACE_SPEED = 3.0  # m/s: 4 s of it covers PATH_TRACE_M
 
 
 class ExpertPolicy:
@@ -169,10 +171,27 @@ class ExpertPolicy:
         if not np.any(valid):
             gap_progress = braking_progress(self.model, v, float(ego.acc_lon))
         return Control(accel=accel, steer=steer,
-                       plan=self._plan(roll, best, paths, path_of, ego, scores, futures, gap_progress))
+                       plan=self._plan(roll, best, paths, path_of, ego, scores, futures, gap_progress,
+                                       self._path_trace(state, paths, path_of[best], ref_xy, roll.u[best, -1] - roll.u[best, 0])))
+
+    def _path_trace(self, state: BicycleState, paths, k: int, ref_xy, covered: float):
+        """The path the expert's steering drives along target path k with nothing in the way, at
+        PATH_TRACE_SPEED at least: the plan's spatial path where the chosen rollout stops or crawls
+        (covers under PATH_TRACE_M). Past a short rollout's end the plan would otherwise carry the
+        target path itself, sharper than the expert steers it, and a controller that follows the
+        plan turns the wheels further than the expert does (a pass aborted there stops nose out).
+        None where the rollout itself is long enough."""
+        if covered >= PATH_TRACE_M:
+            return None
+        v = max(float(state.speed), PATH_TRACE_SPEED)
+        start = BicycleState(state.x, state.y, state.yaw, v, state.steer, 0.0)
+        nobody = np.zeros((0, pr.HORIZON_STEPS + 1))
+        r = pr.rollout(self.model, start, paths, np.array([k]), np.array([v]), ref_xy, nobody, nobody, nobody,
+                       np.zeros(0), np.zeros(0), np.zeros((1, 0)), 0.0, 0.0, self.idm)
+        return r.x[0], r.y[0], r.u[0]
 
     @staticmethod
-    def _plan(roll, best, paths, path_of, ego, scores, futures, gap_progress=None) -> Plan:
+    def _plan(roll, best, paths, path_of, ego, scores, futures, gap_progress=None, trace=None) -> Plan:
         # the modes run the rollouts' whole 4 s (the labels a learned planner imitates); the
         # temporal plan the controller follows is their first 3 s
         idx = (np.arange(1, LABEL_STEPS + 1) * TEMPORAL_DT / pr.DT).astype(int)
@@ -189,9 +208,11 @@ class ExpertPolicy:
         agent_futures = to_ego_frame(np.stack([fx[:, idx], fy[:, idx]], -1), ego.x, ego.y, ego.yaw)
         # the spatial path is where the chosen rollout drives (what was checked against every agent and
         # the drivable area: a swerve round an obstacle is its rollout, not the sharper target path it
-        # pursues), then its target path beyond the rollout's end
-        beyond = paths.s > roll.u[best, -1]
-        world = np.vstack([np.stack([roll.x[best], roll.y[best]], -1), paths.points[path_of[best]][beyond]])
+        # pursues), or where the expert would steer where that rollout is short; then its target path
+        # beyond that trace's end
+        tx, ty, tu = (roll.x[best], roll.y[best], roll.u[best]) if trace is None else trace
+        beyond = paths.s > tu[-1]
+        world = np.vstack([np.stack([tx, ty], -1), paths.points[path_of[best]][beyond]])
         path = to_ego_frame(world, ego.x, ego.y, ego.yaw)
         path = path[np.concatenate([[True], np.linalg.norm(np.diff(path, axis=0), axis=1) > 0.05])]
         path = path[path[:, 0] >= 0.0]
@@ -199,6 +220,7 @@ class ExpertPolicy:
         return Plan(temporal=modes[best][:TEMPORAL_STEPS], spatial=spatial_points(Polyline(path)),
                     extras={"modes": modes, "mode_scores": np.asarray(scores, dtype=float), "selected_mode": best,
                             "agent_ids": np.asarray(ids), "agent_futures": agent_futures})
+
 
 
 def braking_progress(model: BicycleModel, speed: float, accel: float) -> np.ndarray:

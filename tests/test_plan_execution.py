@@ -119,3 +119,21 @@ def test_the_steering_does_not_ring_from_step_to_step():
     rows, _ = drive("tracker", lane_change_path(), lambda t: 10.0 * t, 9.0, 10.0)
     yaw_rate = np.diff(rows[:, 3]) / STEP_S
     assert np.rad2deg(np.mean(np.abs(np.diff(yaw_rate)))) < 1.0
+
+
+@pytest.mark.slow
+@pytest.mark.engine
+@pytest.mark.parametrize("route_id", ["1852", "2664", "1956"])
+def test_the_experts_own_plan_through_the_tracker_does_what_the_expert_does(route_id):
+    # two TwoWays passes and a ParkingExit that the expert drives and its Plan, through pursuit 3 m
+    # ahead from the rear axle, did not: it waited at the accident to the cap, or left the parking
+    # space into the passing car (docs/policies.md, "The controller's ceiling")
+    from caad_sim.backends.sumo import SumoBackend
+    from caad_sim.policies.registry import make_policy
+    from caad_sim.runner.episode import run_episode
+    from caad_sim.scenario.spec import load_route_set
+
+    entry = {e.id: e for e in load_route_set("mini54").routes}[route_id]
+    result = run_episode(entry, make_policy("expert-plan"), SumoBackend(), controller="tracker")
+    assert result.failure is None and result.route_completion == 100.0
+    assert not [e for e in result.events if e.key.startswith("collisions")]

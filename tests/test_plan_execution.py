@@ -109,7 +109,7 @@ def test_a_slow_swerve_round_an_obstacle_is_driven_as_deep_as_planned(speed):
     path = swerve_path()
     rows, _ = drive("tracker", path, lambda t: speed * t, 30.0 / speed, speed)
     _, lateral = path.project(rows[:, 1:3])
-    assert np.max(np.abs(lateral)) < 0.1
+    assert np.max(np.abs(lateral)) < 0.12
     assert abs(rows[-1, 2] - 2.5) < 0.02
 
 
@@ -119,6 +119,28 @@ def test_the_steering_does_not_ring_from_step_to_step():
     rows, _ = drive("tracker", lane_change_path(), lambda t: 10.0 * t, 9.0, 10.0)
     yaw_rate = np.diff(rows[:, 3]) / STEP_S
     assert np.rad2deg(np.mean(np.abs(np.diff(yaw_rate)))) < 1.0
+
+
+def test_a_jittering_plan_is_not_amplified_into_steering():
+    # a learned planner's path moves a little from one step to the next: 5 cm of lateral jitter on
+    # every point of a straight plan. An aim of 0.2 s and at least 1 m turned it into 8 deg/s of yaw
+    # rate from step to step (the shipped checkpoint lost 7 DS on mini54 to it); the old tracker 1.3
+    rng = np.random.default_rng(0)
+    ctrl, model = make_controller("tracker"), BicycleModel()
+    st = BicycleState(0.0, 0.0, 0.0, 10.0, 0.0, 0.0)
+    yaws = []
+    for k in range(90):
+        yaws.append(float(st.yaw))
+        ahead = float(st.x) + SPATIAL_STEP * np.arange(1, SPATIAL_POINTS + 1)
+        spatial = to_ego_frame(np.stack([ahead, np.zeros(SPATIAL_POINTS)], -1), st.x, st.y, st.yaw)
+        spatial[:, 1] += rng.normal(0.0, 0.05, SPATIAL_POINTS)
+        temporal = to_ego_frame(np.stack([float(st.x) + 5.0 * np.arange(1, TEMPORAL_STEPS + 1), np.zeros(TEMPORAL_STEPS)], -1),
+                                st.x, st.y, st.yaw)
+        accel, steer = ctrl.control(temporal, spatial, float(st.speed), float(st.accel))
+        st = model.step(st, accel, steer, STEP_S)
+    yaw_rate = np.diff(yaws) / STEP_S
+    assert np.rad2deg(np.mean(np.abs(np.diff(yaw_rate)))) < 4.0
+    assert abs(float(st.y)) < 0.1
 
 
 @pytest.mark.slow

@@ -41,11 +41,13 @@ STEER_SCALE = np.deg2rad(70.0)
 AIM_TIME_S = 1.0  # look-ahead: current speed x 1 s
 MIN_AIM_DIST = 3.0  # m, so that the aim point never collapses onto the car at standstill
 DRAG = (0.05, 0.0012)  # rolling and aero drag, m/s^2 and 1/m, felt by the throttle loop
-# the tracker's aim on the spatial path: short, because the plan is replanned from the car every
-# step (a longer aim cuts a swerve's depth); these two fit the canonical plans of
-# tests/test_plan_execution.py, not any route
-AIM_LEAD_S = 0.2  # s of the car's speed
-MIN_AIM_M = 1.0
+# The tracker's aim on the spatial path. Shorter cuts less of a swerve (the plan is replanned from
+# the car every step); longer passes less of a learned plan's step-to-step jitter to the wheels
+# (the jitter's pull grows as 1 / aim^2). These two hold both canonical families of
+# tests/test_plan_execution.py; 0.2 s and 1 m tracked a clean plan 2x closer but rang at three
+# times the old tracker's rate on a jittering one (docs/policies.md, "The controller's ceiling").
+AIM_LEAD_S = 0.4  # s of the car's speed
+MIN_AIM_M = 2.0
 
 
 class WindowPID:

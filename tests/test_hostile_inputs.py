@@ -252,6 +252,20 @@ def test_resume_and_the_gate_refuse_a_folder_run_under_another_controller(tmp_pa
     assert "controller" in one_error_line(capsys.readouterr().err)
 
 
+def test_resume_and_the_gate_refuse_a_folder_of_an_older_tracker(tmp_path, capsys, finished):
+    """The tracker's steering changed (revision 2); a folder written before says nothing of it, so
+    it was driven by revision 1, and neither --resume nor the gate may mix the two."""
+    old = tmp_path / "old"
+    shutil.copytree(finished, old)
+    run = json.loads((old / "run.json").read_text())
+    assert run.pop("controller_revision") == 2
+    (old / "run.json").write_text(json.dumps(run))
+    line = refused(capsys, "--routes", "smoke", "--route-ids", "2416", "--policy", "idm", "--out", old, "--resume")
+    assert "run.json" in line and "controller_revision" in line, line
+    assert main(["compare", str(old), str(finished), "--gate"]) == 2
+    assert "controller_revision" in one_error_line(capsys.readouterr().err)
+
+
 def test_compare_refuses_before_writing(tmp_path, capsys, finished):
     other = tmp_path / "other"
     assert main(["run", "--routes", "smoke", "--route-ids", "2084", "--policy", "idm", "--out", str(other),

@@ -269,7 +269,7 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
     run = {"caad_sim": __version__, "route_set": route_set.name, "route_set_file": route_set.path,
            "route_ids": [e.id for e in entries], "policy": policy_name, "privileged": checked["privileged"],
            "seed": seed, "backend": backend, "controller": controller,
-           "checkpoint": checkpoint_identity(checkpoint), "reps": reps, "results_format": RESULTS_FORMAT,
+           "controller_revision": CONTROLLERS[controller].revision, "checkpoint": checkpoint_identity(checkpoint), "reps": reps, "results_format": RESULTS_FORMAT,
            "routes_sha256": routes_digest(entries), "started": time.strftime("%m_%d_%H_%M_%S"), "left_out": left_out}
     try:
         run, records = folder.open(run, resume)  # takes the folder's lock; released by folder.close()

@@ -39,7 +39,7 @@ VERDICT_MARK = {"pass": "✅ pass", "regression": "❌ regression", "inconclusiv
 MAX_SETTLE_REPS = 1000  # the repetitions beyond which "more repetitions would settle it" is not said
 # Settings both runs must share for their routes to pair; --policy and --checkpoint are what differs
 # (a change of --controller is the harness's, not the planner's).
-PAIRED_KEYS = ("route_set", "route_ids", "seed", "reps", "backend", "controller")
+PAIRED_KEYS = ("route_set", "route_ids", "seed", "reps", "backend", "controller", "controller_revision")
 MARKDOWN_WORSE_ROWS = 40  # a pull-request comment stays readable; JSON and JUnit hold them all
 
 

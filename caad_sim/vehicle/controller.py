@@ -65,6 +65,7 @@ class WindowPID:
 
 class HipadController:
     name = "hipad"
+    revision = 1  # run.json records it: --resume refuses a folder driven by another revision
 
     def __init__(self, params: BicycleParams | None = None):
         self.params = params or BicycleParams()
@@ -117,6 +118,7 @@ def lag_response(params: BicycleParams, horizon: float, dt: float = STEP_S) -> t
 
 class TrackingController:
     name = "tracker"
+    revision = 2  # 1: pure pursuit from the rear axle, 0.5 s of speed ahead (at least 3 m)
 
     def __init__(self, params: BicycleParams | None = None):
         self.params = params or BicycleParams()

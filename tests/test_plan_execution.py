@@ -129,7 +129,7 @@ def test_a_jittering_plan_is_not_amplified_into_steering():
     ctrl, model = make_controller("tracker"), BicycleModel()
     st = BicycleState(0.0, 0.0, 0.0, 10.0, 0.0, 0.0)
     yaws = []
-    for k in range(90):
+    for _ in range(90):
         yaws.append(float(st.yaw))
         ahead = float(st.x) + SPATIAL_STEP * np.arange(1, SPATIAL_POINTS + 1)
         spatial = to_ego_frame(np.stack([ahead, np.zeros(SPATIAL_POINTS)], -1), st.x, st.y, st.yaw)

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from caad_sim.backends.sumo import SumoBackend
+from caad_sim.policies.base import TEMPORAL_DT
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.episode import EpisodeObserver, run_episode
 from caad_sim.scenario.spec import load_route_set
@@ -36,8 +37,8 @@ def test_the_experts_label_waits_while_it_waits_for_a_gap():
     assert np.median(reach[waiting]) < 2.0, np.percentile(reach[waiting], [50, 90])
 
 
-class Braking(EpisodeObserver):
-    """The expert's commands beside the plans it returns with them."""
+class Braking:
+    """Records the expert's commands beside the plans it returns with them, by wrapping its act()."""
 
     def __init__(self, policy):
         self.policy, self.rows = policy, []  # (speed, commanded accel, the plan's 0.5 s waypoint ahead)
@@ -63,5 +64,5 @@ def test_the_experts_plan_brakes_in_full_where_it_brakes_in_full():
     full = (rows[:, 1] <= -policy.model.params.max_decel + 1e-9) & (rows[:, 0] > 1.5)
     assert full.sum() >= 3
     # 0.5 s of a full stop through the 0.2 s actuator lag averages over 4 m/s^2 at these speeds
-    implied = 2.0 * (rows[full, 0] * 0.5 - rows[full, 2]) / 0.25
+    implied = 2.0 * (rows[full, 0] * TEMPORAL_DT - rows[full, 2]) / TEMPORAL_DT**2
     assert np.all(implied > 4.0), implied

@@ -8,9 +8,13 @@ import numpy as np
 import pytest
 
 from caad_sim import STEP_S
+from caad_sim.backends.sumo import SumoBackend
 from caad_sim.geometry.frames import to_ego_frame
 from caad_sim.geometry.polyline import Polyline
 from caad_sim.policies.base import SPATIAL_POINTS, SPATIAL_STEP, TEMPORAL_DT, TEMPORAL_STEPS
+from caad_sim.policies.registry import make_policy
+from caad_sim.runner.episode import run_episode
+from caad_sim.scenario.spec import load_route_set
 from caad_sim.vehicle import BicycleModel, BicycleState, make_controller
 
 
@@ -150,11 +154,6 @@ def test_the_experts_own_plan_through_the_tracker_does_what_the_expert_does(rout
     # two TwoWays passes and a ParkingExit that the expert drives and its Plan, through pursuit 3 m
     # ahead from the rear axle, did not: it waited at the accident to the cap, or left the parking
     # space into the passing car (docs/policies.md, "The controller's ceiling")
-    from caad_sim.backends.sumo import SumoBackend
-    from caad_sim.policies.registry import make_policy
-    from caad_sim.runner.episode import run_episode
-    from caad_sim.scenario.spec import load_route_set
-
     entry = {e.id: e for e in load_route_set("mini54").routes}[route_id]
     result = run_episode(entry, make_policy("expert-plan"), SumoBackend(), controller="tracker")
     assert result.failure is None and result.route_completion == 100.0

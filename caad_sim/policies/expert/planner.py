@@ -222,7 +222,6 @@ class ExpertPolicy:
                             "agent_ids": np.asarray(ids), "agent_futures": agent_futures})
 
 
-
 def braking_progress(model: BicycleModel, speed: float, accel: float) -> np.ndarray:
     """Metres the ego covers by each of PROGRESS_AT under full braking from `speed`, its realised
     acceleration now `accel` (through the actuator's lag, as the rollouts brake)."""

@@ -15,6 +15,7 @@ from procs import one_error_line
 
 from caad_sim.cli.main import main
 from caad_sim.paths import data_dir
+from caad_sim.vehicle.controller import TrackingController
 
 pytestmark = pytest.mark.engine  # tiers: docs/testing.md
 
@@ -252,13 +253,16 @@ def test_resume_and_the_gate_refuse_a_folder_run_under_another_controller(tmp_pa
     assert "controller" in one_error_line(capsys.readouterr().err)
 
 
-def test_resume_and_the_gate_refuse_a_folder_of_an_older_tracker(tmp_path, capsys, finished):
-    """The tracker's steering changed (revision 2); a folder written before says nothing of it, so
-    it was driven by revision 1, and neither --resume nor the gate may mix the two."""
+@pytest.mark.parametrize("older", [None, 2])
+def test_resume_and_the_gate_refuse_a_folder_of_an_older_tracker(tmp_path, capsys, finished, older):
+    """The tracker's steering changed (revisions 2 and 3); a folder written before revision 2 says
+    nothing of it, so it was driven by revision 1, and neither --resume nor the gate may mix them."""
     old = tmp_path / "old"
     shutil.copytree(finished, old)
     run = json.loads((old / "run.json").read_text())
-    assert run.pop("controller_revision") == 2
+    assert run.pop("controller_revision") == TrackingController.revision
+    if older is not None:
+        run["controller_revision"] = older
     (old / "run.json").write_text(json.dumps(run))
     line = refused(capsys, "--routes", "smoke", "--route-ids", "2416", "--policy", "idm", "--out", old, "--resume")
     assert "run.json" in line and "controller_revision" in line, line

@@ -117,6 +117,17 @@ def test_a_slow_swerve_round_an_obstacle_is_driven_as_deep_as_planned(speed):
     assert abs(rows[-1, 2] - 2.5) < 0.02
 
 
+def test_a_pass_started_at_a_crawl_is_driven_as_deep_as_planned():
+    # a TwoWays pass that starts from a crawl beside the obstacle: 2.5 m sideways in 5 m at 2 m/s.
+    # Revision 2 of the tracker (at least 2 m ahead, on a natural spline, whose curvature is nil at
+    # the car) ran 0.31 m inside it; the expert's own plan then stopped beside the parked car with
+    # no way out that kept clear of it (bench220 20920, 25865)
+    path = swerve_path(length=5.0)
+    rows, _ = drive("tracker", path, lambda t: 2.0 * t, 15.0, 2.0)
+    _, lateral = path.project(rows[:, 1:3])
+    assert np.max(np.abs(lateral)) < 0.1
+
+
 def test_the_steering_does_not_ring_from_step_to_step():
     # taking the slip angle from the present wheels instead of solving for it rings at two steps
     # a period (about 9 deg/s of yaw rate from step to step on this lane change)
@@ -125,20 +136,22 @@ def test_the_steering_does_not_ring_from_step_to_step():
     assert np.rad2deg(np.mean(np.abs(np.diff(yaw_rate)))) < 1.0
 
 
-def test_a_jittering_plan_is_not_amplified_into_steering():
+@pytest.mark.parametrize("speed", [10.0, 2.5])
+def test_a_jittering_plan_is_not_amplified_into_steering(speed):
     # a learned planner's path moves a little from one step to the next: 5 cm of lateral jitter on
     # every point of a straight plan. An aim of 0.2 s and at least 1 m turned it into 8 deg/s of yaw
-    # rate from step to step (the shipped checkpoint lost 7 DS on mini54 to it); the old tracker 1.3
+    # rate from step to step at 10 m/s (the shipped checkpoint lost 7 DS on mini54 to it); the old
+    # tracker 1.3. At 2.5 m/s the aim is its minimum, 1 m
     rng = np.random.default_rng(0)
     ctrl, model = make_controller("tracker"), BicycleModel()
-    st = BicycleState(0.0, 0.0, 0.0, 10.0, 0.0, 0.0)
+    st = BicycleState(0.0, 0.0, 0.0, speed, 0.0, 0.0)
     yaws = []
     for _ in range(90):
         yaws.append(float(st.yaw))
         ahead = float(st.x) + SPATIAL_STEP * np.arange(1, SPATIAL_POINTS + 1)
         spatial = to_ego_frame(np.stack([ahead, np.zeros(SPATIAL_POINTS)], -1), st.x, st.y, st.yaw)
         spatial[:, 1] += rng.normal(0.0, 0.05, SPATIAL_POINTS)
-        temporal = to_ego_frame(np.stack([float(st.x) + 5.0 * np.arange(1, TEMPORAL_STEPS + 1), np.zeros(TEMPORAL_STEPS)], -1),
+        temporal = to_ego_frame(np.stack([float(st.x) + 0.5 * speed * np.arange(1, TEMPORAL_STEPS + 1), np.zeros(TEMPORAL_STEPS)], -1),
                                 st.x, st.y, st.yaw)
         accel, steer = ctrl.control(temporal, spatial, float(st.speed), float(st.accel))
         st = model.step(st, accel, steer, STEP_S)

@@ -5,8 +5,8 @@
   is at its time. The steering is pure pursuit of the spatial path from the car's centre, the
   point the plan's path traces: the road-wheel angle whose arc (the centre moves at the bicycle's
   slip angle to its heading) runs through the path's point AIM_LEAD_S of speed ahead (at least
-  MIN_AIM_M), read off a cubic spline through the path's 2 m samples. Solving for the angle that
-  is consistent with its own slip angle, rather than taking the slip from the present wheels,
+  MIN_AIM_M), read off the cubic through the four 2 m samples of the path around it. Solving for
+  the angle that is consistent with its own slip angle, rather than taking the slip from the present wheels,
   keeps the steering from ringing step to step. The policy replans every step, so tracking the
   next 0.5 s of each plan tracks the whole plan (docs/policies.md, "The controller's ceiling").
 - `hipad`: HiP-AD's Bench2Drive agent, speed from the temporal trajectory's mean over 3 s and
@@ -25,7 +25,6 @@ from __future__ import annotations
 from collections import deque
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 from scipy.optimize import brentq
 
 from caad_sim import STEP_S
@@ -47,7 +46,7 @@ DRAG = (0.05, 0.0012)  # rolling and aero drag, m/s^2 and 1/m, felt by the throt
 # tests/test_plan_execution.py; 0.2 s and 1 m tracked a clean plan 2x closer but rang at three
 # times the old tracker's rate on a jittering one (docs/policies.md, "The controller's ceiling").
 AIM_LEAD_S = 0.4  # s of the car's speed
-MIN_AIM_M = 2.0
+MIN_AIM_M = 1.0  # below 2.5 m/s; 2 m averaged away the start of a pass round a parked car
 
 
 class WindowPID:
@@ -118,7 +117,10 @@ def lag_response(params: BicycleParams, horizon: float, dt: float = STEP_S) -> t
 
 class TrackingController:
     name = "tracker"
-    revision = 2  # 1: pure pursuit from the rear axle, 0.5 s of speed ahead (at least 3 m)
+    # 1: pure pursuit from the rear axle, 0.5 s of speed ahead (at least 3 m); 2: from the centre,
+    # at least 2 m ahead, on a natural spline, whose curvature is nil at the car, so it flattened
+    # the start of a plan that turns at once
+    revision = 3
 
     def __init__(self, params: BicycleParams | None = None):
         self.params = params or BicycleParams()
@@ -144,11 +146,24 @@ def centre_pursuit(spatial, speed: float, params: BicycleParams) -> float:
         return 0.0
     s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(pts, axis=0), axis=1))])
     reach = min(max(AIM_LEAD_S * speed, MIN_AIM_M), float(s[-1]))
-    aim = CubicSpline(s, pts, bc_type="natural")(reach) if len(pts) >= 3 else pts[1] * reach / s[-1]
+    aim = local_cubic(s, pts, reach)
     dist = float(np.hypot(*aim))
     if dist < 0.5:
         return 0.0
     return steer_through(float(np.arctan2(aim[1], aim[0])), dist, params)
+
+
+def local_cubic(s: np.ndarray, pts: np.ndarray, at: float) -> np.ndarray:
+    """The point at arc length `at` on the cubic through the four samples around it (fewer where
+    the path has fewer): Lagrange's form, exact on a cubic."""
+    k = int(np.clip(np.searchsorted(s, at) - 2, 0, max(len(s) - 4, 0)))
+    xs, ps = s[k:k + 4], pts[k:k + 4]
+    w = np.ones(len(xs))
+    for j in range(len(xs)):
+        for m in range(len(xs)):
+            if m != j:
+                w[j] *= (at - xs[m]) / (xs[j] - xs[m])
+    return w @ ps
 
 
 def steer_through(bearing: float, dist: float, params: BicycleParams) -> float:

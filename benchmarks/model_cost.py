@@ -19,19 +19,19 @@ import numpy as np
 import torch
 
 from caad_sim import STEP_S
+from caad_sim.core.observation import ObservationBuilder
+from caad_sim.core.policy import Plan
+from caad_sim.core.types import EgoState
+from caad_sim.model import policy as caad_policy
 from caad_sim.model.config import ModelConfig
 from caad_sim.model.losses import caad_loss
 from caad_sim.model.network import CaADPlanner
-from caad_sim.policies import caad as caad_policy
-from caad_sim.policies.base import Plan
-from caad_sim.policies.caad import CaADPolicy
-from caad_sim.policies.observation import ObservationBuilder
+from caad_sim.model.policy import CaADPolicy
 from caad_sim.runner.episode import episode_seed
 from caad_sim.runner.executor import make_backend
 from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.spec import load_route_set
 from caad_sim.vehicle import DEFAULT_CONTROLLER, BicycleModel, BicycleParams, BicycleState, make_controller
-from caad_sim.world.types import EgoState
 
 
 def median_ms(fn, n=300, warm=30) -> float:

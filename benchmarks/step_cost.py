@@ -21,9 +21,9 @@ import time
 import numpy as np
 
 from caad_sim import STEP_S
+from caad_sim.core.observation import ObservationBuilder
+from caad_sim.core.policy import EpisodeInfo, Plan, WorldView
 from caad_sim.metrics.criteria import CriteriaSet
-from caad_sim.policies.base import EpisodeInfo, Plan, WorldView
-from caad_sim.policies.observation import ObservationBuilder
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.episode import episode_seed
 from caad_sim.runner.executor import make_backend
@@ -33,9 +33,9 @@ try:
 except ImportError:  # caad-sim before 0.2, whose backends took the route entry: to compare against it
     def build_scenario(entry):
         return entry
+from caad_sim.core.types import EgoState
 from caad_sim.scenario.spec import load_route_set
 from caad_sim.vehicle import DEFAULT_CONTROLLER, BicycleModel, BicycleParams, BicycleState, make_controller
-from caad_sim.world.types import EgoState
 
 STAGES = ("observation", "policy", "controller", "criteria", "backend")
 

@@ -15,7 +15,7 @@ import inspect
 from dataclasses import dataclass
 from pathlib import Path
 
-from caad_sim.scenario.errors import SpecError
+from caad_sim.core.errors import SpecError
 
 
 @dataclass(frozen=True)
@@ -66,12 +66,15 @@ def run(routes: str = "mini54", policy="expert", *, out: str | Path | None = Non
     from caad_sim.runner.readback import CHECKPOINT, checkpoint_records, read_json
     from caad_sim.scenario.spec import load_route_set
 
+    recording = None  # the Rerun recorder the runner is handed; it imports no viewer itself
+    if rerun:
+        from caad_sim.viz.recorder import RERUN as recording
     ref = policy_reference(policy)
     route_set = load_route_set(routes)
     ids = selected_route_ids(route_set, route_ids, types, abilities)
     folder = Path(out) if out is not None else default_out(route_set.name, ref, seed)
     summary = run_routes(route_set, ref, str(folder), jobs=jobs or usable_cpus(), seed=seed, backend=backend,
-                         resume=resume, route_ids=ids, progress=progress, rerun=rerun, checkpoint=checkpoint,
+                         resume=resume, route_ids=ids, progress=progress, rerun=recording, checkpoint=checkpoint,
                          reps=reps, controller=controller or DEFAULT_CONTROLLER)
     records = checkpoint_records(read_json(folder / CHECKPOINT, "checkpoint"), folder / CHECKPOINT)
     return RunResult(folder, summary, records)

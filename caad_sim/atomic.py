@@ -5,6 +5,7 @@ planted at the target is replaced, never followed. New files get the mode the um
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import tempfile
@@ -49,6 +50,17 @@ def write_json_atomic(path: str | Path, obj, indent: int | None = 2) -> None:
     write_text_atomic(path, json.dumps(obj, indent=indent) + "\n")
 
 
+MANIFEST = "manifest.json"  # a data folder's (collect, pdms): its files with their sha256
+
+
+def file_hash(path: str | Path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def write_manifest(folder: str | Path, manifest: dict) -> None:
+    write_text_atomic(Path(folder) / MANIFEST, json.dumps(manifest, indent=2, sort_keys=True) + "\n")
+
+
 def unlink_link(path: str | Path) -> None:
     """Remove whatever stands at `path` before a library opens it by name (Rerun's `save`): a
     planted symlink goes, its target is left alone."""
@@ -72,7 +84,7 @@ class FolderLock:
     def acquire(self) -> FolderLock:
         import fcntl
 
-        from caad_sim.scenario.errors import SpecError
+        from caad_sim.core.errors import SpecError
 
         try:
             fd = open_nofollow(self.path, os.O_RDWR | os.O_CREAT)

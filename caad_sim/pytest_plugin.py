@@ -31,8 +31,8 @@ def pytest_addoption(parser) -> None:
 
 def _baseline(config) -> tuple[dict, list[str], list[str]]:
     """The baseline's run settings, its route ids and the abilities its routes test."""
-    from caad_sim.metrics.abilities import ABILITIES
     from caad_sim.runner.gate import RunFolder
+    from caad_sim.scenario.abilities import ABILITIES
 
     base = RunFolder(config.getoption("caad_baseline"))
     tested = {a for per in base.abilities.values() for a in per}
@@ -43,7 +43,7 @@ def _baseline(config) -> tuple[dict, list[str], list[str]]:
 def pytest_collection_modifyitems(session, config, items) -> None:
     if not config.getoption("caad_policy"):
         return
-    from caad_sim.scenario.errors import SpecError
+    from caad_sim.core.errors import SpecError
 
     if not config.getoption("caad_baseline") or not config.getoption("caad_routes"):
         raise pytest.UsageError("--caad-policy needs --caad-baseline RESULTS and --caad-routes NAME|FILE")
@@ -60,8 +60,8 @@ def pytest_collection_modifyitems(session, config, items) -> None:
 
 def _check_policy_ref(ref: str) -> None:
     """A policy that cannot be found or imported is one usage error, not a failure per gate test."""
+    from caad_sim.core.errors import SpecError
     from caad_sim.policies import registry
-    from caad_sim.scenario.errors import SpecError
 
     try:
         registry.check_reference(ref)
@@ -124,7 +124,7 @@ class GateItem(pytest.Item):
         self.question = question
 
     def runtest(self) -> None:
-        from caad_sim.scenario.errors import SpecError
+        from caad_sim.core.errors import SpecError
 
         try:
             g = _gate(self.config)

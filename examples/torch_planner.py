@@ -8,7 +8,7 @@ import numpy as np
 import torch
 from safetensors.torch import load_file
 
-from caad_sim.policies.base import SPATIAL_POINTS, SPATIAL_STEP, TEMPORAL_DT, TEMPORAL_STEPS, Plan
+from caad_sim.core.policy import SPATIAL_POINTS, SPATIAL_STEP, TEMPORAL_DT, TEMPORAL_STEPS, Plan
 
 
 class RouteSpeedNet(torch.nn.Module):

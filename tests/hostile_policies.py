@@ -172,7 +172,7 @@ class _Huge(_Hostile):
     """Finite but absurd: an acceleration of 1e300 m/s², which no vehicle model can keep finite."""
 
     def act(self, obs, world=None):
-        from caad_sim.policies.base import Control
+        from caad_sim.core.policy import Control
 
         self.steps += 1
         return Control(1e300, 0.0) if self.armed() else super().act(obs, world)

@@ -4,7 +4,7 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString
 
-from caad_sim.world.types import Agents, EgoState, Lane, MapData, Route, ScenarioState, Scene, StopLine
+from caad_sim.core.types import Agents, EgoState, Lane, MapData, Route, ScenarioState, Scene, StopLine
 
 LANE_W = 3.5
 

@@ -9,8 +9,8 @@ import pytest
 
 import caad_sim
 from caad_sim.api import policy_reference
+from caad_sim.core.errors import SpecError
 from caad_sim.policies.baselines import CruisePolicy
-from caad_sim.scenario.errors import SpecError
 
 pytestmark = [pytest.mark.engine]
 REPO = Path(__file__).resolve().parents[1]

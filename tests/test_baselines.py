@@ -3,8 +3,8 @@ nothing. Each runs only the routes of the abilities it is checked on."""
 
 import pytest
 
-from caad_sim.metrics.abilities import ABILITIES
 from caad_sim.runner.executor import run_routes
+from caad_sim.scenario.abilities import ABILITIES
 from caad_sim.scenario.spec import load_route_set
 
 pytestmark = [pytest.mark.slow, pytest.mark.engine]  # tiers: docs/testing.md

@@ -19,20 +19,20 @@ from recordings import rows
 from safetensors.torch import load_file, save_file
 
 from caad_sim.cli.main import main
+from caad_sim.core.errors import SpecError
+from caad_sim.core.observation import OBSERVATION_VERSION, Observation
 from caad_sim.model import checkpoint as ckpt
+from caad_sim.model import policy as caad
 from caad_sim.model.config import PRESETS, ModelConfig
 from caad_sim.model.losses import caad_loss, ego_centric_mode, focal_loss, gaussian_nll, interaction_set
 from caad_sim.model.network import chosen_plan, progress_of
-from caad_sim.policies import caad
-from caad_sim.policies.caad import CaADPolicy, shipped_checkpoint
-from caad_sim.policies.observation import OBSERVATION_VERSION, Observation
+from caad_sim.model.policy import CaADPolicy, shipped_checkpoint
 from caad_sim.runner.executor import run_routes
-from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.spec import load_route_set
 from caad_sim.train.collect import CollectSettings, collect
 from caad_sim.train.data import load_dataset
 from caad_sim.train.imitation import build_tensors, train
-from caad_sim.viz.recorder import rrd_name
+from caad_sim.viz.recorder import RERUN, rrd_name
 
 pytestmark = [pytest.mark.slow, pytest.mark.engine]  # tiers: docs/testing.md
 
@@ -350,7 +350,7 @@ def test_the_example_torch_planner_runs_in_two_worker_processes_with_its_checkpo
 
 def test_a_caad_run_records_its_modes_and_the_joint_modes_agent_futures(tiny_ckpt, tmp_path):
     out = tmp_path / "res"
-    run_routes(SMOKE, "caad", str(out), jobs=1, progress=False, rerun=True, route_ids=["2084"], checkpoint=str(tiny_ckpt))
+    run_routes(SMOKE, "caad", str(out), jobs=1, progress=False, rerun=RERUN, route_ids=["2084"], checkpoint=str(tiny_ckpt))
     path = out / rrd_name("2084")
     assert rows(path, "/world/plan/modes") and rows(path, "/world/forecasts")
     run = json.loads((out / "run.json").read_text())

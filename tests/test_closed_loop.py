@@ -14,9 +14,9 @@ import pytest
 
 from caad_sim.backends.base import EngineError
 from caad_sim.backends.sumo import SumoBackend
+from caad_sim.core.policy import Plan
 from caad_sim.metrics import events as ev
 from caad_sim.metrics.record import is_success
-from caad_sim.policies.base import Plan
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.episode import run_episode
 from caad_sim.runner.executor import run_routes
@@ -46,7 +46,7 @@ def cruise_smoke(tmp_path_factory):
 
 
 def test_smoke_set_touches_all_five_abilities():
-    from caad_sim.metrics.abilities import abilities_of
+    from caad_sim.scenario.abilities import abilities_of
 
     touched = {a for e in SMOKE.routes for a in abilities_of(e.scenario_type)}
     assert touched == {"Overtaking", "Merging", "Emergency_Brake", "Give_Way", "Traffic_Signs"}

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from caad_sim.backends.sumo import SumoBackend
-from caad_sim.policies.base import TEMPORAL_DT
+from caad_sim.core.policy import TEMPORAL_DT
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.episode import EpisodeObserver, run_episode
 from caad_sim.scenario.spec import load_route_set

@@ -8,11 +8,11 @@ import shapely
 from scenes import LANE_W, scene, straight_map, straight_route
 from shapely.geometry import LineString
 
+from caad_sim.core.policy import WorldView
+from caad_sim.core.types import Lane, MapData
 from caad_sim.geometry.boxes import box_clearance
-from caad_sim.policies.base import WorldView
 from caad_sim.policies.expert.context import route_context
 from caad_sim.policies.expert.gaps import blind_gap
-from caad_sim.world.types import Lane, MapData
 
 CROSS_X = 60.0
 

@@ -6,10 +6,11 @@ import numpy as np
 import pytest
 import torch
 
+from caad_sim.core.observation import HISTORY_STEPS, MAX_AGENTS, MAX_POLYLINES, POLYLINE_POINTS, ROUTE_POINTS
+from caad_sim.core.types import AGENT_KINDS, LANE_KINDS
 from caad_sim.metrics.pdms import PDMParams
 from caad_sim.model.config import PRESETS, TrainConfig
 from caad_sim.model.network import CaADPlanner
-from caad_sim.policies.observation import HISTORY_STEPS, MAX_AGENTS, MAX_POLYLINES, POLYLINE_POINTS, ROUTE_POINTS
 from caad_sim.train.grpo import (
     RewardCache,
     RLConfig,
@@ -21,7 +22,6 @@ from caad_sim.train.grpo import (
     truncated_advantages,
 )
 from caad_sim.train.imitation import build_tensors
-from caad_sim.world.types import AGENT_KINDS, LANE_KINDS
 
 
 def test_truncated_advantage_of_a_hand_computed_group():

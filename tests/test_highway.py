@@ -12,13 +12,13 @@ from gymnasium.utils.env_checker import check_env
 from caad_sim.backends.highway import SUPPORTED_TYPES, HighwayBackend
 from caad_sim.backends.sumo import SumoBackend
 from caad_sim.cli.main import main
+from caad_sim.core.errors import SpecError
+from caad_sim.core.policy import EpisodeInfo
 from caad_sim.metrics.record import is_success
-from caad_sim.policies.base import EpisodeInfo
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.episode import run_episode
 from caad_sim.runner.executor import run_routes
 from caad_sim.scenario.builder import build_scenario
-from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.spec import load_route_set
 
 pytestmark = [pytest.mark.slow, pytest.mark.engine]  # tiers: docs/testing.md

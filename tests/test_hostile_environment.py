@@ -154,7 +154,7 @@ def test_a_50_mib_exception_message_is_cut_in_the_results(tmp_path):
 def test_a_huge_weights_file_is_refused_before_it_is_read(tmp_path, capsys):
     import shutil
 
-    from caad_sim.policies.caad import shipped_checkpoint
+    from caad_sim.model.policy import shipped_checkpoint
 
     ckpt = tmp_path / "ckpt"
     shutil.copytree(shipped_checkpoint(), ckpt)

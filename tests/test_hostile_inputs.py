@@ -115,8 +115,8 @@ def test_an_empty_out_is_refused(tmp_path, capsys):
 
 
 def test_results_never_leave_the_results_folder(tmp_path):
+    from caad_sim.core.errors import SpecError
     from caad_sim.runner.results import ResultsFolder
-    from caad_sim.scenario.errors import SpecError
 
     folder = ResultsFolder(tmp_path / "res")
     (tmp_path / "res").mkdir()

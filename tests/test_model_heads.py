@@ -9,12 +9,12 @@ import numpy as np
 import pytest
 import torch
 
+from caad_sim.core.observation import POLYLINE_POINTS, ROUTE_POINTS
 from caad_sim.model import checkpoint as ckpt
 from caad_sim.model.config import PRESETS, ModelConfig
 from caad_sim.model.features import AGENT_FRAME_FEATURES, EGO_FEATURES, FRAMES
 from caad_sim.model.losses import caad_loss
 from caad_sim.model.network import SIGMA_FLOOR, CaADPlanner, anchor_progress, chosen_plan
-from caad_sim.policies.observation import POLYLINE_POINTS, ROUTE_POINTS
 from caad_sim.train.imitation import fit_speed_anchors
 
 TINY = ModelConfig(**PRESETS["tiny"]["model"])

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from scenes import agents, straight_map, straight_route
 
+from caad_sim.core import observation as ob
+from caad_sim.core.types import AGENT_KINDS, EgoState, Scene
 from caad_sim.geometry.frames import to_ego_frame, wrap_angle
-from caad_sim.policies import observation as ob
-from caad_sim.world.types import AGENT_KINDS, EgoState, Scene
 
 
 def at(step, ego_x, rows, ego_y=0.0, ego_yaw=0.0, signals=None):

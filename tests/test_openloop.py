@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from procs import cli
 
-from caad_sim.policies.base import Plan
+from caad_sim.core.policy import Plan
 from caad_sim.runner.openloop import EGO_STEPS, RouteLog, track, trajectory_of
 from caad_sim.vehicle.bicycle import BicycleParams, BicycleState
 

@@ -41,9 +41,9 @@ def test_types_and_abilities_select_the_routes_of_a_set(capsys):
     import pytest
 
     from caad_sim.cli.main import main
-    from caad_sim.metrics.abilities import abilities_of
+    from caad_sim.core.errors import SpecError
     from caad_sim.runner.executor import selected_route_ids
-    from caad_sim.scenario.errors import SpecError
+    from caad_sim.scenario.abilities import abilities_of
     from caad_sim.scenario.spec import load_route_set
 
     mini = load_route_set("mini54")

@@ -9,9 +9,9 @@ import pytest
 
 from caad_sim import STEP_S
 from caad_sim.backends.sumo import SumoBackend
+from caad_sim.core.policy import SPATIAL_POINTS, SPATIAL_STEP, TEMPORAL_DT, TEMPORAL_STEPS
 from caad_sim.geometry.frames import to_ego_frame
 from caad_sim.geometry.polyline import Polyline
-from caad_sim.policies.base import SPATIAL_POINTS, SPATIAL_STEP, TEMPORAL_DT, TEMPORAL_STEPS
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.episode import run_episode
 from caad_sim.scenario.spec import load_route_set

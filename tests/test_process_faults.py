@@ -12,7 +12,7 @@ import time
 import pytest
 from procs import alive, children, cli, one_error_line, records, start, viewer_ports, wait_for, workers_started
 
-from caad_sim.scenario.errors import SpecError
+from caad_sim.core.errors import SpecError
 
 pytestmark = [pytest.mark.slow, pytest.mark.engine,  # tiers: docs/testing.md
               pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc for the process tree")]

@@ -14,6 +14,7 @@ from caad_sim.cli.main import main
 from caad_sim.runner.executor import run_routes
 from caad_sim.runner.gate import gate
 from caad_sim.scenario.spec import load_route_set
+from caad_sim.viz.recorder import RERUN
 
 pytestmark = pytest.mark.engine  # tiers: docs/testing.md
 
@@ -26,7 +27,7 @@ def runs(tmp_path_factory):
     root = tmp_path_factory.mktemp("report")
     smoke = load_route_set("smoke")
     for policy in ("cruise", "idm"):
-        run_routes(smoke, policy, str(root / policy), jobs=2, progress=False, rerun=True, route_ids=ROUTES)
+        run_routes(smoke, policy, str(root / policy), jobs=2, progress=False, rerun=RERUN, route_ids=ROUTES)
     return root
 
 

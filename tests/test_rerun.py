@@ -21,7 +21,7 @@ from caad_sim.metrics.record import route_id_of
 from caad_sim.runner.episode import run_episode
 from caad_sim.runner.executor import run_routes
 from caad_sim.scenario.spec import load_route_set
-from caad_sim.viz.recorder import RerunRecorder, rrd_name
+from caad_sim.viz.recorder import RERUN, RerunRecorder, rrd_name
 from caad_sim.viz.replay import vulkan_driver
 
 pytestmark = pytest.mark.engine  # tiers: docs/testing.md
@@ -33,7 +33,7 @@ ROUTES = ["1773", "2084", "2416"]  # cruise collides, runs a red light, ...
 @pytest.fixture(scope="module")
 def recorded(tmp_path_factory):
     out = tmp_path_factory.mktemp("rerun") / "res"
-    run_routes(SMOKE, "cruise", str(out), jobs=2, progress=False, rerun=True, route_ids=ROUTES)
+    run_routes(SMOKE, "cruise", str(out), jobs=2, progress=False, rerun=RERUN, route_ids=ROUTES)
     ckpt = json.loads((out / "checkpoint.json").read_text())["_checkpoint"]["records"]
     return out, {route_id_of(r["route_id"]): r for r in ckpt}
 
@@ -85,7 +85,7 @@ class CrashingPolicy:
         self.n = 0
 
     def act(self, obs, world=None):
-        from caad_sim.policies.base import Plan
+        from caad_sim.core.policy import Plan
 
         self.n += 1
         if self.n > 30:

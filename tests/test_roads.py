@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
+from caad_sim.core.errors import SpecError
 from caad_sim.scenario import roads
 from caad_sim.scenario.builder import build_scenario
-from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.spec import load_route_set
 
 BENCH = load_route_set("bench220")

@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 
 from caad_sim.backends.sumo import SumoBackend
-from caad_sim.metrics.abilities import SCENARIO_TYPES
+from caad_sim.core.types import EgoState
+from caad_sim.scenario.abilities import SCENARIO_TYPES
 from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.spec import available_scenarios, load_route_set
-from caad_sim.world.types import EgoState
 
 pytestmark = pytest.mark.engine  # tiers: docs/testing.md
 

@@ -4,11 +4,11 @@ import math
 
 import pytest
 
-from caad_sim.metrics.abilities import SCENARIO_TYPES, abilities_of, ability_scores
 from caad_sim.metrics.comfort import route_smoothness
 from caad_sim.metrics.events import Event
 from caad_sim.metrics.record import build_record, is_success
 from caad_sim.metrics.summary import global_record, route_efficiency, summarize
+from caad_sim.scenario.abilities import SCENARIO_TYPES, abilities_of, ability_scores
 
 
 def record(route_id="1", rc=100.0, events=(), failure=None, length=100.0, index=0):

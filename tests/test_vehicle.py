@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from caad_sim import STEP_S
-from caad_sim.policies.base import Plan
+from caad_sim.core.policy import Plan
 from caad_sim.policies.idm import IDMParams, idm_accel
 from caad_sim.vehicle import BicycleModel, BicycleParams, BicycleState, HipadController
 

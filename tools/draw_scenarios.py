@@ -46,7 +46,7 @@ def draw_type(scenario_type: str) -> dict:
 
 
 def main():
-    from caad_sim.metrics.abilities import SCENARIO_TYPES
+    from caad_sim.scenario.abilities import SCENARIO_TYPES
 
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--jobs", type=int, default=2)
@@ -71,7 +71,7 @@ def road_label(road: dict) -> str:
 
 def type_table() -> list[str]:
     """The overview table of docs/scenarios.md, from the scenario files."""
-    from caad_sim.metrics.abilities import SCENARIO_TYPES, abilities_of
+    from caad_sim.scenario.abilities import SCENARIO_TYPES, abilities_of
     from caad_sim.scenario.spec import load_scenario
 
     lines = [TABLE_HEAD, "|---|---|---|---|---|"]
@@ -93,7 +93,7 @@ def write_gallery(rows: list[dict]) -> None:
     """docs/gallery.md: a paragraph and the picture per type, in SCENARIO_TYPES order; the types
     drawn this time are written anew, the others kept as they were."""
     from caad_sim.backends.highway import SUPPORTED_TYPES
-    from caad_sim.metrics.abilities import SCENARIO_TYPES, abilities_of
+    from caad_sim.scenario.abilities import SCENARIO_TYPES, abilities_of
     from caad_sim.scenario.spec import load_scenario
 
     kept = {}

@@ -11,7 +11,7 @@ import argparse
 import torch
 
 from caad_sim.model import checkpoint
-from caad_sim.policies.caad import shipped_checkpoint
+from caad_sim.model.policy import shipped_checkpoint
 
 
 def perturbed(source, scale: float, seed: int):

@@ -13,8 +13,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any, Protocol
 
+from caad_sim.core.types import EgoState, MapData, Route, Scene
 from caad_sim.scenario.builder import Scenario
-from caad_sim.world.types import EgoState, MapData, Route, Scene
 
 
 class EngineError(RuntimeError):

@@ -54,6 +54,15 @@ def _error(msg: str) -> int:
     return EXIT_BAD_INPUT
 
 
+def _recording(rerun: bool):
+    """--rerun: the Rerun recorder the runner is handed (it sits below the viewer, so it imports none)."""
+    if not rerun:
+        return None
+    from caad_sim.viz.recorder import RERUN
+
+    return RERUN
+
+
 def cmd_run(args) -> int:
     from caad_sim.runner.executor import default_out, run_routes, selected_route_ids
     from caad_sim.scenario.spec import load_route_set
@@ -67,7 +76,7 @@ def cmd_run(args) -> int:
     out = args.out or str(default_out(route_set.name, args.policy, args.seed))
     summary = run_routes(route_set, args.policy, out, jobs=args.jobs, seed=args.seed, backend=args.backend,
                          resume=args.resume, route_ids=args.route_ids, progress=not args.quiet,
-                         rerun=args.rerun, route_timeout=args.route_timeout or None, checkpoint=args.checkpoint,
+                         rerun=_recording(args.rerun), route_timeout=args.route_timeout or None, checkpoint=args.checkpoint,
                          reps=args.reps, executor=args.executor, address=args.address, controller=args.controller)
     print(format_summary(summary, out))
     return 0
@@ -169,7 +178,7 @@ def format_summary(s: dict, out: str) -> str:
 
 
 def cmd_routes(args) -> int:
-    from caad_sim.metrics.abilities import SCENARIO_TYPES
+    from caad_sim.scenario.abilities import SCENARIO_TYPES
     from caad_sim.scenario.generate import distance_table, generate, route_set_yaml
     from caad_sim.scenario.spec import load_route_set
 
@@ -197,7 +206,7 @@ def cmd_list(args) -> int:
             print(f"{name:<12} {len(rs.routes):>4} routes  {rs.description.strip().splitlines()[0] if rs.description else ''}")
     elif args.what == "scenarios":
         from caad_sim.backends.highway.engine import SUPPORTED_TYPES
-        from caad_sim.metrics.abilities import SCENARIO_TYPES, abilities_of
+        from caad_sim.scenario.abilities import SCENARIO_TYPES, abilities_of
         from caad_sim.scenario.spec import available_scenarios, load_scenario
 
         have = set(available_scenarios())
@@ -216,7 +225,7 @@ def cmd_list(args) -> int:
 
 
 def cmd_replay(args) -> int:
-    from caad_sim.scenario.errors import SpecError
+    from caad_sim.core.errors import SpecError
     from caad_sim.viz import replay
 
     paths = replay.find_recordings(args.result_dir, args.route, args.rep)
@@ -239,13 +248,13 @@ def cmd_replay(args) -> int:
 def cmd_compare(args) -> int:
     if args.gate or args.rerun or args.junit or args.json:
         if args.types or args.abilities:
-            from caad_sim.scenario.errors import SpecError
+            from caad_sim.core.errors import SpecError
 
             raise SpecError(args.b, "--types/--abilities", "no selection with --gate: the gate decides on every "
                             "route the two folders share (run the selection with `caad-sim run --types` instead)")
         return cmd_gate(args)
-    from caad_sim.metrics.abilities import type_filter
     from caad_sim.runner.compare import compare, compare_markdown, write_report
+    from caad_sim.scenario.abilities import type_filter
 
     c = compare(args.a, args.b, wanted=type_filter(args.types, args.abilities))
     if args.out:
@@ -583,8 +592,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
+    from caad_sim.core.errors import SpecError
     from caad_sim.runner.signals import Terminated, terminate_like_interrupt
-    from caad_sim.scenario.errors import SpecError
 
     args = build_parser().parse_args(argv)
     logs.configure()

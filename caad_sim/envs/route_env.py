@@ -18,13 +18,13 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from caad_sim.core import observation as ob
+from caad_sim.core.policy import SPATIAL_POINTS, TEMPORAL_STEPS, Control, Plan
+from caad_sim.core.types import AGENT_KINDS, COMMANDS, LANE_KINDS
 from caad_sim.metrics import events as ev
 from caad_sim.metrics.record import build_record, score_penalty
-from caad_sim.policies import observation as ob
-from caad_sim.policies.base import SPATIAL_POINTS, TEMPORAL_STEPS, Control, Plan
 from caad_sim.runner.episode import Episode
 from caad_sim.scenario.spec import load_route_set
-from caad_sim.world.types import AGENT_KINDS, COMMANDS, LANE_KINDS
 
 MAX_ACCEL, MAX_DECEL, MAX_STEER = 4.0, 9.0, 0.7
 # libsumo runs one simulation per process: a SUMO env's reset replaces any other's simulation. The
@@ -87,7 +87,7 @@ class RouteEnv(gym.Env):
         self.route_set = load_route_set(routes)
         self.entries, _ = playable(backend, [e for e in self.route_set.routes if route_id is None or e.id == str(route_id)])
         if not self.entries:
-            from caad_sim.scenario.errors import SpecError
+            from caad_sim.core.errors import SpecError
 
             raise SpecError(self.route_set.path, "route_id", f"a route of this set that --backend {backend} plays", route_id)
         if action_type not in ("control", "plan"):
@@ -120,7 +120,7 @@ class RouteEnv(gym.Env):
         if "route_id" in options:
             entry = next((e for e in self.entries if e.id == str(options["route_id"])), None)
             if entry is None:
-                from caad_sim.scenario.errors import SpecError
+                from caad_sim.core.errors import SpecError
 
                 raise SpecError(self.route_set.path, "options['route_id']", f"a route of this set that "
                                 f"{self.backend_name} plays ({', '.join(e.id for e in self.entries[:5])}, ...)",

@@ -14,10 +14,10 @@ import numpy as np
 from shapely.geometry import LineString
 
 from caad_sim import STEP_S
+from caad_sim.core.types import MapData, Route, Scene
 from caad_sim.geometry.boxes import boxes_overlap
 from caad_sim.geometry.frames import wrap_angle
 from caad_sim.metrics import events as ev
-from caad_sim.world.types import MapData, Route, Scene
 
 TICK_RATIO = 2  # 20 Hz leaderboard ticks per caad-sim step
 

@@ -8,9 +8,9 @@ import math
 from collections import defaultdict
 
 from caad_sim.metrics import events as ev
-from caad_sim.metrics.abilities import ability_scores
 from caad_sim.metrics.comfort import route_smoothness
 from caad_sim.metrics.record import is_success, rep_of
+from caad_sim.scenario.abilities import ability_scores
 
 LABELS = [
     "Avg. driving score", "Avg. route completion", "Avg. infraction penalty", "Collisions with pedestrians",

@@ -16,10 +16,10 @@ from typing import Any, Literal
 from pydantic import Field
 
 from caad_sim.atomic import write_text_atomic
+from caad_sim.core.errors import SpecError
+from caad_sim.core.observation import OBSERVATION_VERSION, SAME_LAYOUT
 from caad_sim.model.config import LEGACY, ModelConfig
 from caad_sim.model.features import NORM
-from caad_sim.policies.observation import OBSERVATION_VERSION, SAME_LAYOUT
-from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.models import Strict, validated
 
 FORMAT = "caad-sim-checkpoint"

@@ -7,9 +7,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from caad_sim.core.observation import HISTORY_STEPS, LIGHT_STATES, STOP_KINDS
+from caad_sim.core.types import AGENT_KINDS, COMMANDS, LANE_KINDS
 from caad_sim.model.config import HISTORY_STRIDE, ModelConfig
-from caad_sim.policies.observation import HISTORY_STEPS, LIGHT_STATES, STOP_KINDS
-from caad_sim.world.types import AGENT_KINDS, COMMANDS, LANE_KINDS
 
 # Normalisation constants: a checkpoint records them and the adapter refuses other values.
 NORM = {"position_m": 50.0, "speed_mps": 15.0, "accel_mps2": 5.0, "length_m": 5.0, "width_m": 3.0}

@@ -18,9 +18,9 @@ from __future__ import annotations
 import torch
 from torch import nn
 
+from caad_sim.core.observation import ROUTE_POINTS
 from caad_sim.model.config import FUTURE_STEPS, PATH_POINTS, PLAN_STEPS, ModelConfig
 from caad_sim.model.features import AGENT_FRAME_FEATURES, EGO_FEATURES, FRAMES, N_AGENT_KINDS, N_LANE_KINDS, NORM
-from caad_sim.policies.observation import ROUTE_POINTS
 
 POS_SCALE = 10.0  # m per unit of a head's output
 LOG_SIGMA = (-3.0, 3.0)  # clamp of the ego head's log sigma (metres), joint_loss "wta-nll"

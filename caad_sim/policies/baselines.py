@@ -10,9 +10,9 @@ from __future__ import annotations
 import numpy as np
 
 from caad_sim import EGO_LENGTH, STEP_S
-from caad_sim.policies.base import TEMPORAL_DT, TRAJECTORY_STEPS, EpisodeInfo, Plan
+from caad_sim.core.observation import LIGHT_STATES, STOP_KINDS, Observation
+from caad_sim.core.policy import TEMPORAL_DT, TRAJECTORY_STEPS, EpisodeInfo, Plan
 from caad_sim.policies.idm import IDMParams, idm_accel
-from caad_sim.policies.observation import LIGHT_STATES, STOP_KINDS, Observation
 
 LANE_HALF_WIDTH = 1.6  # m: an agent whose centre is this close to the route, plus its half width, is in our lane
 

@@ -13,16 +13,23 @@ from typing import Annotated, Literal
 
 from pydantic import Field
 
+from caad_sim.core.errors import SpecError
 from caad_sim.paths import data_dir
-from caad_sim.policies.baselines import CruisePolicy, IDMPolicy
-from caad_sim.policies.caad import CaADPolicy
-from caad_sim.policies.expert import ExpertPlanPolicy, ExpertPolicy
 from caad_sim.policies.expert.skills import ExpertSkills
-from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.models import Strict, validated
 from caad_sim.scenario.spec import load_yaml
 
-BUILTIN = {"expert": ExpertPolicy, "expert-plan": ExpertPlanPolicy, "cruise": CruisePolicy, "idm": IDMPolicy, "caad": CaADPolicy}
+# The built-ins, named as a user's module:factory is: the registry sits below the model (layers:
+# docs/architecture.md), so the CaAD policy, which lives with its model, is found by reference.
+BUILTIN_REFS = {"expert": "caad_sim.policies.expert:ExpertPolicy", "expert-plan": "caad_sim.policies.expert:ExpertPlanPolicy",
+                "cruise": "caad_sim.policies.baselines:CruisePolicy", "idm": "caad_sim.policies.baselines:IDMPolicy",
+                "caad": "caad_sim.model.policy:CaADPolicy"}
+BUILTIN = tuple(BUILTIN_REFS)
+
+
+def builtin(name: str):
+    module, attr = BUILTIN_REFS[name].split(":")
+    return getattr(importlib.import_module(module), attr)
 
 
 class _CruiseParams(Strict):
@@ -38,7 +45,7 @@ PARAMS = {"cruise": _CruiseParams, "idm": _NoParams, "expert": ExpertSkills, "ex
 
 
 class PolicyConfig(Strict):
-    kind: Literal[tuple(BUILTIN)]
+    kind: Literal[BUILTIN]
     description: str = ""
     params: dict = {}
 
@@ -59,7 +66,10 @@ def _config(path: Path) -> tuple[PolicyConfig, dict]:
 
 def available_policies() -> dict[str, str]:
     """name -> one-line description (a config file that does not validate says so)."""
-    out = {name: (cls.__doc__ or "").strip().splitlines()[0] if cls.__doc__ else "" for name, cls in BUILTIN.items()}
+    out = {}
+    for name in BUILTIN:
+        doc = builtin(name).__doc__
+        out[name] = doc.strip().splitlines()[0] if doc else ""
     for name, path in _config_paths().items():
         try:
             cfg, params = _config(path)
@@ -150,9 +160,9 @@ def make_policy(name: str, checked: bool = False, checkpoint: str | None = None)
     path = _config_paths().get(name)
     if path is not None:
         cfg, params = _config(path)
-        cls, where = BUILTIN[cfg.kind], str(path)
+        cls, where = builtin(cfg.kind), str(path)
     elif name in BUILTIN:
-        cls, params, where = BUILTIN[name], {}, "--policy"
+        cls, params, where = builtin(name), {}, "--policy"
     elif (factory := _factory(name)) is not None:
         cls, params, where = factory, {}, "--policy"
     else:

@@ -6,9 +6,9 @@ from __future__ import annotations
 from pathlib import Path
 
 from caad_sim.atomic import write_json_atomic, write_text_atomic
+from caad_sim.core.errors import SpecError
 from caad_sim.metrics.record import is_success, rep_of, route_id_of
 from caad_sim.runner.readback import CHECKPOINT, read_results
-from caad_sim.scenario.errors import SpecError
 
 
 def _load(folder: str | Path) -> tuple[dict, dict]:

@@ -7,23 +7,25 @@ import hashlib
 import math
 import time
 import traceback
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from pathlib import Path
 
 from caad_sim import MAX_STEPS, STEP_S
 from caad_sim.backends.base import EngineError
+from caad_sim.core.errors import short
+from caad_sim.core.observation import ObservationBuilder
+from caad_sim.core.policy import Control, EpisodeInfo, Plan, WorldView
+from caad_sim.core.types import EgoState
 from caad_sim.metrics import events as ev
-from caad_sim.metrics.abilities import abilities_of
 from caad_sim.metrics.criteria import CriteriaSet
 from caad_sim.metrics.record import score_penalty
-from caad_sim.policies.base import Control, EpisodeInfo, Plan, WorldView
-from caad_sim.policies.observation import ObservationBuilder
 from caad_sim.runner.pool import WorkerStop
+from caad_sim.scenario.abilities import abilities_of
 from caad_sim.scenario.builder import build_scenario
-from caad_sim.scenario.errors import short
 from caad_sim.scenario.spec import RouteEntry
 from caad_sim.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
 from caad_sim.vehicle.controller import DEFAULT_CONTROLLER, make_controller
-from caad_sim.world.types import EgoState
 
 
 def episode_seed(route_seed: int, run_seed: int) -> int:
@@ -75,6 +77,18 @@ class EpisodeObserver:
         """The plan (or None) the policy made from `scene`."""
 
     def on_end(self, result: EpisodeResult) -> None: ...
+
+
+@dataclass(frozen=True)
+class Recording:
+    """What `--rerun` adds to a run. The runner sits below the viewer (layers: docs/architecture.md),
+    so the viewer's side hands it in (`viz.recorder.RERUN`): `observer(folder, route_id, rep)` opens
+    the observer that records one route run into the results folder (it has `close()`, called
+    however the route ends); `summary(summary, run, folder, files)` logs the run's scores once its
+    summary is written. Both are module-level functions, so they reach the workers by reference."""
+
+    observer: Callable[[Path, str, int], EpisodeObserver]
+    summary: Callable[[dict, dict, Path, dict], None]
 
 
 def _ego_from_state(st: BicycleState, p: BicycleParams) -> EgoState:

@@ -12,15 +12,16 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from caad_sim import ROUTE_TIMEOUT_S, __version__, logs
+from caad_sim.core.errors import SpecError, short
 from caad_sim.metrics import events as ev
-from caad_sim.metrics.abilities import abilities_of
 from caad_sim.metrics.record import build_record, record_name
 from caad_sim.metrics.summary import route_comfort, summarize, summarize_reps
+from caad_sim.runner.episode import Recording
 from caad_sim.runner.policy_process import build_policy
 from caad_sim.runner.pool import Outcome, WorkerPool, WorkerStop
 from caad_sim.runner.results import RESULTS_FORMAT, ResultsFolder, summary_markdown
 from caad_sim.runner.signals import deferred_signals
-from caad_sim.scenario.errors import SpecError, short
+from caad_sim.scenario.abilities import abilities_of
 from caad_sim.scenario.spec import RouteEntry, RouteSet, check_entry, load_scenario
 from caad_sim.vehicle.controller import CONTROLLERS, DEFAULT_CONTROLLER
 
@@ -91,9 +92,7 @@ def run_route(task: RouteRun, policy_name: str, backend_name: str, seed: int, op
         return _failure_payload(entry, ev.AGENT_SETUP_FAILED, f"{type(e).__name__}: {e}")
     recorder = None
     if options and options.get("rerun_dir"):
-        from caad_sim.viz.recorder import RerunRecorder, rrd_name
-
-        recorder = RerunRecorder(Path(options["rerun_dir"]) / rrd_name(entry.id, task.rep))
+        recorder = options["recorder"](Path(options["rerun_dir"]), entry.id, task.rep)
     try:
         result = run_episode(entry, policy, _BACKEND, run_seed=seed + task.rep, observer=recorder,
                              controller=(options or {}).get("controller", DEFAULT_CONTROLLER))
@@ -224,7 +223,7 @@ def selected_route_ids(route_set, route_ids, types: str | None, abilities: str |
     """The route ids --route-ids, --types and --abilities leave of the set (all three must hold),
     or None when none is given. An unknown type or ability, or a selection that leaves nothing, is
     bad input naming the option."""
-    from caad_sim.metrics.abilities import type_filter
+    from caad_sim.scenario.abilities import type_filter
 
     wanted = type_filter(types, abilities)
     if wanted is None:
@@ -238,7 +237,7 @@ def selected_route_ids(route_set, route_ids, types: str | None, abilities: str |
 
 def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1, seed: int = 0,
                backend: str = "sumo", resume: bool = False, route_ids: list[str] | None = None,
-               progress: bool = True, rerun: bool = False, route_timeout: float | None = ROUTE_TIMEOUT_S,
+               progress: bool = True, rerun: Recording | None = None, route_timeout: float | None = ROUTE_TIMEOUT_S,
                checkpoint: str | None = None, reps: int = 1, executor: str = "local", address: str | None = None,
                controller: str = DEFAULT_CONTROLLER) -> dict:
     if controller not in CONTROLLERS:
@@ -307,7 +306,7 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
         return rec
 
     # absolute: policy code may chdir in its worker, and the recordings must still land in --out
-    options = {"rerun_dir": str(folder.out.resolve())} if rerun else {}
+    options = {"rerun_dir": str(folder.out.resolve()), "recorder": rerun.observer} if rerun else {}
     options["controller"] = controller
     if checkpoint is not None:
         options["checkpoint"] = str(Path(checkpoint).resolve())
@@ -355,10 +354,8 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
             summary["repetitions"] = summarize_reps(records, infos, comfort, reps, len(entries))
         folder.write_summary(summary, summary_markdown(summary, run))
         if rerun:
-            from caad_sim.viz.scores import log_run_summary
-
             files = {r["route_id"]: f"{r['route_id']}.rrd" for r in records}
-            log_run_summary(summary, run, folder.out, {k: v for k, v in files.items() if folder.inside(v).exists()})
+            rerun.summary(summary, run, folder.out, {k: v for k, v in files.items() if folder.inside(v).exists()})
     finally:
         pool.close()
         folder.close()  # the lock goes last: another run may take the folder from here on

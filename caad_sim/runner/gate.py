@@ -26,12 +26,12 @@ from xml.etree import ElementTree as ET
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
-from caad_sim.metrics.abilities import ABILITIES, ability_successes
+from caad_sim.core.errors import SpecError
 from caad_sim.metrics.record import is_success, record_name, rep_of, route_id_of
 from caad_sim.metrics.summary import ability_row
 from caad_sim.runner.readback import CHECKPOINT, RUN, read_results
 from caad_sim.runner.results import RUN_DEFAULTS
-from caad_sim.scenario.errors import SpecError
+from caad_sim.scenario.abilities import ABILITIES, ability_successes
 
 EXIT_PASS, EXIT_REGRESSION, EXIT_INCONCLUSIVE = 0, 1, 3  # 2 is bad input, as everywhere in the CLI
 VERDICT_EXIT = {"pass": EXIT_PASS, "regression": EXIT_REGRESSION, "inconclusive": EXIT_INCONCLUSIVE}

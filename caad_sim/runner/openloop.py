@@ -24,21 +24,20 @@ import numpy as np
 import shapely
 
 from caad_sim import ROUTE_TIMEOUT_S, STEP_S, __version__, logs
-from caad_sim.atomic import replacing, write_json_atomic, write_text_atomic
-from caad_sim.geometry.frames import from_ego_frame
-from caad_sim.metrics.pdms import AgentFutures, EgoTrajectories, PDMMap, PDMParams, map_parts, pdm_score
-from caad_sim.model.features import OBS_FIELDS
-from caad_sim.policies.base import (
+from caad_sim.atomic import file_hash, replacing, write_json_atomic, write_manifest, write_text_atomic
+from caad_sim.core.errors import SpecError
+from caad_sim.core.observation import OBSERVATION_VERSION, Observation
+from caad_sim.core.policy import (
     TEMPORAL_DT,
     TRAJECTORY_STEPS,
     Control,
     EpisodeInfo,
 )
-from caad_sim.policies.observation import OBSERVATION_VERSION, Observation
+from caad_sim.geometry.frames import from_ego_frame
+from caad_sim.metrics.pdms import AgentFutures, EgoTrajectories, PDMMap, PDMParams, map_parts, pdm_score
+from caad_sim.model.features import OBS_FIELDS
 from caad_sim.runner.pool import supervised_map
 from caad_sim.runner.signals import deferred_signals
-from caad_sim.scenario.errors import SpecError
-from caad_sim.train.data import file_hash, write_manifest
 from caad_sim.vehicle.bicycle import BicycleParams, BicycleState
 from caad_sim.vehicle.tracker import track_trajectory
 

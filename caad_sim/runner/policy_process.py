@@ -15,9 +15,9 @@ from multiprocessing.connection import wait
 
 import numpy as np
 
-from caad_sim.policies.base import Control, Plan
+from caad_sim.core.errors import SpecError, short
+from caad_sim.core.policy import Control, Plan
 from caad_sim.runner.pool import _death, _Garbled, _read_reply, _send_reply, die_with_parent
-from caad_sim.scenario.errors import SpecError, short
 
 ND = "__ndarray__"
 PLAIN = (str, int, float, bool, type(None))

@@ -21,7 +21,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from multiprocessing.connection import wait
 
-from caad_sim.scenario.errors import SpecError, short
+from caad_sim.core.errors import SpecError, short
 
 STOP_GRACE_S = 2.0  # a stopped worker gets this long to close its recording before SIGKILL
 # A worker's start-up (spawn, imports) does not count against its first route's --route-timeout,

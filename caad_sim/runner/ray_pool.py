@@ -11,9 +11,9 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
+from caad_sim.core.errors import SpecError
 from caad_sim.runner.pool import Outcome
 from caad_sim.runner.signals import deferred_signals
-from caad_sim.scenario.errors import SpecError
 
 SIGNAL_POLL_S = 0.5  # how often the wait for tasks looks for a SIGTERM or Ctrl-C
 

@@ -9,9 +9,9 @@ import json
 import math
 from pathlib import Path
 
+from caad_sim.core.errors import SpecError
 from caad_sim.metrics import events as ev
 from caad_sim.metrics.record import route_id_of
-from caad_sim.scenario.errors import SpecError
 
 CHECKPOINT = "checkpoint.json"
 RUN = "run.json"

@@ -10,6 +10,7 @@ from pathlib import Path
 
 from caad_sim import STEP_S
 from caad_sim.atomic import FolderLock, write_json_atomic, write_text_atomic
+from caad_sim.core.errors import SpecError
 from caad_sim.metrics.record import record_name
 from caad_sim.metrics.summary import HEADLINE_LABELS, LABELS, global_record, leaderboard_values
 from caad_sim.runner.readback import (
@@ -22,7 +23,6 @@ from caad_sim.runner.readback import (
     read_run,
     verify_scores,
 )
-from caad_sim.scenario.errors import SpecError
 
 LOCK = ".lock"  # held (flock) by the one run writing the folder; the OS drops it when that run dies
 # Run settings that must match for --resume to continue a folder.

@@ -19,8 +19,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from caad_sim.core.errors import SpecError
 from caad_sim.runner.gate import GateConfig, RunFolder, ds_decision, gate
-from caad_sim.scenario.errors import SpecError
 
 
 def rep_folder(out: Path, k: int) -> Path:

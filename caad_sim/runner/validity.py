@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from caad_sim.atomic import write_json_atomic, write_text_atomic
-from caad_sim.metrics.abilities import ABILITIES
+from caad_sim.scenario.abilities import ABILITIES
 
 FULL = "expert"
 FALL = 5.0  # points below the full expert: an ability's success rate, or a type's mean DS

@@ -12,8 +12,8 @@ from typing import Annotated, Any, Literal, Union
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
-from caad_sim.metrics.abilities import SCENARIO_TYPES
-from caad_sim.scenario.errors import SpecError
+from caad_sim.core.errors import SpecError
+from caad_sim.scenario.abilities import SCENARIO_TYPES
 
 # Route ids and towns become parts of file names (RouteScenario_<id>_rep0_<town>_...): a safe
 # character set, no path separators, no leading dot.

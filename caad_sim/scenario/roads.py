@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from caad_sim.scenario.errors import SpecError
+from caad_sim.core.errors import SpecError
 
 DEFAULT_LANE_WIDTH = 3.5
 SIDEWALK_WIDTH = 2.0

@@ -9,8 +9,8 @@ from typing import Any
 
 import yaml
 
+from caad_sim.core.errors import SpecError
 from caad_sim.paths import data_dir
-from caad_sim.scenario.errors import SpecError
 
 TEMPLATES = ("road", "junction", "highway", "highway_exit")
 

@@ -17,16 +17,16 @@ from pathlib import Path
 import numpy as np
 
 from caad_sim import ROUTE_TIMEOUT_S, __version__, logs
-from caad_sim.atomic import FolderLock
+from caad_sim.atomic import FolderLock, file_hash, write_manifest
+from caad_sim.core.errors import SpecError
+from caad_sim.core.observation import MAX_AGENTS
+from caad_sim.core.policy import Control, EpisodeInfo
 from caad_sim.geometry.frames import to_ego_frame
 from caad_sim.model.config import FUTURE_STEPS
 from caad_sim.model.features import OBS_FIELDS
-from caad_sim.policies.base import Control, EpisodeInfo
-from caad_sim.policies.observation import MAX_AGENTS
 from caad_sim.runner.pool import supervised_map
 from caad_sim.runner.signals import deferred_signals
-from caad_sim.scenario.errors import SpecError
-from caad_sim.train.data import DATA_VERSION, file_hash, read_manifest, write_manifest, write_table
+from caad_sim.train.data import DATA_VERSION, read_manifest, write_table
 
 FUTURE_STRIDE = 5  # steps between future labels: 0.5 s
 DEPART_ACCEL = 0.3  # m/s^2: the expert's command that counts as pulling away
@@ -91,7 +91,7 @@ def collect_route(entry, out_dir: str, settings: CollectSettings) -> dict:
     expert.reset(info)
     student = None
     if settings.student:
-        from caad_sim.policies.caad import CaADPolicy
+        from caad_sim.model.policy import CaADPolicy
 
         student = CaADPolicy(settings.student)
         student.reset(info)

@@ -12,10 +12,9 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from caad_sim.atomic import replacing
-from caad_sim.scenario.errors import SpecError
+from caad_sim.atomic import MANIFEST, file_hash, replacing
+from caad_sim.core.errors import SpecError
 
-MANIFEST = "manifest.json"
 DATA_VERSION = 1
 LABEL_FIELDS = ("gt_temporal", "gt_spatial", "agent_future", "agent_future_mask", "ego_future", "ego_future_mask")
 
@@ -50,16 +49,6 @@ def read_table(path: Path) -> dict[str, np.ndarray]:
         values = (col.flatten() if shape else col).to_numpy(zero_copy_only=False)
         out[name] = np.asarray(values).reshape(len(table), *shape)
     return out
-
-
-def file_hash(path: Path) -> str:
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
-
-
-def write_manifest(folder: Path, manifest: dict) -> None:
-    with replacing(Path(folder) / MANIFEST) as tmp, open(tmp, "w") as f:
-        json.dump(manifest, f, indent=2, sort_keys=True)
-        f.write("\n")
 
 
 def read_manifest(folder) -> dict:

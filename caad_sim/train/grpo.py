@@ -28,10 +28,10 @@ from pydantic import Field
 
 from caad_sim import __version__, logs
 from caad_sim.atomic import staged_folder, write_json_atomic
+from caad_sim.core.errors import SpecError
+from caad_sim.core.types import AGENT_KINDS, LANE_KINDS
 from caad_sim.metrics.pdms import AgentFutures, EgoTrajectories, PDMMap, PDMParams, caad_reward, lane_polygon
-from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.models import Strict, validated
-from caad_sim.world.types import AGENT_KINDS, LANE_KINDS
 
 log = logging.getLogger(__name__)
 

@@ -16,9 +16,9 @@ import numpy as np
 
 from caad_sim import __version__, logs
 from caad_sim.atomic import staged_folder, write_json_atomic
+from caad_sim.core.errors import SpecError
 from caad_sim.model.config import PRESETS, TrainConfig
 from caad_sim.model.features import NORM, model_inputs
-from caad_sim.scenario.errors import SpecError
 from caad_sim.scenario.models import validated
 from caad_sim.train.data import load_dataset, read_manifest
 

@@ -28,7 +28,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from caad_sim import STEP_S
-from caad_sim.policies.base import TEMPORAL_DT  # s between temporal waypoints
+from caad_sim.core.policy import TEMPORAL_DT  # s between temporal waypoints
 from caad_sim.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
 
 BRAKE_SPEED = 0.4  # m/s: below this desired speed, brake

@@ -23,8 +23,9 @@ from caad_sim import STEP_S
 from caad_sim.atomic import unlink_link
 from caad_sim.geometry.frames import from_ego_frame
 from caad_sim.metrics.record import record_name
-from caad_sim.runner.episode import EpisodeObserver, metric_frame
+from caad_sim.runner.episode import EpisodeObserver, Recording, metric_frame
 from caad_sim.viz.frames import KIND_COLOURS, TEMPORAL_RED, agent_colours, map_layer
+from caad_sim.viz.scores import log_run_summary
 
 RERUN_VERSION = "0.41.0"
 APP_ID = "caad_sim"
@@ -281,3 +282,10 @@ class RerunRecorder(EpisodeObserver):
             self.rec = None
             if self.part.exists():
                 os.replace(self.part, self.path)
+
+
+def open_recording(folder: Path, route_id: str, rep: int) -> RerunRecorder:
+    return RerunRecorder(Path(folder) / rrd_name(route_id, rep))
+
+
+RERUN = Recording(observer=open_recording, summary=log_run_summary)  # run_routes(..., rerun=RERUN): --rerun

@@ -11,7 +11,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from caad_sim.scenario.errors import SpecError
+from caad_sim.core.errors import SpecError
 from caad_sim.viz.recorder import APP_ID, NOTIFICATION_STRIP, blueprint, rrd_name
 
 SUMMARY_RRD = "summary.rrd"  # the run recording: scores, abilities, per-route table

@@ -17,10 +17,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from caad_sim import STEP_S, __version__
+from caad_sim.core.errors import SpecError
 from caad_sim.metrics.record import route_id_of
 from caad_sim.metrics.summary import HEADLINE_LABELS, summarize
 from caad_sim.runner.readback import read_json, read_results
-from caad_sim.scenario.errors import SpecError
 
 PALETTE = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b")
 THUMB = (360, 360)
@@ -166,7 +166,7 @@ def build_report(folders: list[str | Path], out: str | Path, types: str | None =
                  thumbnails: bool = True, progress: bool = False) -> dict:
     """Write the page to `out`; returns what it shows (the runs' summaries, the gate verdict)."""
     from caad_sim import logs
-    from caad_sim.metrics.abilities import ABILITIES, type_filter
+    from caad_sim.scenario.abilities import ABILITIES, type_filter
 
     if not folders:
         raise SpecError("report", "RESULTS", "one or more results folders")

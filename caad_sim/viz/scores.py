@@ -11,7 +11,7 @@ import os
 from pathlib import Path
 
 from caad_sim.atomic import unlink_link
-from caad_sim.metrics.abilities import ABILITIES
+from caad_sim.scenario.abilities import ABILITIES
 
 HEADLINE = (("driving_score", "DS"), ("success_rate", "SR"), ("comfortness", "Comfort (B2D)"),
             ("comfortness_corrected", "Comfort (corrected)"))

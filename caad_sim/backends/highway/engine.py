@@ -11,7 +11,7 @@ import functools
 from caad_sim import EGO_LENGTH, EGO_WIDTH
 from caad_sim.backends.base import EngineError
 from caad_sim.backends.sumo.engine import NETWORKS_KEPT, VTYPES, SumoBackend, background_flows, load_network
-from caad_sim.scenario.errors import SpecError
+from caad_sim.core.errors import SpecError
 
 # Scenario types on highways and straight or curved roads, with no junction, light, pedestrian or
 # emergency vehicle: what a kinematic IDM/MOBIL traffic model can play faithfully.

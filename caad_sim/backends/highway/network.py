@@ -13,8 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from caad_sim.core.types import MapData
 from caad_sim.geometry.polyline import Polyline
-from caad_sim.world.types import MapData
 
 
 def _is_walking(lane) -> bool:

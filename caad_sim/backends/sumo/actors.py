@@ -10,10 +10,10 @@ import numpy as np
 
 from caad_sim import STEP_S
 from caad_sim.backends.base import JunctionTraci
+from caad_sim.core.types import MapData, Route
 from caad_sim.geometry import box_corners, boxes_overlap
 from caad_sim.geometry.polyline import Polyline, offset_polyline
 from caad_sim.scenario.spec import RouteEntry, param
-from caad_sim.world.types import MapData, Route
 
 
 @dataclass

@@ -16,9 +16,9 @@ from caad_sim.backends.sumo.actors import BEHAVIOURS, BLIND_PREFIX, SumoContext,
 from caad_sim.backends.sumo.background import BackgroundActivity, activity_topology
 from caad_sim.backends.sumo.mapdata import build_map, build_route
 from caad_sim.backends.sumo.netgen import build_network
+from caad_sim.core.progress import RouteTracker
+from caad_sim.core.types import Agents, EgoState, ScenarioState, Scene, row_value
 from caad_sim.scenario.builder import Scenario
-from caad_sim.world.progress import RouteTracker
-from caad_sim.world.types import Agents, EgoState, ScenarioState, Scene, row_value
 
 WARMUP_S = 40.0
 SUMO_OPTIONS = [

@@ -6,9 +6,9 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, Polygon
 
+from caad_sim.core.types import COMMAND_INDEX, Lane, LaneLink, MapData, Route, StopLine
 from caad_sim.geometry.polyline import Polyline, polyline_headings, resample_polyline
 from caad_sim.scenario.roads import RoadLayout
-from caad_sim.world.types import COMMAND_INDEX, Lane, LaneLink, MapData, Route, StopLine
 
 LINK_PRIORITY = {"M": "major", "m": "minor", "s": "stop", "w": "allway_stop", "=": "right_before_left",
                  "o": "signal", "O": "signal"}

@@ -40,7 +40,7 @@ def cache_dir() -> Path:
 def check_cache_dir() -> Path:
     """The network cache, made and written once in the main process before any route: an unusable
     one is the environment's fault, bad input here, not a crash charged to every route."""
-    from caad_sim.scenario.errors import SpecError
+    from caad_sim.core.errors import SpecError
 
     var = "CAAD_SIM_CACHE" if os.environ.get("CAAD_SIM_CACHE") else "XDG_CACHE_HOME (the network cache)"
     try:

@@ -8,10 +8,10 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 import shapely
 
-from caad_sim.policies.base import WorldView
+from caad_sim.core.policy import WorldView
+from caad_sim.core.progress import stop_lines_on
+from caad_sim.core.types import LaneLink, MapData, Route, StopLine
 from caad_sim.policies.expert.prediction import LanePredictor
-from caad_sim.world.progress import stop_lines_on
-from caad_sim.world.types import LaneLink, MapData, Route, StopLine
 
 LOOK_BEHIND = 4.0  # m of reference path behind the ego
 LOOK_AHEAD = 90.0

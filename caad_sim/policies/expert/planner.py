@@ -21,10 +21,11 @@ from dataclasses import replace
 import numpy as np
 import shapely
 
+from caad_sim.core.policy import TEMPORAL_DT, TEMPORAL_STEPS, Control, EpisodeInfo, Plan, WorldView, spatial_points
+from caad_sim.core.progress import RouteTracker
 from caad_sim.geometry.boxes import box_polygons
 from caad_sim.geometry.frames import to_ego_frame, wrap_angle
 from caad_sim.geometry.polyline import Polyline, project
-from caad_sim.policies.base import TEMPORAL_DT, TEMPORAL_STEPS, Control, EpisodeInfo, Plan, WorldView, spatial_points
 from caad_sim.policies.expert import proposals as pr
 from caad_sim.policies.expert.context import (
     GAP_LAT_ACCEL,
@@ -41,7 +42,6 @@ from caad_sim.policies.expert.scoring import lane_preference, score
 from caad_sim.policies.expert.skills import ExpertSkills, Perception
 from caad_sim.policies.idm import IDMParams, idm_accel
 from caad_sim.vehicle.bicycle import BicycleModel, BicycleState
-from caad_sim.world.progress import RouteTracker
 
 AGENT_RANGE = 70.0  # m (plus 4 s of our travel) within which agents are forecast
 LABEL_STEPS = len(PROGRESS_AT)  # 4 s of modes at 0.5 s

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from caad_sim.core.types import MapData
 from caad_sim.geometry.frames import wrap_angle
 from caad_sim.geometry.polyline import Polyline
-from caad_sim.world.types import MapData
 
 MAX_LANE_DIST = 2.5  # m from a lane centre to count as on it
 MAX_HEADING_DIFF = 0.2  # rad: a car turned further from its lane (a cut-in) is forecast straight on

@@ -7,8 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
+from caad_sim.core.policy import TEMPORAL_STEPS, EpisodeInfo, Plan
 from caad_sim.paths import data_dir
-from caad_sim.policies.base import TEMPORAL_STEPS, EpisodeInfo, Plan
 
 SHIPPED = "caad"  # policies/caad/: config.json + model.safetensors
 

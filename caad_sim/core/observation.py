@@ -9,11 +9,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from caad_sim.core.progress import RouteTracker, stop_lines_on
+from caad_sim.core.types import AGENT_KINDS, LANE_KINDS, MapData, Route, Scene
 from caad_sim.geometry.boxes import box_corners
 from caad_sim.geometry.frames import to_ego_frame, wrap_angle
 from caad_sim.geometry.sight import sight_blocked
-from caad_sim.world.progress import RouteTracker, stop_lines_on
-from caad_sim.world.types import AGENT_KINDS, LANE_KINDS, MapData, Route, Scene
 
 OBSERVATION_VERSION = "caad-obs-2"  # 2: agents a camera could not see are left out (occluded_agents)
 # Observations of these versions have the same fields and shapes; a checkpoint trained on one reads the other

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from caad_sim.world.types import MapData, Route, StopLine
+from caad_sim.core.types import MapData, Route, StopLine
 
 
 def stop_lines_on(map_data: MapData, route: Route) -> list[tuple[float, StopLine]]:

@@ -1,6 +1,6 @@
 """The contracts between stages: MapData and Route (static per route), Scene (each step)."""
 
-from caad_sim.world.types import (
+from caad_sim.core.types import (
     AGENT_KINDS,
     COMMAND_INDEX,
     COMMANDS,

@@ -45,7 +45,7 @@ def type_filter(types: str | None, abilities: str | None):
     when neither is given. An unknown name is bad input naming its option."""
     if not (types or abilities):
         return None
-    from caad_sim.scenario.errors import SpecError
+    from caad_sim.core.errors import SpecError
 
     want_t = {t.strip() for t in types.split(",") if t.strip()} if types else set()
     want_a = {a.strip() for a in abilities.split(",") if a.strip()} if abilities else set()

@@ -5,9 +5,10 @@ import numpy as np
 import pytest
 
 from caad_sim.backends.sumo import SumoBackend
+from caad_sim.core.observer import EpisodeObserver
 from caad_sim.core.policy import TEMPORAL_DT
 from caad_sim.policies.registry import make_policy
-from caad_sim.runner.episode import EpisodeObserver, run_episode
+from caad_sim.runner.episode import run_episode
 from caad_sim.scenario.spec import load_route_set
 
 pytestmark = [pytest.mark.slow, pytest.mark.engine]

@@ -9,9 +9,10 @@ import pytest
 
 from caad_sim.backends.highway import HighwayBackend
 from caad_sim.backends.sumo import SumoBackend
+from caad_sim.core.observer import EpisodeObserver
 from caad_sim.metrics.record import build_record, is_success
 from caad_sim.policies.registry import make_policy
-from caad_sim.runner.episode import EpisodeObserver, run_episode
+from caad_sim.runner.episode import run_episode
 from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.spec import load_route_set, load_scenario
 from caad_sim.vehicle.controller import DEFAULT_CONTROLLER

@@ -16,8 +16,9 @@ import numpy as np
 
 from caad_sim.backends.sumo import SumoBackend
 from caad_sim.backends.sumo.background import configured_density, vehicles_near
+from caad_sim.core.observer import EpisodeObserver
 from caad_sim.policies.registry import make_policy
-from caad_sim.runner.episode import EpisodeObserver, run_episode
+from caad_sim.runner.episode import run_episode
 from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.spec import load_route_set
 

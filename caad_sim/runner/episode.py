@@ -15,6 +15,7 @@ from caad_sim import MAX_STEPS, STEP_S
 from caad_sim.backends.base import EngineError
 from caad_sim.core.errors import short
 from caad_sim.core.observation import ObservationBuilder
+from caad_sim.core.observer import EpisodeObserver
 from caad_sim.core.policy import Control, EpisodeInfo, Plan, WorldView
 from caad_sim.core.types import EgoState
 from caad_sim.metrics import events as ev
@@ -64,19 +65,6 @@ def metric_frame(ego: EgoState) -> dict:
         "rotation": [0.0, 0.0, r(math.degrees(ego.yaw))],
         "speed": r(ego.speed),
     }
-
-
-class EpisodeObserver:
-    """Hooks for recorders (Rerun); every method is optional."""
-
-    def on_reset(self, entry, map_data, route, scene) -> None: ...
-
-    def on_step(self, scene, plan, events, completion: float, penalty: float) -> None: ...
-
-    def on_plan(self, scene, plan) -> None:
-        """The plan (or None) the policy made from `scene`."""
-
-    def on_end(self, result: EpisodeResult) -> None: ...
 
 
 @dataclass(frozen=True)

@@ -21,9 +21,10 @@ import numpy as np
 
 from caad_sim import STEP_S
 from caad_sim.atomic import unlink_link
+from caad_sim.core.observer import EpisodeObserver
 from caad_sim.geometry.frames import from_ego_frame
 from caad_sim.metrics.record import record_name
-from caad_sim.runner.episode import EpisodeObserver, Recording, metric_frame
+from caad_sim.runner.episode import Recording, metric_frame
 from caad_sim.viz.frames import KIND_COLOURS, TEMPORAL_RED, agent_colours, map_layer
 from caad_sim.viz.scores import log_run_summary
 

@@ -8,7 +8,7 @@ from collections import defaultdict
 
 import numpy as np
 
-from caad_sim.runner.episode import EpisodeObserver
+from caad_sim.core.observer import EpisodeObserver
 
 ROLE_STYLE = {"scenario": ("#d62728", 1.8), "flow": ("#9467bd", 1.0), "parked": ("#7f7f7f", 1.2),
               "background": ("#9ecae1", 0.7)}

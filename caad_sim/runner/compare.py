@@ -36,7 +36,7 @@ def _type(record: dict) -> str:
 
 
 def compare(a: str | Path, b: str | Path, wanted=None) -> dict:
-    """Each route both folders scored, side by side; `wanted` (metrics.abilities.type_filter)
+    """Each route both folders scored, side by side; `wanted` (scenario.abilities.type_filter)
     keeps only the routes of some scenario types."""
     run_a, rec_a = _load(a)
     run_b, rec_b = _load(b)

@@ -93,3 +93,11 @@ def test_an_upward_import_is_caught_even_inside_a_function():
     assert any(f.startswith("core/types.py:") and "core imports runner, of a higher layer" in f for f in found), found
     assert any(f.startswith("scenario/spec.py:") and "its own layer" in f for f in found), found
     assert len(found) == 2, found
+
+
+def test_a_planner_written_against_the_old_path_gets_the_same_contract():
+    from caad_sim.core import policy
+    from caad_sim.policies import base
+
+    assert all(getattr(base, name) is getattr(policy, name) for name in base.__all__)
+    assert {"Plan", "Control", "Policy", "WorldView", "EpisodeInfo"} <= set(base.__all__)

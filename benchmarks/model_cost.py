@@ -19,6 +19,7 @@ import numpy as np
 import torch
 
 from caad_sim import STEP_S
+from caad_sim.backends.registry import make_backend
 from caad_sim.core.observation import ObservationBuilder
 from caad_sim.core.policy import Plan
 from caad_sim.core.types import EgoState
@@ -28,7 +29,6 @@ from caad_sim.model.losses import caad_loss
 from caad_sim.model.network import CaADPlanner
 from caad_sim.model.policy import CaADPolicy
 from caad_sim.runner.episode import episode_seed
-from caad_sim.runner.executor import make_backend
 from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.spec import load_route_set
 from caad_sim.vehicle import DEFAULT_CONTROLLER, BicycleModel, BicycleParams, BicycleState, make_controller

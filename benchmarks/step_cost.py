@@ -21,12 +21,12 @@ import time
 import numpy as np
 
 from caad_sim import STEP_S
+from caad_sim.backends.registry import make_backend
 from caad_sim.core.observation import ObservationBuilder
 from caad_sim.core.policy import EpisodeInfo, Plan, WorldView
 from caad_sim.metrics.criteria import CriteriaSet
 from caad_sim.policies.registry import make_policy
 from caad_sim.runner.episode import episode_seed
-from caad_sim.runner.executor import make_backend
 
 try:
     from caad_sim.scenario.builder import build_scenario

@@ -58,10 +58,11 @@ def policy_reference(policy) -> str:
 
 def run(routes: str = "mini54", policy="expert", *, out: str | Path | None = None, jobs: int | None = None,
         seed: int = 0, reps: int = 1, route_ids: list[str] | None = None, types: str | None = None,
-        abilities: str | None = None, checkpoint: str | None = None, backend: str = "sumo",
+        abilities: str | None = None, checkpoint: str | None = None, backend: str | None = None,
         controller: str | None = None, resume: bool = False, rerun: bool = False, progress: bool = False) -> RunResult:
     """`caad-sim run` as a function. Bad input raises SpecError (its message is the CLI's one line)."""
     from caad_sim import usable_cpus
+    from caad_sim.backends.registry import DEFAULT_ENGINE
     from caad_sim.runner.executor import DEFAULT_CONTROLLER, default_out, run_routes, selected_route_ids
     from caad_sim.runner.readback import CHECKPOINT, checkpoint_records, read_json
     from caad_sim.scenario.spec import load_route_set
@@ -73,7 +74,7 @@ def run(routes: str = "mini54", policy="expert", *, out: str | Path | None = Non
     route_set = load_route_set(routes)
     ids = selected_route_ids(route_set, route_ids, types, abilities)
     folder = Path(out) if out is not None else default_out(route_set.name, ref, seed)
-    summary = run_routes(route_set, ref, str(folder), jobs=jobs or usable_cpus(), seed=seed, backend=backend,
+    summary = run_routes(route_set, ref, str(folder), jobs=jobs or usable_cpus(), seed=seed, backend=backend or DEFAULT_ENGINE,
                          resume=resume, route_ids=ids, progress=progress, rerun=recording, checkpoint=checkpoint,
                          reps=reps, controller=controller or DEFAULT_CONTROLLER)
     records = checkpoint_records(read_json(folder / CHECKPOINT, "checkpoint"), folder / CHECKPOINT)

@@ -11,6 +11,8 @@ import pytest
 
 import caad_sim.backends.base as base
 from caad_sim.backends.highway.traci import HighwayTraci
+from caad_sim.backends.registry import ENGINES, make_backend
+from caad_sim.core.errors import SpecError
 
 SUMO_DIR = Path(base.__file__).parent / "sumo"
 
@@ -91,3 +93,20 @@ def test_sumo_keeps_no_demand_file_once_it_has_read_it(tmp_path, monkeypatch):
         assert len(scene.agents) > 0 and not list(tmp_path.iterdir())
     finally:
         backend.close()
+
+
+@pytest.mark.parametrize("name", list(ENGINES))
+def test_every_registered_engine_builds_a_backend_of_its_name(name):
+    # the registry is what the runner, --backend and `list scenarios` read: an entry must build
+    backend = make_backend(name)
+    try:
+        assert backend.name == name
+        assert all(callable(getattr(backend, m, None)) for m in ("reset", "step", "close"))
+    finally:
+        backend.close()
+
+
+def test_an_unknown_engine_is_bad_input_naming_the_known_ones():
+    with pytest.raises(SpecError) as e:
+        make_backend("carla")
+    assert "--backend" in str(e.value) and all(n in str(e.value) for n in ENGINES)

@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-from caad_sim.backends.highway import SUPPORTED_TYPES, HighwayBackend
+from caad_sim.backends.highway import HighwayBackend
+from caad_sim.backends.registry import HIGHWAY_TYPES
 from caad_sim.backends.sumo import SumoBackend
 from caad_sim.cli.main import main
 from caad_sim.core.errors import SpecError
@@ -29,7 +30,7 @@ ENV = "caad_sim.envs:caad_sim/Route-v0"
 
 def test_every_supported_type_is_in_mini54_or_bench220():
     types = {e.scenario_type for e in load_route_set("bench220").routes}
-    assert set(SUPPORTED_TYPES) <= types and len(SUPPORTED_TYPES) >= 13
+    assert set(HIGHWAY_TYPES) <= types and len(HIGHWAY_TYPES) >= 13
 
 
 @pytest.fixture(scope="module")
@@ -42,7 +43,7 @@ def highway_mini(tmp_path_factory):
 def test_expert_completes_the_supported_mini54_routes_on_highway_env(highway_mini):
     out, summary = highway_mini
     recs = json.loads((out / "checkpoint.json").read_text())["_checkpoint"]["records"]
-    supported = [e for e in MINI.routes if e.scenario_type in SUPPORTED_TYPES]
+    supported = [e for e in MINI.routes if e.scenario_type in HIGHWAY_TYPES]
     assert len(recs) == len(supported) >= 13
     failed = {r["route_id"].split("_")[1] for r in recs if not is_success(r)}
     # HighwayExit 23658: from standstill beside the blind flow the expert finds no gap before the
@@ -63,7 +64,7 @@ def test_cli_names_what_highway_leaves_out(tmp_path, capsys):
 
 def test_cross_engine_report_pairs_each_route(highway_mini, tmp_path, capsys):
     out, _ = highway_mini
-    ids = [e.id for e in MINI.routes if e.scenario_type in SUPPORTED_TYPES][:3]
+    ids = [e.id for e in MINI.routes if e.scenario_type in HIGHWAY_TYPES][:3]
     sumo = tmp_path / "sumo"
     run_routes(MINI, "expert", str(sumo), jobs=2, route_ids=ids, progress=False)
     assert main(["compare", str(sumo), str(out), "--out", str(tmp_path / "report.json")]) == 0
@@ -160,7 +161,7 @@ def test_importing_caad_sim_registers_nothing():
 def test_list_scenarios_names_the_engines(capsys):
     assert main(["list", "scenarios"]) == 0
     lines = {ln.split()[0]: ln.split()[1] for ln in capsys.readouterr().out.splitlines() if ln.strip()}
-    assert {t for t, engines in lines.items() if engines == "sumo+highway"} == set(SUPPORTED_TYPES)
+    assert {t for t, engines in lines.items() if engines == "sumo+highway"} == set(HIGHWAY_TYPES)
     assert len(lines) == 44 and set(lines.values()) == {"sumo", "sumo+highway"}
 
 

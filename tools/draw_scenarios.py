@@ -92,7 +92,7 @@ def write_table() -> None:
 def write_gallery(rows: list[dict]) -> None:
     """docs/gallery.md: a paragraph and the picture per type, in SCENARIO_TYPES order; the types
     drawn this time are written anew, the others kept as they were."""
-    from caad_sim.backends.highway import SUPPORTED_TYPES
+    from caad_sim.backends.registry import HIGHWAY_TYPES
     from caad_sim.scenario.abilities import SCENARIO_TYPES, abilities_of
     from caad_sim.scenario.spec import load_scenario
 
@@ -102,7 +102,7 @@ def write_gallery(rows: list[dict]) -> None:
             kept[part.split("\n", 1)[0].strip()] = "### " + part.rstrip() + "\n"
     for r in rows:
         spec = load_scenario(r["type"])
-        engines = "SUMO and highway-env" if r["type"] in SUPPORTED_TYPES else "SUMO"
+        engines = "SUMO and highway-env" if r["type"] in HIGHWAY_TYPES else "SUMO"
         outcome = "the expert completes it without infraction" if not r["failure"] and not r["infractions"] \
             and r["completion"] >= 100 else (f"the expert does not pass it here ({r['failure'] or ', '.join(r['infractions'])}, "
                                              f"route completion {r['completion']:.0f} %)")

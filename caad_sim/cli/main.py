@@ -205,13 +205,13 @@ def cmd_list(args) -> int:
             rs = load_route_set(name)
             print(f"{name:<12} {len(rs.routes):>4} routes  {rs.description.strip().splitlines()[0] if rs.description else ''}")
     elif args.what == "scenarios":
-        from caad_sim.backends.highway.engine import SUPPORTED_TYPES
+        from caad_sim.backends.registry import engines_playing
         from caad_sim.scenario.abilities import SCENARIO_TYPES, abilities_of
         from caad_sim.scenario.spec import available_scenarios, load_scenario
 
         have = set(available_scenarios())
         for t in SCENARIO_TYPES:
-            mark = ("sumo+highway" if t in SUPPORTED_TYPES else "sumo") if t in have else "-"
+            mark = "+".join(engines_playing(t)) if t in have else "-"
             summary = load_scenario(t).summary.strip().split(".")[0] if t in have else "(not yet recreated)"
             print(f"{t:<44} {mark:<12}  {', '.join(abilities_of(t)):<30} {summary}")
     else:
@@ -366,6 +366,7 @@ def _selection_options(parser, types_help: str, abilities_help: str) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from caad_sim.backends.registry import DEFAULT_ENGINE, ENGINES
     from caad_sim.vehicle.controller import CONTROLLERS, DEFAULT_CONTROLLER
 
     p = argparse.ArgumentParser(
@@ -387,8 +388,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--checkpoint", metavar="DIR",
                      help="a checkpoint folder (config.json + model.safetensors) handed to the policy's factory; "
                           "`--policy caad` without it runs the shipped CaAD checkpoint")
-    run.add_argument("--backend", default="sumo", choices=["sumo", "highway"],
-                     help="traffic engine: sumo (every type) or highway (highway-env; the highway and road types)")
+    run.add_argument("--backend", default=DEFAULT_ENGINE, choices=list(ENGINES),
+                     help="traffic engine: " + ", ".join(f"{e.name} ({e.summary})" for e in ENGINES.values()))
     run.add_argument("--controller", default=DEFAULT_CONTROLLER, choices=list(CONTROLLERS),
                      help="how a policy's Plan becomes the ego's acceleration and steering: tracker (default) executes "
                           "it as planned; hipad is HiP-AD's Bench2Drive PID, which trails plans that change speed "

@@ -18,6 +18,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from caad_sim.backends.registry import DEFAULT_ENGINE, engine, make_backend
 from caad_sim.core import observation as ob
 from caad_sim.core.policy import SPATIAL_POINTS, TEMPORAL_STEPS, Control, Plan
 from caad_sim.core.types import AGENT_KINDS, COMMANDS, LANE_KINDS
@@ -76,9 +77,9 @@ class RouteEnv(gym.Env):
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
 
-    def __init__(self, routes: str = "smoke", route_id: str | None = None, backend: str = "sumo",
+    def __init__(self, routes: str = "smoke", route_id: str | None = None, backend: str = DEFAULT_ENGINE,
                  action_type: str = "control", run_seed: int = 0, render_mode: str | None = None):
-        from caad_sim.runner.executor import make_backend, playable
+        from caad_sim.runner.executor import playable
 
         if render_mode not in (None, *self.metadata["render_modes"]):
             raise ValueError(f"render_mode: expected None or 'rgb_array', got {render_mode!r}")
@@ -93,6 +94,7 @@ class RouteEnv(gym.Env):
         if action_type not in ("control", "plan"):
             raise ValueError(f"action_type: expected 'control' or 'plan', got {action_type!r}")
         self.backend_name, self.action_type, self.run_seed = backend, action_type, run_seed
+        self.one_per_process = engine(backend).one_per_process
         self.backend = make_backend(backend)
         self.observation_space = observation_space()
         if action_type == "control":
@@ -128,7 +130,7 @@ class RouteEnv(gym.Env):
         else:
             entry = self.entries[int(self.np_random.integers(len(self.entries)))]
         run_seed = self.run_seed if seed is None else int(seed)  # reset(seed=s) plays `caad-sim run --seed s`
-        if self.backend_name == "sumo":
+        if self.one_per_process:
             _SUMO_HOLDER[:] = [self]
         self.episode, self._renderer = Episode(entry, self.backend, run_seed), None
         obs = self.episode.start()
@@ -146,7 +148,7 @@ class RouteEnv(gym.Env):
         ep = self.episode
         if ep is None or ep.done:
             raise RuntimeError("step() on a finished episode: call reset()")
-        if self.backend_name == "sumo" and self not in _SUMO_HOLDER:
+        if self.one_per_process and self not in _SUMO_HOLDER:
             raise RuntimeError(ONE_SUMO)
         if isinstance(action, (Plan, Control)):
             out = action
@@ -188,7 +190,7 @@ class RouteEnv(gym.Env):
 
     def close(self):
         # libsumo is the process's: only the env whose episode it holds may close it
-        if self.backend is not None and (self.backend_name != "sumo" or self in _SUMO_HOLDER):
+        if self.backend is not None and (not self.one_per_process or self in _SUMO_HOLDER):
             self.backend.close()
         if self in _SUMO_HOLDER:
             _SUMO_HOLDER.clear()

@@ -12,6 +12,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from caad_sim import ROUTE_TIMEOUT_S, __version__, logs
+from caad_sim.backends.registry import DEFAULT_ENGINE, engine, make_backend
 from caad_sim.core.errors import SpecError, short
 from caad_sim.metrics import events as ev
 from caad_sim.metrics.record import build_record, record_name
@@ -33,30 +34,10 @@ _BACKEND = None  # one simulation per worker process, reused across its routes
 ROUTES_PER_RECORDING_WORKER = 6
 
 
-def make_backend(name: str):
-    if name == "sumo":
-        from caad_sim.backends.sumo import SumoBackend
-
-        return SumoBackend()
-    if name == "highway":
-        from caad_sim.backends.highway import HighwayBackend
-
-        return HighwayBackend()
-    raise SpecError("--backend", "backend", "one of sumo, highway", name)
-
-
-def refusal(backend: str, scenario_type: str) -> str | None:
-    """Why `backend` does not play this scenario type, or None when it does (SUMO plays all 44)."""
-    if backend == "highway":
-        from caad_sim.backends.highway import refuse
-
-        return refuse(scenario_type)
-    return None
-
-
 def playable(backend: str, entries: list[RouteEntry]) -> tuple[list[RouteEntry], dict[str, str]]:
     """The entries `backend` plays, and {route id: why not} for the others."""
-    why = {e.id: refusal(backend, e.scenario_type) for e in entries}
+    eng = engine(backend)
+    why = {e.id: eng.refusal(e.scenario_type) for e in entries}
     return [e for e in entries if not why[e.id]], {rid: w for rid, w in why.items() if w}
 
 
@@ -236,7 +217,7 @@ def selected_route_ids(route_set, route_ids, types: str | None, abilities: str |
 
 
 def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1, seed: int = 0,
-               backend: str = "sumo", resume: bool = False, route_ids: list[str] | None = None,
+               backend: str = DEFAULT_ENGINE, resume: bool = False, route_ids: list[str] | None = None,
                progress: bool = True, rerun: Recording | None = None, route_timeout: float | None = ROUTE_TIMEOUT_S,
                checkpoint: str | None = None, reps: int = 1, executor: str = "local", address: str | None = None,
                controller: str = DEFAULT_CONTROLLER) -> dict:
@@ -251,10 +232,7 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
             f"({', '.join(types)}): {next(iter(left_out.values()))}")
     if not entries:
         raise SpecError(route_set.path, "scenario_type", f"at least one route of a type --backend {backend} plays")
-    if backend == "sumo":
-        from caad_sim.backends.sumo.netgen import check_cache_dir
-
-        check_cache_dir()
+    engine(backend).check()
     # the first worker checks the policy before the folder is touched, then stays for the routes
     local = None if executor == "ray" else WorkerPool(
         run_route, jobs=1, route_timeout=route_timeout, routes_per_worker=ROUTES_PER_RECORDING_WORKER if rerun else None)

@@ -25,6 +25,7 @@ import shapely
 
 from caad_sim import ROUTE_TIMEOUT_S, STEP_S, __version__, logs
 from caad_sim.atomic import file_hash, replacing, write_json_atomic, write_manifest, write_text_atomic
+from caad_sim.backends.registry import DEFAULT_ENGINE, engine, make_backend
 from caad_sim.core.errors import SpecError
 from caad_sim.core.observation import OBSERVATION_VERSION, Observation
 from caad_sim.core.policy import (
@@ -187,10 +188,8 @@ _BACKEND = None
 
 def _log_worker(entry, folder: str, run_seed: int) -> dict:
     global _BACKEND
-    from caad_sim.runner.executor import make_backend
-
     if _BACKEND is None:
-        _BACKEND = make_backend("sumo")
+        _BACKEND = make_backend(DEFAULT_ENGINE)
     t0 = time.perf_counter()
     arrays = log_route(entry, run_seed, _BACKEND)
     path = Path(folder) / f"{entry.id}.npz"
@@ -352,10 +351,9 @@ def default_paths(route_set_name: str, policy_ref: str, seed: int) -> tuple[Path
 
 def run_pdms(route_set, policy_ref: str, out: Path, frames: Path, checkpoint: str | None = None, jobs: int = 1,
              run_seed: int = 0, progress: bool = True, route_timeout: float | None = ROUTE_TIMEOUT_S) -> dict:
-    from caad_sim.backends.sumo.netgen import check_cache_dir
     from caad_sim.runner.executor import check_policy
 
-    check_cache_dir()
+    engine(DEFAULT_ENGINE).check()
     check_policy(policy_ref, checkpoint, route_timeout)  # bad input before any route runs, built in a worker
     try:
         out.mkdir(parents=True, exist_ok=True)

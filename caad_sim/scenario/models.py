@@ -437,7 +437,6 @@ class ScenarioFile(Strict):
     actors: Annotated[list[ActorSpec], Field(max_length=32)] = []
     signal: Annotated[dict, Field(max_length=0)] = {}  # reserved
     flags: Flags = Field(default_factory=Flags)
-    engines: Annotated[list[Literal["sumo", "highway"]], Field(min_length=1)] = ["sumo"]
 
     @field_validator("actors", mode="before")
     @classmethod

@@ -60,7 +60,6 @@ class ScenarioSpec:
     actors: tuple[dict, ...] = ()
     signal: dict = field(default_factory=dict)
     flags: dict = field(default_factory=dict)
-    engines: tuple[str, ...] = ("sumo",)
     path: str = ""
 
 
@@ -215,7 +214,7 @@ def load_scenario(scenario_type: str, source: str = "") -> ScenarioSpec:
     return ScenarioSpec(
         type=model.type, summary=model.summary, road=dict(doc["road"]),
         ego=doc.get("ego", {}) or {}, background=doc.get("background", {}) or {}, actors=tuple(doc.get("actors") or ()),
-        signal=doc.get("signal", {}) or {}, flags=doc.get("flags", {}) or {}, engines=tuple(model.engines),
+        signal=doc.get("signal", {}) or {}, flags=doc.get("flags", {}) or {},
         path=str(path),
     )
 

@@ -18,6 +18,7 @@ import numpy as np
 
 from caad_sim import ROUTE_TIMEOUT_S, __version__, logs
 from caad_sim.atomic import FolderLock, file_hash, write_manifest
+from caad_sim.backends.registry import DEFAULT_ENGINE, engine, make_backend
 from caad_sim.core.errors import SpecError
 from caad_sim.core.observation import MAX_AGENTS
 from caad_sim.core.policy import Control, EpisodeInfo
@@ -77,10 +78,9 @@ def collect_route(entry, out_dir: str, settings: CollectSettings) -> dict:
     global _BACKEND
     from caad_sim.policies.expert import ExpertPolicy
     from caad_sim.runner.episode import Episode
-    from caad_sim.runner.executor import make_backend
 
     if _BACKEND is None:
-        _BACKEND = make_backend("sumo")
+        _BACKEND = make_backend(DEFAULT_ENGINE)
     t0 = time.perf_counter()
     episode = Episode(entry, _BACKEND, settings.run_seed, max_steps=settings.max_steps)
     obs = episode.start()
@@ -167,9 +167,7 @@ def collect(route_set, out: str, settings: CollectSettings, jobs: int = 1, progr
         folder.mkdir(parents=True, exist_ok=True)
     except OSError as e:
         raise SpecError(folder, "--out", f"a writable folder ({e.strerror})") from None
-    from caad_sim.backends.sumo.netgen import check_cache_dir
-
-    check_cache_dir()
+    engine(DEFAULT_ENGINE).check()
     with FolderLock(folder / ".lock", "data folder"):  # two collectors on one folder would replace each other's files
         return _collect(route_set, folder, settings, jobs, progress, resume, route_timeout)
 

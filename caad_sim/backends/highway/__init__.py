@@ -1,5 +1,5 @@
 """The highway-env backend."""
 
-from caad_sim.backends.highway.engine import SUPPORTED_TYPES, HighwayBackend, refuse
+from caad_sim.backends.highway.engine import HighwayBackend
 
-__all__ = ["HighwayBackend", "SUPPORTED_TYPES", "refuse"]
+__all__ = ["HighwayBackend"]

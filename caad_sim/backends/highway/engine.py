@@ -10,19 +10,9 @@ import functools
 
 from caad_sim import EGO_LENGTH, EGO_WIDTH
 from caad_sim.backends.base import EngineError
+from caad_sim.backends.registry import ENGINES
 from caad_sim.backends.sumo.engine import NETWORKS_KEPT, VTYPES, SumoBackend, background_flows, load_network
 from caad_sim.core.errors import SpecError
-
-# Scenario types on highways and straight or curved roads, with no junction, light, pedestrian or
-# emergency vehicle: what a kinematic IDM/MOBIL traffic model can play faithfully.
-SUPPORTED_TYPES = (
-    "Accident", "ConstructionObstacle", "ControlLoss", "HardBreakRoute", "HazardAtSideLane", "HighwayCutIn",
-    "HighwayExit", "MergerIntoSlowTraffic", "MergerIntoSlowTrafficV2", "ParkedObstacle", "ParkingCutIn",
-    "SequentialLaneChange", "StaticCutIn",
-)
-WHY_NOT = ("highway-env has no traffic lights, stop signs, junction right of way, pedestrians or "
-           "opposite-lane overtaking; run it with --backend sumo")
-
 
 
 @functools.lru_cache(maxsize=NETWORKS_KEPT)
@@ -33,17 +23,12 @@ def road_graph(net_path: str):
     return build_road_graph(load_network(net_path)[1])
 
 
-def refuse(scenario_type: str) -> str | None:
-    """None if highway-env plays this type, else the reason (which engine can)."""
-    return None if scenario_type in SUPPORTED_TYPES else WHY_NOT
-
-
 class HighwayBackend(SumoBackend):
     name = "highway"
 
     def reset(self, scenario, seed, ego_size=(EGO_LENGTH, EGO_WIDTH)):
         entry = scenario.entry
-        why = refuse(entry.scenario_type)
+        why = ENGINES[self.name].refusal(entry.scenario_type)
         if why:
             raise SpecError(entry.source or "route entry", "scenario_type", f"a type the highway engine plays ({why})",
                             entry.scenario_type)

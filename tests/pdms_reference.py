@@ -10,7 +10,7 @@ import shapely
 from scipy.signal import savgol_filter
 from shapely.geometry import LineString, Point, Polygon
 
-from caad_sim.metrics.pdms import COMFORT_BOUNDS
+from caad_sim.core.comfort import COMFORT_BOUNDS
 
 
 def _box(x, y, yaw, length, width):

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from caad_sim.core.progress import RouteTracker, stop_lines_on
-from caad_sim.core.types import AGENT_KINDS, LANE_KINDS, MapData, Route, Scene
+from caad_sim.core.types import AGENT_KINDS, DEFAULT_SPEED_LIMIT, LANE_KINDS, MapData, Route, Scene
 from caad_sim.geometry.boxes import box_corners
 from caad_sim.geometry.frames import to_ego_frame, wrap_angle
 from caad_sim.geometry.sight import sight_blocked
@@ -108,7 +108,7 @@ class ObservationBuilder:
         route = self.route
         lane = route.lane_ids[self.tracker.index]
         ego_status = np.array([ego.speed, ego.acc_lon, ego.acc_lat, ego.yaw_rate, ego.steer,
-                               self._speed_limit.get(lane, 13.9)])
+                               self._speed_limit.get(lane, DEFAULT_SPEED_LIMIT)])
         # route ahead
         s_pts = s_ego + np.arange(ROUTE_POINTS) * ROUTE_STEP
         mask = s_pts <= route.length

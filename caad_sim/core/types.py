@@ -18,6 +18,7 @@ from caad_sim import EGO_LENGTH, EGO_WIDTH
 from caad_sim.geometry.polyline import Polyline, offset_polyline
 
 LANE_KINDS = ("driving", "parking", "bike", "sidewalk")
+DEFAULT_SPEED_LIMIT = 13.9  # m/s (50 km/h): a lane whose road sets none
 AGENT_KINDS = ("car", "truck", "bus", "bicycle", "pedestrian", "emergency", "static")
 VEHICLE_KINDS = ("car", "truck", "bus", "bicycle", "emergency")
 COMMANDS = ("follow_lane", "left", "right", "straight", "change_lane_left", "change_lane_right")

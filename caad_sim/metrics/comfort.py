@@ -12,11 +12,14 @@ import numpy as np
 from scipy.signal import savgol_filter
 
 from caad_sim import STEP_S
+from caad_sim.core.comfort import COMFORT_BOUNDS
 
 DT = STEP_S
-BOUNDS = {
-    "min_lon_accel": -4.05, "max_lon_accel": 2.40, "max_abs_lat_accel": 4.89, "max_abs_mag_jerk": 8.37,
-    "max_abs_lon_jerk": 4.13, "max_abs_yaw_accel": 1.93, "max_abs_yaw_rate": 0.95,
+_B = COMFORT_BOUNDS
+BOUNDS = {  # under Bench2Drive's names
+    "min_lon_accel": _B["lon_accel"][0], "max_lon_accel": _B["lon_accel"][1], "max_abs_lat_accel": _B["lat_accel"][1],
+    "max_abs_mag_jerk": _B["jerk"][1], "max_abs_lon_jerk": _B["lon_jerk"][1], "max_abs_yaw_accel": _B["yaw_accel"][1],
+    "max_abs_yaw_rate": _B["yaw_rate"][1],
 }
 
 

@@ -26,6 +26,7 @@ import numpy as np
 import shapely
 from scipy.signal import savgol_filter
 
+from caad_sim.core.comfort import COMFORT_BOUNDS
 from caad_sim.geometry.boxes import boxes_overlap
 from caad_sim.geometry.frames import wrap_angle
 from caad_sim.geometry.polyline import Polyline
@@ -53,17 +54,6 @@ class PDMParams:
     w_comfort: float = 2.0
     w_ddc: float = 0.0  # v1.1: computed, weight 0
     static_collision: float = 0.5  # NC of an at-fault hit on a static object
-
-
-# nuPlan's comfort bounds (strict: lo < value < hi at every step); name -> (lo, hi)
-COMFORT_BOUNDS = {
-    "lon_accel": (-4.05, 2.40),
-    "lat_accel": (-4.89, 4.89),
-    "jerk": (-8.37, 8.37),
-    "lon_jerk": (-4.13, 4.13),
-    "yaw_rate": (-0.95, 0.95),
-    "yaw_accel": (-1.93, 1.93),
-}
 
 
 class PolygonSet:

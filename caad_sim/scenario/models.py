@@ -14,6 +14,7 @@ from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationErr
 
 from caad_sim.core.errors import SpecError
 from caad_sim.scenario.abilities import SCENARIO_TYPES
+from caad_sim.scenario.roads import TEMPLATES
 
 # Route ids and towns become parts of file names (RouteScenario_<id>_rep0_<town>_...): a safe
 # character set, no path separators, no leading dot.
@@ -152,7 +153,7 @@ class LaneChoice(Strict):
 
 
 class RoadBlock(Strict):
-    template: Literal["road", "junction", "highway", "highway_exit"]
+    template: Literal[tuple(TEMPLATES)]  # the road templates roads.py lays out
     lanes: Annotated[int, Field(strict=True, ge=1, le=6)] | None = None
     opposite_lanes: Annotated[int, Field(strict=True, ge=0, le=6)] | None = None
     lane_width: _num(2.5, 5.0) | None = None

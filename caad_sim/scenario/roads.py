@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from caad_sim.core.errors import SpecError
+from caad_sim.core.types import DEFAULT_SPEED_LIMIT
 
 DEFAULT_LANE_WIDTH = 3.5
 SIDEWALK_WIDTH = 2.0
@@ -127,7 +128,7 @@ def road_template(block: dict, entry) -> RoadLayout:
     width = float(block.get("lane_width", DEFAULT_LANE_WIDTH))
     n_fwd = int(block.get("lanes", 1))
     n_back = int(block.get("opposite_lanes", 1))
-    speed = float(block.get("speed_limit", 13.9))
+    speed = float(block.get("speed_limit", DEFAULT_SPEED_LIMIT))
     curve = block.get("curve", "route")
     turn = float(entry.turn_deg if curve == "route" else curve)
     length = float(entry.length_m)
@@ -224,7 +225,7 @@ def junction_template(block: dict, entry) -> RoadLayout:
         raise RoadError("control", f"one of {sorted(CONTROLS)}", control)
     width = float(block.get("lane_width", DEFAULT_LANE_WIDTH))
     n = int(block.get("lanes", 1))
-    speed = float(block.get("speed_limit", 13.9))
+    speed = float(block.get("speed_limit", DEFAULT_SPEED_LIMIT))
     length = float(entry.length_m)
     # m from the route's start to the junction: a type's own (the Vanilla routes start 4-7 m before
     # it), or 0.45 of the route and at least 15 m

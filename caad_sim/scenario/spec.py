@@ -12,8 +12,6 @@ import yaml
 from caad_sim.core.errors import SpecError
 from caad_sim.paths import data_dir
 
-TEMPLATES = ("road", "junction", "highway", "highway_exit")
-
 
 @dataclass(frozen=True)
 class RouteEntry:

@@ -37,7 +37,7 @@ log = logging.getLogger(__name__)
 
 LANE_WIDTH = 3.5  # m: the Observation carries lane centrelines, not widths
 ON_ROUTE_M = 1.0  # a lane whose points mostly lie this close to the route is on the route
-DT = 0.1
+DT = PDMParams.dt  # the PDMS grid the reward scores on
 STEPS_05 = 8  # the head's 0.5 s steps
 STATIC = AGENT_KINDS.index("static")
 

@@ -26,6 +26,7 @@ import math
 import numpy as np
 
 from caad_sim.backends.sumo.actors import BrakeForEgo
+from caad_sim.core.types import DEFAULT_SPEED_LIMIT
 from caad_sim.geometry.polyline import Polyline
 from caad_sim.scenario.models import Activity
 from caad_sim.scenario.spec import param
@@ -357,7 +358,7 @@ class BackgroundActivity:
 
     def _lane_speed(self, vid) -> float:
         lane = self.map.lanes.get(self.ls.vehicle.getLaneID(vid))
-        return lane.speed_limit if lane is not None else 13.9
+        return lane.speed_limit if lane is not None else DEFAULT_SPEED_LIMIT
 
     def _leave_space(self, road, space, xy, ids, ego) -> tuple[list, list[str]]:
         """Upstream's LeaveSpaceInFront: the vehicles ahead in the ego's lane move forward until the

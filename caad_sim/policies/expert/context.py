@@ -10,7 +10,7 @@ import shapely
 
 from caad_sim.core.policy import WorldView
 from caad_sim.core.progress import stop_lines_on
-from caad_sim.core.types import LaneLink, MapData, Route, StopLine
+from caad_sim.core.types import DEFAULT_SPEED_LIMIT, LaneLink, MapData, Route, StopLine
 from caad_sim.policies.expert.prediction import LanePredictor
 
 LOOK_BEHIND = 4.0  # m of reference path behind the ego
@@ -69,7 +69,7 @@ def route_context(world: WorldView) -> RouteContext:
             i += 1
     drivable = m.drivable_area.buffer(DRIVABLE_TOLERANCE)
     shapely.prepare(drivable)
-    speed_limits = np.array([m.lanes[lid].speed_limit if lid in m.lanes else 13.9 for lid in route.lane_ids])
+    speed_limits = np.array([m.lanes[lid].speed_limit if lid in m.lanes else DEFAULT_SPEED_LIMIT for lid in route.lane_ids])
     ctx = RouteContext(route, m, curvature, speed_limits, tuple(stop_lines), tuple(junctions), drivable,
                        LanePredictor(m))
     return replace(ctx, target_speeds=np.array([target_speed(ctx, i, s) for i, s in enumerate(route.s)]),

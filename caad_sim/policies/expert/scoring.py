@@ -9,6 +9,7 @@ import numpy as np
 import shapely
 
 from caad_sim import STEP_S
+from caad_sim.core.comfort import COMFORT_BOUNDS
 from caad_sim.geometry.boxes import box_corners, boxes_overlap
 
 EGO_MARGIN = (0.4, 0.2)  # m added to the ego's length and width: room for tracking error
@@ -97,6 +98,7 @@ def score(roll, agents, ego_len, ego_wid, area, lane, ignore, ttc_ignore):
                                 ax[:, h::2], ay[:, h::2], ayaw[:, h::2], alen, awid, ttc_ignore)
             terms[Term.TTC] = np.where(c < fx[:, ::2].shape[1], 0.0, terms[Term.TTC])
     terms[Term.LANE] = lane
-    terms[Term.COMFORT] = ((roll.accel > -4.05) & (roll.accel < 2.4)).all(axis=1)
+    lo, hi = COMFORT_BOUNDS["lon_accel"]
+    terms[Term.COMFORT] = ((roll.accel > lo) & (roll.accel < hi)).all(axis=1)
     weighted = sum(WEIGHTS[t] * terms[t] for t in Term) / WEIGHTS.sum()  # summed in Term order
     return multi * weighted, multi, coll

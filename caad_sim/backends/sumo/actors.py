@@ -13,6 +13,7 @@ from caad_sim.backends.base import JunctionTraci
 from caad_sim.core.types import MapData, Route
 from caad_sim.geometry import box_corners, boxes_overlap
 from caad_sim.geometry.polyline import Polyline, offset_polyline
+from caad_sim.scenario import models
 from caad_sim.scenario.spec import RouteEntry, param
 
 
@@ -142,6 +143,27 @@ class BrakeForEgo:
                 self.braking.discard(vid)
 
 
+BEHAVIOURS: dict[str, type] = {}  # behaviour name -> its actor class, filled by @behaviour
+
+
+def behaviour(spec_model):
+    """Register an actor class as the one that plays `spec_model`'s behaviour (one of
+    scenario/models.py's ACTOR_MODELS): the schema a scenario file's actor is validated with and the
+    class that plays it are named together, so the two registries cannot drift."""
+    name = spec_model.model_fields["behaviour"].annotation.__args__[0]
+    if models.ACTOR_MODELS.get(name) is not spec_model:
+        raise ImportError(f"{spec_model.__name__}: not a schema of scenario/models.py's ACTOR_MODELS")
+
+    def register(cls):
+        if name in BEHAVIOURS:
+            raise ImportError(f"two actors for the behaviour {name!r}: {BEHAVIOURS[name].__name__}, {cls.__name__}")
+        BEHAVIOURS[name] = cls
+        return cls
+
+    return register
+
+
+@behaviour(models.ActorFlowSpec)
 class ActorFlow(Actor):
     """A stream of vehicles on one lane of an edge route at `speed`, spaced by gaps drawn from
     `gap` (metres, {from, to}). `prefill` fills the lane from source to sink when the episode
@@ -272,6 +294,7 @@ OPPOSITE_TIME_DISTANCE = 1.5  # upstream's OppositeActorFlow: its source lies 1.
 OPPOSITE_BASE_DISTANCE = 30.0  # speed limit plus 30 m beyond the reference point, along the opposite lane
 
 
+@behaviour(models.OppositeFlowSpec)
 class OppositeActorFlow(ActorFlow):
     """Bench2Drive's OppositeActorFlow (the TwoWays types): the oncoming flow the ego must pass
     through. It starts once the ego is `start.within_m` of the reference point `at` m past the
@@ -319,6 +342,7 @@ class OppositeActorFlow(ActorFlow):
         return super().update(progress, time)
 
 
+@behaviour(models.TrafficLightSpec)
 class TrafficLightEvent(Actor):
     """At the trigger, switches the light governing the ego's turn to `state` (red or green) and
     holds it for `hold_s`; the signal program then runs on as usual.
@@ -429,6 +453,7 @@ INVADING_DETECTION = (10.0, 2.0)  # m + s: an invading driver brakes for the ego
 INVADING_DECEL = 6.0  # m/s^2: BasicAgent's emergency stop
 
 
+@behaviour(models.InvadingFlowSpec)
 class InvadingFlow(Actor):
     """Bench2Drive's InvadingTurn: from the trigger, an oncoming flow on the opposite lane, shifted
     towards the ego's lane by offset + lane_width / 2 - 0.7 m, from `distance` + 30 m past the
@@ -555,6 +580,7 @@ STATIC_KINDS = ("cone", "sign", "barrier", "advertisement", "debris")
 DOOR_SWING = 1.2  # m an opened car door reaches out from the car's side
 
 
+@behaviour(models.ObstacleSpec)
 class Obstacle(Actor):
     """Things standing in or beside the ego's lane: parked and crashed vehicles, a police car,
     construction cones and signs, a car whose door opens. Each item is placed `ahead` m past the
@@ -680,6 +706,7 @@ class Obstacle(Actor):
         return rows
 
 
+@behaviour(models.CrossingSpec)
 class Crossing(Actor):
     """A pedestrian (or a group, or a cyclist) that crosses the ego's path `distance` m past the
     trigger (or `after_junction` m past the end of the route's junction, or `before_junction` m
@@ -768,6 +795,7 @@ class Crossing(Actor):
         return rows
 
 
+@behaviour(models.DriveOffSpec)
 class DriveOff(Actor):
     """A car on the driving lane beside the ego's start that drives off on the first step, as
     SUMO's drivers do, and is removed `drive_m` m on (ParkingExit's side actor: autopilot on,
@@ -825,6 +853,7 @@ class ScriptedVehicle(Actor):
         return xy
 
 
+@behaviour(models.CutInSpec)
 class CutIn(ScriptedVehicle):
     """A vehicle beside the ego's lane (`lateral` m: a parking spot, a queue) that waits standing
     and pulls into the ego's lane just ahead of it once the ego is `start_gap` m behind it, or, with
@@ -885,6 +914,7 @@ class CutIn(ScriptedVehicle):
         return [self.xy]
 
 
+@behaviour(models.RampCutInSpec)
 class RampCutIn(ScriptedVehicle):
     """Bench2Drive's HighwayCutIn: at the trigger a car stands on the on-ramp `ahead` m past the
     trigger; it times its run down `path` (the ramp's lane, then the lane it merges into) to reach
@@ -958,6 +988,7 @@ class RampCutIn(ScriptedVehicle):
         return [self.xy]
 
 
+@behaviour(models.SideRidersSpec)
 class SideRiders(ScriptedVehicle):
     """Slow cyclists riding at the right edge of the ego's lane (HazardAtSideLane), from
     `distance` m past the trigger for `drive_distance` m at `speed_kmh`."""
@@ -1002,6 +1033,7 @@ class SideRiders(ScriptedVehicle):
         return [_route_pose(self.ctx, s, self.lat)[0] for _, s in self.riders]
 
 
+@behaviour(models.EmergencyVehicleSpec)
 class EmergencyVehicle(Actor):
     """At the trigger, an emergency vehicle with its blue lights on enters the ego's lane
     `distance` m behind it, faster than the traffic (YieldToEmergencyVehicle)."""
@@ -1053,6 +1085,7 @@ class EmergencyVehicle(Actor):
         return {"emergency_vehicle": self.id} if self.added and not self.done else {}
 
 
+@behaviour(models.ControlLossSpec)
 class ControlLoss(Actor):
     """Bench2Drive's ControlLoss: debris `at` m past the trigger (14, 48, 74); while the ego's centre
     is within `within_m` (2) of one, noise is added to its controls every step, drawn from a
@@ -1091,6 +1124,7 @@ class ControlLoss(Actor):
         return {"control_noise": self.noise} if self.noise != (0.0, 0.0) else {}
 
 
+@behaviour(models.PriorityRunnerSpec)
 class PriorityRunner(Actor):
     """Bench2Drive's OppositeVehicleJunction (RunningRedLight, TakingPriority): at the trigger a
     vehicle stands `stand_m` m before the junction on the approach `direction` names, in sight;
@@ -1166,18 +1200,6 @@ class PriorityRunner(Actor):
         return []
 
 
-BEHAVIOURS = {
-    "obstacle": Obstacle,
-    "crossing": Crossing,
-    "cut_in": CutIn,
-    "side_riders": SideRiders,
-    "emergency_vehicle": EmergencyVehicle,
-    "control_loss": ControlLoss,
-    "priority_runner": PriorityRunner,
-    "actor_flow": ActorFlow,
-    "opposite_flow": OppositeActorFlow,
-    "traffic_light": TrafficLightEvent,
-    "invading_flow": InvadingFlow,
-    "drive_off": DriveOff,
-    "ramp_cut_in": RampCutIn,
-}
+_missing = set(models.ACTOR_MODELS) - set(BEHAVIOURS)
+if _missing:  # a schema the scenario files may use, with nothing that plays it
+    raise ImportError(f"behaviours with a schema in scenario/models.py but no actor here: {sorted(_missing)}")

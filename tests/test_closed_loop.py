@@ -12,8 +12,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from caad_sim.backends.base import EngineError
 from caad_sim.backends.sumo import SumoBackend
+from caad_sim.core.engine import EngineError
 from caad_sim.core.policy import Plan
 from caad_sim.metrics import events as ev
 from caad_sim.metrics.record import is_success

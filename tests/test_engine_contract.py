@@ -1,4 +1,4 @@
-"""The TraCI subset named in backends/base.py is the real contract: the actors call nothing else,
+"""The TraCI subset named in core/engine.py is the real contract: the actors call nothing else,
 libsumo answers all of it, and the highway-env engine answers the part its scenario types use."""
 
 import inspect
@@ -9,12 +9,13 @@ from pathlib import Path
 import libsumo
 import pytest
 
-import caad_sim.backends.base as base
+import caad_sim.core.engine as base
 from caad_sim.backends.highway.traci import HighwayTraci
 from caad_sim.backends.registry import ENGINES, make_backend
 from caad_sim.core.errors import SpecError
 
-SUMO_DIR = Path(base.__file__).parent / "sumo"
+PACKAGE = Path(base.__file__).parents[1]
+SPEAKERS = [*(PACKAGE / "actors").glob("*.py"), *(PACKAGE / "backends" / "sumo").glob("*.py")]
 
 
 def calls_of(protocol) -> dict[str, set[str]]:
@@ -27,9 +28,9 @@ def calls_of(protocol) -> dict[str, set[str]]:
 
 
 def used_calls() -> set[tuple[str, str]]:
-    """Every TraCI call written in the SUMO backend's actors and engine."""
+    """Every TraCI call written in the scenario actors and the SUMO backend."""
     used = set()
-    for path in SUMO_DIR.glob("*.py"):
+    for path in SPEAKERS:
         src = path.read_text()
         used |= set(re.findall(r"\bls\.(vehicle|route|vehicletype|lane|simulation|person|edge|trafficlight)\.(\w+)\(", src))
         used |= {("trafficlight", m) for m in re.findall(r"\btl\.(\w+)\(", src)}  # tl = ls.trafficlight
@@ -41,7 +42,7 @@ def test_the_actors_call_only_what_the_contract_names():
     declared = calls_of(base.JunctionTraci)
     missing = sorted(f"{d}.{m}" for d, m in used_calls() if m not in declared.get(d, set()))
     assert len(used_calls()) > 30  # the scan found the calls
-    assert not missing, f"called but not declared in backends/base.py: {missing}"
+    assert not missing, f"called but not declared in core/engine.py: {missing}"
 
 
 def test_libsumo_answers_the_whole_contract():

@@ -18,6 +18,7 @@ LAYERS = [
     {"core"},  # the contracts: MapData, Route, Scene, Observation, Plan, Control, Policy, SpecError
     {"atomic"},  # the files every stage writes (it raises core's SpecError)
     {"scenario", "vehicle"},
+    {"actors"},  # the scenario actors, on the engine contract (core/engine.py); both engines play them
     {"backends", "policies", "metrics"},
     {"model"},
     {"runner"},

@@ -1,5 +1,5 @@
 """The scenario actors' two registries are one: each actor class is registered with the schema
-its scenario-file entry is validated with (`@behaviour(Spec)` in backends/sumo/actors.py)."""
+its scenario-file entry is validated with (`@behaviour(Spec)` in caad_sim/actors/)."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ from typing import Literal
 
 import pytest
 
-from caad_sim.backends.sumo.actors import BEHAVIOURS, behaviour
+from caad_sim.actors import BEHAVIOURS, behaviour
 from caad_sim.scenario.models import ACTOR_MODELS, ObstacleSpec
 
 
@@ -36,6 +36,6 @@ def test_a_schema_with_no_actor_stops_the_import():
             "class GhostSpec(m.ObstacleSpec):\n"
             "    behaviour: Literal['ghost'] = 'ghost'\n"
             "m.ACTOR_MODELS['ghost'] = GhostSpec\n"
-            "import caad_sim.backends.sumo.actors\n")
+            "import caad_sim.actors\n")
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert p.returncode != 0 and "ghost" in p.stderr and "no actor" in p.stderr, p.stderr

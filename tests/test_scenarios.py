@@ -804,7 +804,7 @@ def test_parking_exit_starts_between_two_parked_cars():
 def test_a_green_with_edge_not_on_the_road_is_a_clear_setup_error():
     import copy
 
-    from caad_sim.backends.base import EngineError
+    from caad_sim.core.engine import EngineError
     from caad_sim.scenario.builder import Scenario
 
     built = build_scenario(MINI["3936"])

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from caad_sim import MAX_STEPS, STEP_S
-from caad_sim.backends.base import EngineError
+from caad_sim.core.engine import EngineError
 from caad_sim.core.errors import short
 from caad_sim.core.observation import ObservationBuilder
 from caad_sim.core.observer import EpisodeObserver

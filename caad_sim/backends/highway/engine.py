@@ -9,9 +9,9 @@ from __future__ import annotations
 import functools
 
 from caad_sim import EGO_LENGTH, EGO_WIDTH
-from caad_sim.backends.base import EngineError
 from caad_sim.backends.registry import ENGINES
 from caad_sim.backends.sumo.engine import NETWORKS_KEPT, VTYPES, SumoBackend, background_flows, load_network
+from caad_sim.core.engine import EngineError
 from caad_sim.core.errors import SpecError
 
 

@@ -1,6 +1,6 @@
 """The part of TraCI that caad-sim's scenario actors and backend speak, played by highway-env.
 
-The actors in backends/sumo/actors.py drive their vehicles through TraCI calls (vehicle.add,
+The actors in caad_sim/actors/ drive their vehicles through TraCI calls (vehicle.add,
 moveToXY, setSpeed, ...). This module answers the same calls on a highway-env Road, so one set of
 scenario scripts runs on both engines. Conventions follow SUMO: positions are front bumpers,
 angles are degrees clockwise from north, a lane position is the front bumper's arc length.

@@ -1,7 +1,7 @@
 """Bench2Drive's BackgroundActivity on caad-sim's roads: traffic kept around the ego all the time.
 
 Upstream (`scenario_runner/srunner/scenarios/background_activity.py`) runs three behaviours,
-and so does this one, through the TraCI subset both engines answer (`backends/base.py`):
+and so does this one, through the TraCI subset both engines answer (`core/engine.py`):
 - **road**: `road_front` vehicles ahead of the ego and `road_back` behind, in each lane of its
   road, `spawn_dist` apart. A vehicle ahead slows down linearly between the min and max radius,
   (front, front + 1) x spawn_dist plus `radius_per_mps` m per m/s of the ego's speed, and stands at
@@ -25,7 +25,7 @@ import math
 
 import numpy as np
 
-from caad_sim.backends.sumo.actors import BrakeForEgo
+from caad_sim.actors import BrakeForEgo
 from caad_sim.core.types import DEFAULT_SPEED_LIMIT
 from caad_sim.geometry.polyline import Polyline
 from caad_sim.scenario.models import Activity

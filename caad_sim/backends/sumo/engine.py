@@ -11,11 +11,11 @@ from pathlib import Path
 import numpy as np
 
 from caad_sim import EGO_LENGTH, EGO_WIDTH, STEP_S
-from caad_sim.backends.base import EngineError
-from caad_sim.backends.sumo.actors import BEHAVIOURS, BLIND_PREFIX, SumoContext, sumo_pose
+from caad_sim.actors import BEHAVIOURS, BLIND_PREFIX, SumoContext, sumo_pose
 from caad_sim.backends.sumo.background import BackgroundActivity, activity_topology
 from caad_sim.backends.sumo.mapdata import build_map, build_route
 from caad_sim.backends.sumo.netgen import build_network
+from caad_sim.core.engine import EngineError
 from caad_sim.core.progress import RouteTracker
 from caad_sim.core.types import Agents, EgoState, ScenarioState, Scene, row_value
 from caad_sim.scenario.builder import Scenario

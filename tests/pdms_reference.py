@@ -1,6 +1,6 @@
 """A plain PDM scorer for the tests: one trajectory at a time, shapely polygons and Python loops in
 NAVSIM v1.1's order, written from its description (docs/pdms.md), sharing nothing with
-caad_sim/metrics/pdms.py but its constants. The batched scorer must
+caad_sim/metrics/pdms/ but its constants. The batched scorer must
 agree with it exactly; benchmarks/pdms_throughput.py times the two against each other."""
 
 import math

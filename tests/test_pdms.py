@@ -1,4 +1,4 @@
-"""The batched PDM scorer (caad_sim/metrics/pdms.py): hand-computed cases for every sub-score and
+"""The batched PDM scorer (caad_sim/metrics/pdms/): hand-computed cases for every sub-score and
 every collision type, CaAD's continuous reward, and agreement with a plain shapely scorer on
 random scenes."""
 

@@ -2,7 +2,7 @@
 
 For each training row and each joint scene mode m, G ego rollouts are drawn from the Gaussian
 ego head N(mu_m, sigma_m) (sigma floored), and scored with CaAD's continuous reward
-(metrics/pdms.py, `caad_reward`) against the agents' futures of the same mode (the joint head's
+(metrics/pdms/, `caad_reward`) against the agents' futures of the same mode (the joint head's
 prediction) or, with `futures: logged`, the logged ones. Advantages are z-scored within each
 (row, mode) group and truncated (-1 for an at-fault collision, max(0, A) otherwise); the clipped
 objective moves the ego policy, and the imitation loss (with its supervised forecasting) keeps the

@@ -1,4 +1,4 @@
-"""GRPO post-training (caad_sim/train/grpo.py): the truncated advantage and the clipped objective on
+"""GRPO post-training (caad_sim/train/grpo/): the truncated advantage and the clipped objective on
 hand-computed groups, the reward of rollouts in an Observation's frame, and a GRPO step on a tiny
 model that raises the mean reward of its samples on a fixed batch."""
 

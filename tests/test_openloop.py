@@ -1,4 +1,4 @@
-"""`caad-sim pdms`: NAVSIM-style open loop on logged expert drives (caad_sim/runner/openloop.py)."""
+"""`caad-sim pdms`: NAVSIM-style open loop on logged expert drives (caad_sim/runner/openloop/)."""
 
 import json
 

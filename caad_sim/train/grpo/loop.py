@@ -1,0 +1,201 @@
+"""The GRPO step on a batch, the held-out reward that selects a checkpoint, and the training loop
+with its curves."""
+
+from __future__ import annotations
+
+import logging
+import time
+from pathlib import Path
+
+import numpy as np
+
+from caad_sim import __version__, logs
+from caad_sim.atomic import staged_folder, write_json_atomic
+from caad_sim.metrics.pdms import PDMParams
+from caad_sim.train.grpo.config import RLConfig
+from caad_sim.train.grpo.objective import clipped_objective, gaussian_logp, truncated_advantages
+from caad_sim.train.grpo.reward import RewardCache, mode_futures, rollout_rewards
+
+# ---------------------------------------------------------------------------------------------
+# the loop
+
+log = logging.getLogger(__name__)
+
+
+def policy_heads(out: dict, joint: bool, base_sigma: float):
+    """(mu, sigma) of the ego's Gaussian per scene mode (B, M, 8, 2)."""
+    import torch
+
+    if joint:
+        return out["joint_ego_mu"], out["joint_ego_log_sigma"].exp()
+    mu = out["plan_temporal"]
+    return mu, torch.full_like(mu, base_sigma)
+
+
+def grpo_step(model, opt, batch: dict, rows: np.ndarray, cache: RewardCache, cfg: RLConfig, gen, params=None,
+              reward_fn=None) -> dict[str, float]:
+    """One GRPO update on a batch: sample G rollouts per (row, mode), score them, update
+    `inner_epochs` times. `reward_fn(rollouts (G, 8, 2), b, m, out) -> (rewards, collided)` replaces
+    the reward (tests). Returns the batch's mean reward and the losses."""
+    import torch
+
+    from caad_sim.model.losses import caad_loss
+
+    params = params or PDMParams()
+    joint = model.cfg.drive == "joint"  # the head that drives is the one the policy gradient moves
+    with torch.no_grad():
+        out = model(batch)
+        mu, sigma = policy_heads(out, joint, cfg.base_sigma)
+        sigma = sigma.clamp(min=cfg.sigma_floor)
+        B, M = mu.shape[:2]
+        noise = torch.randn((B, M, cfg.group_size) + tuple(mu.shape[2:]), generator=gen)
+        samples = mu[:, :, None] + sigma[:, :, None] * noise  # (B, M, G, 8, 2)
+        logp_old = gaussian_logp(samples, mu[:, :, None], sigma[:, :, None])
+        fut, fvalid = mode_futures(out, batch, joint, cfg.futures)
+    rewards = np.zeros((B, M, cfg.group_size))
+    collided = np.zeros((B, M, cfg.group_size), dtype=bool)
+    s_np, f_np, v_np = samples.double().numpy(), fut.double().numpy(), fvalid.numpy()
+    for b in range(B):
+        if reward_fn is not None:
+            for m in range(M):
+                rewards[b, m], collided[b, m] = reward_fn(s_np[b, m], b, m, out)
+        else:
+            rewards[b], collided[b] = rollout_rewards(s_np[b], f_np[b].transpose(1, 0, 2, 3), v_np[b].transpose(1, 0, 2),
+                                                      cache.cols, int(rows[b]), cache.map(int(rows[b])), params)
+    adv = truncated_advantages(torch.from_numpy(rewards).float(), torch.from_numpy(collided))
+    stats = {"reward": float(rewards.mean()), "collided": float(collided.mean()), "adv_pos": float((adv > 0).float().mean())}
+    for _ in range(cfg.inner_epochs):
+        out = model(batch)
+        mu, sigma = policy_heads(out, joint, cfg.base_sigma)
+        sigma = sigma.clamp(min=cfg.sigma_floor)
+        logp = gaussian_logp(samples, mu[:, :, None], sigma[:, :, None])
+        rl = clipped_objective(logp, logp_old, adv, cfg.clip_eps)
+        il, _ = caad_loss(out, batch, model.cfg) if cfg.il_weight > 0 else (torch.zeros(()), {})
+        loss = rl + cfg.il_weight * il
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.grad_clip)
+        opt.step()
+        stats.update(rl_loss=float(rl.detach()), il_loss=float(il.detach()))
+    return stats
+
+
+def heldout_reward(model, x: dict, idx: np.ndarray, cache: RewardCache, params=None, batch_size: int = 64) -> dict:
+    """The policy as it drives (the chosen mode's mean), scored with the reward against the logged
+    futures, on held-out rows: mean reward, collision rate, and the plan ADE to the expert."""
+    import torch
+
+    from caad_sim.model.network import chosen_plan
+
+    params = params or PDMParams()
+    model.eval()
+    rewards, coll, ade = [], [], []
+    with torch.no_grad():
+        for s in range(0, len(idx), batch_size):
+            rows = idx[s : s + batch_size]
+            b = {k: v[torch.from_numpy(rows)] for k, v in x.items()}
+            plan = chosen_plan(model(b), model.cfg)["temporal"].double().numpy()
+            fut, valid = b["agent_future"].double().numpy(), b["agent_future_mask"].numpy()
+            ade.extend(np.linalg.norm(plan - b["gt_temporal"].double().numpy(), axis=-1).mean(-1).tolist())
+            for j, i in enumerate(rows):
+                r, c = rollout_rewards(plan[j][None, None], fut[j][None], valid[j][None], cache.cols, int(i),
+                                       cache.map(int(i)), params)
+                rewards.append(float(r[0, 0]))
+                coll.append(bool(c[0, 0]))
+    model.train()
+    return {"reward": round(float(np.mean(rewards)), 5), "collision_rate": round(float(np.mean(coll)), 5),
+            "plan_ade": round(float(np.mean(ade)), 4)}
+
+
+def train_rl(data: list[str], init: str, out: str, cfg: RLConfig, progress: bool = True) -> dict:
+    """GRPO post-training of `init` into `out`, held and written as `train` does."""
+    from caad_sim.model import checkpoint as ckpt
+
+    with ckpt.held_out_folder(out):
+        return _train_rl(data, init, out, cfg, progress)
+
+
+def _train_rl(data: list[str], init: str, out: str, cfg: RLConfig, progress: bool) -> dict:
+    import torch
+
+    from caad_sim.model import checkpoint as ckpt
+    from caad_sim.train.data import load_dataset
+    from caad_sim.train.imitation import _commit, build_tensors, split_routes
+
+    t0 = time.perf_counter()
+    model, start_cfg = ckpt.load(init)
+    cols, routes, data_hash = load_dataset([Path(d) for d in data])
+    # the routes the imitation checkpoint held out stay held out (its closed-loop selection ran on them)
+    init_held = (start_cfg.provenance or {}).get("heldout_routes")
+    held = np.isin(routes, init_held) if init_held else split_routes(routes, cfg.heldout_fraction, cfg.seed)
+    x = build_tensors(cols, model.cfg)
+    cache = RewardCache(cols)
+    train_idx, held_idx = np.flatnonzero(~held), np.flatnonzero(held)
+    rng = np.random.default_rng(cfg.seed)
+    eval_idx = np.sort(rng.permutation(held_idx)[: cfg.eval_rows]) if len(held_idx) else np.sort(train_idx[: cfg.eval_rows])
+    torch.set_num_threads(cfg.threads)
+    torch.manual_seed(cfg.seed)
+    gen = torch.Generator().manual_seed(cfg.seed)
+    model.train()
+    opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=0.0)
+    history, evals = [], []
+    first = heldout_reward(model, x, eval_idx, cache)
+    evals.append({"step": 0, **first})
+    best = (first["reward"], {k: v.detach().clone() for k, v in model.state_dict().items()}, 0)
+    log.info(f"step 0: held-out reward {first['reward']:.4f}, collisions {first['collision_rate']:.3f}")
+    with logs.progress(progress, total=cfg.steps, unit="step", desc="train rl (GRPO)") as bar:
+        for step in range(1, cfg.steps + 1):
+            rows = np.sort(rng.choice(train_idx, size=min(cfg.rows_per_step, len(train_idx)), replace=False))
+            batch = {k: v[torch.from_numpy(rows)] for k, v in x.items()}
+            stats = grpo_step(model, opt, batch, rows, cache, cfg, gen)
+            history.append({"step": step, **{k: round(v, 5) for k, v in stats.items()}})
+            if step % cfg.eval_every == 0 or step == cfg.steps:
+                e = heldout_reward(model, x, eval_idx, cache)
+                evals.append({"step": step, **e})
+                log.info(f"step {step}: held-out reward {e['reward']:.4f}, collisions {e['collision_rate']:.3f}, "
+                         f"plan ADE {e['plan_ade']:.3f} m")
+                if e["reward"] > best[0]:
+                    best = (e["reward"], {k: v.detach().clone() for k, v in model.state_dict().items()}, step)
+            if bar:
+                bar.set_postfix_str(f"reward {np.mean([h['reward'] for h in history[-20:]]):.3f}")
+                bar.update(1)
+    model.load_state_dict(best[1])
+    folder = Path(out)
+    chosen = next(e for e in evals if e["step"] == best[2])
+    provenance = {
+        "caad_sim": __version__, "commit": _commit(), "stage": "rl", "init": str(Path(init).name),
+        "data": [str(Path(d).name) for d in data], "data_sha256": data_hash, "samples": int(len(train_idx)),
+        "heldout_routes": sorted(set(routes[held].tolist())), "rl": cfg.model_dump(), "step_selected": best[2],
+        "heldout_before": first, "heldout": chosen, "train_wall_s": round(time.perf_counter() - t0, 1),
+        "imitation": start_cfg.provenance,
+    }
+    with staged_folder(folder, ckpt.CONFIG) as stage:
+        ckpt.save(stage, model, provenance)
+        write_json_atomic(stage / "rl_log.json", {"history": history, "evals": evals}, indent=1)
+        _plot_rl(history, evals, stage / "reward_curve.png")
+    report = (f"\ncheckpoint {folder} (GRPO step {best[2]} of {cfg.steps} from {Path(init).name}, "
+              f"{provenance['train_wall_s']:.0f} s)\n  held-out reward {first['reward']:.4f} -> {chosen['reward']:.4f}, "
+              f"collisions {first['collision_rate']:.3f} -> {chosen['collision_rate']:.3f}, plan ADE "
+              f"{first['plan_ade']:.3f} -> {chosen['plan_ade']:.3f} m")
+    return {"report": report, "provenance": provenance, "evals": evals, "history": history}
+
+
+def _plot_rl(history: list[dict], evals: list[dict], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from caad_sim.train.imitation import save_figure
+
+    fig, ax = plt.subplots(1, 2, figsize=(10, 3.6))
+    steps = [h["step"] for h in history]
+    r = np.array([h["reward"] for h in history])
+    k = max(1, len(r) // 30)
+    ax[0].plot(steps, r, lw=0.5, alpha=0.4, label="rollouts' mean reward")
+    ax[0].plot(steps[k - 1:], np.convolve(r, np.ones(k) / k, mode="valid"), lw=1.5, label=f"mean of {k}")
+    ax[0].set_xlabel("GRPO step")
+    ax[1].plot([e["step"] for e in evals], [e["reward"] for e in evals], "o-", label="held-out reward (mean plan)")
+    ax[1].plot([e["step"] for e in evals], [e["collision_rate"] for e in evals], "s-", label="held-out collision rate")
+    ax[1].set_xlabel("GRPO step")
+    save_figure(fig, ax, path)

@@ -1,0 +1,121 @@
+"""CaAD's continuous reward on the rollouts: each row's map from its Observation, the rollouts and
+futures upsampled to the scorer's 0.1 s, and a cache of the rows' maps."""
+
+from __future__ import annotations
+
+import numpy as np
+import shapely
+
+from caad_sim.core.types import LANE_KINDS
+from caad_sim.metrics.pdms import AgentFutures, EgoTrajectories, PDMMap, PDMParams, caad_reward, lane_polygon
+from caad_sim.train.grpo.config import DT, LANE_WIDTH, ON_ROUTE_M, STATIC, STEPS_05
+
+# ---------------------------------------------------------------------------------------------
+# the reward of rollouts in an Observation's ego frame
+
+
+def row_map(cols: dict, i: int) -> PDMMap:
+    kinds = np.asarray(cols["map_kind"][i])
+    polys, mask = np.asarray(cols["map_polylines"][i], dtype=float), np.asarray(cols["map_mask"][i], dtype=bool)
+    route = np.asarray(cols["route"][i], dtype=float)[np.asarray(cols["route_mask"][i], dtype=bool)]
+    route = np.vstack([[0.0, 0.0], route[1:]]) if len(route) > 1 else np.array([[0.0, 0.0], [2.0, 0.0]])
+    route_line = shapely.LineString(route)
+    lanes, on_route, areas = [], [], []
+    for k in range(len(kinds)):
+        pts = polys[k][mask[k]]
+        if kinds[k] < 0 or len(pts) < 2:
+            continue
+        poly = lane_polygon(pts, LANE_WIDTH)
+        if kinds[k] == LANE_KINDS.index("driving"):
+            lanes.append(poly)
+            near = shapely.distance(route_line, shapely.points(pts)) < ON_ROUTE_M
+            on_route.append(bool(near.mean() >= 0.5))
+        if kinds[k] in (LANE_KINDS.index("driving"), LANE_KINDS.index("parking")):
+            areas.append(poly)
+    corridor = lane_polygon(route, LANE_WIDTH)  # the route itself is always drivable and on-route
+    lanes.append(corridor)
+    on_route.append(True)
+    return PDMMap.from_polygons(lanes, on_route, shapely.union_all(areas + [corridor]), [], route)
+
+
+def _upsample(points05: np.ndarray, start: np.ndarray) -> np.ndarray:
+    """(..., 8, 2) at 0.5 s with the (..., 2) start -> (..., 41, 2) at 0.1 s, linearly."""
+    start = np.broadcast_to(start, points05.shape[:-2] + (2,))
+    full = np.concatenate([start[..., None, :], points05], -2)
+    t01 = np.arange(STEPS_05 * 5 + 1) * DT
+    k = np.minimum((t01 / 0.5 + 1e-9).astype(int), STEPS_05 - 1)
+    w = ((t01 - k * 0.5) / 0.5)[:, None]
+    return full[..., k, :] * (1.0 - w) + full[..., k + 1, :] * w
+
+
+def _kinematics(xy: np.ndarray, yaw0: np.ndarray, v0: np.ndarray):
+    """Heading, speed and longitudinal acceleration of (..., T, 2) positions at DT."""
+    d = np.diff(xy, axis=-2)
+    speed = np.linalg.norm(d, axis=-1) / DT
+    speed = np.concatenate([np.asarray(v0)[..., None], speed], -1)
+    heading = np.arctan2(d[..., 1], d[..., 0])
+    heading = np.concatenate([np.broadcast_to(np.asarray(yaw0)[..., None], heading[..., :1].shape), heading], -1)
+    # where it does not move, the last heading it had (step 0 holds its own)
+    last = np.maximum.accumulate(np.where(speed > 0.2, np.arange(heading.shape[-1]), 0), axis=-1)
+    heading = np.unwrap(np.take_along_axis(heading, last, -1), axis=-1)
+    accel = np.gradient(speed, DT, axis=-1)
+    return heading, speed, accel
+
+
+def rollout_rewards(traj05: np.ndarray, agents05: np.ndarray, agents_valid: np.ndarray, cols: dict, i: int,
+                    pdm_map: PDMMap, params: PDMParams):
+    """CaAD's reward and at-fault collision (M, G) of rollouts (M, G, 8, 2) of row i, those of
+    mode m against agents' futures (M, A, 8, 2) with (M, A, 8) validity, all in the row's ego frame
+    at 0.5 s. One scorer call: each mode is a scene of its own, its G rollouts a group for EP."""
+    M, G = traj05.shape[:2]
+    v0 = float(cols["ego_status"][i][0])
+    ego_xy = _upsample(traj05.reshape(M * G, STEPS_05, 2), np.zeros(2))
+    yaw, speed, accel = _kinematics(ego_xy, np.zeros(M * G), np.full(M * G, v0))
+    scene = np.repeat(np.arange(M), G)
+    ego = EgoTrajectories(ego_xy[..., 0], ego_xy[..., 1], yaw, speed, accel, scene=scene)
+    A = agents05.shape[1]
+    now = np.asarray(cols["agents"][i], dtype=float)[:A, -1]  # x, y, cos, sin, speed, length, width
+    keep = agents_valid[0, :, 0] & (now[:, 5] > 0)
+    n = int(keep.sum())
+    if n == 0:
+        futures = AgentFutures.empty(ego_xy.shape[1])
+    else:
+        a_xy = _upsample(agents05[:, keep].reshape(M * n, STEPS_05, 2), np.tile(now[keep, :2], (M, 1)))
+        a_yaw, a_speed, _ = _kinematics(a_xy, np.tile(np.arctan2(now[keep, 3], now[keep, 2]), M),
+                                        np.tile(now[keep, 4], M))
+        valid = np.concatenate([np.ones((M * n, 1), dtype=bool), agents_valid[:, keep].reshape(M * n, STEPS_05)], 1)
+        present = valid[:, np.minimum((np.arange(a_xy.shape[1]) + 4) // 5, STEPS_05)]
+        kinds = np.tile(np.asarray(cols["agents_kind"][i])[:A][keep], M)
+        futures = AgentFutures(a_xy[..., 0], a_xy[..., 1], a_yaw, a_speed, np.tile(now[keep, 5], M),
+                               np.tile(now[keep, 6], M), kinds != STATIC, present, scene=np.repeat(np.arange(M), n))
+    res = caad_reward(ego, futures, pdm_map, params, groups=scene)
+    return res.score.reshape(M, G), (res.nc < 1.0).reshape(M, G)
+
+
+def mode_futures(out: dict, batch: dict, joint: bool, futures: str):
+    """The agents' futures each mode's rollouts are scored against: (B, A, M, 8, 2) and (B, A, M, 8)."""
+    import torch
+
+    if futures == "logged" or not joint:
+        if futures == "predicted":  # the Base model: each agent's most likely marginal mode, in every plan mode
+            k = out["agent_logits"].argmax(-1)
+            f = torch.take_along_dim(out["agent_traj"], k[..., None, None, None], 2)[:, :, 0]
+            valid = batch["agent_valid"][..., None].expand(*f.shape[:3])
+        else:
+            f, valid = batch["agent_future"], batch["agent_future_mask"]
+        M = out["joint_ego_mu"].shape[1] if joint else out["plan_temporal"].shape[1]
+        return f[:, :, None].expand(-1, -1, M, -1, -1), valid[:, :, None].expand(-1, -1, M, -1)
+    f = out["joint_agent_traj"]
+    return f, batch["agent_valid"][:, :, None, None].expand(*f.shape[:4])
+
+
+class RewardCache:
+    """Each row's map, built once."""
+
+    def __init__(self, cols: dict):
+        self.cols, self.maps = cols, {}
+
+    def map(self, i: int) -> PDMMap:
+        if i not in self.maps:
+            self.maps[i] = row_map(self.cols, i)
+        return self.maps[i]

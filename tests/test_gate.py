@@ -232,7 +232,8 @@ def test_our_own_bar(caad_run):
     assert (caad_run["folder"] / "summary.md").is_file()
 """)
     result = pytester.runpytest_subprocess("-p", "no:cacheprovider", "--caad-policy", policy, "--caad-baseline",
-                                           str(base), "--caad-routes", "smoke", "--caad-jobs", "2", timeout=600)
+                                           str(base), "--caad-routes", "smoke", "--caad-jobs", "2",
+                                           "--caad-out", str(pytester.path / "gated"), timeout=600)  # not under /tmp
     counts = result.parseoutcomes()
     n_cases = 1 + 3 + len(ROUTES) + 1  # DS, the abilities the routes test (Merging, Emergency_Brake, Traffic_Signs), each route, the team's
     assert sum(counts.get(k, 0) for k in ("passed", "failed")) == n_cases, result.stdout.str()

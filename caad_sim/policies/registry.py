@@ -28,8 +28,7 @@ BUILTIN = tuple(BUILTIN_REFS)
 
 
 def builtin(name: str):
-    module, attr = BUILTIN_REFS[name].split(":")
-    return getattr(importlib.import_module(module), attr)
+    return _factory(BUILTIN_REFS[name])
 
 
 class _CruiseParams(Strict):

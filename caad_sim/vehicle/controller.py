@@ -6,8 +6,8 @@
   point the plan's path traces: the road-wheel angle whose arc (the centre moves at the bicycle's
   slip angle to its heading) runs through the path's point AIM_LEAD_S of speed ahead (at least
   MIN_AIM_M), read off the cubic through the four 2 m samples of the path around it. Solving for
-  the angle that is consistent with its own slip angle, rather than taking the slip from the present wheels,
-  keeps the steering from ringing step to step. The policy replans every step, so tracking the
+  the angle that is consistent with its own slip angle, rather than taking the slip from the
+  present wheels, keeps the steering from ringing step to step. The policy replans every step, so tracking the
   next 0.5 s of each plan tracks the whole plan (docs/policies.md, "The controller's ceiling").
 - `hipad`: HiP-AD's Bench2Drive agent, speed from the temporal trajectory's mean over 3 s and
   steering towards a point a second ahead, each through a windowed PID (constants: research
@@ -119,7 +119,7 @@ class TrackingController:
     name = "tracker"
     # 1: pure pursuit from the rear axle, 0.5 s of speed ahead (at least 3 m); 2: from the centre,
     # at least 2 m ahead, on a natural spline, whose curvature is nil at the car, so it flattened
-    # the start of a plan that turns at once
+    # the start of a plan that turns at once; 3: at least 1 m ahead, on the local cubic
     revision = 3
 
     def __init__(self, params: BicycleParams | None = None):
@@ -156,14 +156,16 @@ def centre_pursuit(spatial, speed: float, params: BicycleParams) -> float:
 def local_cubic(s: np.ndarray, pts: np.ndarray, at: float) -> np.ndarray:
     """The point at arc length `at` on the cubic through the four samples around it (fewer where
     the path has fewer): Lagrange's form, exact on a cubic."""
-    k = int(np.clip(np.searchsorted(s, at) - 2, 0, max(len(s) - 4, 0)))
-    xs, ps = s[k:k + 4], pts[k:k + 4]
-    w = np.ones(len(xs))
-    for j in range(len(xs)):
-        for m in range(len(xs)):
+    k = min(max(int(np.searchsorted(s, at)) - 2, 0), max(len(s) - 4, 0))
+    xs = s[k:k + 4].tolist()  # plain floats: this runs every step, and the arithmetic is the same
+    w = []
+    for j, xj in enumerate(xs):
+        p = 1.0
+        for m, xm in enumerate(xs):
             if m != j:
-                w[j] *= (at - xs[m]) / (xs[j] - xs[m])
-    return w @ ps
+                p *= (at - xm) / (xj - xm)
+        w.append(p)
+    return np.array(w) @ pts[k:k + 4]
 
 
 def steer_through(bearing: float, dist: float, params: BicycleParams) -> float:

@@ -8,6 +8,12 @@ repos:
         entry: ruff check --force-exclude
         language: system
         types: [python]
+      - id: mypy
+        name: mypy (the package; settings in pyproject.toml)
+        entry: mypy
+        language: system
+        pass_filenames: false
+        files: ^caad_sim/.*\.py$
       - id: layers
         name: the import contract (tests/test_layers.py)
         entry: python -m pytest -q -n0 -p no:cacheprovider tests/test_layers.py

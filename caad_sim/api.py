@@ -14,8 +14,12 @@ from __future__ import annotations
 import inspect
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from caad_sim.core.errors import SpecError
+
+if TYPE_CHECKING:
+    from caad_sim.viz.recorder import Recording
 
 
 @dataclass(frozen=True)
@@ -67,7 +71,7 @@ def run(routes: str = "mini54", policy="expert", *, out: str | Path | None = Non
     from caad_sim.runner.readback import CHECKPOINT, checkpoint_records, read_json
     from caad_sim.scenario.spec import load_route_set
 
-    recording = None  # the Rerun recorder the runner is handed; it imports no viewer itself
+    recording: Recording | None = None  # the Rerun recorder the runner is handed; it imports no viewer itself
     if rerun:
         from caad_sim.viz.recorder import RERUN as recording
     ref = policy_reference(policy)

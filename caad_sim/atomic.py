@@ -79,7 +79,8 @@ class FolderLock:
     a SIGKILLed writer leaves no stale lock), with the holder's pid inside for the refusal."""
 
     def __init__(self, path: str | Path, what: str):
-        self.path, self.what, self.fd = Path(path), what, None
+        self.path, self.what = Path(path), what
+        self.fd: int | None = None
 
     def acquire(self) -> FolderLock:
         import fcntl

@@ -111,7 +111,8 @@ class BrakeForEgo:
     drive on freely. One that still has room beside the ego's body squeezes by."""
 
     def __init__(self, ctx: SumoContext):
-        self.ctx, self.braking = ctx, set()
+        self.ctx = ctx
+        self.braking: set[str] = set()
         self._lines: dict[str, Polyline] = {}
 
     def update(self, vids, top_speed) -> None:

@@ -53,7 +53,7 @@ def occluded_agents(agents, ego) -> np.ndarray:
     blocked = sight_blocked(origin, samples.reshape(-1, 2), agents.x[occ], agents.y[occ], agents.yaw[occ],
                             agents.length[occ], agents.width[occ]).reshape(len(near), 5, len(occ))
     blocked &= near[:, None, None] != occ[None, None, :]  # an occluder does not hide itself
-    hidden[near] = blocked.any(axis=2).all(axis=1)
+    hidden[near] = np.all(np.any(blocked, axis=2), axis=1)
     return hidden
 
 

@@ -105,8 +105,9 @@ class RouteEnv(gym.Env):
                 "temporal": spaces.Box(-BIG, BIG, shape=(TEMPORAL_STEPS, 2), dtype=np.float64),
                 "spatial": spaces.Box(-BIG, BIG, shape=(SPATIAL_POINTS, 2), dtype=np.float64),
             })
-        self.episode = None
-        self._observation = self._last_obs = None
+        self.episode: Episode | None = None
+        self._observation: ob.Observation | None = None
+        self._last_obs: dict | None = None
 
     # the privileged view, for an expert driving the env (never part of the observation)
     def world(self):
@@ -114,6 +115,7 @@ class RouteEnv(gym.Env):
 
     def observation(self) -> ob.Observation:
         """The present Observation as the dataclass a caad-sim Policy takes."""
+        assert self._observation is not None, "reset() the environment first"
         return self._observation
 
     def reset(self, *, seed=None, options=None):
@@ -142,6 +144,7 @@ class RouteEnv(gym.Env):
 
     def _running_score(self) -> float:
         ep = self.episode
+        assert ep is not None  # reset() came first
         return ep.criteria.completion.value * score_penalty(ep.events)
 
     def step(self, action):

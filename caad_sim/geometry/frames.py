@@ -12,7 +12,7 @@ def to_ego_frame(xy, ego_x: float, ego_y: float, ego_yaw: float, c: float | None
                  s: float | None = None) -> np.ndarray:
     """World points (..., 2) -> ego frame. c, s: cos and sin of ego_yaw, when the caller has them."""
     xy = np.asarray(xy, dtype=float)
-    if c is None:
+    if c is None or s is None:
         c, s = np.cos(ego_yaw), np.sin(ego_yaw)
     dx = xy[..., 0] - ego_x
     dy = xy[..., 1] - ego_y

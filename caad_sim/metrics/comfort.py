@@ -62,7 +62,8 @@ def comfortable(lon, lat, mag, yaw_rate, corrected: bool) -> np.ndarray:
 
 
 def chunk_is_comfortable(frames: list[dict], corrected: bool) -> bool:
-    return bool(comfortable(*_series(frames, corrected), corrected))
+    lon, lat, mag, yaw_rate = _series(frames, corrected)
+    return bool(comfortable(lon, lat, mag, yaw_rate, corrected))
 
 
 def route_smoothness(metric_info: dict, corrected: bool = False) -> float:
@@ -73,5 +74,5 @@ def route_smoothness(metric_info: dict, corrected: bool = False) -> float:
     if len(frames) <= per:
         return float(chunk_is_comfortable(frames, corrected)) if frames else 0.0
     n = len(frames) // per
-    rows = [x.reshape(n, per) for x in _series(frames[:n * per], corrected)]
-    return float(np.mean(comfortable(*rows, corrected)))
+    lon, lat, mag, yaw_rate = (x.reshape(n, per) for x in _series(frames[:n * per], corrected))
+    return float(np.mean(comfortable(lon, lat, mag, yaw_rate, corrected)))

@@ -462,8 +462,9 @@ class CriteriaSet:
         self.by_name = {name: cls() for name, cls in CRITERIA.items()}
         for c in self.by_name.values():
             c.reset(map_data, route)
-        self.completion: RouteCompletion = self.by_name[RouteCompletion.name]
-        self.outside: OutsideRouteLanes = self.by_name[OutsideRouteLanes.name]
+        self.completion = self.by_name[RouteCompletion.name]
+        self.outside = self.by_name[OutsideRouteLanes.name]
+        assert isinstance(self.completion, RouteCompletion) and isinstance(self.outside, OutsideRouteLanes)
 
     def update(self, scene: Scene) -> list[ev.Event]:
         return [e for c in self.by_name.values() for e in c.update(scene)]

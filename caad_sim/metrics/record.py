@@ -17,12 +17,12 @@ def score_penalty(events: list[ev.Event]) -> float:
         if e.key in ev.PENALTY_FACTOR:
             penalty *= ev.PENALTY_FACTOR[e.key]
         elif e.key == "outside_route_lanes":
-            penalty *= 1.0 - float(e.value) / 100.0
+            penalty *= 1.0 - float(e.value or 0.0) / 100.0
     return penalty
 
 
 def infractions_dict(events: list[ev.Event]) -> dict[str, list[str]]:
-    out = {k: [] for k in ev.INFRACTION_KEYS}
+    out: dict[str, list[str]] = {k: [] for k in ev.INFRACTION_KEYS}
     for e in events:
         if e.key in out:
             out[e.key].append(e.message)

@@ -109,7 +109,7 @@ def summarize(records: list[dict], route_info: dict[str, dict], metric_infos: di
     comfort_b2d = [comfort.get(r["route_id"], (0.0, 0.0))[0] for r in records]
     comfort_fixed = [comfort.get(r["route_id"], (0.0, 0.0))[1] for r in records]
     rows = [ability_row(r, route_info[r["route_id"]]) for r in records]
-    per_type = defaultdict(lambda: {"routes": 0, "ds_sum": 0.0, "successes": 0})
+    per_type: defaultdict[str, dict] = defaultdict(lambda: {"routes": 0, "ds_sum": 0.0, "successes": 0})
     for r in records:
         t = per_type[route_info[r["route_id"]]["scenario_type"]]
         t["routes"] += 1

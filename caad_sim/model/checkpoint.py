@@ -11,7 +11,7 @@ import json
 import struct
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 from pydantic import Field
 
@@ -31,10 +31,18 @@ MAX_HEADER = 16 * 1024 * 1024
 MAX_WEIGHTS = 4 * 1024 ** 3  # a CaAD planner is a few MB; a file this big is not one
 
 
+if TYPE_CHECKING:  # a type checker sees strings; pydantic refuses any other value
+    FormatName = str
+    ModelClass = str
+else:
+    FormatName = Literal[FORMAT]
+    ModelClass = Literal[MODEL_CLASSES]
+
+
 class CheckpointConfig(Strict):
-    format: Literal[FORMAT]
+    format: FormatName
     format_version: int = Field(strict=True)
-    model_class: Literal[MODEL_CLASSES]
+    model_class: ModelClass
     model: ModelConfig
     observation_version: str
     normalisation: dict[str, float]

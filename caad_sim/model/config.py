@@ -3,7 +3,7 @@ strict pydantic model that a checkpoint's config.json carries."""
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import Field, model_validator
 
@@ -15,19 +15,20 @@ FUTURE_STEPS = 8  # agent futures every 0.5 s for 4 s
 HISTORY_STRIDE = 5  # the Observation's 2 s history at 10 Hz, read every 0.5 s: 5 frames
 
 
-def _int(lo: int, hi: int):
-    return Annotated[int, Field(ge=lo, le=hi, strict=True)]
+def _int(lo: int, hi: int) -> Any:
+    """The constraint of a strict int in [lo, hi], as `Annotated[int, _int(lo, hi)]`."""
+    return Field(ge=lo, le=hi, strict=True)
 
 
 class ModelConfig(Strict):
-    d_model: _int(16, 512) = 64
-    heads: _int(1, 16) = 4
-    encoder_layers: _int(1, 8) = 2
-    ego_modes: _int(1, 64) = 6  # planning modes of the marginal ego head
-    agent_modes: _int(1, 16) = 3  # K marginal modes per agent
-    joint_modes: _int(1, 16) = 6  # M ego-centric joint scene modes
-    max_agents: _int(1, 32) = 16  # nearest agents the model reads (the Observation holds 32)
-    max_polylines: _int(1, 32) = 24
+    d_model: Annotated[int, _int(16, 512)] = 64
+    heads: Annotated[int, _int(1, 16)] = 4
+    encoder_layers: Annotated[int, _int(1, 8)] = 2
+    ego_modes: Annotated[int, _int(1, 64)] = 6  # planning modes of the marginal ego head
+    agent_modes: Annotated[int, _int(1, 16)] = 3  # K marginal modes per agent
+    joint_modes: Annotated[int, _int(1, 16)] = 6  # M ego-centric joint scene modes
+    max_agents: Annotated[int, _int(1, 32)] = 16  # nearest agents the model reads (the Observation holds 32)
+    max_polylines: Annotated[int, _int(1, 32)] = 24
     # --- table 3's switches ---
     joint: bool = True  # the ego-centric joint-causal module (False: the Base model)
     selection: Literal["spatial", "temporal"] = "spatial"  # the ego cue that selects interacting agents
@@ -58,20 +59,20 @@ LEGACY = {"anchors": "progress", "joint_loss": "wta-nll", "collision_rescore": F
 
 class TrainConfig(Strict):
     model: ModelConfig = ModelConfig()
-    epochs: _int(1, 1000) = 12
-    batch_size: _int(1, 4096) = 128
+    epochs: Annotated[int, _int(1, 1000)] = 12
+    batch_size: Annotated[int, _int(1, 4096)] = 128
     # The CaAD paper trains at 2e-4; this small model on 27 k samples barely moved at 2e-4 (held-out
     # plan ADE 8.4 m after 3 epochs) and learns at 1e-3 with warm-up (docs/training.md)
     lr: Annotated[float, Field(gt=0.0, le=1.0)] = 1e-3
     weight_decay: Annotated[float, Field(ge=0.0, le=1.0)] = 0.01
-    warmup_steps: _int(0, 100000) = 200
+    warmup_steps: Annotated[int, _int(0, 100000)] = 200
     grad_clip: Annotated[float, Field(gt=0.0, le=100.0)] = 5.0
     heldout_fraction: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.1  # of train's routes, for selection
-    seed: _int(0, 2**31 - 1) = 0
+    seed: Annotated[int, _int(0, 2**31 - 1)] = 0
     # Rows where the expert pulls away from a standstill or brakes hard from speed are rare and decide
     # closed-loop success: drawn this many times as often as the others (1: uniform)
     oversample: Annotated[float, Field(ge=1.0, le=50.0)] = 4.0
-    threads: _int(1, 64) = 2
+    threads: Annotated[int, _int(1, 64)] = 2
 
 
 # Named configurations (`caad-sim train --config NAME`): the shipped planner and table 3's variants.

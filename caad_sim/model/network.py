@@ -90,6 +90,9 @@ def _layer(d: int, heads: int) -> nn.TransformerEncoderLayer:
 
 
 class CaADPlanner(nn.Module):
+    plan_anchors: torch.Tensor  # buffers (register_buffer): saved with the weights
+    joint_anchors: torch.Tensor
+
     def __init__(self, cfg: ModelConfig):
         super().__init__()
         self.cfg = cfg

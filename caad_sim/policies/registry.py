@@ -9,9 +9,9 @@ import importlib
 import inspect
 import re
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import TYPE_CHECKING, Annotated, Literal
 
-from pydantic import Field
+from pydantic import BaseModel, Field
 
 from caad_sim.core.errors import SpecError
 from caad_sim.paths import data_dir
@@ -40,11 +40,17 @@ class _NoParams(Strict):
 
 
 # what each kind's constructor takes
-PARAMS = {"cruise": _CruiseParams, "idm": _NoParams, "expert": ExpertSkills, "expert-plan": ExpertSkills, "caad": _NoParams}
+PARAMS: dict[str, type[BaseModel]] = {"cruise": _CruiseParams, "idm": _NoParams, "expert": ExpertSkills, "expert-plan": ExpertSkills, "caad": _NoParams}
+
+
+if TYPE_CHECKING:
+    PolicyKind = str
+else:
+    PolicyKind = Literal[BUILTIN]
 
 
 class PolicyConfig(Strict):
-    kind: Literal[BUILTIN]
+    kind: PolicyKind
     description: str = ""
     params: dict = {}
 

@@ -76,7 +76,7 @@ class Recording:
     summary is written. Both are module-level functions, so they reach the workers by reference."""
 
     observer: Callable[[Path, str, int], EpisodeObserver]
-    summary: Callable[[dict, dict, Path, dict], None]
+    summary: Callable[[dict, dict, Path, dict[str, str]], object]
 
 
 def _ego_from_state(st: BicycleState, p: BicycleParams) -> EgoState:
@@ -103,12 +103,13 @@ class Episode:
         self.new_events: list[ev.Event] = []
         self.log: list[dict] = []
         self.metric_info: dict = {}
-        self.failure, self.error = None, ""
+        self.failure: str | None = None
+        self.error = ""
         self.plan = None
         self.step = 0
         self.done = False
         self.build_observations = True  # False for a policy that plans from the WorldView alone
-        self._result = None
+        self._result: EpisodeResult | None = None
 
     def start(self):
         """Reset the engine; the first Observation (None when the engine failed: done is then True,

@@ -10,6 +10,7 @@ import re
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from caad_sim import ROUTE_TIMEOUT_S, __version__, logs
 from caad_sim.backends.registry import DEFAULT_ENGINE, engine, make_backend
@@ -25,6 +26,9 @@ from caad_sim.runner.signals import deferred_signals
 from caad_sim.scenario.abilities import abilities_of
 from caad_sim.scenario.spec import RouteEntry, RouteSet, check_entry, load_scenario
 from caad_sim.vehicle.controller import CONTROLLERS, DEFAULT_CONTROLLER
+
+if TYPE_CHECKING:
+    from caad_sim.runner.ray_pool import RayPool
 
 log = logging.getLogger(__name__)
 
@@ -308,6 +312,7 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
             bar.update(1)
 
     # with --rerun, a worker is replaced after a few routes (see ROUTES_PER_RECORDING_WORKER)
+    pool: RayPool | WorkerPool  # both serve run()
     if local is None:
         from caad_sim.runner.ray_pool import RayPool, local_code
 

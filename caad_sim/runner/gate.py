@@ -64,7 +64,7 @@ def load_config(path: str | Path | None, overrides: dict) -> GateConfig:
     from caad_sim.scenario.models import validated
     from caad_sim.scenario.spec import load_yaml
 
-    doc = {}
+    doc: dict = {}
     if path is not None:
         doc = load_yaml(Path(path)) or {}
     doc = {**(doc if isinstance(doc, dict) else {"<root>": doc}), **{k: v for k, v in overrides.items() if v is not None}}
@@ -169,7 +169,7 @@ def bootstrap_mean_ci(groups: list[list[float]], confidence: float, resamples: i
         picks = rng.integers(0, len(groups), size=(resamples, len(groups)))
         means = sums[picks].sum(axis=1) / sizes[picks].sum(axis=1)
     else:
-        count = defaultdict(int)
+        count: defaultdict[str, int] = defaultdict(int)
         for label in strata:
             count[label] += 1
         pooled = np.array([label if count[label] > 1 else "" for label in strata])

@@ -19,7 +19,8 @@ import time
 from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from multiprocessing.connection import wait
+from multiprocessing.connection import Connection, wait
+from typing import Any
 
 from caad_sim.core.errors import SpecError, short
 
@@ -193,8 +194,8 @@ class Call:
 
 @dataclass
 class _Worker:
-    proc: mp.process.BaseProcess
-    conn: object
+    proc: Any  # a multiprocessing context's Process (its pid and sentinel are set once started)
+    conn: Connection
     magic: bytes = b""
     buf: bytearray = field(default_factory=bytearray)
     routes_done: int = 0
@@ -207,7 +208,7 @@ class _Worker:
 @dataclass
 class Outcome:
     """What became of one task (a route repetition): a payload from the worker, or why there is none."""
-    task: object
+    task: Any
     payload: dict | None = None
     died: str = ""  # how the worker died, twice (the route was retried once)
     timed_out: float = 0.0  # the wall-clock limit it ran past
@@ -216,7 +217,7 @@ class Outcome:
 
 
 class WorkerPool:
-    def __init__(self, work: Callable, jobs: int, route_timeout: float | None = None,
+    def __init__(self, work: Callable | None, jobs: int, route_timeout: float | None = None,
                  routes_per_worker: int | None = None):
         self.work, self.jobs, self.route_timeout = work, max(1, jobs), route_timeout
         self.routes_per_worker = routes_per_worker
@@ -242,6 +243,7 @@ class WorkerPool:
             if main:
                 signal.signal(signal.SIGINT, previous)
         there.close()
+        assert proc.pid is not None  # started
         try:
             os.setpgid(proc.pid, proc.pid)  # both sides set it: whichever runs first wins the race
         except OSError:
@@ -280,7 +282,9 @@ class WorkerPool:
         _reap_orphans(self._before | _tracker_pid())
 
     def _deadline(self, w: _Worker) -> float:
-        return w.started + self.route_timeout if w.ready else w.spawned + STARTUP_LIMIT_S
+        if w.ready and w.started is not None:
+            return w.started + (self.route_timeout or 0.0)
+        return w.spawned + STARTUP_LIMIT_S
 
     def call(self, fn: Callable, args: tuple, name: str) -> Outcome:
         """`fn(*args)` in one of the pool's workers, supervised as a route is (a death retried once,
@@ -314,6 +318,7 @@ class WorkerPool:
                     timeout = max(0.0, min(self._deadline(w) for w in busy) - time.monotonic())
                 ready = set(wait([w.conn for w in busy] + [w.proc.sentinel for w in busy], timeout))
                 for w in busy:
+                    assert w.task is not None  # busy
                     task, attempt = w.task
                     if w.conn in ready:
                         try:

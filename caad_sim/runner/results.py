@@ -40,7 +40,7 @@ class ResultsFolder:
         if not str(out).strip():
             raise SpecError("--out", "--out", "a folder path", str(out))
         self.out = Path(out)
-        self._lock = None
+        self._lock: FolderLock | None = None
 
     def inside(self, *parts: str) -> Path:
         """A path under the folder; refuses one that would leave it (a hostile id or town) or that

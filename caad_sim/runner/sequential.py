@@ -46,7 +46,8 @@ def run_gate(base_folder: str | Path, policy: str, out: str | Path, *, checkpoin
     route_ids = list(dict.fromkeys(s["route_ids"]))
     out = Path(out)
     looks = reps if until_decided else 1
-    sequence, g = [], None
+    sequence: list[dict] = []
+    g: dict = {}
     for k in range(reps):
         folder = rep_folder(out, k)
         run_routes(route_set, policy, str(folder), jobs=jobs, seed=s["seed"] + k, backend=s["backend"],

@@ -82,11 +82,12 @@ def judge(summaries: dict[str, dict]) -> dict:
                    "met": s["driving_score"] <= full["driving_score"] - DS_FALL}]
         for what, value in [*((a, _ability) for a in exp.abilities), *((t, _type_ds) for t in exp.types)]:
             f, v = value(full, what), value(s, what)
-            if f is None:  # the route set has no route of it
+            if f is None or v is None:  # the route set has no route of it
                 continue
             checks.append({"what": what, "full": f, "variant": v, "met": v <= f - FALL})
         for t in full["per_type"]:
-            if _type_ds(s, t) is not None and _type_ds(s, t) <= _type_ds(full, t) - FALL:
+            now, was = _type_ds(s, t), _type_ds(full, t)
+            if now is not None and was is not None and now <= was - FALL:
                 moved.add(t)
         rows.append({"variant": name, "driving_score": s["driving_score"], "success_rate": s["success_rate"],
                      "abilities": {a: _ability(s, a) for a in ABILITIES}, "checks": checks,

@@ -112,8 +112,8 @@ class TypeRange:
                 integer[k] = integer.get(k, True) and (text is not None and "." not in str(text))
         cats: dict[str, set[str]] = {}
         for r in refs:
-            for k, v in categorical_features(r).items():
-                cats.setdefault(k, set()).add(v)
+            for k, c in categorical_features(r).items():
+                cats.setdefault(k, set()).add(c)
         keys = sorted({k for r in refs for k in r.params if k not in LOCATION_PARAMS})
         intervals = tuple(k for k in keys if any(isinstance(r.params.get(k), dict) for r in refs))
         return cls({c: (min(v), max(v)) for c, v in sorted(turns.items())},

@@ -8,7 +8,7 @@ changes what a valid file does."""
 from __future__ import annotations
 
 import math
-from typing import Annotated, Any, Literal, Union
+from typing import TYPE_CHECKING, Annotated, Any, Literal, TypeVar, get_args
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
@@ -23,10 +23,20 @@ TOWN_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9.-]{0,31}$"
 NAME_PATTERN = ID_PATTERN  # a route set's name: part of the default results folder
 PARAM_REF = r"^\$[a-z_][a-z0-9_]*$"
 
+# The closed vocabularies come from their one source (abilities.py, roads.py); a type checker sees
+# them as the strings they are, pydantic as the Literal that refuses anything else.
+if TYPE_CHECKING:
+    ScenarioTypeName = str
+    TemplateName = str
+else:
+    ScenarioTypeName = Literal[tuple(SCENARIO_TYPES)]
+    TemplateName = Literal[tuple(TEMPLATES)]
 
-def _num(lo: float, hi: float):
-    """A finite float in [lo, hi]; numeric strings as Bench2Drive's XML writes them are accepted."""
-    return Annotated[float, Field(ge=lo, le=hi, allow_inf_nan=False)]
+
+def rng(lo: float, hi: float) -> Any:
+    """The constraint of a finite float in [lo, hi], as `Annotated[float, rng(lo, hi)]` (numeric
+    strings as Bench2Drive's XML writes them are accepted)."""
+    return Field(ge=lo, le=hi, allow_inf_nan=False)
 
 
 class Strict(BaseModel):
@@ -37,8 +47,8 @@ class Strict(BaseModel):
 
 class Span(Strict):
     """A value drawn uniformly from [from, to] (a walker's speed, an idle time)."""
-    lo: _num(0.0, 1000.0) = Field(alias="from")
-    hi: _num(0.0, 1000.0) = Field(alias="to")
+    lo: Annotated[float, rng(0.0, 1000.0)] = Field(alias="from")
+    hi: Annotated[float, rng(0.0, 1000.0)] = Field(alias="to")
 
     @model_validator(mode="after")
     def _ordered(self):
@@ -49,31 +59,31 @@ class Span(Strict):
 
 class Interval(Span):
     """A gap drawn uniformly from [from, to] metres (Bench2Drive's source_dist_interval)."""
-    lo: _num(3.0, 1000.0) = Field(alias="from")
-    hi: _num(3.0, 1000.0) = Field(alias="to")
+    lo: Annotated[float, rng(3.0, 1000.0)] = Field(alias="from")
+    hi: Annotated[float, rng(3.0, 1000.0)] = Field(alias="to")
 
 
 class Location(Strict):
     """A CARLA world location (carried for reference; caad-sim builds its own roads)."""
-    x: _num(-1e5, 1e5)
-    y: _num(-1e5, 1e5)
-    z: _num(-1e4, 1e4)
+    x: Annotated[float, rng(-1e5, 1e5)]
+    y: Annotated[float, rng(-1e5, 1e5)]
+    z: Annotated[float, rng(-1e4, 1e4)]
 
 
 class RouteParams(Strict):
     """Bench2Drive's scenario parameters, as its route XML names them."""
-    distance: _num(0.0, 500.0) | None = None
-    speed: _num(0.0, 200.0) | None = None  # km/h
-    flow_speed: _num(0.0, 60.0) | None = None  # m/s
-    frequency: _num(3.0, 1000.0) | Interval | None = None
+    distance: Annotated[float, rng(0.0, 500.0)] | None = None
+    speed: Annotated[float, rng(0.0, 200.0)] | None = None  # km/h
+    flow_speed: Annotated[float, rng(0.0, 60.0)] | None = None  # m/s
+    frequency: Annotated[float, rng(3.0, 1000.0)] | Interval | None = None
     source_dist_interval: Interval | None = None
     direction: Literal["left", "right", "opposite"] | None = None
-    offset: _num(-5.0, 5.0) | None = None
-    crossing_angle: _num(-90.0, 90.0) | None = None
-    bicycle_speed: _num(0.0, 60.0) | None = None  # km/h
-    bicycle_drive_distance: _num(0.0, 1000.0) | None = None
-    behind_vehicle_distance: _num(0.0, 100.0) | None = None
-    front_vehicle_distance: _num(0.0, 100.0) | None = None
+    offset: Annotated[float, rng(-5.0, 5.0)] | None = None
+    crossing_angle: Annotated[float, rng(-90.0, 90.0)] | None = None
+    bicycle_speed: Annotated[float, rng(0.0, 60.0)] | None = None  # km/h
+    bicycle_drive_distance: Annotated[float, rng(0.0, 1000.0)] | None = None
+    behind_vehicle_distance: Annotated[float, rng(0.0, 100.0)] | None = None
+    front_vehicle_distance: Annotated[float, rng(0.0, 100.0)] | None = None
     blocker_model: Annotated[str, Field(pattern=r"^[a-z0-9_.]{1,64}$")] | None = None
     start_actor_flow: Location | None = None
     end_actor_flow: Location | None = None
@@ -83,12 +93,12 @@ class RouteParams(Strict):
 
 class RouteEntryModel(Strict):
     id: Annotated[str, Field(pattern=ID_PATTERN)]
-    scenario_type: Literal[tuple(SCENARIO_TYPES)]
+    scenario_type: ScenarioTypeName
     town: Annotated[str, Field(pattern=TOWN_PATTERN)] = "Town12"
     weather_id: Annotated[int, Field(strict=True, ge=0, le=1000)] = 0
-    length_m: _num(20.0, 1000.0)
-    turn_deg: _num(-180.0, 180.0) = 0.0
-    trigger_at_m: _num(0.0, 1000.0) = 10.0
+    length_m: Annotated[float, rng(20.0, 1000.0)]
+    turn_deg: Annotated[float, rng(-180.0, 180.0)] = 0.0
+    trigger_at_m: Annotated[float, rng(0.0, 1000.0)] = 10.0
     params: RouteParams = Field(default_factory=RouteParams)
     seed: Annotated[int, Field(strict=True, ge=0, le=2**31 - 1)] | None = None
 
@@ -128,24 +138,26 @@ def _known_param(v: str) -> str:
 Ref = Annotated[str, Field(pattern=PARAM_REF), AfterValidator(_known_param)]  # '$name': the route's parameter
 
 
-def _numref(lo: float, hi: float):
-    return _num(lo, hi) | Ref
-
-
 Side = Literal["left", "right"] | Ref
-Gap = _num(3.0, 1000.0) | Interval | Ref
+Gap = Annotated[float, rng(3.0, 1000.0)] | Interval | Ref
 EdgeList = Annotated[list[Annotated[str, Field(pattern=r"^[A-Za-z0-9_]{1,32}$")]], Field(min_length=1, max_length=16)]
 
 
 class LaneChange(Strict):
-    after_m: _num(0.0, 1000.0)
+    after_m: Annotated[float, rng(0.0, 1000.0)]
     to: Annotated[int, Field(ge=0, le=5)]
-    length: _num(1.0, 500.0) = 30.0
+    length: Annotated[float, rng(1.0, 500.0)] = 30.0
+
+
+if TYPE_CHECKING:
+    RouteParamName = str
+else:
+    RouteParamName = Literal[tuple(RouteParams.model_fields)]
 
 
 class LaneChoice(Strict):
     """The ego's start lane chosen by a route parameter: {param: direction, left: 0, right: 1, default: 0}."""
-    param: Literal[tuple(RouteParams.model_fields)]
+    param: RouteParamName
     left: Annotated[int, Field(ge=0, le=5)] | None = None
     right: Annotated[int, Field(ge=0, le=5)] | None = None
     opposite: Annotated[int, Field(ge=0, le=5)] | None = None
@@ -153,23 +165,23 @@ class LaneChoice(Strict):
 
 
 class RoadBlock(Strict):
-    template: Literal[tuple(TEMPLATES)]  # the road templates roads.py lays out
+    template: TemplateName  # the road templates roads.py lays out
     lanes: Annotated[int, Field(strict=True, ge=1, le=6)] | None = None
     opposite_lanes: Annotated[int, Field(strict=True, ge=0, le=6)] | None = None
-    lane_width: _num(2.5, 5.0) | None = None
-    speed_limit: _num(1.0, 45.0) | None = None
-    ramp_speed_limit: _num(1.0, 45.0) | None = None
-    exit_speed_limit: _num(1.0, 45.0) | None = None
-    curve: Literal["route"] | _num(-180.0, 180.0) | None = None
-    curve_radius: _num(5.0, 2000.0) | None = None
-    front_margin: _num(0.0, 1000.0) | None = None
-    approach: _num(0.0, 1000.0) | None = None
-    arm_length: _num(0.0, 2000.0) | None = None
-    weave_length: _num(10.0, 2000.0) | None = None
-    ramp_length: _num(10.0, 2000.0) | None = None
-    ramp_angle_deg: _num(0.0, 70.0) | Literal["route"] | None = None  # route: the ramp meets the motorway at minus the route's turn
-    exit_angle_deg: _num(0.0, 90.0) | None = None
-    merge_at: _num(0.0, 2000.0) | None = None
+    lane_width: Annotated[float, rng(2.5, 5.0)] | None = None
+    speed_limit: Annotated[float, rng(1.0, 45.0)] | None = None
+    ramp_speed_limit: Annotated[float, rng(1.0, 45.0)] | None = None
+    exit_speed_limit: Annotated[float, rng(1.0, 45.0)] | None = None
+    curve: Literal["route"] | Annotated[float, rng(-180.0, 180.0)] | None = None
+    curve_radius: Annotated[float, rng(5.0, 2000.0)] | None = None
+    front_margin: Annotated[float, rng(0.0, 1000.0)] | None = None
+    approach: Annotated[float, rng(0.0, 1000.0)] | None = None
+    arm_length: Annotated[float, rng(0.0, 2000.0)] | None = None
+    weave_length: Annotated[float, rng(10.0, 2000.0)] | None = None
+    ramp_length: Annotated[float, rng(10.0, 2000.0)] | None = None
+    ramp_angle_deg: Annotated[float, rng(0.0, 70.0)] | Literal["route"] | None = None  # route: the ramp meets the motorway at minus the route's turn
+    exit_angle_deg: Annotated[float, rng(0.0, 90.0)] | None = None
+    merge_at: Annotated[float, rng(0.0, 2000.0)] | None = None
     ego_lane: Literal["parking"] | Annotated[int, Field(strict=True, ge=0, le=5)] | LaneChoice | None = None
     ego_turn: Literal["left", "right", "straight", "route"] | None = None
     ego_approach: Literal["N", "S", "E", "W"] | None = None
@@ -189,15 +201,15 @@ class RoadBlock(Strict):
 class StopFront(Strict):
     """HardBreakRoute's StopFrontVehicles / StartFrontVehicles: at the trigger every background
     vehicle ahead of the ego on its road brakes to a stop, stands `hold_s` and drives on."""
-    hold_s: _num(0.0, 200.0) = 10.0
-    decel: _num(0.5, 12.0) = 6.0  # m/s^2
+    hold_s: Annotated[float, rng(0.0, 200.0)] = 10.0
+    decel: Annotated[float, rng(0.5, 12.0)] = 6.0  # m/s^2
 
 
 class OppositeNear(Strict):
     """ChangeOppositeBehavior(spawn_dist) once the ego is near the scenario (HazardAtSideLaneTwoWays)."""
-    within_m: _num(0.0, 200.0) = 50.0  # of the first scenario actor ahead...
-    idle_s: _num(0.0, 60.0) = 5.0  # ...and this long after
-    spawn_dist: _numref(10.0, 300.0) = 40.0
+    within_m: Annotated[float, rng(0.0, 200.0)] = 50.0  # of the first scenario actor ahead...
+    idle_s: Annotated[float, rng(0.0, 60.0)] = 5.0  # ...and this long after
+    spawn_dist: Annotated[float, rng(10.0, 300.0)] | Ref = 40.0
 
 
 class Activity(Strict):
@@ -206,21 +218,21 @@ class Activity(Strict):
     upstream's parameters."""
     road_front: Annotated[int, Field(ge=0, le=6)] = 2  # vehicles ahead of the ego in each lane
     road_back: Annotated[int, Field(ge=0, le=6)] = 2  # and behind
-    spawn_dist: _num(5.0, 100.0) = 15.0  # m between them
-    radius_per_mps: _num(0.0, 10.0) = 1.7  # m the road radii grow per m/s of the ego's speed
+    spawn_dist: Annotated[float, rng(5.0, 100.0)] = 15.0  # m between them
+    radius_per_mps: Annotated[float, rng(0.0, 10.0)] = 1.7  # m the road radii grow per m/s of the ego's speed
     opposite: bool = True  # traffic on the opposite lanes
-    opposite_spawn_dist: _num(10.0, 300.0) = 40.0
-    opposite_source_dist: _num(20.0, 300.0) = 80.0  # m ahead of the ego where it comes from
+    opposite_spawn_dist: Annotated[float, rng(10.0, 300.0)] = 40.0
+    opposite_source_dist: Annotated[float, rng(20.0, 300.0)] = 80.0  # m ahead of the ego where it comes from
     junction: bool = True  # sources on the other entries of each junction on the route
-    junction_source_dist: _num(10.0, 200.0) = 40.0  # m before the junction
-    junction_spawn_dist: _num(5.0, 100.0) = 15.0
-    junction_source_prob: _num(0.0, 1.0) = 0.8
+    junction_source_dist: Annotated[float, rng(10.0, 200.0)] = 40.0  # m before the junction
+    junction_spawn_dist: Annotated[float, rng(5.0, 100.0)] = 15.0
+    junction_source_prob: Annotated[float, rng(0.0, 1.0)] = 0.8
     junction_max_actors: Annotated[int, Field(ge=0, le=20)] = 6  # alive per source
-    junction_detection: _num(0.0, 300.0) = 30.0  # m (plus 1.5 m per m/s) before the junction it activates
+    junction_detection: Annotated[float, rng(0.0, 300.0)] = 30.0  # m (plus 1.5 m per m/s) before the junction it activates
     # The hooks upstream's scenarios call when they start (at the trigger):
     # LeaveSpaceInFront: the vehicles ahead in the ego's lane move on until the nearest is this
     # many m past the farthest scenario actor ahead
-    leave_space_m: _num(0.0, 500.0) | None = None
+    leave_space_m: Annotated[float, rng(0.0, 500.0)] | None = None
     remove_ego_lane: bool = False  # RemoveRoadLane: the ego's lane is emptied and gets no more vehicles
     clear_ego_entry: bool = False  # HandleJunctionScenario(clear_ego_entry): none ahead of the ego before the junction
     stop_front: StopFront | None = None  # StopFrontVehicles
@@ -228,7 +240,7 @@ class Activity(Strict):
 
 
 class Background(Strict):
-    vehicles_per_hour: _num(0.0, 5000.0) | None = None  # the flow model: inserted at the network's edges
+    vehicles_per_hour: Annotated[float, rng(0.0, 5000.0)] | None = None  # the flow model: inserted at the network's edges
     activity: Activity | None = None  # the activity model (replaces the flows)
 
     @model_validator(mode="after")
@@ -241,37 +253,37 @@ class Background(Strict):
 class Flags(Strict):
     timeout_scenario: bool = False
     opposite_lane_allowed: bool = False
-    end_after_trigger_m: _num(0.0, 1000.0) | None = None
+    end_after_trigger_m: Annotated[float, rng(0.0, 1000.0)] | None = None
     # the scenario ends this many m past its farthest actor (upstream's WaitUntilInFrontPosition(end_wp))
-    end_past_actors_m: _num(0.0, 1000.0) | None = None
+    end_past_actors_m: Annotated[float, rng(0.0, 1000.0)] | None = None
 
 
 class NearTrigger(Strict):
     """Upstream's InTriggerDistanceToLocation (or, with tta_s, InTimeToArrivalToLocation as well,
     whichever comes first) on a reference point, then Idle(idle_s)."""
-    within_m: _num(0.0, 200.0) = 50.0
-    tta_s: _num(0.0, 20.0) | None = None
-    idle_s: _num(0.0, 60.0) = 5.0
+    within_m: Annotated[float, rng(0.0, 200.0)] = 50.0
+    tta_s: Annotated[float, rng(0.0, 20.0)] | None = None
+    idle_s: Annotated[float, rng(0.0, 60.0)] = 5.0
 
 
 class ObstacleItem(Strict):
     kind: Literal["car", "truck", "police", "bicycle", "cone", "sign", "barrier", "advertisement", "debris"] = "car"
-    ahead: _numref(-200.0, 500.0) = 0.0
-    sign: _num(-1.0, 1.0) = 1.0
-    ahead_offset: _num(-200.0, 500.0) = 0.0
-    lateral: _numref(-10.0, 10.0) = 0.3
-    yaw_deg: _num(-180.0, 180.0) = 0.0
+    ahead: Annotated[float, rng(-200.0, 500.0)] | Ref = 0.0
+    sign: Annotated[float, rng(-1.0, 1.0)] = 1.0
+    ahead_offset: Annotated[float, rng(-200.0, 500.0)] = 0.0
+    lateral: Annotated[float, rng(-10.0, 10.0)] | Ref = 0.3
+    yaw_deg: Annotated[float, rng(-180.0, 180.0)] = 0.0
     door: bool = False
 
 
 class ObstacleSpec(Strict):
     behaviour: Literal["obstacle"]
-    distance: _numref(0.0, 500.0) = 40.0
+    distance: Annotated[float, rng(0.0, 500.0)] | Ref = 40.0
     direction: Side = "right"
     items: Annotated[list[ObstacleItem], Field(min_length=1, max_length=32)] = [ObstacleItem()]
     along: Literal["route", "start_lane"] = "route"
-    release_after_s: _num(0.0, 200.0) | None = None  # a blocker drives off this long after...
-    release_within_m: _num(0.0, 200.0) = 13.0  # ...the ego first comes this close
+    release_after_s: Annotated[float, rng(0.0, 200.0)] | None = None  # a blocker drives off this long after...
+    release_within_m: Annotated[float, rng(0.0, 200.0)] = 13.0  # ...the ego first comes this close
     door_opens: NearTrigger = Field(default_factory=lambda: NearTrigger(within_m=20.0, idle_s=0.0))  # when a `door: true` item opens (VehicleOpensDoorTwoWays: TTA 3 s or 10 m)
     from_: Literal["trigger", "start", "junction_exit"] = Field("trigger", alias="from")
 
@@ -279,89 +291,89 @@ class ObstacleSpec(Strict):
 class CrossingSpec(Strict):
     behaviour: Literal["crossing"]
     kind: Literal["pedestrian", "bicycle"] = "pedestrian"
-    after_junction: _num(-100.0, 200.0) | None = None
-    before_junction: _num(0.0, 200.0) | None = None  # m before the route's first junction (a crosswalk at its entry)
-    distance: _numref(0.0, 500.0) = 40.0
+    after_junction: Annotated[float, rng(-100.0, 200.0)] | None = None
+    before_junction: Annotated[float, rng(0.0, 200.0)] | None = None  # m before the route's first junction (a crosswalk at its entry)
+    distance: Annotated[float, rng(0.0, 500.0)] | Ref = 40.0
     direction: Side | Literal["outside_of_turn"] = "right"  # outside_of_turn: a right turn's walker comes from the left
-    crossing_angle: _numref(-90.0, 90.0) = 0.0
-    speed: _numref(0.1, 15.0) | Span | None = None  # a span: drawn for each walker
-    idle_s: _num(0.0, 30.0) | Span = 0.0  # each walker's wait after the trigger (drawn for each)
-    start_gap: _numref(0.0, 200.0) = 22.0
-    start_tta_s: _num(0.0, 20.0) | None = None  # time-to-arrival trigger (upstream's reaction time)
-    start_tta_per_5deg_s: _num(0.0, 2.0) = 0.0
-    start_within_m: _num(0.0, 100.0) = 6.0
-    start_lateral: _num(0.0, 30.0) = 5.0
-    end_lateral: _num(0.0, 30.0) = 6.0
+    crossing_angle: Annotated[float, rng(-90.0, 90.0)] | Ref = 0.0
+    speed: Annotated[float, rng(0.1, 15.0)] | Ref | Span | None = None  # a span: drawn for each walker
+    idle_s: Annotated[float, rng(0.0, 30.0)] | Span = 0.0  # each walker's wait after the trigger (drawn for each)
+    start_gap: Annotated[float, rng(0.0, 200.0)] | Ref = 22.0
+    start_tta_s: Annotated[float, rng(0.0, 20.0)] | None = None  # time-to-arrival trigger (upstream's reaction time)
+    start_tta_per_5deg_s: Annotated[float, rng(0.0, 2.0)] = 0.0
+    start_within_m: Annotated[float, rng(0.0, 100.0)] = 6.0
+    start_lateral: Annotated[float, rng(0.0, 30.0)] = 5.0
+    end_lateral: Annotated[float, rng(0.0, 30.0)] = 6.0
     count: Annotated[int, Field(ge=1, le=20)] = 1
 
 
 class CutInSpec(Strict):
     behaviour: Literal["cut_in"]
     direction: Side = "right"
-    lateral: _num(0.0, 10.0) = 3.5
-    distance: _numref(0.0, 500.0) = 30.0
-    speed: _numref(0.0, 45.0) = 6.0
-    duration: _num(0.5, 20.0) = 2.5
-    start_gap: _numref(0.0, 200.0) = 16.0
-    ahead: _num(-200.0, 500.0) = 0.0  # m beyond `distance` where it stands (StaticCutIn: behind two parked cars)
-    start_tta_s: _num(0.0, 20.0) | None = None  # time-to-arrival trigger, as the crossing's
-    start_within_m: _num(0.0, 100.0) = 10.0
+    lateral: Annotated[float, rng(0.0, 10.0)] = 3.5
+    distance: Annotated[float, rng(0.0, 500.0)] | Ref = 30.0
+    speed: Annotated[float, rng(0.0, 45.0)] | Ref = 6.0
+    duration: Annotated[float, rng(0.5, 20.0)] = 2.5
+    start_gap: Annotated[float, rng(0.0, 200.0)] | Ref = 16.0
+    ahead: Annotated[float, rng(-200.0, 500.0)] = 0.0  # m beyond `distance` where it stands (StaticCutIn: behind two parked cars)
+    start_tta_s: Annotated[float, rng(0.0, 20.0)] | None = None  # time-to-arrival trigger, as the crossing's
+    start_within_m: Annotated[float, rng(0.0, 100.0)] = 10.0
 
 
 class SideRidersSpec(Strict):
     behaviour: Literal["side_riders"]
-    distance: _numref(0.0, 500.0) = 40.0
-    speed_kmh: _numref(0.0, 60.0) = 11.0
-    drive_distance: _numref(0.0, 1000.0) = 80.0
+    distance: Annotated[float, rng(0.0, 500.0)] | Ref = 40.0
+    speed_kmh: Annotated[float, rng(0.0, 60.0)] | Ref = 11.0
+    drive_distance: Annotated[float, rng(0.0, 1000.0)] | Ref = 80.0
     count: Annotated[int, Field(ge=1, le=10)] = 2
 
 
 class EmergencyVehicleSpec(Strict):
     behaviour: Literal["emergency_vehicle"]
-    distance: _numref(0.0, 500.0) = 27.0
-    speed: _numref(1.0, 45.0) = 16.0
+    distance: Annotated[float, rng(0.0, 500.0)] | Ref = 27.0
+    speed: Annotated[float, rng(1.0, 45.0)] | Ref = 16.0
     # upstream's AdaptiveConstantVelocityAgent: the ego's speed plus this (m/s), every step, instead of `speed`
-    speed_over_ego: _num(0.0, 30.0) | None = None
+    speed_over_ego: Annotated[float, rng(0.0, 30.0)] | None = None
 
 
 class ControlLossSpec(Strict):
     behaviour: Literal["control_loss"]
-    at: Annotated[list[_num(0.0, 1000.0)], Field(min_length=1, max_length=10)] = [14.0, 48.0, 74.0]  # m past the trigger
-    within_m: _num(0.0, 50.0) = 2.0
+    at: Annotated[list[Annotated[float, rng(0.0, 1000.0)]], Field(min_length=1, max_length=10)] = [14.0, 48.0, 74.0]  # m past the trigger
+    within_m: Annotated[float, rng(0.0, 50.0)] = 2.0
     # upstream's 0.055 +- 0.015 of full lock and 0.03 +- 0.01 of full throttle, as rad (of the
     # bicycle model's 0.7 rad lock) and m/s^2 (of about 3.3 m/s^2 at full throttle)
-    steer_mean: _num(0.0, 0.5) = 0.0385
-    steer_std: _num(0.0, 0.5) = 0.0105
-    accel_mean: _num(0.0, 5.0) = 0.1
-    accel_std: _num(0.0, 5.0) = 0.03
+    steer_mean: Annotated[float, rng(0.0, 0.5)] = 0.0385
+    steer_std: Annotated[float, rng(0.0, 0.5)] = 0.0105
+    accel_mean: Annotated[float, rng(0.0, 5.0)] = 0.1
+    accel_std: Annotated[float, rng(0.0, 5.0)] = 0.03
 
 
 class PriorityRunnerSpec(Strict):
     behaviour: Literal["priority_runner"]
     kind: Literal["car", "emergency"] = "car"
     direction: Literal["left", "right", "opposite"] | Ref = "right"
-    speed: _numref(1.0, 45.0) = 16.7
-    stand_m: _num(0.0, 200.0) = 30.0  # m before the junction where it stands from the trigger on
-    start_tta_s: _num(0.0, 20.0) = 2.2  # it starts on the ego's time to arrival at the crossing point...
-    start_within_m: _num(0.0, 100.0) = 12.0  # ...or distance to it
+    speed: Annotated[float, rng(1.0, 45.0)] | Ref = 16.7
+    stand_m: Annotated[float, rng(0.0, 200.0)] = 30.0  # m before the junction where it stands from the trigger on
+    start_tta_s: Annotated[float, rng(0.0, 20.0)] = 2.2  # it starts on the ego's time to arrival at the crossing point...
+    start_within_m: Annotated[float, rng(0.0, 100.0)] = 12.0  # ...or distance to it
 
 
 class RampCutInSpec(Strict):
     behaviour: Literal["ramp_cut_in"]
     path: Annotated[list[Annotated[str, Field(pattern=r"^[A-Za-z0-9_]{1,40}$")]], Field(min_length=1, max_length=4)] = \
         ["ramp_0", "weave_0"]  # lanes it drives, the last the one it merges into
-    ahead: _num(-100.0, 300.0) = 22.0  # m past the trigger where it waits (other_actor_location)
-    lead: _num(0.0, 100.0) = 10.0  # m past the merge it reaches with the ego at the merge
-    speed_perc: _num(10.0, 200.0) = 80.0
-    same_lane_s: _num(0.0, 20.0) = 0.3
-    change_s: _num(0.5, 20.0) = 2.0
-    other_lane_s: _num(0.0, 60.0) = 3.0
+    ahead: Annotated[float, rng(-100.0, 300.0)] = 22.0  # m past the trigger where it waits (other_actor_location)
+    lead: Annotated[float, rng(0.0, 100.0)] = 10.0  # m past the merge it reaches with the ego at the merge
+    speed_perc: Annotated[float, rng(10.0, 200.0)] = 80.0
+    same_lane_s: Annotated[float, rng(0.0, 20.0)] = 0.3
+    change_s: Annotated[float, rng(0.5, 20.0)] = 2.0
+    other_lane_s: Annotated[float, rng(0.0, 60.0)] = 3.0
 
 
 class DriveOffSpec(Strict):
     behaviour: Literal["drive_off"]
-    ahead: _num(-50.0, 50.0) = 0.0  # m along its lane from beside the ego's start
-    drive_m: _num(1.0, 1000.0) = 50.0
+    ahead: Annotated[float, rng(-50.0, 50.0)] = 0.0  # m along its lane from beside the ego's start
+    drive_m: Annotated[float, rng(1.0, 1000.0)] = 50.0
 
 
 class ActorFlowSpec(Strict):
@@ -369,7 +381,7 @@ class ActorFlowSpec(Strict):
     edges: EdgeList
     lane: Annotated[int, Field(ge=0, le=5)] = 0
     lanes: Annotated[list[Annotated[int, Field(ge=0, le=5)]], Field(min_length=1, max_length=16)] | None = None
-    speed: _numref(0.0, 45.0) = 10.0
+    speed: Annotated[float, rng(0.0, 45.0)] | Ref = 10.0
     gap: Gap = Interval(lo=15.0, hi=25.0)
     vtype: Literal["sc_car", "sc_bicycle", "emergency", "bg_car", "bg_truck", "bg_bicycle"] = "sc_car"
     prefill: bool = True
@@ -390,7 +402,7 @@ class OppositeFlowSpec(Strict):
     behaviour: Literal["opposite_flow"]
     edges: EdgeList
     lane: Annotated[int, Field(ge=0, le=5)] = 0
-    at: _numref(0.0, 500.0) = 0.0  # m past the trigger: the reference point (the obstacle)
+    at: Annotated[float, rng(0.0, 500.0)] | Ref = 0.0  # m past the trigger: the reference point (the obstacle)
     start: NearTrigger = Field(default_factory=NearTrigger)
     gap: Gap = Interval(lo=20.0, hi=100.0)  # upstream's `frequency` default
 
@@ -398,16 +410,16 @@ class OppositeFlowSpec(Strict):
 class FrozenLight(Strict):
     """One entry of a traffic light's frozen sequence: the ego's light, every other red, for `s` seconds (none: for good)."""
     ego: Literal["red", "green"]
-    s: _num(0.0, 200.0) | None = None
+    s: Annotated[float, rng(0.0, 200.0)] | None = None
 
 
 class TrafficLightSpec(Strict):
     behaviour: Literal["traffic_light"]
     state: Literal["red", "green"] = "red"
     initial: Literal["red", "green"] | None = None
-    hold_s: _numref(0.0, 200.0) = 12.0
+    hold_s: Annotated[float, rng(0.0, 200.0)] | Ref = 12.0
     green_with: EdgeList | None = None
-    red_s: _numref(0.0, 200.0) = 0.0
+    red_s: Annotated[float, rng(0.0, 200.0)] | Ref = 0.0
     ego_green: Literal["g", "G"] = "g"
     freeze: Annotated[list[FrozenLight], Field(max_length=8)] | None = None
     from_start: bool = False  # the freeze from the route's first step, not the trigger
@@ -416,21 +428,23 @@ class TrafficLightSpec(Strict):
 class InvadingFlowSpec(Strict):
     behaviour: Literal["invading_flow"]
     lane: Annotated[str, Field(pattern=r"^[A-Za-z0-9_]{1,40}$")] = "road_back_0"
-    offset: _numref(-5.0, 5.0) = 0.25
-    speed: _numref(0.0, 45.0) | None = None  # default: the ego lane's speed limit
-    distance: _numref(0.0, 500.0) = 100.0
-    gap: _num(5.0, 500.0) = 40.0  # m between its cars at the source
+    offset: Annotated[float, rng(-5.0, 5.0)] | Ref = 0.25
+    speed: Annotated[float, rng(0.0, 45.0)] | Ref | None = None  # default: the ego lane's speed limit
+    distance: Annotated[float, rng(0.0, 500.0)] | Ref = 100.0
+    gap: Annotated[float, rng(5.0, 500.0)] = 40.0  # m between its cars at the source
 
 
-ACTOR_MODELS = {m.model_fields["behaviour"].annotation.__args__[0]: m for m in (
-    ObstacleSpec, CrossingSpec, CutInSpec, SideRidersSpec, EmergencyVehicleSpec, ControlLossSpec, PriorityRunnerSpec,
-    ActorFlowSpec, OppositeFlowSpec, TrafficLightSpec, InvadingFlowSpec, DriveOffSpec, RampCutInSpec)}
+ActorSpec = Annotated[
+    ObstacleSpec | CrossingSpec | CutInSpec | SideRidersSpec | EmergencyVehicleSpec | ControlLossSpec
+    | PriorityRunnerSpec | ActorFlowSpec | OppositeFlowSpec | TrafficLightSpec | InvadingFlowSpec | DriveOffSpec
+    | RampCutInSpec, Field(discriminator="behaviour")]
+ACTOR_MODELS: dict[str, type[Strict]] = {get_args(m.model_fields["behaviour"].annotation)[0]: m
+                                         for m in get_args(get_args(ActorSpec)[0])}
 BEHAVIOUR_NAMES = tuple(ACTOR_MODELS)
-ActorSpec = Annotated[Union[tuple(ACTOR_MODELS.values())], Field(discriminator="behaviour")]  # noqa: UP007 (a tuple of models)
 
 
 class ScenarioFile(Strict):
-    type: Literal[tuple(SCENARIO_TYPES)]
+    type: ScenarioTypeName
     summary: str = ""
     road: RoadBlock
     ego: Annotated[dict, Field(max_length=0)] = {}  # reserved
@@ -503,7 +517,10 @@ def _short(value: Any):
     return value if len(text) <= 80 else text[:77] + "..."
 
 
-def validated(model: type[BaseModel], doc: Any, path, prefix: str = "") -> BaseModel:
+M = TypeVar("M", bound=BaseModel)
+
+
+def validated(model: type[M], doc: Any, path, prefix: str = "") -> M:
     """`model` from `doc`, or the first mistake as a SpecError(path, field, expected, got)."""
     try:
         return model.model_validate(doc)
@@ -529,14 +546,14 @@ def validated(model: type[BaseModel], doc: Any, path, prefix: str = "") -> BaseM
         elif err["type"] == "literal_error" and loc.rsplit(".", 1)[-1] in ("scenario_type", "type"):
             msg = "one of the 44 Bench2Drive scenario types (see `caad-sim list scenarios`)"
         elif err["type"] == "string_pattern_mismatch":
-            msg = PATTERN_WORDS.get(err.get("ctx", {}).get("pattern"), msg)
+            msg = PATTERN_WORDS.get(str(err.get("ctx", {}).get("pattern")), msg)
         raise SpecError(path, loc, msg[0].lower() + msg[1:] if msg else "a valid value",
                         None if isinstance(got, (dict, list)) else _short(got)) from None
 
 
 def _known_fields(model: type[BaseModel], loc: tuple) -> list[str]:
     """The keys the model accepts at `loc` (for the unknown-key message)."""
-    current = model
+    current: type[BaseModel] | None = model
     for part in loc:
         if isinstance(part, int) or current is None:
             continue

@@ -247,7 +247,7 @@ def junction_template(block: dict, entry) -> RoadLayout:
     angle[ego_to] = heading_in + at_junction
     # outward bends (at m from the centre, turn, radius); the ego drives the approach inwards, so
     # its arm bends the other way
-    bends = {a: [] for a in arms}
+    bends: dict[str, list] = {a: [] for a in arms}
     if abs(rest) >= 1.0:
         d0 = 12.0
         bends[ego_from] = [(d0, -rest / 2, _bend_fitting(rest / 2, approach - d0 - 5.0))]

@@ -13,6 +13,7 @@ import json
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -21,7 +22,7 @@ from caad_sim.atomic import FolderLock, file_hash, write_manifest
 from caad_sim.backends.registry import DEFAULT_ENGINE, engine, make_backend
 from caad_sim.core.errors import SpecError
 from caad_sim.core.observation import MAX_AGENTS
-from caad_sim.core.policy import Control, EpisodeInfo
+from caad_sim.core.policy import Control, EpisodeInfo, Plan
 from caad_sim.geometry.frames import to_ego_frame
 from caad_sim.model.config import FUTURE_STEPS
 from caad_sim.model.features import OBS_FIELDS
@@ -108,11 +109,12 @@ def collect_route(entry, out_dir: str, settings: CollectSettings) -> dict:
         offset = noise(scene.ego.speed, departing) if noise else None
         if episode.step % settings.stride == 0 and plan is not None and "modes" in plan.extras:
             modes = np.asarray(plan.extras["modes"])
-            row = {f: np.asarray(getattr(obs, f)) for f in OBS_FIELDS}
+            row: dict[str, Any] = {f: np.asarray(getattr(obs, f)) for f in OBS_FIELDS}
             row.update(gt_temporal=modes[int(plan.extras["selected_mode"])][:FUTURE_STEPS],
                        gt_spatial=np.asarray(plan.spatial), step=episode.step, perturbed=offset is not None,
                        slot_ids=list(episode.obs_builder.slot_ids))
             rows.append(row)
+        drive: Plan | Control
         if student is not None:
             drive = student.act(obs, None)
         elif offset is not None and isinstance(label, Control):

@@ -275,7 +275,7 @@ def _train(data: list[str], config: str, out: str, *, progress: bool, seed: int 
     sched = torch.optim.lr_scheduler.LambdaLR(opt, lr_at)
     gen = torch.Generator().manual_seed(cfg.seed)
     history, evals = [], []
-    best = (math.inf, None, -1)
+    best: tuple[float, dict | None, int] = (math.inf, None, -1)
     step = 0
     train_t = torch.from_numpy(train_idx)
     rare = rare_rows(gt, speed)
@@ -315,6 +315,7 @@ def _train(data: list[str], config: str, out: str, *, progress: bool, seed: int 
             key = m.get("plan_ade", m["train_loss"])
             if key < best[0]:
                 best = (key, {k: v.detach().clone() for k, v in model.state_dict().items()}, epoch + 1)
+    assert best[1] is not None  # at least one epoch ran
     model.load_state_dict(best[1])
     folder = Path(out)
     chosen = next(e for e in evals if e["epoch"] == best[2])

@@ -28,18 +28,21 @@ class BicycleParams:
         return 0.5 * self.wheelbase
 
 
+Values = float | np.ndarray  # one vehicle's scalar, or a batch's array
+
+
 @dataclass(frozen=True)
 class BicycleState:
     """Scalars for the ego, or equally shaped arrays for a batch of rollouts."""
 
-    x: np.ndarray
-    y: np.ndarray
-    yaw: np.ndarray
-    speed: np.ndarray
-    steer: np.ndarray
-    accel: np.ndarray  # realised longitudinal acceleration
-    yaw_rate: np.ndarray = 0.0
-    lat_accel: np.ndarray = 0.0
+    x: Values
+    y: Values
+    yaw: Values
+    speed: Values
+    steer: Values
+    accel: Values  # realised longitudinal acceleration
+    yaw_rate: Values = 0.0
+    lat_accel: Values = 0.0
 
 
 class BicycleModel:

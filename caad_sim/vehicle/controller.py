@@ -187,7 +187,8 @@ def steer_through(bearing: float, dist: float, params: BicycleParams) -> float:
     return float(brentq(excess, lo, hi, xtol=1e-9))
 
 
-CONTROLLERS = {"tracker": TrackingController, "hipad": HipadController}
+CONTROLLERS: dict[str, type[TrackingController] | type[HipadController]] = {
+    "tracker": TrackingController, "hipad": HipadController}
 DEFAULT_CONTROLLER = "tracker"
 
 

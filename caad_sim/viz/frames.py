@@ -131,7 +131,7 @@ def read_recording(path: str | Path) -> tuple[MapLayer, list[Frame]]:
                     events.setdefault(int(s), []).append(str(text))
     strips = lambda e: [np.asarray(s, dtype=float)[:, :2] for s in static.get(e, {}).get("LineStrips3D:strips") or []]  # noqa: E731
     lanes = strips("/world/map/lanes")
-    lane_rgb = [tuple(int(c) for c in rgb) for rgb in _rgb(static.get("/world/map/lanes", {}).get("LineStrips3D:colors"))]
+    lane_rgb: list[tuple[int, int, int]] = [(int(rgb[0]), int(rgb[1]), int(rgb[2])) for rgb in _rgb(static.get("/world/map/lanes", {}).get("LineStrips3D:colors"))]
     route = strips("/world/map/route")
     layer = MapLayer(strips("/world/map/drivable"), lanes,
                      lane_rgb if len(lane_rgb) == len(lanes) else [LANE_COLOURS["driving"]] * len(lanes),
@@ -201,7 +201,7 @@ class FrameRenderer:
 
     def render(self, frame: Frame, note: str = "") -> np.ndarray:
         self.agents.set_verts(list(_corners(frame.agents)))
-        self.agents.set_facecolors(frame.colours.astype(float) / 255 if len(frame.colours) else [])
+        self.agents.set_facecolor(frame.colours.astype(float) / 255 if len(frame.colours) else [])
         self.ego.set_verts(list(_corners(frame.ego)))
         if frame.plan is not None:
             self.plan.set_data(frame.plan[:, 0], frame.plan[:, 1])

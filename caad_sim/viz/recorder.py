@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
+from typing import Any, Literal
 
 import numpy as np
 
@@ -48,7 +49,7 @@ def _xyz(xy: np.ndarray, z: float = 0.0) -> np.ndarray:
     return np.column_stack([xy, np.full(len(xy), z, dtype=np.float32)])
 
 
-def _quaternions(yaw: np.ndarray) -> np.ndarray:
+def _quaternions(yaw: np.ndarray | list[float]) -> np.ndarray:
     yaw = np.asarray(yaw, dtype=np.float32)
     q = np.zeros((len(yaw), 4), dtype=np.float32)
     q[:, 2], q[:, 3] = np.sin(yaw / 2), np.cos(yaw / 2)  # xyzw about +z
@@ -63,7 +64,7 @@ VIEW_HALF_SIZE = 7.0
 NOTIFICATION_STRIP = 380
 
 
-def blueprint(play_state: str = "paused", screenshot_width: int | None = None):
+def blueprint(play_state: Literal["paused", "playing", "following"] = "paused", screenshot_width: int | None = None):
     """The stored layout. For a screenshot `screenshot_width` logical pixels wide (the spare strip
     not counted), the time cursor follows the last step, the time panel is hidden, and a spare
     column on the right takes the notifications."""
@@ -112,7 +113,7 @@ class _Columns:
     def send(self, rr, rec, entity: str) -> None:
         if not self.steps:
             return
-        joined = {k: (sum(v, []) if isinstance(v[0], list) else np.concatenate(v)) for k, v in self.fields.items()}
+        joined: dict[str, Any] = {k: (sum(v, []) if isinstance(v[0], list) else np.concatenate(v)) for k, v in self.fields.items()}
         steps = np.asarray(self.steps, dtype=np.int64)
         index = [rr.TimeColumn("step", sequence=steps), rr.TimeColumn("sim_time", duration=np.round(steps * STEP_S, 6))]
         rec.send_columns(entity, indexes=index, columns=self.archetype.columns(**joined).partition(self.lengths))
@@ -130,9 +131,9 @@ class RerunRecorder(EpisodeObserver):
     def __init__(self, path: str | Path):
         self.path = Path(path)
         self.part = self.path.with_name(self.path.name + ".part")
-        self.rec = None
+        self.rec: Any = None  # rerun.RecordingStream from on_reset on (rerun is imported there, not here)
         self._signals: dict = {}
-        self._stop_lines = {}
+        self._stop_lines: dict = {}
         self._logged: set = set()
         self._last_step = 0
 

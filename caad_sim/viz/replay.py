@@ -203,7 +203,8 @@ def first_infraction_step(path: Path) -> int | None:
     min-speed one, else None."""
     warn = event_steps(path)
     serious = [s for s, text in warn if not text.startswith("[min_speed_infractions]")]
-    return (serious or [s for s, _ in warn] or [None])[0]
+    first = serious or [s for s, _ in warn]
+    return first[0] if first else None
 
 
 def pick_route_recording(paths: list[Path]) -> Path:

@@ -82,10 +82,10 @@ def bar_chart(title: str, categories: list[str], series: list[tuple[str, list[fl
              f'height="{height}" role="img" aria-label="{_e(title)}">',
              f'<text x="{left}" y="16" class="ct">{_e(title)}</text>']
     for k in range(6):
-        v = ymax * k / 5
+        tick = ymax * k / 5
         y = top + plot_h - plot_h * k / 5
         parts.append(f'<line x1="{left}" x2="{left + plot_w}" y1="{y:.1f}" y2="{y:.1f}" class="grid"/>'
-                     f'<text x="{left - 6}" y="{y + 4:.1f}" class="ax" text-anchor="end">{v:g}</text>')
+                     f'<text x="{left - 6}" y="{y + 4:.1f}" class="ax" text-anchor="end">{tick:g}</text>')
     for i, cat in enumerate(categories):
         for j, (name, values) in enumerate(series):
             v = values[i]
@@ -106,7 +106,7 @@ def bar_chart(title: str, categories: list[str], series: list[tuple[str, list[fl
     return "".join(parts)
 
 
-def _table(table_id: str, header: list[str], rows: list[list[str]], numeric: set[int] = frozenset()) -> str:
+def _table(table_id: str, header: list[str], rows: list[list[str]], numeric: frozenset[int] | set[int] = frozenset()) -> str:
     """Cells are already escaped HTML; a header click sorts the table (the page's script)."""
     head = "".join(f'<th class="{"num" if i in numeric else ""}">{h}</th>' for i, h in enumerate(header))
     body = "".join("<tr>" + "".join(f'<td class="{"num" if i in numeric else ""}">{c}</td>' for i, c in enumerate(r))

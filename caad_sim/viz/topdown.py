@@ -77,12 +77,12 @@ def draw(rec: TrackRecorder, path, title: str | None = None, margin: float = 25.
     for aid, tr in rec.tracks.items():
         role = rec.roles[aid]
         colour, lw = ROLE_STYLE.get(role, ROLE_STYLE["background"])
-        tr = np.array(tr)
-        moved = np.ptp(tr[:, 0]) + np.ptp(tr[:, 1]) > 1.0
+        track = np.array(tr)
+        moved = np.ptp(track[:, 0]) + np.ptp(track[:, 1]) > 1.0
         if moved:
-            ax.plot(tr[:, 0], tr[:, 1], color=colour, lw=lw, alpha=0.9 if role != "background" else 0.5, zorder=3)
+            ax.plot(track[:, 0], track[:, 1], color=colour, lw=lw, alpha=0.9 if role != "background" else 0.5, zorder=3)
         if role not in ("background", "flow"):  # a flow's cars are many: their tracks say enough
-            _box(ax, *tr[0], facecolor=colour, edgecolor="black", lw=0.5, alpha=0.8, zorder=4)
+            _box(ax, *track[0], facecolor=colour, edgecolor="black", lw=0.5, alpha=0.8, zorder=4)
     ax.plot(ego[:, 0], ego[:, 1], color="#1f77b4", lw=2.2, zorder=5, label="ego path")
     ax.plot(*ego[0], "o", color="#1f77b4", ms=7, zorder=6)
     for k, (_, x, y, _) in enumerate(rec.marks[:9], start=1):

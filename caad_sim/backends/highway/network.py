@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections import defaultdict
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -23,7 +24,7 @@ def _is_walking(lane) -> bool:
 
 @dataclass
 class RoadGraph:
-    network: object  # highway_env RoadNetwork
+    network: Any  # highway_env RoadNetwork
     index_of: dict  # SUMO lane id -> (from, to, i)
     lane_of: dict  # (from, to, i) -> SUMO lane id
     start: dict  # edge id -> start node

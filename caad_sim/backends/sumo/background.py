@@ -44,7 +44,7 @@ JUNCTION_CLEAR = 15.0  # m before the junction centre where the opposite sources
 
 class BackgroundActivity:
     def __init__(self, ctx, activity: dict, opposite_of: dict[str, str], opposite_routes: dict[str, list[str]],
-                 junction: tuple[tuple[float, float], list[tuple[str, list[list[str]]]]] | None, protected):
+                 junction: Junction | None, protected):
         """`ctx`: the scenario actors' SumoContext; `activity`: the scenario file's background.activity;
         `opposite_of`: each ego edge's reverse edge, where there is one, and `opposite_routes` the
         edges an opposite vehicle drives from there; `junction`: the route's junction centre and,
@@ -61,14 +61,15 @@ class BackgroundActivity:
         self.ego_s = 0.0
         self._lines: dict[str, Polyline] = {}
         self._capped: dict[str, float] = {}  # vehicle -> the speed cap set on it (-1: none)
-        self.junction_xy, self.sources = None, []
+        self.junction_xy: np.ndarray | None = None
+        self.sources: list[dict] = []  # {entry, routes, alive} of each junction entry that plays a source
         if junction is not None and self.p.junction:
             self.junction_xy = np.asarray(junction[0], dtype=float)
             self.junction_s = float(self.route.polyline.project(self.junction_xy[None])[0][0])
             for entry, routes in junction[1]:
                 if self.rng.random() < self.p.junction_source_prob:
                     self.sources.append({"entry": entry, "routes": routes, "alive": []})
-        self.stopped_until = None
+        self.stopped_until: float | None = None
         self.triggered = False
         self.opposite_active = self.p.opposite  # ChangeOppositeBehavior(active=False) turns it off
         self.opposite_spacing = self.p.opposite_spawn_dist  # ChangeOppositeBehavior(spawn_dist) changes it
@@ -329,6 +330,7 @@ class BackgroundActivity:
         return [f"background activity: opposite vehicles now {self.opposite_spacing:g} m apart"]
 
     def _junction_active(self, ego, speed, progress) -> bool:
+        assert self.junction_xy is not None  # there are sources only where there is a junction
         near = math.hypot(ego.x - self.junction_xy[0], ego.y - self.junction_xy[1]) <= \
             self.p.junction_detection + JUNCTION_DETECTION_PER_MPS * speed
         return near and progress < self.junction_s + 5.0
@@ -376,7 +378,10 @@ class BackgroundActivity:
 
 
 
-def activity_topology(net, layout, ego_edges: list[str]):
+Junction = tuple[tuple[float, float], list[tuple[str, list[list[str]]]]]  # centre, (entry edge, routes) of each entry
+
+
+def activity_topology(net, layout, ego_edges: list[str]) -> tuple[dict[str, str], dict[str, list[str]], Junction | None]:
     """What BackgroundActivity needs of the network, from sumolib's net: each ego edge's reverse
     edge, the edges an opposite vehicle drives from each of them (back along the ego's route while
     the network connects them), and the route's junction: its centre and, for each entry that is
@@ -402,7 +407,7 @@ def activity_topology(net, layout, ego_edges: list[str]):
     if layout.junction:
         node = next(n for n in layout.nodes if n["id"] == layout.junction)
         mine = set(ego_edges) | set(opposite_of.values())
-        entries = {}
+        entries: dict = {}
         for edges in layout.traffic_edges:
             if edges[0] not in mine:
                 entries.setdefault(edges[0], []).append(list(edges))

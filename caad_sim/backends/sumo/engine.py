@@ -270,7 +270,7 @@ class SumoBackend:
         # reused within an episode, and a vehicle that leaves is forgotten.
         known = self._vehicle_static
         self._vehicle_static = static = {vid: known.get(vid) or self._read_static(vid) for vid in ids}
-        cols = {k: [] for k in Agents.__dataclass_fields__}
+        cols: dict[str, list] = {k: [] for k in Agents.__dataclass_fields__}
         for vid in ids:
             kind, type_id, role, length, width, emergency = static[vid]
             fx, fy = v.getPosition(vid)

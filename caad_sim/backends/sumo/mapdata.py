@@ -74,13 +74,13 @@ def build_map(net) -> MapData:
                     link_index=int(c.getTLLinkIndex()) if tls else -1,
                 )
                 links.append(link)
-                kind = "traffic_light" if tls else ("stop_sign" if state in ("s", "w") else None)
-                if kind and lane.getID() not in seen_stop and lane.getID() in lanes:
+                line_kind = "traffic_light" if tls else ("stop_sign" if state in ("s", "w") else "")
+                if line_kind and lane.getID() not in seen_stop and lane.getID() in lanes:
                     seen_stop.add(lane.getID())
                     shape = lanes[lane.getID()].centreline
                     heading = float(polyline_headings(shape)[-2])
                     stop_lines.append(StopLine(
-                        id=f"{junction}:{lane.getID()}", kind=kind, lane_id=lane.getID(), junction=junction,
+                        id=f"{junction}:{lane.getID()}", kind=line_kind, lane_id=lane.getID(), junction=junction,
                         position=shape[-1].copy(), heading=heading, width=float(lane.getWidth()), tls_id=tls,
                     ))
     junctions = {}
@@ -169,7 +169,7 @@ def build_route(net, map_data: MapData, layout: RoadLayout) -> tuple[Route, list
     tgt_idx = np.unique(np.concatenate([np.searchsorted(s, np.arange(1, n_targets) * TARGET_SPACING), [len(s) - 1]]))
     route = Route(points=points, lane_ids=ids, in_junction=in_junction, command=command,
                   target_points=points[tgt_idx], target_commands=command[tgt_idx])
-    edges = []
+    edges: list = []
     for lid in ids:
         e = map_data.lanes[lid].road_id
         if not e.startswith(":") and (not edges or edges[-1] != e):

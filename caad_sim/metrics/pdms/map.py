@@ -42,8 +42,8 @@ class PolygonSet:
         for k, (p, (x0, y0, x1, y1)) in enumerate(zip(self.polygons, b)):
             i0, j0 = np.floor((np.array([x0, y0]) - self.origin) / self.cell).astype(int)
             i1, j1 = np.floor((np.array([x1, y1]) - self.origin) / self.cell).astype(int)
-            ii, jj = np.meshgrid(np.arange(i0, i1 + 1), np.arange(j0, j1 + 1))
-            ii, jj = ii.ravel(), jj.ravel()
+            gi, gj = np.meshgrid(np.arange(i0, i1 + 1), np.arange(j0, j1 + 1))
+            ii, jj = gi.ravel(), gj.ravel()
             cx, cy = self.origin[0] + (ii + 0.5) * self.cell, self.origin[1] + (jj + 0.5) * self.cell
             grown, shrunk = p.buffer(r), p.buffer(-r)
             shapely.prepare(grown)

@@ -30,8 +30,8 @@ class RouteContext:
     junctions: tuple[tuple[int, int, LaneLink | None], ...]  # (entry index, exit index, link) in route order
     drivable: shapely.Geometry  # the drivable area with the tolerance, prepared
     predictor: LanePredictor  # stateful: it keeps the agents' last positions (observe each step)
-    target_speeds: np.ndarray = None  # (N,) target_speed at each route point: what the expert will drive at
-    gap_speeds: np.ndarray = None  # (N,) the same at GAP_LAT_ACCEL: what it drives at through a gap in a blind flow
+    target_speeds: np.ndarray | None = None  # (N,) target_speed at each route point: what the expert will drive at
+    gap_speeds: np.ndarray | None = None  # (N,) the same at GAP_LAT_ACCEL: what it drives at through a gap in a blind flow
     # the gap plan's last speed profiles and driven path, with their inputs: a waiting ego plans the
     # same ones step after step (gaps.reused)
     repeats: dict = field(default_factory=dict)

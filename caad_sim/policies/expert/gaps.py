@@ -284,6 +284,7 @@ def _profiles(ctx: RouteContext, s_ego: float, v: float, ego, line: float, v_flo
     of the candidates: every (a1, tau) pair, the last step's `held` (a1, tau) continued, then "stop
     at the waiting line" (IDM towards a car standing there)."""
     r = ctx.route
+    assert ctx.gap_speeds is not None  # route_context fills it
     v_limit = np.minimum(ctx.gap_speeds, max(v_flow, 2.0))  # the speeds it drives at through a gap, at most the flow's
     a1, tau = np.repeat(PHASE_ACCELS, len(PHASE_TIMES)), np.tile(PHASE_TIMES, len(PHASE_ACCELS))
     if held is not None:

@@ -37,7 +37,8 @@ def lane_options(ctx: RouteContext, index: int, d_ego: float, scene, s_ego: floa
     m = ctx.map
     lane = m.lanes.get(ctx.route.lane_ids[index])
     targets = [0.0, -0.5 * pr.NUDGE, 0.5 * pr.NUDGE, -pr.NUDGE, pr.NUDGE]
-    opposite_target, opposite_committed, hold = None, False, {}
+    opposite_target, opposite_committed = None, False
+    hold: dict = {}
     if lane is not None and not lane.in_junction:
         if lane.left_neighbour:
             targets.append(m.lanes[lane.left_neighbour].width * 0.5 + lane.width * 0.5)

@@ -31,6 +31,7 @@ from caad_sim.policies.expert.context import (
     GAP_LAT_ACCEL,
     MAX_LAT_ACCEL,
     ExpertMemory,
+    RouteContext,
     reference,
     route_context,
     target_speed,
@@ -62,21 +63,21 @@ class ExpertPolicy:
         self.skills = ExpertSkills(**skills)  # all of them, unless a validity variant takes one away
 
     def reset(self, episode: EpisodeInfo) -> None:
-        self.ctx = None  # RouteContext, from the first WorldView
-        self.tracker = None
+        self.ctx: RouteContext | None = None  # from the first WorldView
+        self.tracker: RouteTracker | None = None
         self.memory = ExpertMemory()
         self.perception = Perception(self.skills)
 
     def act(self, obs, world: WorldView):
-        if self.ctx is None:
+        if self.ctx is None or self.tracker is None:
             self.ctx, self.tracker = route_context(world), RouteTracker(world.route)
-        ctx, memory, scene, skills = self.ctx, self.memory, self.perception.see(world.scene), self.skills
+        ctx, tracker, memory, scene, skills = self.ctx, self.tracker, self.memory, self.perception.see(world.scene), self.skills
         ctx.predictor.observe(scene.agents, scene.time, scene.signals)
         ego = scene.ego
         v = float(ego.speed)
         # 1. progress and reference
-        s_ego = self.tracker.update(ego.xy)
-        index = self.tracker.index
+        s_ego = tracker.update(ego.xy)
+        index = tracker.index
         s_grid, ref_xy, ref_h = reference(ctx, s_ego)
         u0, d_ego = project(ref_xy, s_grid, ego.xy[None])
         u0, d_ego = float(u0[0]), float(d_ego[0])

@@ -30,7 +30,7 @@ class LanePredictor:
         self.horizon_m = horizon_m
         self._chains: dict[tuple[str, int], Polyline] = {}
         self._chain_last: dict[tuple[str, int], str] = {}  # the lane each chain ends on
-        self._last = None  # (time, {id: (x, y)})
+        self._last: tuple[float, dict] | None = None  # (time, {id: (x, y, speed)})
         self._velocity: dict = {}
         self._accel: dict = {}
         self._light_lines = [sl for sl in map_data.stop_lines if sl.kind == "traffic_light"]

@@ -80,7 +80,8 @@ def rollout(model: BicycleModel, state0: BicycleState, paths: PathSet, path_of: 
     out = {k: np.zeros((P, T + 1)) for k in ("x", "y", "yaw", "v", "accel", "u")}
     u, _ = project(ref_xy, paths.s, np.stack([st.x, st.y], -1))
     ref_heading = np.unwrap(np.arctan2(np.gradient(ref_xy[:, 1]), np.gradient(ref_xy[:, 0])))
-    first_a = first_s = None
+    first_a: np.ndarray | None = None
+    first_s: np.ndarray | None = None
     L = model.params.wheelbase
     A = agents_u.shape[0]
     if A:
@@ -125,4 +126,5 @@ def rollout(model: BicycleModel, state0: BicycleState, paths: PathSet, path_of: 
         st = model.step(st, a_cmd, steer, DT)
         # progress along the reference: the travelled distance projected on its direction there
         u = u + st.speed * DT * np.cos(st.yaw - np.interp(u, paths.s, ref_heading))
+    assert first_a is not None and first_s is not None  # horizon >= 1 step
     return Rollout(out["x"], out["y"], out["yaw"], out["v"], out["accel"], out["u"], first_a, first_s)

@@ -81,7 +81,7 @@ def give_way(ctx: RouteContext, scene, s_ego: float, v: float, ego,
         if s_out < s_ego or s_in > s_ego + 60.0:
             continue
         prio = link.priority if link is not None else "major"
-        if prio == "signal":
+        if prio == "signal" and link is not None:
             state = scene.link_states.get(link.via[0] if link.via else "", "G")
             if state != "g":
                 continue
@@ -106,7 +106,7 @@ def foes(ctx: RouteContext, scene, i0: int, i1: int, s_out: float, s_ego: float,
     corridor = LineString(r.points[max(i0 - 2, 0):j1 + 1]).buffer(2.4)
     shapely.prepare(corridor)
     a = scene.agents
-    yielding = {}
+    yielding: dict = {}
     if len(a) == 0:
         return False, yielding
     t_clear = time_to_cover(s_out + 6.0 - s_ego, v)

@@ -70,7 +70,7 @@ def score_log(log: RouteLog, policy, params: PDMParams | None = None) -> dict[st
                         "than the expert has no logged plans to score)", getattr(policy, "name", policy))
     if not uses_log:
         policy.reset(EpisodeInfo(log.route_id, log.scenario_type, 0))
-    rows = {k: [] for k in SUB_SCORES}
+    rows: dict[str, list] = {k: [] for k in SUB_SCORES}
     for i, t in enumerate(log.steps):
         x, y, yaw, v, acc, _, _, steer = ego[t]
         logged = tuple(ego[t : t + EGO_STEPS + 1, j] for j in range(6))  # the expert's own next 4 s, as driven
@@ -83,8 +83,8 @@ def score_log(log: RouteLog, policy, params: PDMParams | None = None) -> dict[st
                                 "a Control without a plan")
             traj = np.vstack([[x, y], from_ego_frame(trajectory_of(plan), x, y, yaw)])
             sims.append(track(traj, BicycleState(x, y, yaw, v, steer, acc), bike))
-        cols = [np.stack([s[j] for s in sims]) for j in range(6)]
-        res = pdm_score(EgoTrajectories(*cols, length=bike.length, width=bike.width, rear_to_centre=bike.rear_to_centre),
+        x_, y_, yaw_, v_, lon_, lat_ = (np.stack([s[j] for s in sims]) for j in range(6))
+        res = pdm_score(EgoTrajectories(x_, y_, yaw_, v_, lon_, lat_, length=bike.length, width=bike.width, rear_to_centre=bike.rear_to_centre),
                         log.agents(i), m, params)
         for k in SUB_SCORES:
             rows[k].append(float(getattr(res, k)[-1]))  # the policy's (the expert's own when it is scored)

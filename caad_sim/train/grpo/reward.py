@@ -113,7 +113,8 @@ class RewardCache:
     """Each row's map, built once."""
 
     def __init__(self, cols: dict):
-        self.cols, self.maps = cols, {}
+        self.cols = cols
+        self.maps: dict = {}
 
     def map(self, i: int) -> PDMMap:
         if i not in self.maps:

@@ -232,12 +232,12 @@ def test_a_saved_and_reloaded_checkpoint_gives_the_same_plans_bit_for_bit(collec
     for obs in _observations(collected):
         pa, pb = a.act(obs), b.act(obs)
         assert np.array_equal(pa.temporal, pb.temporal) and np.array_equal(pa.spatial, pb.spatial)
-        assert np.array_equal(pa.extras["modes"], pb.extras["modes"])
-        assert pa.temporal.shape == (6, 2) and pa.extras["modes"].shape[1:] == (8, 2)
+        assert np.array_equal(pa.modes, pb.modes)
+        assert pa.temporal.shape == (6, 2) and pa.modes.shape[1:] == (8, 2)
         # the traced plan, on the occupied slots, is the eager network's own on every slot
         eager = a.raw_outputs(obs)
         chosen = chosen_plan(eager, a.config.model)  # the marginal head, re-scored against the forecasts
-        assert pa.extras["selected_mode"] == int(chosen["mode"][0])
+        assert pa.selected_mode == int(chosen["mode"][0])
         assert np.allclose(pa.temporal, chosen["temporal"][0, :6].numpy(), atol=1e-5)
 
 

@@ -19,8 +19,8 @@ class Plans(EpisodeObserver):
         self.rows = []  # (speed, label's 4 s progress, speed 2 s later)
 
     def on_plan(self, scene, plan):
-        if plan is not None and "modes" in plan.extras:
-            label = np.asarray(plan.extras["modes"])[int(plan.extras["selected_mode"])]
+        if plan is not None and plan.modes is not None and plan.selected_mode is not None:
+            label = np.asarray(plan.modes)[plan.selected_mode]
             self.rows.append((scene.step, float(scene.ego.speed), float(np.linalg.norm(label[-1]))))
 
 

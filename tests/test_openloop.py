@@ -19,8 +19,14 @@ def test_a_plan_without_a_4s_trajectory_is_continued_at_its_last_velocity():
     assert traj.shape == (8, 2)
     np.testing.assert_allclose(traj[6:, 0], [28.0, 32.0])
     given = np.stack([np.arange(1, 9) * 1.0, np.ones(8)], -1)
-    assert np.array_equal(trajectory_of(Plan(temporal=temporal, spatial=np.zeros((10, 2)), extras={"trajectory": given})),
-                          given)
+    assert np.array_equal(trajectory_of(Plan(temporal=temporal, spatial=np.zeros((10, 2)), trajectory=given)), given)
+    # a policy written before the typed fields put it in `extras`: it fills the field all the same
+    old = Plan(temporal=temporal, spatial=np.zeros((10, 2)), extras={"trajectory": given, "mine": 1})
+    assert old.trajectory is given and dict(old.extras) == {"mine": 1}
+    assert np.array_equal(trajectory_of(old), given)
+    modes = np.stack([given, 2 * given])  # no trajectory: the selected mode's 4 s
+    assert np.array_equal(trajectory_of(Plan(temporal=temporal, spatial=np.zeros((10, 2)), modes=modes,
+                                             selected_mode=1)), 2 * given)
     with pytest.raises(ValueError):
         trajectory_of(Plan(temporal=np.full((6, 2), np.nan), spatial=np.zeros((10, 2))))
 

@@ -93,12 +93,12 @@ def test_role_named_arms_become_the_arms_of_the_egos_turn():
     for b in BUILT.values():
         by_type.setdefault(b.entry.scenario_type, []).append(b)
     for b in by_type["EnterActorFlow"]:  # left, straight and right: the flow always ends in the ego's exit
-        flow = next(a for a in b.spec.actors if a["behaviour"] == "actor_flow")
-        assert flow["edges"][-1] == lay_exit(b) and flow["edges"][0] != f"{b.layout.meta['ego_from']}_in", b.entry.id
+        flow = next(a for a in b.spec.actors if a.behaviour == "actor_flow")
+        assert flow.edges[-1] == lay_exit(b) and flow.edges[0] != f"{b.layout.meta['ego_from']}_in", b.entry.id
     for b in by_type["SignalizedJunctionLeftTurn"] + by_type["CrossingBicycleFlow"]:  # oncoming: across the turn
-        flow = next(a for a in b.spec.actors if a["behaviour"] == "actor_flow")
+        flow = next(a for a in b.spec.actors if a.behaviour == "actor_flow")
         m = b.layout.meta
-        assert flow["edges"] == [f"{roads.OPPOSITE[m['ego_from']]}_in", f"{m['ego_from']}_out"], b.entry.id
+        assert flow.edges == [f"{roads.OPPOSITE[m['ego_from']]}_in", f"{m['ego_from']}_out"], b.entry.id
     layout = next(iter(by_type["T_Junction"])).layout
     assert roads.resolve_edge("W_in", layout) == "W_in" and roads.resolve_edge("nothing_in", layout) == "nothing_in"
 

@@ -298,10 +298,10 @@ def test_signalised_turn_holds_the_ego_red_then_gives_green_with_the_flow(route_
     """CARLA's freeze: from the trigger, the ego's light red for 5 s while the flow's is green,
     then both green; a blind cruise policy arrives inside those 5 s and runs the red."""
     entry = MINI[route_id]
-    light = next(a for a in load_scenario(entry.scenario_type).actors if a["behaviour"] == "traffic_light")
+    light = next(a for a in load_scenario(entry.scenario_type).actors if a.behaviour == "traffic_light")
     rec, _, record = play(route_id)
     ego_line = next(sl for sl in rec.map.stop_lines if sl.lane_id in rec.route.lane_ids)
-    flow_lines = [sl for sl in rec.map.stop_lines if rec.map.lanes[sl.lane_id].road_id in light["green_with"]]
+    flow_lines = [sl for sl in rec.map.stop_lines if rec.map.lanes[sl.lane_id].road_id in light.green_with]
     t0 = ego_trigger_step(rec)
     by_step = {sc.step: sc for sc in rec.scenes}
     for step in range(t0 + 3, t0 + 47):  # the switch lands within two steps of the trigger
@@ -802,14 +802,15 @@ def test_parking_exit_starts_between_two_parked_cars():
 
 
 def test_a_green_with_edge_not_on_the_road_is_a_clear_setup_error():
-    import copy
+    from dataclasses import replace
 
     from caad_sim.core.engine import EngineError
     from caad_sim.scenario.builder import Scenario
 
     built = build_scenario(MINI["3936"])
-    spec = copy.deepcopy(built.spec)
-    next(a for a in spec.actors if a["behaviour"] == "traffic_light")["green_with"] = ["X_in"]
+    actors = tuple(a.model_copy(update={"green_with": ["X_in"]}) if a.behaviour == "traffic_light" else a
+                   for a in built.spec.actors)
+    spec = replace(built.spec, actors=actors)
     backend = SumoBackend()
     try:
         with pytest.raises(EngineError, match=r"green_with: expected edges of this road \(E_in, .*got \['X_in'\]"):

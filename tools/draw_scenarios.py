@@ -77,7 +77,7 @@ def type_table() -> list[str]:
     lines = [TABLE_HEAD, "|---|---|---|---|---|"]
     for t in SCENARIO_TYPES:
         spec = load_scenario(t)
-        actors = ", ".join(a["behaviour"] for a in spec.actors) or "-"
+        actors = ", ".join(a.behaviour for a in spec.actors) or "-"
         lines.append(f"| {t} | {', '.join(abilities_of(t))} | {road_label(spec.road)} | {actors} | {' '.join(spec.summary.split())} |")
     return lines
 

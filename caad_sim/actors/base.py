@@ -13,7 +13,7 @@ from caad_sim.core.engine import JunctionTraci
 from caad_sim.core.types import MapData, Route
 from caad_sim.geometry.polyline import Polyline
 from caad_sim.scenario import models
-from caad_sim.scenario.spec import RouteEntry, param
+from caad_sim.scenario.spec import RouteEntry
 
 
 @dataclass
@@ -46,23 +46,26 @@ def route_lane_position(ctx: SumoContext, s: float) -> tuple[str, float, np.ndar
     return lane_id, float(pos), ctx.route.points[i], float(ctx.route.heading[i])
 
 
-def _gap(value, rng) -> float:
-    if isinstance(value, dict):
-        return float(rng.uniform(float(value["from"]), float(value["to"])))
-    if isinstance(value, (list, tuple)):
-        return float(rng.uniform(float(value[0]), float(value[1])))
+def _gap(value: models.Span | float | str, rng) -> float:
+    """A value drawn from a span (a gap, a walker's speed), or the number itself."""
+    if isinstance(value, models.Span):
+        return float(rng.uniform(value.lo, value.hi))
     return float(value)
 
 
+def _gap_text(value: models.Span | float | str) -> str:
+    return f"{value.lo:g}-{value.hi:g} m" if isinstance(value, models.Span) else f"{float(value):g} m"
+
+
 class Actor:
+    """A scenario actor. `spec` is its behaviour's typed model (models.py) as the route plays it:
+    every '$name' already the route's value (builder.route_spec), every absent key its default."""
+
     triggered = False
     ends_opposite_traffic = False  # set once it takes over the opposite lane (upstream's ChangeOppositeBehavior)
 
-    def __init__(self, spec: dict, ctx: SumoContext, index: int):
+    def __init__(self, spec, ctx: SumoContext, index: int):
         self.spec, self.ctx, self.index = spec, ctx, index
-
-    def get(self, key, default=None):
-        return param(self.ctx.entry, self.spec.get(key), default)
 
     def setup(self) -> list[str]:
         return []

@@ -8,6 +8,8 @@ import numpy as np
 from caad_sim.actors.base import Actor, _gap, _route_pose, arrives_within, behaviour
 from caad_sim.scenario import models
 
+WALKING_SPEED = {"pedestrian": 1.8, "bicycle": 4.0}  # m/s, where the file gives no `speed`
+
 
 @behaviour(models.CrossingSpec)
 class Crossing(Actor):
@@ -20,42 +22,43 @@ class Crossing(Actor):
     of crossing angle), or comes within `start_within_m` of it. Played by caad-sim outside SUMO:
     SUMO's drivers ignore people off the crossings anyway (research, sumo §3)."""
 
+    spec: models.CrossingSpec
+
     def setup(self):
-        ctx = self.ctx
+        ctx, spec = self.ctx, self.spec
         r = ctx.route
         j = np.flatnonzero(r.in_junction)
-        if "after_junction" in self.spec and len(j):
-            s_cross = float(r.s[j[-1]]) + float(self.spec["after_junction"])
-        elif "before_junction" in self.spec and len(j):
-            s_cross = float(r.s[j[0]]) - float(self.spec["before_junction"])
+        if spec.after_junction is not None and len(j):
+            s_cross = float(r.s[j[-1]]) + spec.after_junction
+        elif spec.before_junction is not None and len(j):
+            s_cross = float(r.s[j[0]]) - spec.before_junction
         else:
-            s_cross = ctx.entry.trigger_at_m + float(self.get("distance", 40))
+            s_cross = ctx.entry.trigger_at_m + float(spec.distance)
         self.s_cross = s_cross
-        direction = self.get("direction", "right")
+        direction = spec.direction
         if direction == "outside_of_turn":  # upstream: a left turn's walker from the right, a right turn's from the left
             direction = "left" if ctx.road.get("turn") == "right" else "right"
         side = -1.0 if direction == "right" else 1.0
-        angle = np.deg2rad(float(self.get("crossing_angle", 0.0) or 0.0))
-        start_lat = float(self.spec.get("start_lateral", 5.0))
-        end_lat = float(self.spec.get("end_lateral", 6.0))
+        angle = np.deg2rad(float(spec.crossing_angle))
+        start_lat, end_lat = spec.start_lateral, spec.end_lateral
         p0, heading = _route_pose(ctx, s_cross, side * start_lat)
         p1, _ = _route_pose(ctx, s_cross, -side * end_lat)
         d = p1 - p0
         rot = np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
         self.p0, self.dir = p0, rot @ (d / np.linalg.norm(d))
         self.length = float(np.linalg.norm(d)) + 2.0
-        self.kind = self.spec.get("kind", "pedestrian")
-        self.count = int(self.spec.get("count", 1))
+        self.kind = spec.kind
+        self.count = spec.count
         # upstream's PedestrianCrossing draws each walker's speed and idle time
-        speed = self.get("speed", 1.8 if self.kind == "pedestrian" else 4.0)
+        speed = spec.speed if spec.speed is not None else WALKING_SPEED[self.kind]
         self.speeds = [_gap(speed, ctx.rng) for _ in range(self.count)]
-        self.idles = [_gap(self.spec.get("idle_s", 0.0), ctx.rng) for _ in range(self.count)]
-        self.start_gap = float(self.get("start_gap", 22.0))
-        self.tta = self.spec.get("start_tta_s")
+        self.idles = [_gap(spec.idle_s, ctx.rng) for _ in range(self.count)]
+        self.start_gap = float(spec.start_gap)
+        self.tta = spec.start_tta_s
         if self.tta is not None:
-            steps = np.floor(float(self.get("crossing_angle", 0.0) or 0.0) / 5.0)
-            self.tta = float(self.tta) + float(self.spec.get("start_tta_per_5deg_s", 0.0)) * steps
-        self.start_within = float(self.spec.get("start_within_m", 6.0))
+            steps = np.floor(float(spec.crossing_angle) / 5.0)
+            self.tta = float(self.tta) + spec.start_tta_per_5deg_s * steps
+        self.start_within = spec.start_within_m
         self.t0, self.done, self.now = None, False, 0.0
         self.size = (0.5, 0.5) if self.kind == "pedestrian" else (1.8, 0.7)
         return []

@@ -4,6 +4,8 @@ OppositeActorFlow and InvadingTurn's invading flow)."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from caad_sim import STEP_S
@@ -15,6 +17,7 @@ from caad_sim.actors.base import (
     BrakeForEgo,
     _box_of,
     _gap,
+    _gap_text,
     _route_pose,
     arrives_within,
     behaviour,
@@ -24,6 +27,21 @@ from caad_sim.actors.obstacles import Obstacle
 from caad_sim.geometry import box_corners, boxes_overlap
 from caad_sim.geometry.polyline import Polyline, offset_polyline
 from caad_sim.scenario import models
+
+
+@dataclass(frozen=True)
+class FlowSettings:
+    """How a flow drives, from its spec (ActorFlow) or fixed by its kind (OppositeActorFlow)."""
+    edges: list[str]
+    lane: int
+    lanes: list[int] | None  # one lane per edge, else `lane` on every edge
+    speed: float
+    gap: models.Span | float | str  # m: a span to draw each gap from, or a fixed gap
+    vtype: str
+    prefill: bool
+    brake_for_ego: bool
+    blind: bool
+    wakes: bool
 
 
 @behaviour(models.ActorFlowSpec)
@@ -41,15 +59,23 @@ class ActorFlow(Actor):
     CARLA's traffic manager does for anything on its path; SUMO's own drivers only see vehicles
     going their way."""
 
+    spec: models.ActorFlowSpec
+
+    def flow(self) -> FlowSettings:
+        s = self.spec
+        return FlowSettings(list(s.edges), s.lane, s.lanes, float(s.speed), s.gap, s.vtype, s.prefill, s.brake_for_ego,
+                            s.blind, s.wakes)
+
     def setup(self):
         ls, ctx = self.ctx.ls, self.ctx
-        self.edges = list(self.spec["edges"])
-        self.blind = bool(self.spec.get("blind", False))
+        f = self.settings = self.flow()
+        self.edges = f.edges
+        self.blind = f.blind
         self.awake = False  # a blind flow wakes up (drives as SUMO's drivers do) when one of it hits the ego
         self.ego_braking = BrakeForEgo(ctx)
-        self.lane = int(self.spec.get("lane", 0))
-        self.speed = float(self.get("speed", 10.0))
-        self.gap_spec = self.get("gap", {"from": 15, "to": 25})
+        self.lane = f.lane
+        self.speed = f.speed
+        self.gap_spec = f.gap
         self.count = 0
         self.last = None
         self.source_pos = 0.0  # m along the first edge's lane where vehicles enter
@@ -61,7 +87,7 @@ class ActorFlow(Actor):
             rid = f"sc.flow{self.index}.r{k}"
             ls.route.add(rid, self.edges[k:])
             self.route_ids[k] = rid
-        if self.spec.get("prefill", True):
+        if f.prefill:
             lengths = [ls.lane.getLength(f"{e}_{self._lane_on(k)}") for k, e in enumerate(self.edges)]
             total = float(sum(lengths))
             s = total - 5.0
@@ -77,7 +103,7 @@ class ActorFlow(Actor):
                 pos = min(s - acc, lengths[k] - 0.5)
                 if not self._refused(k, lengths[k] - pos):
                     self.prefilled.append(self._spawn(k, pos, self.speed))
-        return [f"actor flow {self.index}: {self.speed:.1f} m/s, gaps {self.gap_spec}"]
+        return [f"actor flow {self.index}: {self.speed:.1f} m/s, gaps {_gap_text(self.gap_spec)}"]
 
     def _refused(self, k: int, to_end: float) -> bool:
         """Whether SUMO would refuse to insert a car at the flow's speed this close to the end of
@@ -86,20 +112,20 @@ class ActorFlow(Actor):
         lane = f"{self.edges[k]}_{self._lane_on(k)}"
         if all(link.priority in ("major", "signal") for link in self.ctx.map.links if link.from_lane == lane):
             return False
-        decel = self.ctx.ls.vehicletype.getDecel(self.spec.get("vtype", "sc_car"))
+        decel = self.ctx.ls.vehicletype.getDecel(self.settings.vtype)
         return to_end < self.speed**2 / (2.0 * decel) + INSERT_MARGIN
 
     def _lane_on(self, k: int) -> int:
-        lanes = self.spec.get("lanes")
+        lanes = self.settings.lanes
         return int(lanes[k]) if lanes else self.lane
 
     def _spawn(self, k: int, pos: float, speed: float, depart: float | None = None):
         ls = self.ctx.ls
         vid = f"{BLIND_PREFIX if self.blind else 'sc.'}flow{self.index}.{self.count}"
         self.count += 1
-        speed = min(speed, ls.vehicletype.getMaxSpeed(self.spec.get("vtype", "sc_car")))
+        speed = min(speed, ls.vehicletype.getMaxSpeed(self.settings.vtype))
         depart = speed if depart is None else depart
-        ls.vehicle.add(vid, self.route_ids[k], typeID=self.spec.get("vtype", "sc_car"), departLane=str(self._lane_on(k)),
+        ls.vehicle.add(vid, self.route_ids[k], typeID=self.settings.vtype, departLane=str(self._lane_on(k)),
                        departPos=f"{max(pos, 0.0):.2f}", departSpeed=f"{depart:.2f}")
         ls.vehicle.setMaxSpeed(vid, speed)
         ls.vehicle.setLaneChangeMode(vid, 0)
@@ -121,10 +147,10 @@ class ActorFlow(Actor):
                         self.last = None
             self.prefilled = []
         ids = set(ls.vehicle.getIDList())
-        if self.spec.get("brake_for_ego"):
+        if self.settings.brake_for_ego:
             prefix = f"sc.flow{self.index}."
             self.ego_braking.update([vid for vid in sorted(ids) if vid.startswith(prefix)], lambda vid: self.speed)
-        elif self.blind and self.spec.get("wakes", True):
+        elif self.blind and self.settings.wakes:
             self._wake_on_collision(sorted(ids))
         if self.last is not None and self.last in ids and ls.vehicle.getRoadID(self.last) == self.edges[0]:
             if ls.vehicle.getLanePosition(self.last) < self.source_pos + self.next_gap:
@@ -167,18 +193,22 @@ class OppositeActorFlow(ActorFlow):
     reference point, at that limit, `gap` m apart, with no prefill. Its drivers brake for the ego
     in their lane, as upstream's BasicAgents do."""
 
+    spec: models.OppositeFlowSpec  # type: ignore[assignment]  # its own behaviour's schema, not actor_flow's
+
+    def flow(self) -> FlowSettings:
+        # at the ego lane's speed limit, with no prefill, braking for the ego; a BasicAgent drives
+        # its target speed: a vType without SUMO's spread of desired speeds
+        limit = self.ctx.map.lanes[self.ctx.route.lane_ids[0]].speed_limit
+        return FlowSettings(list(self.spec.edges), self.spec.lane, None, float(limit), self.spec.gap, "sc_agent",
+                            prefill=False, brake_for_ego=True, blind=False, wakes=True)
+
     def setup(self):
         ctx = self.ctx
-        # a BasicAgent drives its target speed: a vType without SUMO's spread of desired speeds
-        self.spec = {**self.spec, "prefill": False, "brake_for_ego": True, "lane": self.spec.get("lane", 0),
-                     "vtype": "sc_agent"}
         limit = ctx.map.lanes[ctx.route.lane_ids[0]].speed_limit
-        self.spec.setdefault("speed", limit)
         super().setup()
-        self.s_ref = ctx.entry.trigger_at_m + float(self.get("at", 0.0))
-        start = dict(self.spec.get("start") or {})
-        self.within_m, self.tta_s = float(start.get("within_m", 50.0)), start.get("tta_s")
-        self.idle_s = float(start.get("idle_s", 5.0))
+        self.s_ref = ctx.entry.trigger_at_m + float(self.spec.at)
+        start = self.spec.start
+        self.within_m, self.tta_s, self.idle_s = start.within_m, start.tta_s, start.idle_s
         lane = ctx.map.lanes[f"{self.edges[0]}_{self.lane}"]
         beyond = OPPOSITE_TIME_DISTANCE * limit * 3.6 + OPPOSITE_BASE_DISTANCE
         source_xy, _ = _route_pose(ctx, self.s_ref + beyond, 0.0)
@@ -187,7 +217,7 @@ class OppositeActorFlow(ActorFlow):
         self.started_at = None
         self.near_at = None
         return [f"opposite flow {self.index}: from {beyond:.0f} m beyond the reference point at {self.speed:.1f} m/s, "
-                f"gaps {self.gap_spec}"]
+                f"gaps {_gap_text(self.gap_spec)}"]
 
     def update(self, progress, time):
         if self.started_at is None:
@@ -220,18 +250,20 @@ class InvadingFlow(Actor):
     from 10 m past the source over half of `distance`, push them over. The cars are placed every
     step (moveToXY), so the shift is exact whatever SUMO's lateral model."""
 
+    spec: models.InvadingFlowSpec
+
     def setup(self):
-        ctx = self.ctx
-        lane = ctx.map.lanes[self.spec.get("lane", "road_back_0")]
-        self.shift = float(self.get("offset", 0.25)) + 0.5 * lane.width - INVADE_CONSTANT
+        ctx, spec = self.ctx, self.spec
+        lane = ctx.map.lanes[spec.lane]
+        self.shift = float(spec.offset) + 0.5 * lane.width - INVADE_CONSTANT
         self.path = Polyline(offset_polyline(lane.centreline, self.shift))
         self.edge, self.lane_index = lane.road_id, lane.index
-        self.speed = float(self.get("speed", ctx.map.lanes[ctx.route.lane_ids[0]].speed_limit))
-        distance = float(self.get("distance", 100.0))
+        self.speed = float(spec.speed) if spec.speed is not None else ctx.map.lanes[ctx.route.lane_ids[0]].speed_limit
+        distance = float(spec.distance)
         t = ctx.entry.trigger_at_m
         self.s_source = float(self.path.project(_route_pose(ctx, t + distance + 30.0, 0.0)[0])[0])
         self.s_sink = float(self.path.project(_route_pose(ctx, t, 0.0)[0])[0])
-        self.gap = float(self.get("gap", 40.0))
+        self.gap = spec.gap
         self.width = ctx.ls.vehicletype.getWidth("sc_car")
         ctx.ls.route.add(f"sc.inv{self.index}.route", [self.edge])
         self.active: list[list] = []  # [id, s along the shifted path, speed]
@@ -239,9 +271,11 @@ class InvadingFlow(Actor):
         # the cones, on the opposite lane's own right (away from us), 0.8 of its half width out
         cone_lateral = 0.5 * lane.width + 0.5 * lane.width + 0.8 * 0.5 * lane.width  # from our route's centre
         start = t + distance + 30.0 - 10.0
-        items = [{"kind": "cone", "ahead": -5.0 * k, "lateral": cone_lateral} for k in range(1, int(0.5 * distance / 5) + 1)]
-        self.cones = Obstacle({"behaviour": "obstacle", "distance": start - t, "direction": "left", "items": items},
-                              ctx, self.index + 100) if items else None
+        # built, not validated: the row of cones is this actor's own, and may be longer than a file's may
+        items = [models.ObstacleItem.model_construct(kind="cone", ahead=-5.0 * k, lateral=cone_lateral)
+                 for k in range(1, int(0.5 * distance / 5) + 1)]
+        cones = models.ObstacleSpec.model_construct(behaviour="obstacle", distance=start - t, direction="left", items=items)
+        self.cones = Obstacle(cones, ctx, self.index + 100) if items else None
         said = self.cones.setup() if self.cones else []
         return [*said, f"an invading flow every {self.gap:g} m at {self.speed:.1f} m/s, {self.shift:.2f} m over"]
 

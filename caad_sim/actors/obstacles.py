@@ -16,7 +16,6 @@ from caad_sim.actors.base import (
     sumo_pose,
 )
 from caad_sim.scenario import models
-from caad_sim.scenario.spec import param
 
 VTYPE_OF = {"car": "parked_car", "police": "police", "cone": "cone", "sign": "sign", "barrier": "barrier",
             "advertisement": "advertisement", "bicycle": "sc_bicycle", "truck": "parked_truck"}
@@ -31,25 +30,26 @@ class Obstacle(Actor):
     reference point (`distance` m past the trigger, or past the route start with `from: start`)
     and `lateral` m towards `direction` from the route's centre line."""
 
+    spec: models.ObstacleSpec
+
     def setup(self):
-        ctx, ls = self.ctx, self.ctx.ls
-        ref = self.spec.get("from", "trigger")
+        ctx, ls, spec = self.ctx, self.ctx.ls, self.spec
+        ref = spec.from_
         if ref == "junction_exit" and ctx.route.first_junction_index is not None:
             j = np.flatnonzero(ctx.route.in_junction)
             origin = float(ctx.route.s[j[-1]])
         else:
             origin = 0.0 if ref == "start" else ctx.entry.trigger_at_m
-        base = float(self.get("distance", 40)) + origin
-        side = -1.0 if self.get("direction", "right") == "right" else 1.0
+        base = float(spec.distance) + origin
+        side = -1.0 if spec.direction == "right" else 1.0
         self.items = []
-        for j, item in enumerate(self.spec.get("items", [{}])):
-            kind = item.get("kind", "car")
-            s = base + float(item.get("sign", 1.0)) * float(param(ctx.entry, item.get("ahead", 0.0), 0.0)) \
-                + float(item.get("ahead_offset", 0.0))
-            lateral = side * float(param(ctx.entry, item.get("lateral", 0.3), 0.3))
-            xy, heading = _start_lane_pose(ctx, s, lateral) if self.spec.get("along") == "start_lane" \
+        for j, item in enumerate(spec.items):
+            kind = item.kind
+            s = base + item.sign * float(item.ahead) + item.ahead_offset
+            lateral = side * float(item.lateral)
+            xy, heading = _start_lane_pose(ctx, s, lateral) if spec.along == "start_lane" \
                 else _route_pose(ctx, s, lateral)
-            heading += np.deg2rad(float(item.get("yaw_deg", 0.0))) * side
+            heading += np.deg2rad(item.yaw_deg) * side
             vid = f"{'st' if kind in STATIC_KINDS else 'pk'}.{self.index}.{j}"
             lane_id, pos, _, _ = route_lane_position(ctx, max(s, 0.0))
             edge = ctx.map.lanes[lane_id].road_id
@@ -61,11 +61,11 @@ class Obstacle(Actor):
             length = ls.vehicletype.getLength(VTYPE_OF.get(kind, "parked_car"))
             width = ls.vehicletype.getWidth(VTYPE_OF.get(kind, "parked_car"))
             self.items.append({"id": vid, "edge": edge, "xy": xy, "heading": heading, "length": length, "width": width,
-                               "door": bool(item.get("door", False)), "side": side, "released": False})
+                               "door": item.door, "side": side, "released": False})
         self.s_first = float(ctx.route.polyline.project(self.items[0]["xy"])[0])  # fixed: project once
         self.door_open = False
-        self.release_after = self.spec.get("release_after_s")
-        self.release_within = float(self.get("release_within_m", 13.0))
+        self.release_after = spec.release_after_s
+        self.release_within = spec.release_within_m
         self.release_clock = None  # when the ego first came within release_within_m
         if self.release_after is not None:  # the junction lanes that lead into the blocker's edge
             internal = [ln for ln in ls.lane.getIDList() if ln.startswith(":")]
@@ -94,9 +94,8 @@ class Obstacle(Actor):
         first = self.items[0]
         gap = self.s_first - progress
         if any(it["door"] for it in self.items) and not self.door_open:
-            opens = self.spec.get("door_opens") or {}
-            tta = opens.get("tta_s")
-            if arrives_within(ls, gap, 0.0 if tta is None else float(tta), float(opens.get("within_m", 20.0))):
+            opens = self.spec.door_opens
+            if arrives_within(ls, gap, opens.tta_s or 0.0, opens.within_m):
                 self.door_open = True
                 events.append(f"a parked car opens its door into the lane, {gap:.0f} m ahead of the ego")
         if self.release_after is not None and not first["released"]:
@@ -163,7 +162,7 @@ class DriveOff(Actor):
         if lane_id is None:
             raise RuntimeError("drive_off needs a route that joins a driving lane")
         lane = ctx.map.lanes[lane_id]
-        pos = float(lane.polyline.project(ctx.route.points[0])[0]) + float(self.get("ahead", 0.0))
+        pos = float(lane.polyline.project(ctx.route.points[0])[0]) + self.spec.ahead
         self.id = f"sc.off{self.index}"
         edges = ctx.ego_edges[ctx.ego_edges.index(lane.road_id):]
         ls.route.add(f"{self.id}.route", edges)
@@ -172,7 +171,7 @@ class DriveOff(Actor):
                        departPos=f"{min(max(pos + 0.5 * length, length), lane.polyline.length):.2f}", departSpeed="0")
         ls.vehicle.setLaneChangeMode(self.id, 0)
         self.xy = lane.polyline.interpolate(max(pos, 0.0))[0]
-        self.drive_m, self.gone = float(self.get("drive_m", 50.0)), False
+        self.drive_m, self.gone = self.spec.drive_m, False
         return [f"{self.id} stands beside the ego on lane {lane_id} and drives off"]
 
     def update(self, progress, time):

@@ -23,8 +23,10 @@ class TrafficLightEvent(Actor):
     program runs on, and an entry without `s` holds for good; `from_start` plays it from the route's
     first step instead of the trigger."""
 
+    spec: models.TrafficLightSpec
+
     def setup(self):
-        ctx = self.ctx
+        ctx, spec = self.ctx, self.spec
         route_lanes = set(ctx.route.lane_ids)
         self.link = next((lk for lk in ctx.map.links if lk.tls_id and lk.via and lk.via[0] in route_lanes), None)
         if self.link is None:
@@ -32,17 +34,17 @@ class TrafficLightEvent(Actor):
         logic = ctx.ls.trafficlight.getAllProgramLogics(self.link.tls_id)[0]
         states = [p.state for p in logic.phases]
         i = self.link.link_index
-        self.state = str(self.get("state", "red"))
+        self.state = spec.state
         if self.state == "red":
             cand = [k for k, st in enumerate(states) if st[i] in "rs" and "G" in st]
         else:
             cand = [k for k, st in enumerate(states) if st[i] in "Gg"]
         self.phase = cand[0]
-        self.hold_s = float(self.get("hold_s", 12.0))
-        self.green_with = set(self.spec.get("green_with", []) or [])
-        self.red_s = float(self.get("red_s", 0.0))
+        self.hold_s = float(spec.hold_s)
+        self.green_with = set(spec.green_with or [])
+        self.red_s = float(spec.red_s)
         self.switch_at = None
-        self.freeze = list(self.spec.get("freeze") or [])
+        self.freeze = list(spec.freeze or [])
         self.frozen_at = None
         if self.green_with or self.freeze:
             roads = {lane.road_id for lane in ctx.map.lanes.values() if not lane.road_id.startswith(":")}
@@ -56,11 +58,11 @@ class TrafficLightEvent(Actor):
             def frozen(ego_char):
                 return "".join("G" if edge_of.get(j) in self.green_with else ego_char if edge_of.get(j) == ego_edge
                                else "r" for j in range(len(states[0])))
-            self.frozen_red, self.frozen_green = frozen("r"), frozen(str(self.spec.get("ego_green", "g")))
-        start = self.spec.get("initial", "green" if self.state == "red" else "red")
+            self.frozen_red, self.frozen_green = frozen("r"), frozen(spec.ego_green)
+        start = spec.initial or ("green" if self.state == "red" else "red")
         init = [k for k, st in enumerate(states) if (st[i] in "Gg") == (start == "green")]
         ctx.ls.trafficlight.setPhase(self.link.tls_id, init[0])
-        if self.freeze and self.spec.get("from_start", False):
+        if self.freeze and spec.from_start:
             self.triggered = True
             return self._next_frozen(0.0)
         return []
@@ -83,9 +85,9 @@ class TrafficLightEvent(Actor):
             tl.setProgram(tls, "0")  # the signal program runs on from where it is
             return [f"light {tls} runs its program again"]
         step = self.freeze.pop(0)
-        ego = str(step.get("ego", "red"))
+        ego = step.ego
         tl.setRedYellowGreenState(tls, self.frozen_red if ego == "red" else self.frozen_green)
-        hold = step.get("s")
+        hold = step.s
         self.frozen_at = None if hold is None else time + float(hold)
         return [f"light {tls} frozen: {ego} for the ego" + (f" for {float(hold):g} s" if hold is not None else "")
                 + ", red for the others"]

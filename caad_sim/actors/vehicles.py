@@ -48,18 +48,20 @@ class CutIn(ScriptedVehicle):
     and pulls into the ego's lane just ahead of it once the ego is `start_gap` m behind it, or, with
     `start_tta_s`, on the ego's time to arrival at its spot (upstream's InTimeToArrivalToLocation)."""
 
+    spec: models.CutInSpec
+
     def setup(self):
         ctx = self.ctx
-        side = -1.0 if self.get("direction", "right") == "right" else 1.0
-        self.lat0 = side * float(self.spec.get("lateral", 3.5))
-        self.s = ctx.entry.trigger_at_m + float(self.get("distance", 30)) + float(self.spec.get("ahead", 0.0))
+        side = -1.0 if self.spec.direction == "right" else 1.0
+        self.lat0 = side * float(self.spec.lateral)
+        self.s = ctx.entry.trigger_at_m + float(self.spec.distance) + float(self.spec.ahead)
         self.id = f"sc.cut{self.index}"
         self._add(self.id, "sc_car", self.s, self.lat0)
-        self.speed_after = float(self.get("speed", 6.0))
-        self.duration = float(self.get("duration", 2.5))
-        self.start_gap = float(self.get("start_gap", 16.0))
-        self.tta = self.spec.get("start_tta_s")
-        self.start_within = float(self.spec.get("start_within_m", 10.0))
+        self.speed_after = float(self.spec.speed)
+        self.duration = float(self.spec.duration)
+        self.start_gap = float(self.spec.start_gap)
+        self.tta = self.spec.start_tta_s
+        self.start_within = float(self.spec.start_within_m)
         self.state, self.t = "waiting", 0.0
         self.v = 0.0
         self.lat = self.lat0
@@ -111,22 +113,24 @@ class RampCutIn(ScriptedVehicle):
     the ego's lane at `speed_perc` % of the ego's speed: `same_lane_s` in its lane, the change over
     `change_s`, `other_lane_s` in the ego's lane, and is gone (CutIn, then ActorDestroy)."""
 
+    spec: models.RampCutInSpec
+
     def setup(self):
         ctx = self.ctx
-        lanes = [ctx.map.lanes[ln] for ln in self.spec.get("path", ["ramp_0", "weave_0"])]
+        lanes = [ctx.map.lanes[ln] for ln in self.spec.path]
         self.path = Polyline(np.vstack([ln.centreline for ln in lanes]))
         merge = float(self.path.project(lanes[-1].centreline[0])[0])
-        self.s_target = merge + float(self.get("lead", 10.0))
+        self.s_target = merge + float(self.spec.lead)
         # the ego reaches the merge where its route first runs on the merged-into lane's edge
         edge = lanes[-1].road_id
         first = next((i for i, ln in enumerate(ctx.route.lane_ids) if ctx.map.lanes[ln].road_id == edge), 0)
         self.s_ego_merge = float(ctx.route.s[first])
-        start_xy, _ = _route_pose(ctx, ctx.entry.trigger_at_m + float(self.get("ahead", 22.0)), 0.0)
+        start_xy, _ = _route_pose(ctx, ctx.entry.trigger_at_m + float(self.spec.ahead), 0.0)
         self.s = min(float(self.path.project(start_xy)[0]), self.s_target - 1.0)
         self.id = f"sc.cut{self.index}"
         self._add(self.id, "sc_car", 0.0, 0.0)
         self.state, self.t, self.v, self.lat, self.lat0 = "waiting", 0.0, 0.0, 0.0, 0.0
-        self.perc = float(self.get("speed_perc", 80.0)) / 100.0
+        self.perc = float(self.spec.speed_perc) / 100.0
         self.xy = self._place_on_path()
         return [f"{self.id} waits on the on-ramp, {self.s_target - self.s:.0f} m from its meeting point"]
 
@@ -162,11 +166,11 @@ class RampCutIn(ScriptedVehicle):
             self.xy = self._place_on_path()
             return events
         self.s += self.v * STEP_S
-        change_from = self.t + float(self.get("same_lane_s", 0.3))
-        change_s = float(self.get("change_s", 2.0))
+        change_from = self.t + float(self.spec.same_lane_s)
+        change_s = float(self.spec.change_s)
         frac = float(np.clip((time - change_from) / change_s, 0.0, 1.0))
         self.lat = self.lat0 * (1.0 - frac * frac * (3 - 2 * frac))
-        if time - change_from > change_s + float(self.get("other_lane_s", 3.0)) or self.s >= self.ctx.route.s[-1] - 1.0:
+        if time - change_from > change_s + float(self.spec.other_lane_s) or self.s >= self.ctx.route.s[-1] - 1.0:
             ls.vehicle.remove(self.id)
             return [*events, f"{self.id} has cut in and is gone"]
         yaw = -np.sign(self.lat0) * 0.15 if 0.0 < frac < 1.0 else 0.0
@@ -182,14 +186,16 @@ class SideRiders(ScriptedVehicle):
     """Slow cyclists riding at the right edge of the ego's lane (HazardAtSideLane), from
     `distance` m past the trigger for `drive_distance` m at `speed_kmh`."""
 
+    spec: models.SideRidersSpec
+
     def setup(self):
         ctx = self.ctx
         lane = ctx.map.lanes[ctx.route.lane_ids[0]]
         self.lat = -(0.5 * lane.width - 0.6)
-        self.s0 = ctx.entry.trigger_at_m + float(self.get("distance", 40))
-        self.speed = float(self.get("speed_kmh", 11)) / 3.6
-        self.drive = float(self.get("drive_distance", 80))
-        n = int(self.spec.get("count", 2))
+        self.s0 = ctx.entry.trigger_at_m + float(self.spec.distance)
+        self.speed = float(self.spec.speed_kmh) / 3.6
+        self.drive = float(self.spec.drive_distance)
+        n = int(self.spec.count)
         self.riders = []
         for k in range(n):
             vid = f"sc.bike{self.index}.{k}"
@@ -227,6 +233,8 @@ class EmergencyVehicle(Actor):
     """At the trigger, an emergency vehicle with its blue lights on enters the ego's lane
     `distance` m behind it, faster than the traffic (YieldToEmergencyVehicle)."""
 
+    spec: models.EmergencyVehicleSpec
+
     def setup(self):
         self.id = f"sc.ev{self.index}"
         self.added, self.done = False, False
@@ -239,17 +247,17 @@ class EmergencyVehicle(Actor):
             lane = ls.vehicle.getLaneID("ego")
             if not lane or lane.startswith(":"):
                 lane = ctx.route.lane_ids[0]
-            pos = max(ls.vehicle.getLanePosition("ego") - float(self.get("distance", 27)), 0.0)
+            pos = max(ls.vehicle.getLanePosition("ego") - float(self.spec.distance), 0.0)
             edge = lane.rsplit("_", 1)[0]
             ls.route.add(f"{self.id}.route", ctx.ego_edges[ctx.ego_edges.index(edge):])
             speed = self._speed(ls)
             ls.vehicle.add(self.id, f"{self.id}.route", typeID="emergency", departLane=lane.rsplit("_", 1)[1],
                            departPos=f"{pos:.2f}", departSpeed=f"{min(speed, ls.vehicle.getSpeed('ego') + 4.0):.2f}")
-            ls.vehicle.setMaxSpeed(self.id, 45.0 if self.spec.get("speed_over_ego") is not None else speed)
+            ls.vehicle.setMaxSpeed(self.id, 45.0 if self.spec.speed_over_ego is not None else speed)
             ls.vehicle.setLaneChangeMode(self.id, 0)
             # a commanded speed overrides SUMO's keep-right speed adaptation (safe gaps still hold)
             ls.vehicle.setSpeed(self.id, speed)
-            return [f"emergency vehicle {self.id} approaches from {self.get('distance', 27)} m behind"]
+            return [f"emergency vehicle {self.id} approaches from {float(self.spec.distance):g} m behind"]
         if self.added and not self.done:
             if self.id not in ls.vehicle.getIDList():
                 self.done = True
@@ -267,8 +275,8 @@ class EmergencyVehicle(Actor):
         return []
 
     def _speed(self, ls) -> float:
-        over = self.spec.get("speed_over_ego")
-        return float(self.get("speed", 16.0)) if over is None else (_ego_state(ls) or 0.0) + float(over)
+        over = self.spec.speed_over_ego
+        return float(self.spec.speed) if over is None else (_ego_state(ls) or 0.0) + float(over)
 
     def scenario_state(self):
         return {"emergency_vehicle": self.id} if self.added and not self.done else {}
@@ -282,19 +290,21 @@ class ControlLoss(Actor):
     0.055 ± 0.015 and throttle 0.03 ± 0.01 are fractions of full lock and full throttle; here
     they are given in rad of road-wheel angle and m/s^2 (`steer_mean`, `accel_mean`, ...)."""
 
+    spec: models.ControlLossSpec
+
     def setup(self):
         rng = self.ctx.rng
         self.debris = [_route_pose(self.ctx, self.ctx.entry.trigger_at_m + float(d), 0.0)[0]
-                       for d in self.spec.get("at", [14.0, 48.0, 74.0])]
+                       for d in self.spec.at]
         # the signs are drawn now, in order, so the episode's stream does not depend on the ego's path
         self.signs = [(float(rng.choice([-1.0, 1.0])), float(rng.choice([-1.0, 1.0]))) for _ in self.debris]
         self.noise_rng = np.random.default_rng(rng.integers(2**32))
         self.noise, self.inside = (0.0, 0.0), None
-        return [f"{len(self.debris)} debris patches, noise within {float(self.get('within_m', 2.0)):g} m of each"]
+        return [f"{len(self.debris)} debris patches, noise within {float(self.spec.within_m):g} m of each"]
 
     def update(self, progress, time):
         ego_xy, _ = _route_pose(self.ctx, progress, 0.0)
-        within = float(self.get("within_m", 2.0))
+        within = float(self.spec.within_m)
         near = next((k for k, d in enumerate(self.debris) if np.hypot(*(ego_xy - d)) < within), None)
         events = []
         if near is not None and near != self.inside:
@@ -305,8 +315,8 @@ class ControlLoss(Actor):
             return events
         sign_a, sign_s = self.signs[near]
         r = self.noise_rng
-        self.noise = (float(r.normal(sign_a * float(self.get("accel_mean", 0.1)), float(self.get("accel_std", 0.03)))),
-                      float(r.normal(sign_s * float(self.get("steer_mean", 0.0385)), float(self.get("steer_std", 0.0105)))))
+        self.noise = (float(r.normal(sign_a * float(self.spec.accel_mean), float(self.spec.accel_std))),
+                      float(r.normal(sign_s * float(self.spec.steer_mean), float(self.spec.steer_std))))
         return events
 
     def scenario_state(self):
@@ -321,21 +331,23 @@ class PriorityRunner(Actor):
     `start_tta_s` (or is within `start_within_m` of it), it goes straight across at `speed`
     (ConstantVelocityAgent), ignoring the lights, the right of way and everyone."""
 
+    spec: models.PriorityRunnerSpec
+
     def setup(self):
         from caad_sim.scenario.roads import LEFT_OF, OPPOSITE, RIGHT_OF
 
         ctx = self.ctx
         meta = self.ctx.road
         ego_from = meta.get("ego_from", "S")
-        direction = self.get("direction", "right")
+        direction = self.spec.direction
         # upstream: it enters from the approach `direction` names and goes straight across
         src = {"right": RIGHT_OF[ego_from], "left": LEFT_OF[ego_from], "opposite": OPPOSITE[ego_from]}[direction]
         dst = OPPOSITE[src]
         self.edges = [f"{src}_in", f"{dst}_out"]
         self.id = f"sc.run{self.index}"
-        self.speed = float(self.get("speed", 16.7))
+        self.speed = float(self.spec.speed)
         # no bluelight device: with one, SUMO slows an emergency vehicle to a crawl at a red light
-        self.vtype = "emergency_runner" if self.spec.get("kind") == "emergency" else "sc_car"
+        self.vtype = "emergency_runner" if self.spec.kind == "emergency" else "sc_car"
         # upstream's collision location: where the line on from the ego's junction entry meets the
         # runner's line on from its own entry (get_geometric_linear_intersection)
         r = ctx.route
@@ -366,7 +378,7 @@ class PriorityRunner(Actor):
         if self.state == "hidden" and progress >= ctx.entry.trigger_at_m:
             self.state = "standing"
             lane = f"{self.edges[0]}_0"
-            pos = max(ls.lane.getLength(lane) - float(self.get("stand_m", 30.0)), 0.0)
+            pos = max(ls.lane.getLength(lane) - float(self.spec.stand_m), 0.0)
             for vid in ls.edge.getLastStepVehicleIDs(self.edges[0]):  # upstream clears the runner's entry
                 if vid.startswith("bg."):
                     ls.vehicle.remove(vid)
@@ -377,13 +389,13 @@ class PriorityRunner(Actor):
             ls.vehicle.setSpeedMode(self.id, IGNORE_EVERYONE)
             ls.vehicle.setLaneChangeMode(self.id, 0)
             ls.vehicle.setSpeed(self.id, 0.0)
-            return [f"{self.id} stands {float(self.get('stand_m', 30.0)):g} m before the junction, on the "
-                    f"{self.get('direction', 'right')}"]
+            return [f"{self.id} stands {float(self.spec.stand_m):g} m before the junction, on the "
+                    f"{self.spec.direction}"]
         if self.state == "standing" and self.id in ls.vehicle.getIDList() and arrives_within(
                 ls, float(np.hypot(*(self.meet - _route_pose(ctx, progress, 0.0)[0]))),
-                float(self.get("start_tta_s", 2.2)), float(self.get("start_within_m", 12.0))):
+                float(self.spec.start_tta_s), float(self.spec.start_within_m)):
             self.state = "running"
             ls.vehicle.setPreviousSpeed(self.id, self.speed)  # a constant-velocity agent: at speed at once
             ls.vehicle.setSpeed(self.id, self.speed)
-            return [f"{self.id} runs through the junction from the {self.get('direction', 'right')}"]
+            return [f"{self.id} runs through the junction from the {self.spec.direction}"]
         return []

@@ -12,7 +12,8 @@ from caad_sim.geometry.polyline import Polyline, resample_polyline
 
 TEMPORAL_STEPS = 6  # waypoints every 0.5 s for 3 s
 TEMPORAL_DT = 0.5
-TRAJECTORY_STEPS = 8  # a 4 s trajectory at 0.5 s (NAVSIM's), the optional extra "trajectory" of a Plan
+TRAJECTORY_STEPS = 8  # a 4 s trajectory at 0.5 s (NAVSIM's), a Plan's optional `trajectory`
+PLAN_DETAILS = ("trajectory", "modes", "mode_scores", "selected_mode", "agent_futures", "agent_ids")
 SPATIAL_STEP = 2.0  # m between spatial points
 SPATIAL_POINTS = 10
 
@@ -23,9 +24,28 @@ class Plan:
 
     temporal: np.ndarray  # (6, 2) positions at 0.5 s, 1.0 s, ... 3.0 s
     spatial: np.ndarray  # (K, 2) points every 2 m along the path
-    # Optional: "trajectory" (8, 2), the 4 s the temporal plan is the first 3 s of (`caad-sim pdms` scores it);
-    # for visualisation "modes" (M, T, 2) with T >= 6 at 0.5 s, "mode_scores" (M,), "agent_futures" (A, T, 2) ...
-    extras: Mapping[str, Any] = field(default_factory=dict)
+    extras: Mapping[str, Any] = field(default_factory=dict)  # anything else the policy reports; caad-sim reads none of it
+    # What else a planner may report, each read by a named part of caad-sim:
+    trajectory: np.ndarray | None = None  # (8, 2) the 4 s the temporal plan is the first 3 s of (`caad-sim pdms` scores it)
+    modes: np.ndarray | None = None  # (M, T, 2), T >= 6 at 0.5 s: every planning mode (drawn by --rerun)
+    mode_scores: np.ndarray | None = None  # (M,) the modes' scores
+    selected_mode: int | None = None  # the mode the plan follows (its 4 s are the trajectory pdms scores, absent one)
+    agent_futures: np.ndarray | None = None  # (A, T, 2) the agents' predicted futures (drawn by --rerun)
+    agent_ids: np.ndarray | None = None  # (A,) their labels
+
+    def __post_init__(self):
+        # These keys in `extras` (a policy written before the fields, or a Plan off the policy
+        # process's pipe) fill their fields.
+        moved = {k: self.extras[k] for k in PLAN_DETAILS if k in self.extras}
+        if moved:
+            for k, v in moved.items():
+                if getattr(self, k) is None:
+                    object.__setattr__(self, k, int(v) if k == "selected_mode" else v)
+            object.__setattr__(self, "extras", {k: v for k, v in self.extras.items() if k not in moved})
+
+    def details(self) -> dict[str, Any]:
+        """The optional fields that are set, by name (with `extras`: what crosses the policy process's pipe)."""
+        return {k: getattr(self, k) for k in PLAN_DETAILS if getattr(self, k) is not None}
 
     def is_finite(self) -> bool:
         return bool(np.all(np.isfinite(self.temporal)) and np.all(np.isfinite(self.spatial)))
@@ -33,13 +53,11 @@ class Plan:
     @staticmethod
     def along_path(path: np.ndarray, distance_at: np.ndarray, extras=None) -> Plan:
         """A plan on an ego-frame path (starting at the ego) with the distance travelled at each
-        0.5 s waypoint time; distances past the temporal plan's 3 s make its "trajectory" extra."""
+        0.5 s waypoint time; distances past the temporal plan's 3 s make its `trajectory`."""
         poly = Polyline(path) if len(path) >= 2 else Polyline(np.array([[0.0, 0.0], [1e-3, 0.0]]))
         points, _ = poly.interpolate(np.asarray(distance_at, dtype=float))
-        extras = dict(extras or {})
-        if len(points) > TEMPORAL_STEPS:
-            extras["trajectory"] = points
-        return Plan(temporal=points[:TEMPORAL_STEPS], spatial=spatial_points(poly), extras=extras)
+        return Plan(temporal=points[:TEMPORAL_STEPS], spatial=spatial_points(poly), extras=dict(extras or {}),
+                    trajectory=points if len(points) > TEMPORAL_STEPS else None)
 
 
 def spatial_points(path: Polyline) -> np.ndarray:

@@ -128,6 +128,6 @@ class CaADPolicy:
             temporal, spatial, modes, scores, mode, futures = self._loaded.traced(x)
         valid = np.asarray(obs.agents_mask)[: futures.shape[1], -1]
         return Plan(temporal=temporal[0, :TEMPORAL_STEPS].double().numpy(), spatial=spatial[0].double().numpy(),
-                    extras={"modes": modes[0].double().numpy(), "mode_scores": scores[0].double().numpy(),
-                            "selected_mode": int(mode[0]), "agent_futures": futures[0].double().numpy()[valid],
-                            "agent_ids": np.flatnonzero(valid)})
+                    modes=modes[0].double().numpy(), mode_scores=scores[0].double().numpy(),
+                    selected_mode=int(mode[0]), agent_futures=futures[0].double().numpy()[valid],
+                    agent_ids=np.flatnonzero(valid))

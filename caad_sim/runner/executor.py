@@ -24,7 +24,8 @@ from caad_sim.runner.pool import Outcome, WorkerPool, WorkerStop
 from caad_sim.runner.results import RESULTS_FORMAT, ResultsFolder, summary_markdown
 from caad_sim.runner.signals import deferred_signals
 from caad_sim.scenario.abilities import abilities_of
-from caad_sim.scenario.spec import RouteEntry, RouteSet, check_entry, load_scenario
+from caad_sim.scenario.builder import check_entry
+from caad_sim.scenario.spec import RouteEntry, RouteSet, load_scenario
 from caad_sim.vehicle.controller import CONTROLLERS, DEFAULT_CONTROLLER
 
 if TYPE_CHECKING:

@@ -34,7 +34,7 @@ def encode(value):
         return {"control": [float(value.accel), float(value.steer)], "plan": encode(value.plan)}
     if isinstance(value, Plan):
         return {"temporal": encode(np.asarray(value.temporal)), "spatial": encode(np.asarray(value.spatial)),
-                "extras": encode(dict(value.extras))}
+                "extras": encode({**value.extras, **value.details()})}
     if isinstance(value, np.ndarray | np.generic):
         a = np.asarray(value)
         return {ND: [a.dtype.str, list(a.shape), a.ravel().tolist()]}

@@ -22,6 +22,7 @@ ID_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_.-]{0,63}$"
 TOWN_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9.-]{0,31}$"
 NAME_PATTERN = ID_PATTERN  # a route set's name: part of the default results folder
 PARAM_REF = r"^\$[a-z_][a-z0-9_]*$"
+M = TypeVar("M", bound=BaseModel)
 
 # The closed vocabularies come from their one source (abilities.py, roads.py); a type checker sees
 # them as the strings they are, pydantic as the Literal that refuses anything else.
@@ -237,6 +238,9 @@ class Activity(Strict):
     clear_ego_entry: bool = False  # HandleJunctionScenario(clear_ego_entry): none ahead of the ego before the junction
     stop_front: StopFront | None = None  # StopFrontVehicles
     opposite_near: OppositeNear | None = None  # ChangeOppositeBehavior(spawn_dist) near the scenario
+
+
+DEFAULT_VEHICLES_PER_HOUR = 300.0  # the flow model's density when a file gives neither model
 
 
 class Background(Strict):
@@ -463,6 +467,33 @@ class ScenarioFile(Strict):
         return v
 
 
+def _substitute(doc: Any, params: dict) -> Any:
+    """`doc` with each '$name' replaced by params[name]; a mapping's key whose '$name' the route
+    lacks is dropped, so that the field's default applies."""
+    if isinstance(doc, dict):
+        out = {}
+        for k, v in doc.items():
+            if isinstance(v, str) and v.startswith("$") and v[1:] not in params:
+                continue
+            out[k] = _substitute(v, params)
+        return out
+    if isinstance(doc, list):
+        return [_substitute(v, params) for v in doc]
+    if isinstance(doc, str) and doc.startswith("$"):
+        return params[doc[1:]]
+    return doc
+
+
+def resolve_refs(spec: M, params: dict, source, where: str) -> M:
+    """`spec` with every '$name' replaced by the route's parameter `name` (the field's default where
+    the route has none), validated again: a route's value is held to the range of the field it
+    fills, and an actor reads numbers, never '$name'. A mistake names the route file and the field
+    (`where`, for example "routes[3]: actors[0]")."""
+    doc = spec.model_dump(by_alias=True, exclude_unset=True)
+    resolved = _substitute(doc, params)
+    return spec if resolved == doc else validated(type(spec), resolved, source, where)
+
+
 def param_refs(doc: Any, where: str = "") -> list[tuple[str, str]]:
     """Every ('$name' parameter, field path) a scenario mapping reads."""
     out = []
@@ -515,9 +546,6 @@ def _short(value: Any):
         return value if len(value) <= 80 and "\n" not in value else repr(value)[:77] + "..."
     text = repr(value)
     return value if len(text) <= 80 else text[:77] + "..."
-
-
-M = TypeVar("M", bound=BaseModel)
 
 
 def validated(model: type[M], doc: Any, path, prefix: str = "") -> M:

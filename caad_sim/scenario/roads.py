@@ -8,11 +8,16 @@ lane-level path. The layout is backend-agnostic; backends/sumo turns it into pla
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, TypeVar
 
 import numpy as np
 
 from caad_sim.core.errors import SpecError
 from caad_sim.core.types import DEFAULT_SPEED_LIMIT
+
+if TYPE_CHECKING:
+    from pydantic import BaseModel
+A = TypeVar("A", bound="BaseModel")  # an actor's spec (models.py imports this module: no import of it here)
 
 DEFAULT_LANE_WIDTH = 3.5
 SIDEWALK_WIDTH = 2.0
@@ -203,15 +208,14 @@ def resolve_edge(name: str, layout: RoadLayout) -> str:
     return f"{roles[role]}_{rest}" if role in roles and rest else name
 
 
-def resolve_actors(actors, layout: RoadLayout) -> tuple[dict, ...]:
-    """The scenario's actors with their role-named edges (`edges`, `green_with`) made compass names."""
+def resolve_actors(actors: tuple[A, ...], layout: RoadLayout) -> tuple[A, ...]:
+    """The scenario's actors (typed specs) with their role-named edges (`edges`, `green_with`) made
+    compass names."""
     out = []
     for a in actors:
-        a = dict(a)
-        for key in ("edges", "green_with"):
-            if a.get(key):
-                a[key] = [resolve_edge(str(e), layout) for e in a[key]]
-        out.append(a)
+        names = {key: [resolve_edge(str(e), layout) for e in getattr(a, key)]
+                 for key in ("edges", "green_with") if getattr(a, key, None)}
+        out.append(a.model_copy(update=names) if names else a)
     return tuple(out)
 
 

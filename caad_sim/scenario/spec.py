@@ -11,6 +11,15 @@ import yaml
 
 from caad_sim.core.errors import SpecError
 from caad_sim.paths import data_dir
+from caad_sim.scenario.models import (
+    ActorSpec,
+    Background,
+    Flags,
+    RouteEntryModel,
+    RouteSetModel,
+    ScenarioFile,
+    validated,
+)
 
 
 @dataclass(frozen=True)
@@ -50,14 +59,15 @@ class RouteSet:
 
 @dataclass(frozen=True)
 class ScenarioSpec:
+    """A scenario file, validated once: its actors, background and flags are the typed models of
+    models.py (after `Scenario` is built for a route, with every '$name' resolved); the road block
+    stays the mapping the templates in roads.py read."""
     type: str
     summary: str
     road: dict
-    ego: dict = field(default_factory=dict)
-    background: dict = field(default_factory=dict)
-    actors: tuple[dict, ...] = ()
-    signal: dict = field(default_factory=dict)
-    flags: dict = field(default_factory=dict)
+    background: Background = field(default_factory=Background)
+    actors: tuple[ActorSpec, ...] = ()
+    flags: Flags = field(default_factory=Flags)
     path: str = ""
 
 
@@ -164,8 +174,6 @@ def resolve_route_set(name_or_file: str) -> Path:
 
 
 def load_route_set(name_or_file: str) -> RouteSet:
-    from caad_sim.scenario.models import RouteEntryModel, RouteSetModel, validated
-
     path = resolve_route_set(name_or_file)
     doc = load_yaml(path)
     if not isinstance(doc, dict):
@@ -196,8 +204,6 @@ def available_scenarios() -> list[str]:
 
 
 def load_scenario(scenario_type: str, source: str = "") -> ScenarioSpec:
-    from caad_sim.scenario.models import ScenarioFile, validated
-
     path = scenario_path(scenario_type)
     if not path.exists():
         where = source or "route set"
@@ -209,38 +215,5 @@ def load_scenario(scenario_type: str, source: str = "") -> ScenarioSpec:
     model = validated(ScenarioFile, doc, path)
     if model.type != scenario_type:
         raise SpecError(path, "type", f"'{scenario_type}' (the file's name)", model.type)
-    return ScenarioSpec(
-        type=model.type, summary=model.summary, road=dict(doc["road"]),
-        ego=doc.get("ego", {}) or {}, background=doc.get("background", {}) or {}, actors=tuple(doc.get("actors") or ()),
-        signal=doc.get("signal", {}) or {}, flags=doc.get("flags", {}) or {},
-        path=str(path),
-    )
-
-
-def check_entry(entry: RouteEntry, spec: ScenarioSpec, where: str) -> None:
-    """What only the pair (route entry, scenario file) can show, before the route runs: every
-    '$param' the scenario reads is in the entry, and every edge it names is on its road."""
-    from caad_sim.scenario.models import param_refs
-    from caad_sim.scenario.roads import build_layout, resolve_actors
-
-    for name, field_path in param_refs({"road": spec.road, "actors": list(spec.actors)}):
-        if name not in entry.params:
-            raise SpecError(entry.source, f"{where}.params.{name}",
-                            f"a value: {Path(spec.path).name} reads ${name} at {field_path}")
-    layout = build_layout(spec, entry)
-    for i, a in enumerate(resolve_actors(spec.actors, layout)):
-        named = [("edges", e) for e in a.get("edges") or []] + [("green_with", e) for e in a.get("green_with") or []]
-        if a.get("behaviour") == "invading_flow":
-            named.append(("lane", str(a.get("lane", "road_back_0")).rsplit("_", 1)[0]))
-        for key, edge in named:
-            if edge not in layout.edges:
-                raise SpecError(spec.path, f"actors[{i}].{key}", f"edges of the {spec.road['template']} road "
-                                f"({', '.join(sorted(layout.edges))})", edge)
-
-
-def param(entry: RouteEntry, value, default=None):
-    """Resolve a spec value: '$name' reads the route entry's parameter `name`."""
-    if isinstance(value, str) and value.startswith("$"):
-        key = value[1:]
-        return entry.params.get(key, default)
-    return value if value is not None else default
+    return ScenarioSpec(type=model.type, summary=model.summary, road=dict(doc["road"]), background=model.background,
+                        actors=tuple(model.actors), flags=model.flags, path=str(path))

@@ -107,10 +107,11 @@ def collect_route(entry, out_dir: str, settings: CollectSettings) -> dict:
         plan = label.plan if isinstance(label, Control) else label
         departing = isinstance(label, Control) and label.accel > DEPART_ACCEL
         offset = noise(scene.ego.speed, departing) if noise else None
-        if episode.step % settings.stride == 0 and plan is not None and "modes" in plan.extras:
-            modes = np.asarray(plan.extras["modes"])
+        if episode.step % settings.stride == 0 and plan is not None and plan.modes is not None \
+                and plan.selected_mode is not None:
+            modes = np.asarray(plan.modes)
             row: dict[str, Any] = {f: np.asarray(getattr(obs, f)) for f in OBS_FIELDS}
-            row.update(gt_temporal=modes[int(plan.extras["selected_mode"])][:FUTURE_STEPS],
+            row.update(gt_temporal=modes[plan.selected_mode][:FUTURE_STEPS],
                        gt_spatial=np.asarray(plan.spatial), step=episode.step, perturbed=offset is not None,
                        slot_ids=list(episode.obs_builder.slot_ids))
             rows.append(row)

@@ -195,14 +195,14 @@ class RerunRecorder(EpisodeObserver):
         here = np.array([[ego.x, ego.y, 0.2]], dtype=np.float32)
         cols["/world/plan/temporal"].add(step, 1, strips=[np.vstack([here, world(plan.temporal)])])
         cols["/world/plan/spatial"].add(step, 1, strips=[np.vstack([here, world(plan.spatial)])])
-        modes = plan.extras.get("modes")
+        modes = plan.modes
         if modes is not None and len(modes):
             modes = np.asarray(modes)
             cols["/world/plan/modes"].add(step, len(modes), strips=list(world(modes).reshape(len(modes), -1, 3)))
-        futures = plan.extras.get("agent_futures")
+        futures = plan.agent_futures
         if futures is not None and len(futures):
             futures = np.asarray(futures)
-            ids = plan.extras.get("agent_ids", range(len(futures)))
+            ids = plan.agent_ids if plan.agent_ids is not None else range(len(futures))
             cols["/world/forecasts"].add(step, len(futures), strips=list(world(futures).reshape(len(futures), -1, 3)),
                                          labels=[str(i) for i in ids])
 

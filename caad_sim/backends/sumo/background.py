@@ -29,7 +29,6 @@ from caad_sim.actors import BrakeForEgo
 from caad_sim.core.types import DEFAULT_SPEED_LIMIT
 from caad_sim.geometry.polyline import Polyline
 from caad_sim.scenario.models import Activity
-from caad_sim.scenario.spec import param
 
 PREFIX = "bg.ba."  # "bg." makes them background in the Scene
 STRATEGIC_ONLY = 1  # TraCI lane change mode: strategic changes only, no overtaking or keep-right
@@ -43,15 +42,16 @@ JUNCTION_CLEAR = 15.0  # m before the junction centre where the opposite sources
 
 
 class BackgroundActivity:
-    def __init__(self, ctx, activity: dict, opposite_of: dict[str, str], opposite_routes: dict[str, list[str]],
+    def __init__(self, ctx, activity: Activity, opposite_of: dict[str, str], opposite_routes: dict[str, list[str]],
                  junction: Junction | None, protected):
-        """`ctx`: the scenario actors' SumoContext; `activity`: the scenario file's background.activity;
+        """`ctx`: the scenario actors' SumoContext; `activity`: the scenario file's background.activity
+        as the route plays it (every '$name' resolved);
         `opposite_of`: each ego edge's reverse edge, where there is one, and `opposite_routes` the
         edges an opposite vehicle drives from there; `junction`: the route's junction centre and,
         for each other entry edge, the edge routes through it; `protected`: points where a scenario
         actor starts, kept clear."""
         self.ctx, self.ls, self.map, self.route = ctx, ctx.ls, ctx.map, ctx.route
-        self.p = Activity.model_validate(activity)
+        self.p = activity
         # its own stream, seeded once from the episode's: its many draws do not shift the actors' later ones
         self.rng = np.random.default_rng(ctx.rng.integers(2**32))
         self.ego_edges = list(ctx.ego_edges)
@@ -326,7 +326,7 @@ class BackgroundActivity:
         if self.near_at is None or time - self.near_at < near.idle_s - 1e-6:
             return []
         self.near_at = -1.0  # done
-        self.opposite_spacing = float(param(self.ctx.entry, near.spawn_dist, self.opposite_spacing))
+        self.opposite_spacing = float(near.spawn_dist)
         return [f"background activity: opposite vehicles now {self.opposite_spacing:g} m apart"]
 
     def _junction_active(self, ego, speed, progress) -> bool:
@@ -426,11 +426,11 @@ def vehicles_near(scene, radius: float = DENSITY_RADIUS) -> int:
     return int(((d <= radius) & np.isin(a.kind, VEHICLE_KINDS) & (a.role != "parked")).sum())
 
 
-def configured_density(activity: dict, lanes: int, opposite_lanes: int, radius: float = DENSITY_RADIUS) -> float:
+def configured_density(activity: Activity, lanes: int, opposite_lanes: int, radius: float = DENSITY_RADIUS) -> float:
     """What upstream's BackgroundActivity parameters put within `radius` m of the ego on a straight
     road with `lanes` lanes its way and `opposite_lanes` the other: road_front + road_back a lane
     (those within the radius), and the opposite lanes' vehicles every opposite_spawn_dist."""
-    p = Activity.model_validate(activity)
+    p = activity
     within = lambda n: sum(1 for k in range(1, n + 1) if k * p.spawn_dist <= radius)  # noqa: E731
     road = (within(p.road_front) + within(p.road_back)) * lanes
     opposite = opposite_lanes * 2.0 * radius / p.opposite_spawn_dist if p.opposite else 0.0

@@ -19,6 +19,7 @@ from caad_sim.core.engine import EngineError
 from caad_sim.core.progress import RouteTracker
 from caad_sim.core.types import Agents, EgoState, ScenarioState, Scene, row_value
 from caad_sim.scenario.builder import Scenario
+from caad_sim.scenario.models import DEFAULT_VEHICLES_PER_HOUR
 
 WARMUP_S = 40.0
 SUMO_OPTIONS = [
@@ -61,9 +62,10 @@ VTYPES = """
 def background_flows(layout, spec) -> list[tuple[list[str], float]]:
     """(edge route, insertion probability per second) of each background flow: the scenario's
     vehicles/hour per driving lane, shared among the flows that start on the same edge."""
-    if spec.background.get("activity") is not None:
+    if spec.background.activity is not None:
         return []  # the activity model keeps the traffic around the ego instead (background.py)
-    vph = float(spec.background.get("vehicles_per_hour", 300.0))
+    vph = spec.background.vehicles_per_hour
+    vph = DEFAULT_VEHICLES_PER_HOUR if vph is None else vph
     flows = []
     for edges in layout.traffic_edges:
         first = layout.edges[edges[0]]
@@ -126,7 +128,7 @@ class SumoBackend:
             ls.vehicle.setSpeedMode("ego", 0)
             ls.vehicle.setLaneChangeMode("ego", 0)
             self.ctx = SumoContext(ls, map_data, route, entry, self.rng, ego_edges, layout.meta)
-            self.actors = [BEHAVIOURS[a["behaviour"]](a, self.ctx, i)
+            self.actors = [BEHAVIOURS[a.behaviour](a, self.ctx, i)
                            for i, a in enumerate(spec.actors)]
             setup_events = [m for a in self.actors for m in a.setup()]
             protected = [p for a in self.actors for p in a.protected_points()]
@@ -135,8 +137,8 @@ class SumoBackend:
             self.actors_end_s = float(route.polyline.project(pts)[0].max()) if len(pts) else float(route.s[-1])
             self._clear_start(route.points[0], protected)
             self.background = None
-            if spec.background.get("activity") is not None:
-                self.background = BackgroundActivity(self.ctx, spec.background["activity"],
+            if spec.background.activity is not None:
+                self.background = BackgroundActivity(self.ctx, spec.background.activity,
                                                      *activity_topology(net, layout, ego_edges), protected)
                 setup_events += self.background.setup(route.points[0])
             self._tls_lanes()
@@ -251,7 +253,7 @@ class SumoBackend:
     def _scenario_state(self) -> ScenarioState:
         flags = self.spec.flags
         started = self.triggered_at is not None
-        end_after, end_past = flags.get("end_after_trigger_m"), flags.get("end_past_actors_m")
+        end_after, end_past = flags.end_after_trigger_m, flags.end_past_actors_m
         ended = started and ((end_after is not None and self.progress >= self.entry.trigger_at_m + float(end_after))
                              or (end_past is not None and self.progress >= self.actors_end_s + float(end_past)))
         running = started and not ended
@@ -259,8 +261,8 @@ class SumoBackend:
         for a in self.actors:
             updates.update(a.scenario_state())
         return ScenarioState(started_at=self.triggered_at, running=running,
-                             actor_blocked_test=not (running and flags.get("timeout_scenario", False)),
-                             wrong_direction_test=not (running and flags.get("opposite_lane_allowed", False)),
+                             actor_blocked_test=not (running and flags.timeout_scenario),
+                             wrong_direction_test=not (running and flags.opposite_lane_allowed),
                              **updates)
 
     def _scene(self, ego: EgoState, events) -> Scene:

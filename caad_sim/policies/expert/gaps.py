@@ -36,7 +36,7 @@ from caad_sim.policies.expert.proposals import lookahead
 from caad_sim.policies.idm import IDMParams, idm_accel_scalar
 from caad_sim.vehicle.bicycle import BicycleParams
 
-PROGRESS_AT = np.arange(1, 9) * 0.5  # s: the times of a plan's 4 s label (the expert's Plan.extras["modes"])
+PROGRESS_AT = np.arange(1, 9) * 0.5  # s: the times of a plan's 4 s label (the expert's Plan.modes)
 GAP_HORIZON = 10.0  # s: long enough to be past a junction, or up to the flow's speed after a merge
 GAP_DT = 0.1  # s: a fast flow's car moves 1.7 m a sample
 GO_ACCEL = 3.0  # m/s^2: full throttle (the bicycle model's limit)

@@ -219,8 +219,8 @@ class ExpertPolicy:
         path = path[path[:, 0] >= 0.0]
         path = np.vstack([np.zeros((1, 2)), path]) if len(path) else np.array([[0.0, 0.0], [1.0, 0.0]])
         return Plan(temporal=modes[best][:TEMPORAL_STEPS], spatial=spatial_points(Polyline(path)),
-                    extras={"modes": modes, "mode_scores": np.asarray(scores, dtype=float), "selected_mode": best,
-                            "agent_ids": np.asarray(ids), "agent_futures": agent_futures})
+                    modes=modes, mode_scores=np.asarray(scores, dtype=float), selected_mode=int(best),
+                    agent_ids=np.asarray(ids), agent_futures=agent_futures)
 
 
 def braking_progress(model: BicycleModel, speed: float, accel: float) -> np.ndarray:

@@ -31,14 +31,13 @@ from caad_sim.vehicle.tracker import track_trajectory
 
 
 def trajectory_of(plan) -> np.ndarray:
-    """(8, 2) ego-frame positions at 0.5 s ... 4 s: the plan's `trajectory` extra, else its chosen
+    """(8, 2) ego-frame positions at 0.5 s ... 4 s: the plan's `trajectory`, else its chosen
     mode when that runs 4 s (the expert's and CaAD's), else its temporal plan continued at its last
     velocity to 4 s."""
-    ex = plan.extras
-    if "trajectory" in ex:
-        traj = np.asarray(ex["trajectory"], dtype=float)
-    elif "modes" in ex and "selected_mode" in ex and np.asarray(ex["modes"]).shape[1] >= TRAJECTORY_STEPS:
-        traj = np.asarray(ex["modes"], dtype=float)[int(ex["selected_mode"])]
+    if plan.trajectory is not None:
+        traj = np.asarray(plan.trajectory, dtype=float)
+    elif plan.modes is not None and plan.selected_mode is not None and np.asarray(plan.modes).shape[1] >= TRAJECTORY_STEPS:
+        traj = np.asarray(plan.modes, dtype=float)[plan.selected_mode]
     else:
         traj = np.asarray(plan.temporal, dtype=float)
     if traj.ndim != 2 or traj.shape[1] != 2 or len(traj) < 1 or not np.all(np.isfinite(traj)):

@@ -1,0 +1,51 @@
+"""A scenario file is parsed once: the actors play typed specs with every '$name' already the
+route's value, and a route value the field cannot take is refused before the route runs."""
+
+from dataclasses import replace
+
+import pytest
+
+from caad_sim.core.errors import SpecError
+from caad_sim.scenario import models
+from caad_sim.scenario.builder import build_scenario, check_entry
+from caad_sim.scenario.spec import load_route_set, load_scenario
+
+BENCH = load_route_set("bench220")
+
+
+def _strings(doc):
+    if isinstance(doc, dict):
+        for v in doc.values():
+            yield from _strings(v)
+    elif isinstance(doc, list):
+        for v in doc:
+            yield from _strings(v)
+    elif isinstance(doc, str):
+        yield doc
+
+
+def test_every_route_plays_typed_actors_with_no_reference_left():
+    for entry in BENCH.routes:
+        spec = build_scenario(entry).spec
+        for a in spec.actors:
+            assert isinstance(a, models.ACTOR_MODELS[a.behaviour]), (entry.id, type(a))
+            assert not [s for s in _strings(a.model_dump()) if s.startswith("$")], (entry.id, a)
+        assert not [s for s in _strings(spec.background.model_dump()) if s.startswith("$")], entry.id
+
+
+def test_a_reference_becomes_the_routes_value_as_a_number():
+    entry = next(e for e in BENCH.routes if e.scenario_type == "InvadingTurn")
+    flow = build_scenario(entry).spec.actors[0]
+    assert isinstance(flow, models.InvadingFlowSpec)
+    assert flow.distance == float(entry.params["distance"]) and flow.offset == float(entry.params["offset"])
+    raw = load_scenario("InvadingTurn").actors[0]
+    assert raw.distance == "$distance"  # the file's own model keeps the reference until a route resolves it
+
+
+def test_a_route_value_out_of_the_fields_range_is_refused_naming_the_route():
+    entry = next(e for e in BENCH.routes if e.scenario_type == "InvadingTurn")
+    bad = replace(entry, params={**entry.params, "distance": "900"})  # the invading flow's field stops at 500 m
+    with pytest.raises(SpecError) as e:
+        check_entry(bad, load_scenario("InvadingTurn"), "routes[0]")
+    assert e.value.file == entry.source and e.value.field == "routes[0].params"
+    assert "actors[0].distance" in e.value.expected and e.value.got == "900"

@@ -15,12 +15,14 @@ import shapely
 from shapely.geometry import Polygon
 
 from caad_sim import EGO_LENGTH, EGO_WIDTH
+from caad_sim.core.vocab import AgentKind, AgentRole, LaneKind
 from caad_sim.geometry.polyline import Polyline, offset_polyline
 
-LANE_KINDS = ("driving", "parking", "bike", "sidewalk")
+LANE_KINDS = tuple(LaneKind)  # the Observation's lane kind indices
 DEFAULT_SPEED_LIMIT = 13.9  # m/s (50 km/h): a lane whose road sets none
-AGENT_KINDS = ("car", "truck", "bus", "bicycle", "pedestrian", "emergency", "static")
-VEHICLE_KINDS = ("car", "truck", "bus", "bicycle", "emergency")
+AGENT_KINDS = tuple(AgentKind)  # the Observation's agent kind indices
+VEHICLE_KINDS = (AgentKind.CAR, AgentKind.TRUCK, AgentKind.BUS, AgentKind.BICYCLE, AgentKind.EMERGENCY)
+MOTOR_KINDS = (AgentKind.CAR, AgentKind.TRUCK, AgentKind.BUS, AgentKind.EMERGENCY)
 COMMANDS = ("follow_lane", "left", "right", "straight", "change_lane_left", "change_lane_right")
 COMMAND_INDEX = {c: i for i, c in enumerate(COMMANDS)}
 # Who has the right of way on a junction link, from the ego's side of it.
@@ -281,7 +283,7 @@ class Agents:
     @cached_property
     def background_vehicles(self) -> np.ndarray:
         """(n,) bool: background traffic that drives (Bench2Drive's min-speed reference)."""
-        return np.array([r == "background" and k in VEHICLE_KINDS for r, k in zip(self.role.tolist(), self.kind.tolist())],
+        return np.array([r == AgentRole.BACKGROUND and k in VEHICLE_KINDS for r, k in zip(self.role.tolist(), self.kind.tolist())],
                         dtype=bool)
 
 

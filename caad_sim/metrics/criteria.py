@@ -15,6 +15,7 @@ from shapely.geometry import LineString
 
 from caad_sim import STEP_S
 from caad_sim.core.types import MapData, Route, Scene
+from caad_sim.core.vocab import AgentKind, Infraction
 from caad_sim.geometry.boxes import boxes_overlap
 from caad_sim.geometry.frames import wrap_angle
 from caad_sim.metrics import events as ev
@@ -73,7 +74,7 @@ class RouteCompletion(Criterion):
 class OutsideRouteLanes(Criterion):
     """Share of the travelled route distance driven off the driving lanes or against traffic."""
 
-    name = "outside_route_lanes"
+    name = Infraction.OUTSIDE_ROUTE_LANES
     ALLOWED_OUT_DISTANCE = 0.5
     MAX_VEHICLE_ANGLE = np.deg2rad(120.0)
     WINDOW = 3 * TICK_RATIO
@@ -118,7 +119,7 @@ class OutsideRouteLanes(Criterion):
             return []
         pct, metres = self.percentage, round(self.wrong, 3)
         step = self.first_step if self.first_step is not None else scene.step
-        return [ev.Event("outside_route_lanes", step, step * STEP_S, ev.outside_lanes_message(metres, pct),
+        return [ev.Event(Infraction.OUTSIDE_ROUTE_LANES, step, step * STEP_S, ev.outside_lanes_message(metres, pct),
                          *self.first_xy, value=round(pct, 2), distance=metres)]
 
 
@@ -156,8 +157,8 @@ class Collision(Criterion):
             if ego.speed < self.EPSILON:
                 continue
             kind = str(agents.kind[i])
-            key = ("collisions_pedestrian" if kind == "pedestrian"
-                   else "collisions_layout" if kind == "static" else "collisions_vehicle")
+            key = (Infraction.COLLISIONS_PEDESTRIAN if kind == AgentKind.PEDESTRIAN
+                   else Infraction.COLLISIONS_LAYOUT if kind == AgentKind.STATIC else Infraction.COLLISIONS_VEHICLE)
             out.append(ev.Event(key, scene.step, scene.time,
                                 ev.collision_message(str(agents.type_id[i]), other, ego.x, ego.y),
                                 ego.x, ego.y, other_id=other))
@@ -174,7 +175,7 @@ def _tail_segment(ego) -> LineString:
 
 
 class RunningRedLight(Criterion):
-    name = "red_light"
+    name = Infraction.RED_LIGHT
     DISTANCE_LIGHT = 15.0
 
     def reset(self, map_data, route):
@@ -196,7 +197,7 @@ class RunningRedLight(Criterion):
             tail = tail or _tail_segment(ego)
             if tail.intersects(LineString(sl.segment)):
                 self.last_light = sl.id
-                out.append(ev.Event("red_light", scene.step, scene.time,
+                out.append(ev.Event(Infraction.RED_LIGHT, scene.step, scene.time,
                                     ev.red_light_message(sl.id, *sl.position), *sl.position, other_id=sl.id))
         return out
 
@@ -205,7 +206,7 @@ class RunningStop(Criterion):
     """A stop sign's zone is the last 4 m of its lane before the line; the ego must drop below
     0.1 m/s at least once while it is affected by the zone (docs/metrics.md)."""
 
-    name = "stop_infraction"
+    name = Infraction.STOP_INFRACTION
     PROXIMITY_THRESHOLD = 4.0
     SPEED_THRESHOLD = 0.1
     WAYPOINT_STEP = 0.5
@@ -254,14 +255,14 @@ class RunningStop(Criterion):
         self.target = None
         if stopped:
             return []
-        return [ev.Event("stop_infraction", scene.step, scene.time, ev.stop_message(sl.id, *sl.position),
+        return [ev.Event(Infraction.STOP_INFRACTION, scene.step, scene.time, ev.stop_message(sl.id, *sl.position),
                          *sl.position, other_id=sl.id)]
 
 
 class InRoute(Criterion):
     """Route deviation: 30 m from the route, or more than 30 % of its length driven over 15 m off it."""
 
-    name = "route_dev"
+    name = Infraction.ROUTE_DEV
     WINDOW = 5 * TICK_RATIO
     OFFROAD_MIN = 15.0
     OFFROAD_MAX = 30.0
@@ -296,13 +297,13 @@ class InRoute(Criterion):
         if not off_route:
             return []
         self.fired = True
-        return [ev.Event("route_dev", scene.step, scene.time, ev.route_deviation_message(*xy), *xy, terminal=True)]
+        return [ev.Event(Infraction.ROUTE_DEV, scene.step, scene.time, ev.route_deviation_message(*xy), *xy, terminal=True)]
 
 
 class ActorBlocked(Criterion):
     """Below 0.1 m/s for more than 60 s; off while a scenario with a timeout runs."""
 
-    name = "vehicle_blocked"
+    name = Infraction.VEHICLE_BLOCKED
     MIN_SPEED = 0.1
     MAX_TIME = 60.0
 
@@ -322,7 +323,7 @@ class ActorBlocked(Criterion):
             self.since = scene.time
         elif scene.time - self.since > self.MAX_TIME:
             self.fired = True
-            return [ev.Event("vehicle_blocked", scene.step, scene.time, ev.blocked_message(scene.ego.x, scene.ego.y),
+            return [ev.Event(Infraction.VEHICLE_BLOCKED, scene.step, scene.time, ev.blocked_message(scene.ego.x, scene.ego.y),
                              scene.ego.x, scene.ego.y, terminal=True)]
         return []
 
@@ -330,7 +331,7 @@ class ActorBlocked(Criterion):
 class MinimumSpeed(Criterion):
     """Ego speed against the mean speed of the background traffic, at 20 route checkpoints."""
 
-    name = "min_speed_infractions"
+    name = Infraction.MIN_SPEED_INFRACTIONS
     CHECKPOINTS = 20
     WINDOW = 2 * TICK_RATIO
     END_FRACTION = 0.95
@@ -351,7 +352,7 @@ class MinimumSpeed(Criterion):
     def _emit(self, scene) -> ev.Event:
         value = round(self.ego_sum / self.bg_sum * 100.0, 2) if self.points > 0 and self.bg_sum > 0 else 100.0
         self._reset_sums()
-        return ev.Event("min_speed_infractions", scene.step, scene.time, ev.min_speed_message(value),
+        return ev.Event(Infraction.MIN_SPEED_INFRACTIONS, scene.step, scene.time, ev.min_speed_message(value),
                         scene.ego.x, scene.ego.y, value=value)
 
     def update(self, scene):
@@ -379,7 +380,7 @@ class YieldToEmergencyVehicle(Criterion):
     """While the emergency-vehicle scenario runs, the ego fails if it is still in front of the EV
     when the scenario ends."""
 
-    name = "yield_emergency_vehicle_infractions"
+    name = Infraction.YIELD_EMERGENCY_VEHICLE_INFRACTIONS
 
     def reset(self, map_data, route):
         super().reset(map_data, route)
@@ -416,7 +417,7 @@ class YieldToEmergencyVehicle(Criterion):
     def _result(self, scene):
         if not self.failing:
             return []
-        return [ev.Event("yield_emergency_vehicle_infractions", scene.step, scene.time, ev.YIELD_EMERGENCY_MESSAGE,
+        return [ev.Event(Infraction.YIELD_EMERGENCY_VEHICLE_INFRACTIONS, scene.step, scene.time, ev.YIELD_EMERGENCY_MESSAGE,
                          scene.ego.x, scene.ego.y)]
 
     def terminate(self, scene):
@@ -429,7 +430,7 @@ class YieldToEmergencyVehicle(Criterion):
 class ScenarioTimeout(Criterion):
     """240 s after a scenario starts. Unreachable under the 200 s cap, kept for fidelity."""
 
-    name = "scenario_timeouts"
+    name = Infraction.SCENARIO_TIMEOUTS
     TIMEOUT = 240.0
 
     def reset(self, map_data, route):
@@ -442,7 +443,7 @@ class ScenarioTimeout(Criterion):
             return []
         if scene.time - float(start) > self.TIMEOUT:
             self.fired = True
-            return [ev.Event("scenario_timeouts", scene.step, scene.time, ev.SCENARIO_TIMEOUT_MESSAGE,
+            return [ev.Event(Infraction.SCENARIO_TIMEOUTS, scene.step, scene.time, ev.SCENARIO_TIMEOUT_MESSAGE,
                              scene.ego.x, scene.ego.y)]
         return []
 

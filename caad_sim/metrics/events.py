@@ -6,26 +6,23 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-# The leaderboard's infraction lists, in the order it writes them.
-INFRACTION_KEYS = (
-    "collisions_layout", "collisions_pedestrian", "collisions_vehicle", "red_light", "stop_infraction",
-    "outside_route_lanes", "min_speed_infractions", "yield_emergency_vehicle_infractions",
-    "scenario_timeouts", "route_dev", "vehicle_blocked", "route_timeout",
-)
-PENALTY_FACTOR = {
-    "collisions_pedestrian": 0.50,
-    "collisions_vehicle": 0.60,
-    "collisions_layout": 0.65,
-    "red_light": 0.70,
-    "stop_infraction": 0.80,
-    "scenario_timeouts": 0.70,
-    "yield_emergency_vehicle_infractions": 0.70,
+from caad_sim.core.vocab import Infraction
+
+INFRACTION_KEYS = tuple(Infraction)  # the leaderboard's infraction lists, in the order it writes them
+PENALTY_FACTOR: dict[str, float] = {
+    Infraction.COLLISIONS_PEDESTRIAN: 0.50,
+    Infraction.COLLISIONS_VEHICLE: 0.60,
+    Infraction.COLLISIONS_LAYOUT: 0.65,
+    Infraction.RED_LIGHT: 0.70,
+    Infraction.STOP_INFRACTION: 0.80,
+    Infraction.SCENARIO_TIMEOUTS: 0.70,
+    Infraction.YIELD_EMERGENCY_VEHICLE_INFRACTIONS: 0.70,
 }
 # Events that end the route, and the failure message each leaves in the status.
 FAILURE_MESSAGE = {
-    "route_dev": "Agent deviated from the route",
-    "vehicle_blocked": "Agent got blocked",
-    "route_timeout": "Agent timed out",
+    Infraction.ROUTE_DEV: "Agent deviated from the route",
+    Infraction.VEHICLE_BLOCKED: "Agent got blocked",
+    Infraction.ROUTE_TIMEOUT: "Agent timed out",
 }
 TICK_RUNTIME = "TickRuntime"
 AGENT_CRASHED = "Agent crashed"

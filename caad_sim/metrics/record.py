@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 
+from caad_sim.core.vocab import Infraction
 from caad_sim.metrics import events as ev
 
 ROUND_SCORES = 6
@@ -16,7 +17,7 @@ def score_penalty(events: list[ev.Event]) -> float:
     for e in events:
         if e.key in ev.PENALTY_FACTOR:
             penalty *= ev.PENALTY_FACTOR[e.key]
-        elif e.key == "outside_route_lanes":
+        elif e.key == Infraction.OUTSIDE_ROUTE_LANES:
             penalty *= 1.0 - float(e.value or 0.0) / 100.0
     return penalty
 
@@ -45,7 +46,7 @@ def is_success(record: dict) -> bool:
     """Bench2Drive's success: Completed or Perfect, and no infraction but min speed."""
     if record["status"] not in ("Completed", "Perfect"):
         return False
-    return all(not v for k, v in record["infractions"].items() if k != "min_speed_infractions")
+    return all(not v for k, v in record["infractions"].items() if k != Infraction.MIN_SPEED_INFRACTIONS)
 
 
 def record_name(route_id: str, rep: int = 0) -> str:

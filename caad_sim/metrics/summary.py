@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 from collections import defaultdict
 
+from caad_sim.core.vocab import Infraction
 from caad_sim.metrics import events as ev
 from caad_sim.metrics.comfort import route_smoothness
 from caad_sim.metrics.record import is_success, rep_of
@@ -19,9 +20,10 @@ LABELS = [
     "Yield emergency vehicles infractions", "Scenario timeouts", "Min speed infractions",
 ]
 _VALUE_KEYS = [
-    "collisions_pedestrian", "collisions_vehicle", "collisions_layout", "red_light", "stop_infraction",
-    "outside_route_lanes", "route_dev", "route_timeout", "vehicle_blocked", "yield_emergency_vehicle_infractions",
-    "scenario_timeouts", "min_speed_infractions",
+    Infraction.COLLISIONS_PEDESTRIAN, Infraction.COLLISIONS_VEHICLE, Infraction.COLLISIONS_LAYOUT,
+    Infraction.RED_LIGHT, Infraction.STOP_INFRACTION, Infraction.OUTSIDE_ROUTE_LANES, Infraction.ROUTE_DEV,
+    Infraction.ROUTE_TIMEOUT, Infraction.VEHICLE_BLOCKED, Infraction.YIELD_EMERGENCY_VEHICLE_INFRACTIONS,
+    Infraction.SCENARIO_TIMEOUTS, Infraction.MIN_SPEED_INFRACTIONS,
 ]
 
 
@@ -33,7 +35,7 @@ def event_numbers(info: dict, key: str, field: str = "value") -> list[float]:
 
 def route_efficiency(info: dict) -> float | None:
     """Mean min-speed percentage of a route; above 1000 % dropped, as Bench2Drive's script does."""
-    values = [v for v in event_numbers(info, "min_speed_infractions") if v <= 1000]
+    values = [v for v in event_numbers(info, Infraction.MIN_SPEED_INFRACTIONS) if v <= 1000]
     return sum(values) / len(values) if values else None
 
 
@@ -49,9 +51,9 @@ def global_record(records: list[dict], total_routes: int, route_info: dict[str, 
         mu = sum(vals) / n
         std[k] = round(math.sqrt(sum((v - mu) ** 2 for v in vals) / (n - 1)), 6) if n > 1 else 0.0
     km = max(sum(r["meta"]["route_length"] / 1000.0 * r["scores"]["score_route"] / 100.0 for r in records), 0.001)
-    infractions = {}
+    infractions: dict[str, float] = {}
     for key in ev.INFRACTION_KEYS:
-        if key == "outside_route_lanes":
+        if key == Infraction.OUTSIDE_ROUTE_LANES:
             metres = sum(m for r in records for m in event_numbers(route_info[r["route_id"]], key, "distance"))
             infractions[key] = round(metres / 1000.0, 3)
         else:
@@ -84,8 +86,8 @@ def ability_row(record: dict, info: dict) -> dict:
     """What Bench2Drive's ability_benchmark.py reads of one route (see abilities.ability_successes)."""
     return {
         "scenario_type": info["scenario_type"], "success": is_success(record),
-        "score_route": record["scores"]["score_route"], "red_light": record["infractions"]["red_light"],
-        "stop": record["infractions"]["stop_infraction"], "route_points": info["route_points"],
+        "score_route": record["scores"]["score_route"], "red_light": record["infractions"][Infraction.RED_LIGHT],
+        "stop": record["infractions"][Infraction.STOP_INFRACTION], "route_points": info["route_points"],
         "first_junction_index": info["first_junction_index"],
     }
 
@@ -145,8 +147,8 @@ def route_infractions(info: dict) -> dict:
     counted, those where the ego was slower than the traffic (they would drown the rest)."""
     events = [e for e in info.get("events", []) if e.get("key") not in (None, "scenario")]
     return {"infractions": [{"key": e["key"], "step": int(e["step"]), "other": str(e.get("other_id") or "")}
-                            for e in events if e["key"] != "min_speed_infractions"],
-            "min_speed_infractions": sum(e["key"] == "min_speed_infractions" and float(e.get("value", 100.0)) < 100.0
+                            for e in events if e["key"] != Infraction.MIN_SPEED_INFRACTIONS],
+            Infraction.MIN_SPEED_INFRACTIONS: sum(e["key"] == Infraction.MIN_SPEED_INFRACTIONS and float(e.get("value", 100.0)) < 100.0
                                          for e in events)}
 
 

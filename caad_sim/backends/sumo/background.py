@@ -26,7 +26,8 @@ import math
 import numpy as np
 
 from caad_sim.actors import BrakeForEgo
-from caad_sim.core.types import DEFAULT_SPEED_LIMIT
+from caad_sim.core.types import DEFAULT_SPEED_LIMIT, MOTOR_KINDS
+from caad_sim.core.vocab import AgentRole
 from caad_sim.geometry.polyline import Polyline
 from caad_sim.scenario.models import Activity
 
@@ -416,14 +417,13 @@ def activity_topology(net, layout, ego_edges: list[str]) -> tuple[dict[str, str]
 
 
 DENSITY_RADIUS = 50.0  # m: the density docs/scenarios.md reports
-VEHICLE_KINDS = ("car", "truck", "bus", "emergency")
 
 
 def vehicles_near(scene, radius: float = DENSITY_RADIUS) -> int:
     """Moving-traffic vehicles (any role but parked) within `radius` m of the ego this step."""
     a = scene.agents
     d = np.hypot(a.x - scene.ego.x, a.y - scene.ego.y)
-    return int(((d <= radius) & np.isin(a.kind, VEHICLE_KINDS) & (a.role != "parked")).sum())
+    return int(((d <= radius) & np.isin(a.kind, MOTOR_KINDS) & (a.role != AgentRole.PARKED)).sum())
 
 
 def configured_density(activity: Activity, lanes: int, opposite_lanes: int, radius: float = DENSITY_RADIUS) -> float:

@@ -29,6 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from caad_sim.core.vocab import AgentKind, AgentRole
 from caad_sim.geometry.boxes import box_clearance
 from caad_sim.geometry.frames import wrap_angle
 from caad_sim.policies.expert.context import RouteContext
@@ -80,11 +81,11 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
     slows for the turn, expects to pass first)."""
     a = scene.agents
     near = np.hypot(a.x - ego.x, a.y - ego.y) < 150.0
-    if not np.any(near & (a.role == "flow")):
+    if not np.any(near & (a.role == AgentRole.FLOW)):
         return None
     # the other drivers: leaders (the gap must not need a start that a car ahead in our lane blocks) and crossers
-    sub = a.select(near & ((a.role == "flow") | ((a.kind != "pedestrian") & (a.speed > 0.3))))
-    is_blind = sub.role == "flow"
+    sub = a.select(near & ((a.role == AgentRole.FLOW) | ((a.kind != AgentKind.PEDESTRIAN) & (a.speed > 0.3))))
+    is_blind = sub.role == AgentRole.FLOW
     ts = np.arange(0.0, GAP_HORIZON + 1e-9, GAP_DT)
     px, py, pyaw = ctx.predictor.predict(sub, ts)
     r = ctx.route

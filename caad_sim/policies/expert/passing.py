@@ -8,6 +8,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from caad_sim.core.vocab import AgentKind, AgentRole
 from caad_sim.geometry.frames import wrap_angle
 from caad_sim.policies.expert import proposals as pr
 from caad_sim.policies.expert.context import ExpertMemory, RouteContext, time_to_cover
@@ -89,7 +90,7 @@ def blocked_ahead(ctx: RouteContext, scene, s_ego: float) -> float | None:
     r = ctx.route
     ends = []
     for k in range(len(a)):
-        if not (a.role[k] == "parked" or a.kind[k] in ("static", "bicycle")):
+        if not (a.role[k] == AgentRole.PARKED or a.kind[k] in (AgentKind.STATIC, AgentKind.BICYCLE)):
             continue
         if np.hypot(a.x[k] - scene.ego.x, a.y[k] - scene.ego.y) > 60.0:
             continue
@@ -117,7 +118,7 @@ def opposite_clear(ctx: RouteContext, scene, s_ego: float, s_end: float) -> tupl
     zone_end = s_end + PASS_RETURN
     t_need = time_to_cover(zone_end - s_ego, scene.ego.speed, accel=PASS_ACCEL, v_max=8.0) + PASS_SPARE_S
     for k in range(len(a)):
-        if a.kind[k] == "pedestrian" or a.role[k] == "parked":
+        if a.kind[k] == AgentKind.PEDESTRIAN or a.role[k] == AgentRole.PARKED:
             continue
         # extended: an oncoming car still beyond the route's end is measured there, not clamped to it
         s_k, lat = r.polyline.project(np.array([a.x[k], a.y[k]]), extend=True)

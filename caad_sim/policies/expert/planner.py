@@ -23,6 +23,7 @@ import shapely
 
 from caad_sim.core.policy import TEMPORAL_DT, TEMPORAL_STEPS, Control, EpisodeInfo, Plan, WorldView, spatial_points
 from caad_sim.core.progress import RouteTracker
+from caad_sim.core.vocab import AgentKind, AgentRole
 from caad_sim.geometry.boxes import box_polygons
 from caad_sim.geometry.frames import to_ego_frame, wrap_angle
 from caad_sim.geometry.polyline import Polyline, project
@@ -109,7 +110,7 @@ class ExpertPolicy:
         a = scene.agents
         near = np.hypot(a.x - ego.x, a.y - ego.y) < AGENT_RANGE + 4.0 * v
         if not skills.takes_gaps:  # without gap acceptance, nothing else plans against the blind flows
-            near &= a.role != "flow"
+            near &= a.role != AgentRole.FLOW
         if gap is not None:
             near &= np.array([i not in gap.handled for i in a.ids], dtype=bool)
         a = a.select(near)
@@ -130,7 +131,7 @@ class ExpertPolicy:
         # 6. rollout
         stops_u = np.array([[s - s_ego + u0 for s in stops]] * len(path_of)).reshape(len(path_of), len(stops))
         state = BicycleState(ego.x, ego.y, ego.yaw, v, ego.steer, ego.acc_lon)
-        static = (a.role == "parked") | (a.kind == "static")
+        static = (a.role == AgentRole.PARKED) | (a.kind == AgentKind.STATIC)
         roll = pr.rollout(self.model, state, paths, path_of, v0, ref_xy, au, alat, av, a.length, a.width,
                           stops_u, ego.length, ego.width, self.idm, np.where(static, STATIC_STANDOFF, 0.0))
         # 7. scoring. Agents our box already overlaps are left out, so that we can still move away

@@ -11,6 +11,7 @@ import shapely
 from shapely.geometry import LineString
 
 from caad_sim import STEP_S
+from caad_sim.core.vocab import AgentKind, AgentRole
 from caad_sim.geometry.frames import wrap_angle
 from caad_sim.policies.expert.context import ExpertMemory, RouteContext, time_to_cover
 
@@ -55,7 +56,7 @@ def blocked_exits(ctx: RouteContext, scene, front: float, ego) -> list[float]:
         entry, exit_ = float(r.s[i]), float(r.s[j])
         if front > entry - 0.5 or entry - front > 40.0:
             continue  # already in it, or far
-        standing = (a.speed < 0.5) & (a.kind != "pedestrian") & (a.role != "parked")
+        standing = (a.speed < 0.5) & (a.kind != AgentKind.PEDESTRIAN) & (a.role != AgentRole.PARKED)
         if not np.any(standing):
             continue
         s_a, lat = r.polyline.project(np.stack([a.x[standing], a.y[standing]], -1))
@@ -112,7 +113,7 @@ def foes(ctx: RouteContext, scene, i0: int, i1: int, s_out: float, s_ego: float,
     t_clear = time_to_cover(s_out + 6.0 - s_ego, v)
     ts = np.arange(0.0, YIELD_HORIZON + 1e-9, STEP_S)
     # drivers of a blind flow never give way: the gap plan (gaps.py) times our entry between them
-    moving = (a.speed > 0.3) & (a.kind != "pedestrian") & (a.role != "parked") & (a.role != "flow")
+    moving = (a.speed > 0.3) & (a.kind != AgentKind.PEDESTRIAN) & (a.role != AgentRole.PARKED) & (a.role != AgentRole.FLOW)
     near = np.hypot(a.x - ego.x, a.y - ego.y) < 90.0
     idx = np.flatnonzero(moving & near)
     if not len(idx):

@@ -46,7 +46,7 @@ class ReferenceScorer:
         return (ego.x[b, t] - ego.rear_to_centre * math.cos(ego.yaw[b, t]),
                 ego.y[b, t] - ego.rear_to_centre * math.sin(ego.yaw[b, t]))
 
-    def score_one(self, ego, agents, b):
+    def score_one(self, ego, agents, b):  # noqa: C901 (a reference transcription, kept close to its source)
         p = self.p
         T = ego.x.shape[1]
         areas = [self.areas(ego, b, t) for t in range(T)]
@@ -108,8 +108,8 @@ class ReferenceScorer:
         ddc = 1.0 if onc < p.ddc_compliance else 0.5 if onc < p.ddc_violation else 0.0
         s0 = self.centre.project(Point(ego.x[b, 0], ego.y[b, 0]))
         s1 = self.centre.project(Point(ego.x[b, -1], ego.y[b, -1]))
-        return dict(nc=nc, dac=dac, ddc=ddc, ttc=ttc, progress=max(s1 - s0, 0.0), collision_step=coll_step,
-                    ttc_step=ttc_step, oncoming_progress=onc)
+        return {"nc": nc, "dac": dac, "ddc": ddc, "ttc": ttc, "progress": max(s1 - s0, 0.0), "collision_step": coll_step,
+                    "ttc_step": ttc_step, "oncoming_progress": onc}
 
     def comfortable(self, ego, b):
         """NAVSIM v1.1's six checks on one trajectory, with scipy's filter itself."""

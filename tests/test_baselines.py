@@ -17,7 +17,7 @@ def routes_of(*abilities):
     return [e.id for e in MINI.routes if e.scenario_type in types]
 
 
-@pytest.mark.parametrize("policy, limits", [
+@pytest.mark.parametrize(("policy", "limits"), [
     # runs red lights, hits what crosses or cuts in, drives into the flows that never yield
     ("cruise", {"Traffic_Signs": 50.0, "Emergency_Brake": 50.0, "Merging": 30.0}),
     ("idm", {"Overtaking": 50.0, "Merging": 50.0}),  # never leaves its lane, never yields

@@ -36,7 +36,7 @@ def test_malformed_yaml(tmp_path):
     assert rc == 2 and str(bad) in line and "valid YAML" in line and "line" in line
 
 
-@pytest.mark.parametrize("entry, field, words", [
+@pytest.mark.parametrize(("entry", "field", "words"), [
     ("{id: '1', scenario_type: FlyingCar, length_m: 100}", "routes[0].scenario_type", ["FlyingCar", "44"]),
     ("{id: '1', scenario_type: Accident}", "routes[0].length_m", ["missing"]),
 ])

@@ -88,7 +88,7 @@ def test_train_holds_its_folder_and_a_killed_trainer_leaves_nothing_loadable(tmp
     assert not list(tmp_path.glob(".ckpt.*"))  # the staging folder is gone
 
 
-@pytest.mark.parametrize("factory, extra, words", [("hard_exiter", [], "died (exit status 3)"),
+@pytest.mark.parametrize(("factory", "extra", "words"), [("hard_exiter", [], "died (exit status 3)"),
                                                    ("sleeper", ["--route-timeout", "5"], "wall-clock limit"),
                                                    ("not_a_plan", [], "not a Plan or a Control")])
 def test_pdms_charges_a_policy_that_exits_hangs_or_returns_junk_to_its_route(tmp_path, factory, extra, words):

@@ -76,7 +76,7 @@ def test_red_light_fires_when_the_tail_crosses_the_line_once():
     assert len(evs) == 1
     # the segment from 0.8 half-lengths to half-length + 1 m behind the centre first reaches x = 100 here
     first_x = xs[evs[0].step]
-    assert first_x == 102.0 and 100.0 + 0.8 * 4.89 / 2 <= first_x
+    assert first_x == 102.0 and first_x >= 100.0 + 0.8 * 4.89 / 2
     assert evs[0].message == "Agent ran a red light J:e_0 at (x=100.0, y=0.0, z=0.0)"
     assert run(cr.RunningRedLight(), [scene(i, x, signals={"J:e_0": "green"}) for i, x in enumerate(xs)], map_data=m) == []
 

@@ -90,7 +90,7 @@ def test_a_car_running_into_us_from_behind_is_its_fault_not_ours():
 # -- blinkers at a junction ------------------------------------------------------------------------
 
 @pytest.mark.engine
-@pytest.mark.parametrize("signal, arm", [(-1, "W"), (0, "S"), (1, "E")])
+@pytest.mark.parametrize(("signal", "arm"), [(-1, "W"), (0, "S"), (1, "E")])
 def test_a_car_at_a_junction_is_forecast_the_way_its_blinker_shows(signal, arm):
     """On a real four-way junction (route 28087's), a car 20 m before the junction on the north
     arm, heading south: right blinker -> it turns onto the west arm, none -> straight on to the

@@ -141,9 +141,9 @@ def _waiting_line_everywhere(route, front, ego_width, px, py, length, width):
     """gaps.waiting_line measuring every route point ahead against every path segment: the plain
     form that its pruning must agree with."""
     from caad_sim.geometry.frames import wrap_angle
-    from caad_sim.policies.expert import gaps
+    from caad_sim.policies.expert.config import DEFAULT
 
-    ahead = np.flatnonzero((route.s > front) & (route.s < front + gaps.LINE_LOOKAHEAD))
+    ahead = np.flatnonzero((route.s > front) & (route.s < front + DEFAULT.gaps.line_lookahead))
     if not len(ahead):
         return np.inf
     pts, heading = route.points[ahead], route.heading[ahead]
@@ -155,12 +155,12 @@ def _waiting_line_everywhere(route, front, ego_width, px, py, length, width):
     theta = wrap_angle(np.arctan2(d[..., 1], d[..., 0])[None] - heading[:, None, None])
     across = np.abs(np.sin(theta)) * length[None, :, None] / 2 + np.abs(np.cos(theta)) * width[None, :, None] / 2
     along = np.abs(np.cos(theta)) * length[None, :, None] / 2 + np.abs(np.sin(theta)) * width[None, :, None] / 2
-    hit = dist < 0.5 * ego_width + across + gaps.CORRIDOR_MARGIN
+    hit = dist < 0.5 * ego_width + across + DEFAULT.gaps.corridor_margin
     first = np.flatnonzero(hit.any(axis=(1, 2)))
     if not len(first):
         return np.inf
     m = first[0]
-    return float(route.s[ahead[m]] - along[m][hit[m]].max()) - gaps.CROSS_MARGIN - gaps.WAIT_BUFFER
+    return float(route.s[ahead[m]] - along[m][hit[m]].max()) - DEFAULT.gaps.cross_margin - DEFAULT.gaps.wait_buffer
 
 
 def test_the_waiting_line_measures_only_what_can_reach_the_route_and_finds_the_same_line():
@@ -169,6 +169,7 @@ def test_the_waiting_line_measures_only_what_can_reach_the_route_and_finds_the_s
     from types import SimpleNamespace
 
     from caad_sim.geometry.polyline import Polyline
+    from caad_sim.policies.expert.config import DEFAULT
     from caad_sim.policies.expert.gaps import waiting_line
 
     rng = np.random.default_rng(3)
@@ -186,7 +187,7 @@ def test_the_waiting_line_measures_only_what_can_reach_the_route_and_finds_the_s
         length, width = rng.uniform(1.0, 6.0, agents), rng.uniform(0.5, 2.5, agents)
         front = float(rng.uniform(0.0, route.length))
         want = _waiting_line_everywhere(route, front, 1.84, px, py, length, width)
-        got = waiting_line(SimpleNamespace(route=route), front, 1.84, px, py, length, width)
+        got = waiting_line(SimpleNamespace(route=route, cfg=DEFAULT), front, 1.84, px, py, length, width)
         assert got == want or (np.isinf(got) and np.isinf(want))
         found += np.isfinite(want)
     assert found > 100  # most cases have a line to find

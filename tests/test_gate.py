@@ -223,7 +223,7 @@ def test_the_gate_command_runs_the_baselines_routes_and_stops_when_decided(base,
 pytest_plugins = ["pytester"]
 
 
-@pytest.mark.parametrize("policy, outcome", [("cruise", "failed"), ("idm", "passed")])
+@pytest.mark.parametrize(("policy", "outcome"), [("cruise", "failed"), ("idm", "passed")])
 def test_the_pytest_plugin_turns_the_gate_into_test_results(base, pytester, policy, outcome):
     # a team's own assert on the gated run, through the caad_run fixture (the same run the gate scores)
     pytester.makepyfile(test_team="""

@@ -33,7 +33,7 @@ def refused(capsys, argv) -> str:
     return one_error_line(err)
 
 
-@pytest.mark.parametrize("var, value", [("CAAD_SIM_CACHE", "/etc/passwd"), ("XDG_CACHE_HOME", "/proc/x")])
+@pytest.mark.parametrize(("var", "value"), [("CAAD_SIM_CACHE", "/etc/passwd"), ("XDG_CACHE_HOME", "/proc/x")])
 def test_an_unusable_cache_folder_is_bad_input_not_a_crash_of_every_route(tmp_path, capsys, monkeypatch, var, value):
     monkeypatch.delenv("CAAD_SIM_CACHE", raising=False)
     monkeypatch.setenv(var, value)

@@ -53,7 +53,7 @@ def with_(**changes) -> dict:
 NAN = float("nan")
 
 
-@pytest.mark.parametrize("entry, field, words", [
+@pytest.mark.parametrize(("entry", "field", "words"), [
     (with_(trigger_at_m=NAN), "routes[0].trigger_at_m", ["finite"]),
     (with_(trigger_at_m=1e6), "routes[0].trigger_at_m", ["1000"]),
     (with_(trigger_at_m=-100), "routes[0].trigger_at_m", ["greater than or equal to 0"]),
@@ -86,7 +86,7 @@ def test_bad_route_entries_are_refused(tmp_path, capsys, entry, field, words):
     assert not (tmp_path / "out").exists()
 
 
-@pytest.mark.parametrize("text, field, words", [
+@pytest.mark.parametrize(("text", "field", "words"), [
     ("name: x\nroutes: []\n", "routes", ["at least 1"]),
     ("name: x\nrouts: []\n", "routs", ["known key"]),
     ("name: x\nroutes:\n  - {id: '1', id: '2'}\n", "<file>", ["duplicate key 'id'"]),
@@ -148,7 +148,7 @@ def edit(path: Path, fn) -> None:
     path.write_text(yaml.safe_dump(doc))
 
 
-@pytest.mark.parametrize("change, field, words", [
+@pytest.mark.parametrize(("change", "field", "words"), [
     (lambda d: d["actors"][0].update(behaviour="teleport"), "actors", ["teleport", "obstacle"]),
     (lambda d: d["actors"][0].update(distnce=3), "actors[0].distnce", ["known key", "distance"]),
     (lambda d: d["actors"][0].update(distance="far"), "actors[0].distance", ["number"]),
@@ -191,7 +191,7 @@ def policies(tmp_path, monkeypatch):
     return data_copy(tmp_path, monkeypatch, "policies", registry)
 
 
-@pytest.mark.parametrize("text, field, words", [
+@pytest.mark.parametrize(("text", "field", "words"), [
     ("kind: cruise\nparams: {speed: -5}\n", "params.speed", ["greater than 0"]),
     ("kind: cruise\nparams: {speed: fast}\n", "params.speed", ["number"]),
     ("kind: cruise\nparams: {sped: 3}\n", "params.sped", ["known key", "speed"]),
@@ -222,7 +222,7 @@ def finished(tmp_path_factory):
     return out
 
 
-@pytest.mark.parametrize("damage, words", [
+@pytest.mark.parametrize(("damage", "words"), [
     (lambda o: (o / "checkpoint.json").write_text("{}"), ["_checkpoint.records"]),
     (lambda o: (o / "checkpoint.json").write_text(json.dumps({"_checkpoint": {"records": [{"index": 0}]}})),
      ["records[0].route_id"]),

@@ -27,7 +27,7 @@ def test_a_plan_without_a_4s_trajectory_is_continued_at_its_last_velocity():
     modes = np.stack([given, 2 * given])  # no trajectory: the selected mode's 4 s
     assert np.array_equal(trajectory_of(Plan(temporal=temporal, spatial=np.zeros((10, 2)), modes=modes,
                                              selected_mode=1)), 2 * given)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="finite"):
         trajectory_of(Plan(temporal=np.full((6, 2), np.nan), spatial=np.zeros((10, 2))))
 
 

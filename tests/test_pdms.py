@@ -97,7 +97,7 @@ def test_a_car_running_into_us_from_behind_is_not_our_fault():
     assert straddling.areas.multiple_lanes[0].all() and straddling.nc[0] == 1.0
 
 
-@pytest.mark.parametrize("go_step, car_x0", [(15, 12.0), (14, 13.05)])  # met at steps 11 and 12
+@pytest.mark.parametrize(("go_step", "car_x0"), [(15, 12.0), (14, 13.05)])  # met at steps 11 and 12
 def test_a_stopped_ego_is_never_at_fault_and_then_ignores_that_track(go_step, car_x0):
     # a wrong-way car reaches the standing ego; the ego then pulls away into it, which alone would
     # be a front collision, but the track went on the ignore list at the first contact
@@ -130,7 +130,7 @@ def test_leaving_the_road_fails_drivable_area():
     assert r.dac[0] == 0.0 and r.score[0] == 0.0
 
 
-@pytest.mark.parametrize("speed, oncoming_m, ddc", [(1.0, 1.1, 1.0), (4.0, 4.4, 0.5), (10.0, 11.0, 0.0)])
+@pytest.mark.parametrize(("speed", "oncoming_m", "ddc"), [(1.0, 1.1, 1.0), (4.0, 4.4, 0.5), (10.0, 11.0, 0.0)])
 def test_driving_direction_sums_oncoming_travel_over_one_second(speed, oncoming_m, ddc):
     r = pdm_score(ego_of(drive(speed, y=W / 2)), NONE, road())
     assert r.areas.oncoming[0].all()
@@ -173,7 +173,7 @@ def test_time_to_collision_counts_a_car_at_our_side_only_inside_an_intersection(
     assert plain.nc[0] == junction.nc[0] == 1.0  # a lateral hit in one lane: not ours, junction or not
 
 
-@pytest.mark.parametrize("traj, ok", [
+@pytest.mark.parametrize(("traj", "ok"), [
     (drive(15.0, accel=-3.0), True), (drive(15.0, accel=-6.0), False),
     (drive(8.0, yaw_rate=0.5), True), (drive(8.0, yaw_rate=1.2), False), (drive(5.0, accel=2.6), False),
 ])

@@ -112,7 +112,7 @@ def test_sys_exit_keyboard_interrupt_or_a_failing_reset_is_that_routes_agent_cra
     same_scores(got, clean, but=victims)
 
 
-@pytest.mark.parametrize("factory, words", [("hard_exiter", "exit status 3"), ("self_killer", "killed by SIGKILL")])
+@pytest.mark.parametrize(("factory", "words"), [("hard_exiter", "exit status 3"), ("self_killer", "killed by SIGKILL")])
 def test_a_policy_that_ends_its_own_process_is_that_routes_agent_crash(tmp_path, clean, factory, words):
     p = run(tmp_path / "res", f"hostile_policies:{factory}", CAAD_SIM_HOSTILE_ROUTE=VICTIM)
     assert p.returncode == 0, p.stderr
@@ -124,7 +124,7 @@ def test_a_policy_that_ends_its_own_process_is_that_routes_agent_crash(tmp_path,
     same_scores(got, clean, but=[VICTIM])
 
 
-@pytest.mark.parametrize("factory, words", [("bad_constructor", "constructor failed on purpose"),
+@pytest.mark.parametrize(("factory", "words"), [("bad_constructor", "constructor failed on purpose"),
                                              ("not_a_policy", "returns a Policy"),
                                              ("no_such_factory", "callable"),
                                              ("no_such_module_x:f", "importable")])
@@ -152,7 +152,7 @@ def _hung_run(tmp_path, **env):
     return proc, children(proc.pid)
 
 
-@pytest.mark.parametrize("how, code, word", [(signal.SIGTERM, 143, "terminated"), (signal.SIGINT, 130, "interrupted")])
+@pytest.mark.parametrize(("how", "code", "word"), [(signal.SIGTERM, 143, "terminated"), (signal.SIGINT, 130, "interrupted")])
 def test_sigterm_and_ctrl_c_end_the_run_with_one_line_and_no_process_left(tmp_path, how, code, word):
     proc, kids = _hung_run(tmp_path)
     try:
@@ -220,7 +220,7 @@ def test_a_killed_web_replay_takes_its_viewer_with_it(tmp_path):
 
 # ------------------------------------------------- policy code outside the process that writes results
 
-@pytest.mark.parametrize("factory, words", [("exiting_constructor", "SystemExit"),
+@pytest.mark.parametrize(("factory", "words"), [("exiting_constructor", "SystemExit"),
                                              ("hard_exiting_constructor", "exit status 0"),
                                              ("interrupted_constructor", "KeyboardInterrupt"),
                                              ("raising_name", "name failed on purpose"),

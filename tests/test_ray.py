@@ -70,7 +70,8 @@ def _ray_processes() -> set[int]:
     found = set()
     for pid in filter(str.isdigit, os.listdir("/proc")):
         try:
-            cmd = open(f"/proc/{pid}/cmdline", "rb").read().decode(errors="replace")
+            with open(f"/proc/{pid}/cmdline", "rb") as f:
+                cmd = f.read().decode(errors="replace")
         except OSError:
             continue
         if any(word in cmd for word in ("raylet", "gcs_server", "ray::", "default_worker.py")):

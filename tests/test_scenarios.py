@@ -126,7 +126,7 @@ def test_stop_sign_means_a_full_stop_at_the_line():
 # The probe of the blind flows: cruise, blind at 8 m/s, through HiP-AD's controller, whose slow
 # start puts it in the flows' path on time. Under the tracker cruise reaches 8 m/s sooner and
 # slips between flow cars on some routes; what is tested is the flow, so the probe is pinned.
-PROBE = dict(policy="cruise", controller="hipad")
+PROBE = {"policy": "cruise", "controller": "hipad"}
 BLIND_FLOW_ROUTES = ["2084", "3086", "2201", "23901", "23695", "28087", "2115", "3936", "28099", "2050", "2273",
                      "23771", "23658"]
 # where the expert takes a gap in the flow (docs/scenarios.md lists those it cannot)
@@ -419,7 +419,7 @@ def test_the_highway_cut_in_comes_down_the_ramp_in_sync_with_the_ego_and_cuts_in
     assert_expert_passes(record)
 
 
-@pytest.mark.parametrize("route_id, tta, within", [("1711", 2.35, 10.0), ("2709", 2.7, 15.0)])  # ParkingCutIn, StaticCutIn
+@pytest.mark.parametrize(("route_id", "tta", "within"), [("1711", 2.35, 10.0), ("2709", 2.7, 15.0)])  # ParkingCutIn, StaticCutIn
 def test_the_cut_in_starts_on_time_to_arrival(route_id, tta, within):
     """Upstream's InTimeToArrivalToLocation on the cut-in car's spot: it pulls out when the ego,
     at its present speed, is `tta` s from it, or `within` m, for a fast and a slow ego alike."""
@@ -820,7 +820,7 @@ def test_a_green_with_edge_not_on_the_road_is_a_clear_setup_error():
 
 
 # DynamicObjectCrossing, ParkingCrossingPedestrian, VehicleTurningRoute, VehicleTurningRoutePedestrian
-@pytest.mark.parametrize("route_id, tta, kind", [("17752", 2.1, "pedestrian"), ("3248", 2.15, "pedestrian"),
+@pytest.mark.parametrize(("route_id", "tta", "kind"), [("17752", 2.1, "pedestrian"), ("3248", 2.15, "pedestrian"),
                                                  ("2144", 1.8, "bicycle"), ("2164", 2.2, "pedestrian")])
 def test_the_walker_starts_on_time_to_arrival_whatever_the_egos_speed(route_id, tta, kind):
     """Upstream's InTimeToArrivalToLocation: the walker (or cyclist) starts when the ego, at its

@@ -73,3 +73,32 @@ def test_the_ladder_on_real_routes_loses_what_each_variant_must(tmp_path):
         assert row["met"], row["checks"]
     md = (tmp_path / "validity.md").read_text()
     assert "NOT met" not in md and md.count(" | met |\n") == 1 + sum(len(r["checks"]) for r in out["variants"])  # + header
+
+
+def test_the_experts_tunables_come_from_its_config_and_drive_it():
+    """ExpertConfig is what the expert plans with: one speed fraction instead of five leaves a
+    fifth of the modes on a real route in SUMO, and a tuned config reaches the route context.
+    An unknown tunable in a policy config file is refused with the file and the field."""
+    import gymnasium as gym
+
+    from caad_sim.core.errors import SpecError
+    from caad_sim.core.policy import EpisodeInfo
+    from caad_sim.policies.expert import ExpertPolicy
+    from caad_sim.policies.expert.config import ExpertParams
+    from caad_sim.scenario.models import validated
+
+    env = gym.make("caad_sim.envs:caad_sim/Route-v0", routes="mini54", route_id="1711")
+    try:
+        _, info = env.reset(seed=0)
+        modes = {}
+        for fractions in [(1.0, 0.8, 0.6, 0.4, 0.2), (1.0,)]:
+            expert = ExpertPolicy(config={"proposals": {"speed_fractions": fractions}, "gaps": {"box_margin": 0.5}})
+            expert.reset(EpisodeInfo(info["route_id"], info["scenario_type"], 0))
+            plan = expert.act(None, env.unwrapped.world()).plan
+            modes[len(fractions)] = len(plan.modes)
+            assert expert.ctx.cfg.gaps.box_margin == 0.5 and expert.ctx.predictor.p is expert.cfg.prediction
+        assert modes[5] == 5 * modes[1] and modes[1] >= 1
+    finally:
+        env.close()
+    with pytest.raises(SpecError, match=r"params\.config\.gaps\.box_margn.*known key"):
+        validated(ExpertParams, {"config": {"gaps": {"box_margn": 0.5}}}, "my-expert.yaml", "params")

@@ -16,6 +16,7 @@ of the killed command still alive 10 s later). Writes report.json and report.md 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import random
@@ -32,10 +33,8 @@ def descendants(pid: int) -> list[int]:
     parent_of = {}
     for d in Path("/proc").iterdir():
         if d.name.isdigit():
-            try:
+            with contextlib.suppress(OSError, IndexError, ValueError):
                 parent_of[int(d.name)] = int((d / "stat").read_text().rsplit(")", 1)[1].split()[1])
-            except (OSError, IndexError, ValueError):
-                pass
     out, frontier = [], [pid]
     while frontier:
         parent = frontier.pop()

@@ -67,7 +67,8 @@ def vary(params: dict, rng) -> dict:
 
 
 def main(csv_path: str, md_path: str | None = None) -> None:
-    rows = list(csv.DictReader(open(csv_path)))
+    with open(csv_path) as f:
+        rows = list(csv.DictReader(f))
     weather = weather_ids(md_path)
     bench = [entry_of(r, weather.get(r["route_id"], 0), int(r["route_id"])) for r in rows]
     write("bench220", "All 220 Bench2Drive evaluation routes (leaderboard/data/bench2drive220.xml), in file order;\n"

@@ -8,6 +8,8 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
+from caad_sim.core.observation import Observation
+from caad_sim.core.types import MapData, Route, Scene
 from caad_sim.geometry.polyline import Polyline, resample_polyline
 
 TEMPORAL_STEPS = 6  # waypoints every 0.5 s for 3 s
@@ -95,9 +97,9 @@ class EpisodeInfo:
 class WorldView:
     """What only a privileged policy may read: the present Scene, the MapData and the Route."""
 
-    scene: Any
-    map: Any
-    route: Any
+    scene: Scene
+    map: MapData
+    route: Route
 
 
 @runtime_checkable
@@ -109,4 +111,4 @@ class Policy(Protocol):
 
     def reset(self, episode: EpisodeInfo) -> None: ...
 
-    def act(self, obs, world: WorldView | None) -> Plan | Control: ...
+    def act(self, obs: Observation | None, world: WorldView | None) -> Plan | Control: ...

@@ -5,6 +5,7 @@ own policy from the reference."""
 
 from __future__ import annotations
 
+import contextlib
 import importlib
 import inspect
 import re
@@ -15,7 +16,7 @@ from pydantic import BaseModel, Field
 
 from caad_sim.core.errors import SpecError
 from caad_sim.paths import data_dir
-from caad_sim.policies.expert.skills import ExpertSkills
+from caad_sim.policies.expert.config import ExpertParams
 from caad_sim.scenario.models import Strict, validated
 from caad_sim.scenario.spec import load_yaml
 
@@ -40,7 +41,7 @@ class _NoParams(Strict):
 
 
 # what each kind's constructor takes
-PARAMS: dict[str, type[BaseModel]] = {"cruise": _CruiseParams, "idm": _NoParams, "expert": ExpertSkills, "expert-plan": ExpertSkills, "caad": _NoParams}
+PARAMS: dict[str, type[BaseModel]] = {"cruise": _CruiseParams, "idm": _NoParams, "expert": ExpertParams, "expert-plan": ExpertParams, "caad": _NoParams}
 
 
 if TYPE_CHECKING:
@@ -188,10 +189,8 @@ def make_policy(name: str, checked: bool = False, checkpoint: str | None = None)
         raise SpecError(where, "policy", f"a policy whose constructor succeeds ({type(e).__name__}: {e})", name) from None
     _check_policy(policy, name)
     if not getattr(policy, "name", None):
-        try:
+        with contextlib.suppress(AttributeError):
             policy.name = name
-        except AttributeError:
-            pass
     if not hasattr(policy, "privileged"):  # a plain factory's policy reads the Observation only
         policy.privileged = False
     return policy

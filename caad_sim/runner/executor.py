@@ -221,7 +221,7 @@ def selected_route_ids(route_set, route_ids, types: str | None, abilities: str |
     return keep
 
 
-def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1, seed: int = 0,
+def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1, seed: int = 0,  # noqa: C901
                backend: str = DEFAULT_ENGINE, resume: bool = False, route_ids: list[str] | None = None,
                progress: bool = True, rerun: Recording | None = None, route_timeout: float | None = ROUTE_TIMEOUT_S,
                checkpoint: str | None = None, reps: int = 1, executor: str = "local", address: str | None = None,

@@ -7,6 +7,7 @@ worker killed; and no worker outlives the main process, however that process end
 
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
 import multiprocessing as mp
@@ -81,10 +82,8 @@ def _children(pid: int) -> set[int]:
 
 def _kill_group(pgid: int) -> None:
     """SIGKILL a worker's process group: what policy code started dies with its worker."""
-    try:
+    with contextlib.suppress(ProcessLookupError, PermissionError):
         os.killpg(pgid, signal.SIGKILL)
-    except (ProcessLookupError, PermissionError):
-        pass
 
 
 def _reap_orphans(keep: set[int]) -> None:
@@ -122,10 +121,8 @@ def _send_reply(fd: int, magic: bytes, reply: list) -> None:
 
 def _worker_main(conn, parent_pid: int, work: Callable, magic: bytes) -> None:
     die_with_parent(parent_pid)
-    try:
+    with contextlib.suppress(OSError):
         os.setpgid(0, 0)  # a group of its own, so that its policy's processes can be ended with it
-    except OSError:
-        pass
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the main process's to handle, not ours
     signal.signal(signal.SIGTERM, _stop)
     try:
@@ -244,10 +241,8 @@ class WorkerPool:
                 signal.signal(signal.SIGINT, previous)
         there.close()
         assert proc.pid is not None  # started
-        try:
+        with contextlib.suppress(OSError):
             os.setpgid(proc.pid, proc.pid)  # both sides set it: whichever runs first wins the race
-        except OSError:
-            pass
         self._before.discard(proc.pid)
         os.set_blocking(here.fileno(), False)
         w = _Worker(proc, here, magic)
@@ -264,10 +259,8 @@ class WorkerPool:
                 if not polite:
                     w.proc.terminate()
                 else:
-                    try:
+                    with contextlib.suppress(OSError):
                         w.conn.send(None)
-                    except OSError:
-                        pass
         deadline = time.monotonic() + STOP_GRACE_S
         for w in workers:
             w.proc.join(max(0.0, deadline - time.monotonic()))
@@ -293,7 +286,7 @@ class WorkerPool:
         self.run([Call(name, fn, args)], (), outcomes.append, keep=True)
         return outcomes[0]
 
-    def run(self, tasks: list, args: tuple, on_outcome: Callable[[Outcome], None], keep: bool = False) -> None:
+    def run(self, tasks: list, args: tuple, on_outcome: Callable[[Outcome], None], keep: bool = False) -> None:  # noqa: C901 (the supervision loop in one place)
         """Run `work(task, *args)` for every task (anything with an `id` to name it in messages);
         call `on_outcome` in the main process as each ends, in the order they end. A SpecError
         raised in a worker stops the run and is re-raised. `keep`: the workers stay for a next

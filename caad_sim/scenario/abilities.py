@@ -76,8 +76,8 @@ def ability_successes(row: dict) -> dict[str, bool]:
 def ability_scores(rows: list[dict]) -> dict[str, float | None]:
     """rows: one per route with a record (see ability_successes). Returns succ/total per ability
     (None when an ability has no route) and their mean over the abilities that have routes."""
-    succ = {a: 0 for a in ABILITIES}
-    total = {a: 0 for a in ABILITIES}
+    succ = dict.fromkeys(ABILITIES, 0)
+    total = dict.fromkeys(ABILITIES, 0)
     for r in rows:
         for a, ok in ability_successes(r).items():
             total[a] += 1

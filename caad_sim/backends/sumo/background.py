@@ -213,7 +213,7 @@ class BackgroundActivity:
         xy = np.array([v.getPosition(vid) for vid in ids]).reshape(-1, 2)
         return ids, xy
 
-    def update(self, progress: float, time: float, ego) -> list[str]:
+    def update(self, progress: float, time: float, ego) -> list[str]:  # noqa: C901 (one step of every source, in upstream's order)
         self.ego_s = progress
         events = []
         p, v = self.p, self.ls.vehicle

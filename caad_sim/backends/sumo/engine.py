@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import math
 import shutil
@@ -335,9 +336,7 @@ class SumoBackend:
 
     def close(self):
         if self.running and self.ls is not None:
-            try:
+            with contextlib.suppress(Exception):
                 self.ls.close()
-            except Exception:
-                pass
         self.running = False
         self._remove_demand_file()

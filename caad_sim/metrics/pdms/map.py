@@ -19,7 +19,7 @@ class PolygonSet:
     bit-packed, one bit per polygon, (..., words) uint64."""
 
     def __init__(self, polygons, cell: float = 0.5):
-        self.polygons = [p for p in polygons]
+        self.polygons = list(polygons)
         n = len(self.polygons)
         self.words = max(1, -(-n // 64))
         self.cell = float(cell)

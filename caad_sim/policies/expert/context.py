@@ -11,13 +11,8 @@ import shapely
 from caad_sim.core.policy import WorldView
 from caad_sim.core.progress import stop_lines_on
 from caad_sim.core.types import DEFAULT_SPEED_LIMIT, LaneLink, MapData, Route, StopLine
+from caad_sim.policies.expert.config import DEFAULT, ExpertConfig
 from caad_sim.policies.expert.prediction import LanePredictor
-
-LOOK_BEHIND = 4.0  # m of reference path behind the ego
-LOOK_AHEAD = 90.0
-MAX_LAT_ACCEL = 2.0  # m/s^2 used to cap speed in curves
-GAP_LAT_ACCEL = 4.5  # m/s^2 in a curve while taking a gap in a blind flow: brisk, inside nuPlan's comfort bound (4.89)
-DRIVABLE_TOLERANCE = 0.3  # m, nuPlan's drivable-area tolerance
 
 
 @dataclass(frozen=True)
@@ -30,8 +25,9 @@ class RouteContext:
     junctions: tuple[tuple[int, int, LaneLink | None], ...]  # (entry index, exit index, link) in route order
     drivable: shapely.Geometry  # the drivable area with the tolerance, prepared
     predictor: LanePredictor  # stateful: it keeps the agents' last positions (observe each step)
+    cfg: ExpertConfig = DEFAULT  # the expert's tunables
     target_speeds: np.ndarray | None = None  # (N,) target_speed at each route point: what the expert will drive at
-    gap_speeds: np.ndarray | None = None  # (N,) the same at GAP_LAT_ACCEL: what it drives at through a gap in a blind flow
+    gap_speeds: np.ndarray | None = None  # (N,) the same at gap_lat_accel: what it drives at through a gap in a blind flow
     # the gap plan's last speed profiles and driven path, with their inputs: a waiting ego plans the
     # same ones step after step (gaps.reused)
     repeats: dict = field(default_factory=dict)
@@ -48,7 +44,7 @@ class ExpertMemory:
     gap_start: tuple[float, float] | None = None  # (acceleration held, time of the full-throttle start) of the blind-flow gap plan
 
 
-def route_context(world: WorldView) -> RouteContext:
+def route_context(world: WorldView, cfg: ExpertConfig = DEFAULT) -> RouteContext:
     route, m = world.route, world.map
     hd = np.unwrap(route.heading)
     curv = np.abs(np.gradient(hd, route.s)) if len(route.s) > 2 else np.zeros(len(route.s))
@@ -67,20 +63,21 @@ def route_context(world: WorldView) -> RouteContext:
             i = j + 1
         else:
             i += 1
-    drivable = m.drivable_area.buffer(DRIVABLE_TOLERANCE)
+    drivable = m.drivable_area.buffer(cfg.reference.drivable_tolerance)
     shapely.prepare(drivable)
     speed_limits = np.array([m.lanes[lid].speed_limit if lid in m.lanes else DEFAULT_SPEED_LIMIT for lid in route.lane_ids])
     ctx = RouteContext(route, m, curvature, speed_limits, tuple(stop_lines), tuple(junctions), drivable,
-                       LanePredictor(m))
+                       LanePredictor(m, cfg.prediction), cfg)
+    gap_lat = cfg.reference.gap_lat_accel
     return replace(ctx, target_speeds=np.array([target_speed(ctx, i, s) for i, s in enumerate(route.s)]),
-                   gap_speeds=np.array([target_speed(ctx, i, s, GAP_LAT_ACCEL) for i, s in enumerate(route.s)]))
+                   gap_speeds=np.array([target_speed(ctx, i, s, gap_lat) for i, s in enumerate(route.s)]))
 
 
 def reference(ctx: RouteContext, s_ego: float):
-    """The route from LOOK_BEHIND behind the ego to LOOK_AHEAD ahead, every metre: (s, xy, heading).
-    Past either end it goes straight on along the end's heading."""
-    r = ctx.route
-    s_grid = np.arange(s_ego - LOOK_BEHIND, s_ego + LOOK_AHEAD, 1.0)
+    """The route from `look_behind` behind the ego to `look_ahead` ahead, every metre: (s, xy,
+    heading). Past either end it goes straight on along the end's heading."""
+    r, c = ctx.route, ctx.cfg.reference
+    s_grid = np.arange(s_ego - c.look_behind, s_ego + c.look_ahead, 1.0)
     xy = np.stack([np.interp(s_grid, r.s, r.points[:, 0]), np.interp(s_grid, r.s, r.points[:, 1])], -1)
     beyond = s_grid > r.s[-1]
     if np.any(beyond):
@@ -94,9 +91,11 @@ def reference(ctx: RouteContext, s_ego: float):
     return s_grid, xy, heading
 
 
-def target_speed(ctx: RouteContext, index: int, s_ego: float, lat_accel: float = MAX_LAT_ACCEL) -> float:
-    """The lane's limit, lowered so that every curve of the next 60 m is taken at `lat_accel`."""
+def target_speed(ctx: RouteContext, index: int, s_ego: float, lat_accel: float | None = None) -> float:
+    """The lane's limit, lowered so that every curve of the next 60 m is taken at `lat_accel`
+    (default: the config's `max_lat_accel`)."""
     r = ctx.route
+    lat_accel = ctx.cfg.reference.max_lat_accel if lat_accel is None else lat_accel
     ahead = (r.s >= s_ego) & (r.s <= s_ego + 60.0)
     limit = float(ctx.speed_limits[min(index, len(ctx.speed_limits) - 1)])
     if not np.any(ahead):

@@ -6,7 +6,7 @@ time a full-throttle start into the gap". This step can: it plans the ego's spee
 in the space-time plane of the blind drivers' forecasts (each on its lane at constant speed, which
 is exact for these drivers):
 
-- candidate speed profiles over GAP_HORIZON s: hold an acceleration a1 for tau seconds, then go at
+- candidate speed profiles over `gaps.horizon` s (config.py): hold an acceleration a1 for tau seconds, then go at
   full throttle; plus "stop at the waiting line" (before the first place a blind driver crosses or
   joins our route);
 - a profile is feasible if a blind driver that crosses or comes towards us keeps a margin from
@@ -34,27 +34,11 @@ from caad_sim.geometry.boxes import box_clearance
 from caad_sim.geometry.frames import wrap_angle
 from caad_sim.policies.expert.context import RouteContext
 from caad_sim.policies.expert.proposals import lookahead
-from caad_sim.policies.idm import IDMParams, idm_accel_scalar
+from caad_sim.policies.idm import idm_accel_scalar
 from caad_sim.vehicle.bicycle import BicycleParams
 
 PROGRESS_AT = np.arange(1, 9) * 0.5  # s: the times of a plan's 4 s label (the expert's Plan.modes)
-GAP_HORIZON = 10.0  # s: long enough to be past a junction, or up to the flow's speed after a merge
-GAP_DT = 0.1  # s: a fast flow's car moves 1.7 m a sample
-GO_ACCEL = 3.0  # m/s^2: full throttle (the bicycle model's limit)
 ACCEL_TAU = BicycleParams().accel_tau  # s: how fast the car's acceleration follows the command
-PHASE_ACCELS = np.array([-4.0, -3.0, -2.0, -1.0, 0.0, 1.0, 2.0])  # m/s^2 held before the start
-PHASE_TIMES = np.arange(0.0, 3.01, 0.5)  # s they are held for: a later start is into a gap not yet seen
-CORRIDOR_MARGIN = 0.3  # m beside our box within which a driver is on our path
-CROSS_MARGIN = 0.5  # m kept along the route from a driver joining ahead of us
-BOX_MARGIN = 0.35  # m kept between our box and a crossing or oncoming driver's, at the start of a plan
-KEEP_SLACK = 0.3  # m of that margin a plan under way may use up
-FOLLOWER_MARGIN = 1.5  # m kept ahead of a driver behind us in our lane ...
-FOLLOWER_HEADWAY = 0.3  # ... plus this many seconds of its speed
-ALIGNED = 0.6  # rad between a driver's heading and the route's: it goes our way
-WAIT_BUFFER = 4.5  # m more than the margin, where we wait: room to be at gap speed when the gap comes (a rolling start)
-KEEP_GAIN = 5.0  # m more progress at the horizon for which a profile replaces the one the last step chose
-LINE_LOOKAHEAD = 60.0  # m ahead of our front bumper searched for the waiting line
-WAIT_IDM = IDMParams(min_gap=0.3, headway=0.5, accel=2.0, decel=3.5)  # the approach to the waiting line
 
 
 @dataclass(frozen=True)
@@ -79,14 +63,14 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
     the last moment, with the ego braking hard past its waiting line (2084: a background car on
     the flow's road, which right_of_way.give_way first expects to yield and then, once the ego
     slows for the turn, expects to pass first)."""
-    a = scene.agents
+    a, g = scene.agents, ctx.cfg.gaps
     near = np.hypot(a.x - ego.x, a.y - ego.y) < 150.0
     if not np.any(near & (a.role == AgentRole.FLOW)):
         return None
     # the other drivers: leaders (the gap must not need a start that a car ahead in our lane blocks) and crossers
     sub = a.select(near & ((a.role == AgentRole.FLOW) | ((a.kind != AgentKind.PEDESTRIAN) & (a.speed > 0.3))))
     is_blind = sub.role == AgentRole.FLOW
-    ts = np.arange(0.0, GAP_HORIZON + 1e-9, GAP_DT)
+    ts = np.arange(0.0, g.horizon + 1e-9, g.dt)
     px, py, pyaw = ctx.predictor.predict(sub, ts)
     r = ctx.route
     s_k, lat = r.polyline.project(np.stack([px.ravel(), py.ravel()], -1))
@@ -95,10 +79,10 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
     along = np.abs(np.cos(theta)) * sub.length[:, None] / 2 + np.abs(np.sin(theta)) * sub.width[:, None] / 2
     across = np.abs(np.sin(theta)) * sub.length[:, None] / 2 + np.abs(np.cos(theta)) * sub.width[:, None] / 2
     on_route = (s_k > 0.5) & (s_k < r.s[-1] - 0.5) & (s_k > s_ego - 40.0)
-    in_corr = on_route & (np.abs(lat) < 0.5 * ego.width + across + CORRIDOR_MARGIN)
+    in_corr = on_route & (np.abs(lat) < 0.5 * ego.width + across + g.corridor_margin)
     if not np.any(in_corr):
         return None
-    aligned = np.abs(theta) < ALIGNED
+    aligned = np.abs(theta) < g.aligned
     # the drivers planned against as ones who will not give way: the blind ones, and every other that
     # crosses or comes towards us (one going our way is a leader ahead or a follower, as before)
     firm = is_blind | ~aligned[:, 0]
@@ -120,7 +104,7 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
     # margins along the route, (P, A, T): negative where a profile comes too near a driver
     d = s_k[None] - s_e[:, None, :]
     need = 0.5 * ego.length + along[None] + np.where(
-        aligned[None] & (d < 0.0), FOLLOWER_MARGIN + FOLLOWER_HEADWAY * sub.speed[None, :, None], CROSS_MARGIN)
+        aligned[None] & (d < 0.0), g.follower_margin + g.follower_headway * sub.speed[None, :, None], g.cross_margin)
     near = np.abs(d) - need
     # a blind driver that crosses or comes towards us: the two boxes themselves, ours where the
     # profile puts it on the path we drive. Along the route, a box that crosses at an angle counts
@@ -137,8 +121,8 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
         ex, ey, eh = driven_path(ctx, ego, s_ego, v_e[0], ts, s_e)  # (P, T) each
         clear = box_clearance(ex[:, ti], ey[:, ti], eh[:, ti], ego.length, ego.width,
                               px[ai, ti][None], py[ai, ti][None], pyaw[ai, ti][None],
-                              sub.length[ai][None], sub.width[ai][None]) - BOX_MARGIN
-        clear[wait_index] += BOX_MARGIN  # standing at the line, cars may pass close by: they do not come into us
+                              sub.length[ai][None], sub.width[ai][None]) - g.box_margin
+        clear[wait_index] += g.box_margin  # standing at the line, cars may pass close by: they do not come into us
         near[:, ai, ti] = clear
     near = np.where(checked[None], near, np.inf)  # (P, A, T)
     slack_blind, slack_other = near[:, firm].min(axis=(1, 2)), near[:, ~firm].min(axis=(1, 2), initial=np.inf)
@@ -147,7 +131,7 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
     if np.any(behind):
         gap = s_e[:, -1:] - s_k[None, behind, -1] - need[:, behind, -1]
         closing = np.maximum(sub.speed[None, behind] - v_e[:, -1:], 0.0)
-        slack_blind = np.minimum(slack_blind, (gap - closing**2 / (2.0 * GO_ACCEL)).min(axis=1))
+        slack_blind = np.minimum(slack_blind, (gap - closing**2 / (2.0 * g.go_accel)).min(axis=1))
     # the most progress among the profiles that keep every margin; failing that, the blind drivers' margins
     # come first (the others brake for us), and with none kept, the profile that comes nearest to them
     def chosen(best: int, feasible: bool) -> GapPlan:
@@ -158,12 +142,12 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
     for slack in (np.minimum(slack_blind, slack_other), slack_blind):
         ok = slack >= 0.0
         if keep is not None:  # the plan under way may use some of its margin (it is not driven to the centimetre)
-            ok[keep] |= slack[keep] >= -KEEP_SLACK
+            ok[keep] |= slack[keep] >= -g.keep_slack
         if np.any(ok):
             best = int(np.argmax(np.where(ok, s_e[:, -1], -np.inf)))
             # a plan that still keeps its margins is kept: switching each step between profiles of
             # about the same progress drives none of them, and the exact forecasts keep a plan valid
-            if keep is not None and ok[keep] and s_e[best, -1] - s_e[keep, -1] < KEEP_GAIN:
+            if keep is not None and ok[keep] and s_e[best, -1] - s_e[keep, -1] < g.keep_gain:
                 best = keep
             return chosen(best, bool(slack_other[best] >= 0.0))
     return chosen(int(np.argmax(slack_blind)), False)
@@ -248,13 +232,13 @@ def waiting_line(ctx: RouteContext, front: float, ego_width: float, px, py, leng
     """Route s where our front bumper waits: the margins short of the first route point ahead that
     a blind driver's forecast path comes onto (our corridor). Measured on the paths as lines, not
     on their samples in time, so that it stands still while car after car of a flow goes by."""
-    r = ctx.route
-    ahead = np.flatnonzero((r.s > front) & (r.s < front + LINE_LOOKAHEAD))
+    r, g = ctx.route, ctx.cfg.gaps
+    ahead = np.flatnonzero((r.s > front) & (r.s < front + g.line_lookahead))
     if not len(ahead) or px.shape[1] < 2:
         return np.inf
     # only the route points within reach of a driver's path, and only the drivers within reach of
     # one of them: the box round a path, widened by the most any corridor can reach, holds every hit
-    reach = 0.5 * ego_width + 0.5 * np.hypot(length, width) + CORRIDOR_MARGIN + 1e-6  # (A,)
+    reach = 0.5 * ego_width + 0.5 * np.hypot(length, width) + g.corridor_margin + 1e-6  # (A,)
     pts = r.points[ahead]
     gx = np.maximum(np.maximum(px.min(axis=1)[None] - pts[:, :1], pts[:, :1] - px.max(axis=1)[None]), 0.0)
     gy = np.maximum(np.maximum(py.min(axis=1)[None] - pts[:, 1:], pts[:, 1:] - py.max(axis=1)[None]), 0.0)
@@ -272,22 +256,23 @@ def waiting_line(ctx: RouteContext, front: float, ego_width: float, px, py, leng
     theta = wrap_angle(np.arctan2(d[..., 1], d[..., 0])[None] - heading[:, None, None])
     across = np.abs(np.sin(theta)) * length[None, :, None] / 2 + np.abs(np.cos(theta)) * width[None, :, None] / 2
     along = np.abs(np.cos(theta)) * length[None, :, None] / 2 + np.abs(np.sin(theta)) * width[None, :, None] / 2
-    hit = dist < 0.5 * ego_width + across + CORRIDOR_MARGIN
+    hit = dist < 0.5 * ego_width + across + g.corridor_margin
     first = np.flatnonzero(hit.any(axis=(1, 2)))
     if not len(first):
         return np.inf
     m = first[0]
-    return float(r.s[ahead[m]] - along[m][hit[m]].max()) - CROSS_MARGIN - WAIT_BUFFER
+    return float(r.s[ahead[m]] - along[m][hit[m]].max()) - g.cross_margin - g.wait_buffer
 
 
 def _profiles(ctx: RouteContext, s_ego: float, v: float, ego, line: float, v_flow: float, ts, held=None):
     """(s (P, T), v (P, T), first acceleration (P,), index of the waiting profile, (a1, tau) of each)
     of the candidates: every (a1, tau) pair, the last step's `held` (a1, tau) continued, then "stop
     at the waiting line" (IDM towards a car standing there)."""
-    r = ctx.route
+    r, g = ctx.route, ctx.cfg.gaps
     assert ctx.gap_speeds is not None  # route_context fills it
     v_limit = np.minimum(ctx.gap_speeds, max(v_flow, 2.0))  # the speeds it drives at through a gap, at most the flow's
-    a1, tau = np.repeat(PHASE_ACCELS, len(PHASE_TIMES)), np.tile(PHASE_TIMES, len(PHASE_ACCELS))
+    accels, times = np.array(g.phase_accels), np.array(g.phase_times)
+    a1, tau = np.repeat(accels, len(times)), np.tile(times, len(accels))
     if held is not None:
         a1, tau = np.append(a1, held[0]), np.append(tau, held[1])
     a1, tau = np.append(a1, 0.0), np.append(tau, 0.0)
@@ -297,8 +282,9 @@ def _profiles(ctx: RouteContext, s_ego: float, v: float, ego, line: float, v_flo
     # the car's acceleration follows the command through its actuator lag (vehicle/bicycle.py): a
     # plan that assumed full throttle at once would find itself short of the gap, and brake in it
     actual = np.full(P, float(ego.acc_lon))
-    follow = 1.0 - np.exp(-GAP_DT / ACCEL_TAU)
-    commands = np.where(ts[:, None] < tau[None] - 1e-9, a1[None], GO_ACCEL)  # (T, P): hold a1, then full throttle
+    follow = 1.0 - np.exp(-g.dt / ACCEL_TAU)
+    commands = np.where(ts[:, None] < tau[None] - 1e-9, a1[None], g.go_accel)  # (T, P): hold a1, then full throttle
+    wait_idm = g.wait_idm.params()
     for k in range(T):
         s_out[:, k], v_out[:, k] = s, vel
         cap = np.interp(s, r.s, v_limit)
@@ -306,12 +292,12 @@ def _profiles(ctx: RouteContext, s_ego: float, v: float, ego, line: float, v_flo
         room = line - float(s[-1]) - 0.5 * ego.length
         # at the line, stand: IDM's floor on the gap would let us creep on into their path
         w = float(vel[-1])
-        acc[-1] = idm_accel_scalar(w, float(cap[-1]), room, w, WAIT_IDM) if room > WAIT_IDM.min_gap else -8.0
+        acc[-1] = idm_accel_scalar(w, float(cap[-1]), room, w, wait_idm) if room > wait_idm.min_gap else -8.0
         actual = actual + follow * (acc - actual)
-        new = np.clip(vel + actual * GAP_DT, 0.0, np.maximum(cap, vel - 8.0 * GAP_DT))
+        new = np.clip(vel + actual * g.dt, 0.0, np.maximum(cap, vel - 8.0 * g.dt))
         actual = np.where((new <= 0.0) & (actual < 0.0), 0.0, actual)  # a stopped car does not roll back
         if k == 0:  # what the profile does at once, the speed cap and standstill included
-            acc0 = np.where(vel + acc * GAP_DT > cap, np.minimum(acc, (cap - vel) / GAP_DT), np.maximum(acc, -vel / GAP_DT))
+            acc0 = np.where(vel + acc * g.dt > cap, np.minimum(acc, (cap - vel) / g.dt), np.maximum(acc, -vel / g.dt))
         vel = new
-        s = s + vel * GAP_DT
+        s = s + vel * g.dt
     return s_out, v_out, acc0, P - 1, np.stack([a1, tau], -1)

@@ -10,16 +10,7 @@ import numpy as np
 
 from caad_sim.core.vocab import AgentKind, AgentRole
 from caad_sim.geometry.frames import wrap_angle
-from caad_sim.policies.expert import proposals as pr
 from caad_sim.policies.expert.context import ExpertMemory, RouteContext, time_to_cover
-
-PASS_RETURN = 10.0  # m past the last obstacle where we are back in our lane
-PASS_ACCEL = 2.0  # m/s^2 we pull out with
-PASS_SPARE_S = 3.0  # s to spare before the next oncoming car reaches the end of the pass
-ONCOMING_STANDOFF = 5.0  # m short of the end of our pass where an oncoming driver braking for us stops
-ONCOMING_REACTION_S = 0.5  # s before it brakes
-GAP_HOLD_S = 3.0  # s an oncoming gap, once judged long enough, stays ours
-FOE_COMFORT_DECEL = 4.0  # m/s^2 an oncoming driver may be asked to brake at
 
 
 @dataclass(frozen=True)
@@ -37,7 +28,8 @@ def lane_options(ctx: RouteContext, index: int, d_ego: float, scene, s_ego: floa
     lane is blocked by something that will not move."""
     m = ctx.map
     lane = m.lanes.get(ctx.route.lane_ids[index])
-    targets = [0.0, -0.5 * pr.NUDGE, 0.5 * pr.NUDGE, -pr.NUDGE, pr.NUDGE]
+    nudge = ctx.cfg.proposals.nudge
+    targets = [0.0, -0.5 * nudge, 0.5 * nudge, -nudge, nudge]
     opposite_target, opposite_committed = None, False
     hold: dict = {}
     if lane is not None and not lane.in_junction:
@@ -53,7 +45,7 @@ def lane_options(ctx: RouteContext, index: int, d_ego: float, scene, s_ego: floa
                 if clear:
                     # a gap found is kept for a while: pulling out from a standstill behind the
                     # obstacle takes seconds before we count as committed
-                    memory = replace(memory, gap_open_until=scene.time + GAP_HOLD_S)
+                    memory = replace(memory, gap_open_until=scene.time + ctx.cfg.passing.gap_hold_s)
             gap_open = blocked_until is not None and scene.time <= memory.gap_open_until
             if opp is not None and (committed or gap_open):
                 targets.append(opp)
@@ -108,15 +100,15 @@ def blocked_ahead(ctx: RouteContext, scene, s_ego: float) -> float | None:
 
 
 def opposite_clear(ctx: RouteContext, scene, s_ego: float, s_end: float) -> tuple[bool, dict[str, float]]:
-    """Whether every oncoming vehicle either stays out of the overtaking zone (up to PASS_RETURN
+    """Whether every oncoming vehicle either stays out of the overtaking zone (up to `return_m`
     past the last obstacle) until we have driven through it, or is far enough to stop for us
     comfortably short of it, as an oncoming driver does for a car in its lane; and those that are
     to stop, with the metres they may still drive (the forecasts let them stop there). The ones
     found before a vehicle that makes the pass unsafe are kept too."""
-    a, r = scene.agents, ctx.route
+    a, r, c = scene.agents, ctx.route, ctx.cfg.passing
     hold: dict[str, float] = {}
-    zone_end = s_end + PASS_RETURN
-    t_need = time_to_cover(zone_end - s_ego, scene.ego.speed, accel=PASS_ACCEL, v_max=8.0) + PASS_SPARE_S
+    zone_end = s_end + c.return_m
+    t_need = time_to_cover(zone_end - s_ego, scene.ego.speed, accel=c.accel, v_max=8.0) + c.spare_s
     for k in range(len(a)):
         if a.kind[k] == AgentKind.PEDESTRIAN or a.role[k] == AgentRole.PARKED:
             continue
@@ -132,8 +124,8 @@ def opposite_clear(ctx: RouteContext, scene, s_ego: float, s_end: float) -> tupl
         v_k = max(float(a.speed[k]), 0.1)
         if (float(s_k) - zone_end) / v_k >= t_need:
             continue
-        room = float(s_k) - zone_end - ONCOMING_STANDOFF
-        if room < v_k * ONCOMING_REACTION_S + v_k**2 / (2 * FOE_COMFORT_DECEL):
+        room = float(s_k) - zone_end - c.oncoming_standoff
+        if room < v_k * c.oncoming_reaction_s + v_k**2 / (2 * c.oncoming_comfort_decel):
             return False, hold  # it would reach the end of the pass before we are out, and could not stop for us
         hold[str(a.ids[k])] = room
     return True, hold

@@ -1,13 +1,18 @@
-"""The privileged expert, as PDM-Closed's numbered steps:
+"""The privileged expert, as PDM-Closed's numbered steps (ExpertPolicy.act, one call each, in order):
 
 1. progress along the route and the reference path around the ego (context.py);
 2. the lateral targets to try: nudges, neighbour lanes, a pass through the oncoming lane (passing.py);
-3. where the rules say stop: lights, stop signs, full exits, foes with the right of way (right_of_way.py);
-4. proposals: a path per lateral target times a set of target speeds (proposals.py);
-5. agent forecasts along their lanes, the foes that give way held short of our path (prediction.py);
-6. one batched closed-loop rollout of every proposal with the ego's own bicycle model (proposals.py);
-7. scoring: no collision x drivable, then progress, time to collision, lane and comfort (scoring.py);
-8. the first control of the best proposal, with the proposals as the Plan's modes.
+3. proposal paths, one per lateral target (proposals.py);
+4. the gap plan against the drivers who will not yield, the blind flows, and the target speed (gaps.py);
+5. where the rules say stop: lights, stop signs, full exits, foes with the right of way (right_of_way.py);
+6. agent forecasts along their lanes, the foes that give way held short of our path (prediction.py);
+7. one batched closed-loop rollout of every path times a set of target speeds with the ego's own
+   bicycle model (proposals.py);
+8. scoring: no collision x drivable, then progress, time to collision, lane and comfort (scoring.py);
+9. the first control of the best proposal, or the gap plan's start;
+10. the Plan, with the proposals as its modes.
+
+Every tunable is in one ExpertConfig (config.py).
 
 It acts like a model-predictive controller: it returns the first acceleration and steering of the
 winning rollout as a Control. Rolling out with the very bicycle model that moves the ego keeps the
@@ -16,28 +21,28 @@ component and returned by it."""
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 import shapely
 
 from caad_sim.core.policy import TEMPORAL_DT, TEMPORAL_STEPS, Control, EpisodeInfo, Plan, WorldView, spatial_points
 from caad_sim.core.progress import RouteTracker
+from caad_sim.core.types import Agents, EgoState
 from caad_sim.core.vocab import AgentKind, AgentRole
 from caad_sim.geometry.boxes import box_polygons
 from caad_sim.geometry.frames import to_ego_frame, wrap_angle
 from caad_sim.geometry.polyline import Polyline, project
 from caad_sim.policies.expert import proposals as pr
+from caad_sim.policies.expert.config import ExpertConfig
 from caad_sim.policies.expert.context import (
-    GAP_LAT_ACCEL,
-    MAX_LAT_ACCEL,
     ExpertMemory,
     RouteContext,
     reference,
     route_context,
     target_speed,
 )
-from caad_sim.policies.expert.gaps import PROGRESS_AT, blind_gap
+from caad_sim.policies.expert.gaps import PROGRESS_AT, GapPlan, blind_gap
 from caad_sim.policies.expert.passing import LaneOptions, lane_options
 from caad_sim.policies.expert.right_of_way import blocked_exits, emergency_behind, give_way, rule_stops
 from caad_sim.policies.expert.scoring import lane_preference, score
@@ -45,12 +50,33 @@ from caad_sim.policies.expert.skills import ExpertSkills, Perception
 from caad_sim.policies.idm import IDMParams, idm_accel
 from caad_sim.vehicle.bicycle import BicycleModel, BicycleState
 
-AGENT_RANGE = 70.0  # m (plus 4 s of our travel) within which agents are forecast
 LABEL_STEPS = len(PROGRESS_AT)  # 4 s of modes at 0.5 s
-GAP_OVERRIDE = 0.5  # m/s^2 below the free-road acceleration: something other than the gap holds us back
-STATIC_STANDOFF = 5.0  # m of extra room kept behind parked cars and props, to steer round them
-PATH_TRACE_M = 12.0  # m: a rollout shorter than this hands the plan's path to _path_trace
-PATH_TRACE_SPEED = 3.0  # m/s: 4 s of it covers PATH_TRACE_M
+
+
+@dataclass(frozen=True)
+class Frame:
+    """Step 1's result: where the ego is on its route and the reference path around it."""
+    ego: EgoState
+    v: float  # m/s
+    s: float  # route arc length of the ego
+    index: int  # route point the tracker is at
+    s_grid: np.ndarray  # the reference path's arc lengths, every metre
+    ref_xy: np.ndarray
+    ref_h: np.ndarray
+    u0: float  # the ego's coordinate along the reference path
+    d: float  # and its lateral offset
+
+
+@dataclass(frozen=True)
+class Forecast:
+    """Step 6's result: the agents that matter and where they will be at the rollout's times."""
+    agents: Agents
+    x: np.ndarray  # (A, T+1) world frame
+    y: np.ndarray
+    yaw: np.ndarray
+    u: np.ndarray  # along the reference path
+    lat: np.ndarray  # beside it (99 where far from it)
+    v: np.ndarray  # speed along it
 
 
 class ExpertPolicy:
@@ -58,8 +84,9 @@ class ExpertPolicy:
     privileged = True
     uses_observation = False  # it plans from the WorldView
 
-    def __init__(self, idm: IDMParams | None = None, **skills):
-        self.idm = idm or IDMParams(min_gap=2.0, headway=1.2, accel=2.0, decel=3.5)
+    def __init__(self, config: ExpertConfig | dict | None = None, idm: IDMParams | None = None, **skills):
+        self.cfg = config if isinstance(config, ExpertConfig) else ExpertConfig.model_validate(config or {})
+        self.idm = idm or self.cfg.planner.idm.params()
         self.model = BicycleModel()
         self.skills = ExpertSkills(**skills)  # all of them, unless a validity variant takes one away
 
@@ -69,73 +96,124 @@ class ExpertPolicy:
         self.memory = ExpertMemory()
         self.perception = Perception(self.skills)
 
-    def act(self, obs, world: WorldView):
+    def act(self, obs, world: WorldView) -> Plan | Control:
+        return self.drive(world)
+
+    def drive(self, world: WorldView) -> Control:
+        """PDM-Closed's steps, one call each, in order; each reads and leaves `self.memory`."""
         if self.ctx is None or self.tracker is None:
-            self.ctx, self.tracker = route_context(world), RouteTracker(world.route)
-        ctx, tracker, memory, scene, skills = self.ctx, self.tracker, self.memory, self.perception.see(world.scene), self.skills
+            self.ctx, self.tracker = route_context(world, self.cfg), RouteTracker(world.route)
+        ctx, scene = self.ctx, self.perception.see(world.scene)
         ctx.predictor.observe(scene.agents, scene.time, scene.signals)
-        ego = scene.ego
-        v = float(ego.speed)
-        # 1. progress and reference
+        f = self._where(scene.ego, self.tracker)  # 1
+        lanes, make_way = self._lateral_targets(f, scene)  # 2
+        paths = pr.build_paths(f.ref_xy, f.ref_h, f.s_grid, f.u0, f.d, lanes.targets,  # 3
+                               0.4 * f.v if make_way else f.v)  # making way for an emergency vehicle: slower, so it gets past
+        gap, v_target = self._gap_plan(f, scene, make_way)  # 4
+        stops, hold = self._rules(f, scene)  # 5
+        seen = self._forecast(f, scene, gap, {**hold, **lanes.hold})  # 6
+        fr = np.array(self.cfg.proposals.speed_fractions)
+        path_of = np.repeat(np.arange(len(lanes.targets)), len(fr))
+        roll = self._rollout(f, seen, paths, path_of, np.tile(fr, len(lanes.targets)) * v_target, stops)  # 7
+        scores, valid, coll = self._score(f, seen, roll, paths, path_of, lanes, make_way)  # 8
+        best, accel, steer, gap_drives = self._control(f, roll, paths, path_of, scores, valid, coll,  # 9
+                                                       gap, v_target, len(fr))
+        # 10. the plan: where the gap plan sets the speed, the plan says so (the labels a learned
+        # planner imitates must wait where the expert waits and start where it starts); where every
+        # proposal collides, it brakes in full as the expert does (not at its chosen proposal's speed)
+        gap_progress = gap.progress if gap is not None and gap_drives else None
+        if not np.any(valid):
+            gap_progress = braking_progress(self.model, f.v, float(f.ego.acc_lon))
+        state = BicycleState(f.ego.x, f.ego.y, f.ego.yaw, f.v, f.ego.steer, f.ego.acc_lon)
+        trace = self._path_trace(state, paths, path_of[best], f.ref_xy, roll.u[best, -1] - roll.u[best, 0])
+        futures = (seen.agents.ids, seen.x, seen.y)
+        return Control(accel=accel, steer=steer,
+                       plan=self._plan(roll, best, paths, path_of, f.ego, scores, futures, gap_progress, trace))
+
+    def _where(self, ego: EgoState, tracker: RouteTracker) -> Frame:
+        """1. Progress along the route and the reference path around the ego."""
+        assert self.ctx is not None
         s_ego = tracker.update(ego.xy)
-        index = tracker.index
-        s_grid, ref_xy, ref_h = reference(ctx, s_ego)
+        s_grid, ref_xy, ref_h = reference(self.ctx, s_ego)
         u0, d_ego = project(ref_xy, s_grid, ego.xy[None])
-        u0, d_ego = float(u0[0]), float(d_ego[0])
-        # 2. lateral targets
-        lanes, memory = lane_options(ctx, index, d_ego, scene, s_ego, memory)
-        if not skills.changes_lanes:  # the nudges inside our lane only
-            lanes = LaneOptions(lanes.targets[np.abs(lanes.targets) <= pr.NUDGE + 1e-9])
-        make_way = emergency_behind(scene)
-        # 4. proposals; making way for an emergency vehicle: a brisk lane change, and slower, so it gets past
-        paths = pr.build_paths(ref_xy, ref_h, s_grid, u0, d_ego, lanes.targets, 0.4 * v if make_way else v)
-        # the gaps we take in the streams that will not yield to us: through one, the turn is taken
-        # briskly (GAP_LAT_ACCEL), and every proposal runs at that speed, or it would brake in the gap
-        gap = blind_gap(ctx, scene, s_ego, v, ego, memory.gap_start) if skills.takes_gaps else None
-        memory = replace(memory, gap_start=gap.start if gap is not None else None)
-        lat_accel = GAP_LAT_ACCEL if gap is not None and not gap.waiting else MAX_LAT_ACCEL
-        v_target = target_speed(ctx, index, s_ego, lat_accel) * (0.6 if make_way else 1.0)
-        K = len(lanes.targets)
-        fr = np.array(pr.SPEED_FRACTIONS)
-        path_of = np.repeat(np.arange(K), len(fr))
-        v0 = np.tile(fr, K) * v_target
-        # 3. rules
-        if skills.obeys_signals:
-            stops, memory = rule_stops(ctx, scene, s_ego, v, ego, memory)
+        return Frame(ego, float(ego.speed), s_ego, tracker.index, s_grid, ref_xy, ref_h, float(u0[0]), float(d_ego[0]))
+
+    def _lateral_targets(self, f: Frame, scene) -> tuple[LaneOptions, bool]:
+        """2. The lateral targets to try (nudges, neighbour lanes, a pass through the oncoming
+        lane), and whether an emergency vehicle behind asks us to make way."""
+        assert self.ctx is not None
+        lanes, self.memory = lane_options(self.ctx, f.index, f.d, scene, f.s, self.memory)
+        if not self.skills.changes_lanes:  # the nudges inside our lane only
+            lanes = LaneOptions(lanes.targets[np.abs(lanes.targets) <= self.cfg.proposals.nudge + 1e-9])
+        return lanes, emergency_behind(scene)
+
+    def _gap_plan(self, f: Frame, scene, make_way: bool) -> tuple[GapPlan | None, float]:
+        """4. The gap we take in the streams that will not yield to us (gaps.py), and the target
+        speed: through a gap the turn is taken briskly (`gap_lat_accel`), and every proposal runs
+        at that speed, or it would brake in the gap."""
+        assert self.ctx is not None
+        gap = blind_gap(self.ctx, scene, f.s, f.v, f.ego, self.memory.gap_start) if self.skills.takes_gaps else None
+        self.memory = replace(self.memory, gap_start=gap.start if gap is not None else None)
+        ref = self.cfg.reference
+        lat_accel = ref.gap_lat_accel if gap is not None and not gap.waiting else ref.max_lat_accel
+        return gap, target_speed(self.ctx, f.index, f.s, lat_accel) * (0.6 if make_way else 1.0)
+
+    def _rules(self, f: Frame, scene) -> tuple[list[float], dict]:
+        """5. Where the rules say stop (lights, stop signs, full exits, foes with the right of
+        way), and the foes that give way to us, held short of our path."""
+        assert self.ctx is not None
+        if self.skills.obeys_signals:
+            stops, self.memory = rule_stops(self.ctx, scene, f.s, f.v, f.ego, self.memory)
         else:  # it still keeps the junction's box clear
-            stops = blocked_exits(ctx, scene, s_ego + 0.5 * ego.length, ego)
-        yield_stops, hold, memory = give_way(ctx, scene, s_ego, v, ego, memory) if skills.yields else ([], {}, memory)
-        stops += yield_stops
-        # agents near enough to matter; the blind drivers the gap plan covers are its alone
-        a = scene.agents
-        near = np.hypot(a.x - ego.x, a.y - ego.y) < AGENT_RANGE + 4.0 * v
-        if not skills.takes_gaps:  # without gap acceptance, nothing else plans against the blind flows
+            stops = blocked_exits(self.ctx, scene, f.s + 0.5 * f.ego.length, f.ego)
+        hold: dict = {}
+        if self.skills.yields:
+            yield_stops, hold, self.memory = give_way(self.ctx, scene, f.s, f.v, f.ego, self.memory)
+            stops += yield_stops
+        return stops, hold
+
+    def _forecast(self, f: Frame, scene, gap: GapPlan | None, hold: dict) -> Forecast:
+        """6. The agents near enough to matter (the blind drivers the gap plan covers are its
+        alone), forecast along their lanes, and projected on the reference path."""
+        assert self.ctx is not None
+        a, ego = scene.agents, f.ego
+        near = np.hypot(a.x - ego.x, a.y - ego.y) < self.cfg.planner.agent_range + 4.0 * f.v
+        if not self.skills.takes_gaps:  # without gap acceptance, nothing else plans against the blind flows
             near &= a.role != AgentRole.FLOW
         if gap is not None:
             near &= np.array([i not in gap.handled for i in a.ids], dtype=bool)
         a = a.select(near)
         t = np.arange(pr.HORIZON_STEPS + 1) * pr.DT
-        # 5. forecasts
-        ax, ay, ayaw = ctx.predictor.predict(a, t, {**hold, **lanes.hold})
-        futures = (a.ids, ax, ay)
-        if len(a):
-            au, alat = project(ref_xy, s_grid, np.stack([ax.ravel(), ay.ravel()], -1))
-            au, alat = au.reshape(ax.shape), alat.reshape(ax.shape)
-            # speed along the path; agents crossing or coming towards us are obstacles at their projection
-            along = a.speed[:, None] * np.cos(wrap_angle(ayaw - np.interp(au, s_grid, ref_h)))
-            av = np.maximum(along, 0.0)
-            far = (np.abs(alat) > 8.0) | (au <= s_grid[0] + 0.5) | (au >= s_grid[-1] - 0.5)
-            alat = np.where(far, 99.0, alat)
-        else:
-            au = alat = av = np.zeros((0, len(t)))
-        # 6. rollout
-        stops_u = np.array([[s - s_ego + u0 for s in stops]] * len(path_of)).reshape(len(path_of), len(stops))
-        state = BicycleState(ego.x, ego.y, ego.yaw, v, ego.steer, ego.acc_lon)
+        ax, ay, ayaw = self.ctx.predictor.predict(a, t, hold)
+        if not len(a):
+            none = np.zeros((0, len(t)))
+            return Forecast(a, ax, ay, ayaw, none, none, none)
+        au, alat = project(f.ref_xy, f.s_grid, np.stack([ax.ravel(), ay.ravel()], -1))
+        au, alat = au.reshape(ax.shape), alat.reshape(ax.shape)
+        # speed along the path; agents crossing or coming towards us are obstacles at their projection
+        along = a.speed[:, None] * np.cos(wrap_angle(ayaw - np.interp(au, f.s_grid, f.ref_h)))
+        far = (np.abs(alat) > 8.0) | (au <= f.s_grid[0] + 0.5) | (au >= f.s_grid[-1] - 0.5)
+        return Forecast(a, ax, ay, ayaw, au, np.where(far, 99.0, alat), np.maximum(along, 0.0))
+
+    def _rollout(self, f: Frame, seen: Forecast, paths, path_of, v0, stops: list[float]) -> pr.Rollout:
+        """7. One batched closed-loop rollout of every proposal (a path times a target speed) with
+        the ego's own bicycle model; parked cars and props get room to steer round them."""
+        ego, a = f.ego, seen.agents
+        stops_u = np.array([[s - f.s + f.u0 for s in stops]] * len(path_of)).reshape(len(path_of), len(stops))
+        state = BicycleState(ego.x, ego.y, ego.yaw, f.v, ego.steer, ego.acc_lon)
         static = (a.role == AgentRole.PARKED) | (a.kind == AgentKind.STATIC)
-        roll = pr.rollout(self.model, state, paths, path_of, v0, ref_xy, au, alat, av, a.length, a.width,
-                          stops_u, ego.length, ego.width, self.idm, np.where(static, STATIC_STANDOFF, 0.0))
-        # 7. scoring. Agents our box already overlaps are left out, so that we can still move away
-        # from them; only agents that come near some rollout can collide with it.
+        return pr.rollout(self.model, state, paths, path_of, v0, f.ref_xy, seen.u, seen.lat, seen.v, a.length,
+                          a.width, stops_u, ego.length, ego.width, self.idm,
+                          np.where(static, self.cfg.planner.static_standoff, 0.0))
+
+    def _score(self, f: Frame, seen: Forecast, roll, paths, path_of, lanes: LaneOptions, make_way: bool):
+        """8. Scoring: no collision x drivable, then progress, time to collision, lane and comfort.
+        Agents our box already overlaps are left out, so that we can still move away from them;
+        only agents that come near some rollout can collide with it."""
+        assert self.ctx is not None
+        ego, a = f.ego, seen.agents
+        ax, ay, ayaw = seen.x, seen.y, seen.yaw
+        static = (a.role == AgentRole.PARKED) | (a.kind == AgentKind.STATIC)
         ignore = np.zeros(len(a), dtype=bool)
         reach = np.zeros(0, dtype=bool)
         if len(a):
@@ -145,47 +223,43 @@ class ExpertPolicy:
             hi = np.array([roll.x.max(), roll.y.max()]) + 8.0
             reach = ((ax >= lo[0]) & (ax <= hi[0]) & (ay >= lo[1]) & (ay <= hi[1])).any(axis=1)
         targets = paths.targets[path_of]
-        lane = lane_preference(targets, memory.preferred, lanes.opposite_target, lanes.opposite_committed, make_way)
+        lane = lane_preference(targets, self.memory.preferred, lanes.opposite_target, lanes.opposite_committed, make_way)
         ttc_ignore = ignore | static if lanes.opposite_committed else ignore
-        scores, valid, coll = score(roll, (ax[reach], ay[reach], ayaw[reach], a.length[reach], a.width[reach]),
-                                    ego.length, ego.width, ctx.drivable, lane, ignore[reach], ttc_ignore[reach])
-        # 8. the first control of the best proposal
+        return score(roll, (ax[reach], ay[reach], ayaw[reach], a.length[reach], a.width[reach]), ego.length,
+                     ego.width, self.ctx.drivable, lane, ignore[reach], ttc_ignore[reach], self.cfg.scoring)
+
+    def _control(self, f: Frame, roll, paths, path_of, scores, valid, coll, gap: GapPlan | None, v_target: float,
+                 n_speeds: int) -> tuple[int, float, float, bool]:
+        """9. The first control of the best proposal (every proposal collides: brake hard on the
+        path that collides latest); the gap plan's start at full throttle stands if the full-speed
+        proposal on the chosen path is free (no light, stop or other traffic slows it) and
+        collides with nothing, else the lower of the two. (best, accel, steer, the gap plan drives)"""
         if np.any(valid):
             best = int(np.argmax(scores))
             accel, steer = float(roll.first_accel_cmd[best]), float(roll.first_steer_cmd[best])
-            memory = replace(memory, preferred=float(paths.targets[path_of[best]]))
-        else:  # every proposal collides: brake hard on the path that collides latest
+            self.memory = replace(self.memory, preferred=float(paths.targets[path_of[best]]))
+        else:
             best = int(np.argmax(coll * 10 - path_of))
             accel, steer = -self.model.params.max_decel, float(roll.first_steer_cmd[best])
+        gap_drives = False
         if gap is not None:
-            # the gap plan's start at full throttle stands if the full-speed proposal on the chosen path is
-            # free (no light, stop or other traffic slows it) and collides with nothing; else the lower of the two
-            full = int(path_of[best]) * len(fr)
-            free = float(idm_accel(v, v_target, np.inf, 0.0, self.idm))
-            unhindered = bool(valid[full]) and float(roll.first_accel_cmd[full]) >= free - GAP_OVERRIDE
+            full = int(path_of[best]) * n_speeds
+            free = float(idm_accel(f.v, v_target, np.inf, 0.0, self.idm))
+            unhindered = bool(valid[full]) and float(roll.first_accel_cmd[full]) >= free - self.cfg.planner.gap_override
             gap_drives = unhindered or gap.accel < accel
             accel = gap.accel if unhindered else min(accel, gap.accel)
-        self.memory = memory
-        # where the gap plan sets the speed, the plan says so: the labels a learned planner imitates
-        # must wait where the expert waits and start where it starts; where every proposal
-        # collides, the plan brakes in full as the expert does (not at its chosen proposal's speed)
-        gap_progress = gap.progress if gap is not None and gap_drives else None
-        if not np.any(valid):
-            gap_progress = braking_progress(self.model, v, float(ego.acc_lon))
-        return Control(accel=accel, steer=steer,
-                       plan=self._plan(roll, best, paths, path_of, ego, scores, futures, gap_progress,
-                                       self._path_trace(state, paths, path_of[best], ref_xy, roll.u[best, -1] - roll.u[best, 0])))
+        return best, accel, steer, gap_drives
 
     def _path_trace(self, state: BicycleState, paths, k: int, ref_xy, covered: float):
         """The path the expert's steering drives along target path k with nothing in the way, at
-        PATH_TRACE_SPEED at least: the plan's spatial path where the chosen rollout stops or crawls
-        (covers under PATH_TRACE_M). Past a short rollout's end the plan would otherwise carry the
+        `path_trace_speed` at least: the plan's spatial path where the chosen rollout stops or
+        crawls (covers under `path_trace_m`). Past a short rollout's end the plan would otherwise carry the
         target path itself, sharper than the expert steers it, and a controller that follows the
         plan turns the wheels further than the expert does (a pass aborted there stops nose out).
         None where the rollout itself is long enough."""
-        if covered >= PATH_TRACE_M:
+        if covered >= self.cfg.planner.path_trace_m:
             return None
-        v = max(float(state.speed), PATH_TRACE_SPEED)
+        v = max(float(state.speed), self.cfg.planner.path_trace_speed)
         start = BicycleState(state.x, state.y, state.yaw, v, state.steer, 0.0)
         nobody = np.zeros((0, pr.HORIZON_STEPS + 1))
         r = pr.rollout(self.model, start, paths, np.array([k]), np.array([v]), ref_xy, nobody, nobody, nobody,
@@ -241,5 +315,7 @@ class ExpertPlanPolicy(ExpertPolicy):
     name = "expert-plan"
 
     def act(self, obs, world: WorldView) -> Plan:
-        return super().act(obs, world).plan
+        plan = self.drive(world).plan
+        assert plan is not None  # the expert's Control always carries its Plan
+        return plan
 

@@ -12,21 +12,13 @@ import numpy as np
 from caad_sim.core.types import MapData
 from caad_sim.geometry.frames import wrap_angle
 from caad_sim.geometry.polyline import Polyline
-
-MAX_LANE_DIST = 2.5  # m from a lane centre to count as on it
-MAX_HEADING_DIFF = 0.2  # rad: a car turned further from its lane (a cut-in) is forecast straight on
-BRAKING = -1.0  # m/s^2 of measured acceleration: the driver is stopping for its light, not running it
-SLOW = 3.0  # m/s: below this, a car before a red line is taken to stop at it
-MAX_STOP_DECEL = 6.0  # m/s^2: a car that would need more than this cannot stop at the line any more
-SIGNAL_S = 8.0  # s: a blinker this far (at the car's speed) from the lane's end announces that junction's turn
-SIGNAL_M = 10.0  # m more (SUMO blinks 7 s before the junction; a blinker farther off is a lane change)
-TURNING = 0.35  # rad: a link that turns less than this is not a turn the blinker can mean
-MERGE_S = 2.0  # s over which a car on a lane that ends beside another (an acceleration lane) is forecast to merge
+from caad_sim.policies.expert.config import Prediction
 
 
 class LanePredictor:
-    def __init__(self, map_data: MapData, horizon_m: float = 120.0):
+    def __init__(self, map_data: MapData, p: Prediction | None = None, horizon_m: float = 120.0):
         self.map = map_data
+        self.p = p or Prediction()
         self.horizon_m = horizon_m
         self._chains: dict[tuple[str, int], Polyline] = {}
         self._chain_last: dict[tuple[str, int], str] = {}  # the lane each chain ends on
@@ -72,7 +64,7 @@ class LanePredictor:
                 break
             turns = [self._turn_of(nid, end_h) for nid in options]
             best = options[int(np.argmin([abs(t) + w for t, w in turns]))]
-            signalled = [k for k, (t, _) in enumerate(turns) if turn * t > TURNING]
+            signalled = [k for k, (t, _) in enumerate(turns) if turn * t > self.p.turning]
             if signalled and len(options) > 1:
                 best = options[max(signalled, key=lambda k: turn * turns[k][0])]
             if len(options) > 1:
@@ -133,8 +125,8 @@ class LanePredictor:
         chain = self._chain(lane_id, kept_turn)
         s0, lat = chain.project(xy)
         _, hd = chain.interpolate(np.array([float(s0)]))
-        on = abs(float(lat)) < MAX_LANE_DIST and float(s0) < chain.length - 1.0
-        return (lane_id, kept_turn, s0, lat) if on and abs(float(wrap_angle(hd[0] - yaw))) < MAX_HEADING_DIFF else None
+        on = abs(float(lat)) < self.p.max_lane_dist and float(s0) < chain.length - 1.0
+        return (lane_id, kept_turn, s0, lat) if on and abs(float(wrap_angle(hd[0] - yaw))) < self.p.max_heading_diff else None
 
     def _announced(self, lane_id: str, s0: float, speed: float, signal: int) -> int:
         """The turn a blinker announces for the junction at the end of this lane: the signal while the
@@ -142,7 +134,7 @@ class LanePredictor:
         lane = self.map.lanes[lane_id]
         if not signal or lane.in_junction:
             return 0
-        return signal if lane.polyline.length - s0 <= SIGNAL_S * speed + SIGNAL_M else 0
+        return signal if lane.polyline.length - s0 <= self.p.signal_s * speed + self.p.signal_m else 0
 
     def _place(self, agents, i: int):
         """(lane, turn, s, lateral) of vehicle i on the chain it is forecast on, or None off every
@@ -157,7 +149,7 @@ class LanePredictor:
             kept = None  # before its junction, a blinker that came on (or went off) asks for a new chain
         if kept is None:
             ids, dist, heading = self.map.lane_distances((agents.x[i], agents.y[i]), kinds=("driving",))
-            ok = (dist < MAX_LANE_DIST) & (np.abs(wrap_angle(heading - agents.yaw[i])) < MAX_HEADING_DIFF)
+            ok = (dist < self.p.max_lane_dist) & (np.abs(wrap_angle(heading - agents.yaw[i])) < self.p.max_heading_diff)
             if not np.any(ok):
                 self._kept.pop(aid, None)
                 self._placed[aid] = None
@@ -199,8 +191,8 @@ class LanePredictor:
                 if lane_id not in self._line_s:
                     self._line_s[lane_id] = float(chain.project(self._red_lanes[lane_id])[0])
                 room = self._line_s[lane_id] - float(s0) - 0.5 * float(agents.length[i]) - 0.5
-                stopping = v < SLOW or self._accel.get(agents.ids[i], 0.0) < BRAKING
-                if room > 0.0 and stopping and v * v < 2.0 * MAX_STOP_DECEL * room:
+                stopping = v < self.p.slow or self._accel.get(agents.ids[i], 0.0) < self.p.braking
+                if room > 0.0 and stopping and v * v < 2.0 * self.p.max_stop_decel * room:
                     travel = np.minimum(travel, room)
             s = float(s0) + travel
             pts, hd = chain.interpolate(s)
@@ -212,7 +204,7 @@ class LanePredictor:
                 other = self._chain(merge_into)
                 target, _ = other.interpolate(np.asarray(other.project(pts)[0]))
                 on_last = chain.length - self.map.lanes[last].polyline.length
-                w = np.clip((times - max(on_last - float(s0), 0.0) / max(v, 0.1)) / MERGE_S, 0.0, 1.0)
+                w = np.clip((times - max(on_last - float(s0), 0.0) / max(v, 0.1)) / self.p.merge_s, 0.0, 1.0)
                 pts = pts + (w * w * (3.0 - 2.0 * w))[:, None] * (target - pts)
             beyond = s > chain.length
             if np.any(beyond):  # past the chain: straight on

@@ -14,8 +14,6 @@ from caad_sim.vehicle.bicycle import BicycleModel, BicycleState
 
 HORIZON_STEPS = 40  # 4 s at 0.1 s, as PDM-Closed
 DT = STEP_S
-SPEED_FRACTIONS = (1.0, 0.8, 0.6, 0.4, 0.2)
-NUDGE = 1.0  # m, PDM-Closed's lateral offsets
 
 
 @dataclass

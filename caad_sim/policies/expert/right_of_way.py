@@ -15,12 +15,7 @@ from caad_sim.core.vocab import AgentKind, AgentRole
 from caad_sim.geometry.frames import wrap_angle
 from caad_sim.policies.expert.context import ExpertMemory, RouteContext, time_to_cover
 
-YIELD_HORIZON = 7.0  # s of constant-velocity prediction for right-of-way checks
-YIELD_MARGIN = 1.5  # s
 YIELDING_LINKS = ("minor", "stop", "allway_stop", "right_before_left")
-FOE_COMFORT_DECEL = 3.0  # m/s^2 a foe may be asked to brake at, to give way to us on the junction
-FOE_STOP_BUFFER = 5.0  # m it keeps from our path when it does
-LIGHT_DECEL = 3.5  # m/s^2: a yellow light we can stop for with this, we stop for
 
 
 def rule_stops(ctx: RouteContext, scene, s_ego: float, v: float, ego,
@@ -34,7 +29,7 @@ def rule_stops(ctx: RouteContext, scene, s_ego: float, v: float, ego,
             continue
         state = scene.signals.get(sl.id, "green")
         if sl.kind == "traffic_light":
-            comfortable = v * v / (2.0 * LIGHT_DECEL) + 0.5
+            comfortable = v * v / (2.0 * ctx.cfg.right_of_way.light_decel) + 0.5
             if state == "red" or (state == "yellow" and s_line - front > comfortable):
                 out.append(s_line)
         elif sl.id not in stopped:
@@ -111,7 +106,7 @@ def foes(ctx: RouteContext, scene, i0: int, i1: int, s_out: float, s_ego: float,
     if len(a) == 0:
         return False, yielding
     t_clear = time_to_cover(s_out + 6.0 - s_ego, v)
-    ts = np.arange(0.0, YIELD_HORIZON + 1e-9, STEP_S)
+    ts = np.arange(0.0, ctx.cfg.right_of_way.yield_horizon + 1e-9, STEP_S)
     # drivers of a blind flow never give way: the gap plan (gaps.py) times our entry between them
     moving = (a.speed > 0.3) & (a.kind != AgentKind.PEDESTRIAN) & (a.role != AgentRole.PARKED) & (a.role != AgentRole.FLOW)
     near = np.hypot(a.x - ego.x, a.y - ego.y) < 90.0
@@ -131,7 +126,7 @@ def foes(ctx: RouteContext, scene, i0: int, i1: int, s_out: float, s_ego: float,
             continue
         k_in = int(np.argmax(inside))
         t_in = float(ts[k_in])
-        if t_in > t_clear + YIELD_MARGIN:
+        if t_in > t_clear + ctx.cfg.right_of_way.yield_margin:
             continue
         after = np.flatnonzero(~inside[k_in:])
         t_out = float(ts[k_in + after[0]]) if len(after) else np.inf
@@ -141,10 +136,10 @@ def foes(ctx: RouteContext, scene, i0: int, i1: int, s_out: float, s_ego: float,
         if t_out + 0.5 < t_arrive:
             continue  # it will have crossed before we get there
         d_in = float(sub.speed[k]) * t_in
-        if inside[0] or d_in < sub.speed[k] ** 2 / (2.0 * FOE_COMFORT_DECEL) + FOE_STOP_BUFFER:
+        if inside[0] or d_in < sub.speed[k] ** 2 / (2.0 * ctx.cfg.right_of_way.foe_comfort_decel) + ctx.cfg.right_of_way.foe_stop_buffer:
             blocking = True
         else:
-            yielding[str(sub.ids[k])] = d_in - FOE_STOP_BUFFER
+            yielding[str(sub.ids[k])] = d_in - ctx.cfg.right_of_way.foe_stop_buffer
     return blocking, yielding
 
 

@@ -11,20 +11,20 @@ import shapely
 from caad_sim import STEP_S
 from caad_sim.core.comfort import COMFORT_BOUNDS
 from caad_sim.geometry.boxes import box_corners, boxes_overlap
-
-EGO_MARGIN = (0.4, 0.2)  # m added to the ego's length and width: room for tracking error
-TTC_HORIZONS = (5, 10)  # steps: 0.5 s and 1.0 s
+from caad_sim.policies.expert.config import DEFAULT, Scoring
 
 
-def first_collision(ex, ey, eyaw, ev, ego_len, ego_wid, ax, ay, ayaw, alen, awid, ignore):
+def first_collision(ex, ey, eyaw, ev, ego_len, ego_wid, ax, ay, ayaw, alen, awid, ignore,
+                    margin: tuple[float, float] = DEFAULT.scoring.ego_margin):
     """Step index of the first at-fault overlap per proposal (T+1 = none).
 
-    e*: (P, T+1); a*: (A, T+1); ignore: (A,) agents already overlapping at t = 0.
-    An overlap does not count while the ego stands still."""
+    e*: (P, T+1); a*: (A, T+1); ignore: (A,) agents already overlapping at t = 0; `margin`: m
+    added to the ego's length and width (room for tracking error). An overlap does not count
+    while the ego stands still."""
     P, T1 = ex.shape
     if ax.shape[0] == 0:
         return np.full(P, T1)
-    hit = boxes_overlap(ex[:, None], ey[:, None], eyaw[:, None], ego_len + EGO_MARGIN[0], ego_wid + EGO_MARGIN[1],
+    hit: np.ndarray = boxes_overlap(ex[:, None], ey[:, None], eyaw[:, None], ego_len + margin[0], ego_wid + margin[1],
                         ax[None], ay[None], ayaw[None], alen[None, :, None], awid[None, :, None])  # (P, A, T)
     # An agent straight behind us (same lane) that runs into us is its fault; one beside or behind
     # in the lane we move into is ours (we cut in).
@@ -33,8 +33,8 @@ def first_collision(ex, ey, eyaw, ev, ego_len, ego_wid, ax, ay, ayaw, alen, awid
     rx, ry = dx * c + dy * s, -dx * s + dy * c
     rear_end = (rx < -0.25 * ego_len) & (np.abs(ry) < 0.5 * ego_wid)
     hit &= ~rear_end & (ev[:, None] > 0.05) & ~ignore[None, :, None]
-    any_t = hit.any(axis=1)  # (P, T)
-    return np.where(any_t.any(axis=1), np.argmax(any_t, axis=1), T1)
+    any_t = np.any(hit, axis=1)  # (P, T)
+    return np.where(np.any(any_t, axis=1), np.argmax(any_t, axis=1), T1)
 
 
 def drivable(ex, ey, eyaw, ego_len, ego_wid, area, every: int = 5) -> np.ndarray:
@@ -47,12 +47,11 @@ class Term(IntEnum):
     """The weighted terms of a proposal's score, in PDM-Closed's order."""
 
     PROGRESS = 0  # ego progress, normalised by the best collision-free proposal
-    TTC = 1  # no collision within TTC_HORIZONS at constant velocity
+    TTC = 1  # no collision within the config's ttc_horizons at constant velocity
     LANE = 2  # lane preference (lane_preference)
     COMFORT = 3  # acceleration within Bench2Drive's comfort bounds throughout
 
 
-WEIGHTS = np.array([5.0, 5.0, 2.0, 2.0])  # indexed by Term
 
 
 def lane_preference(path_targets, preferred_target: float, opposite_target: float | None = None,
@@ -71,7 +70,7 @@ def lane_preference(path_targets, preferred_target: float, opposite_target: floa
     return lane
 
 
-def score(roll, agents, ego_len, ego_wid, area, lane, ignore, ttc_ignore):
+def score(roll, agents, ego_len, ego_wid, area, lane, ignore, ttc_ignore, cfg: Scoring = DEFAULT.scoring):
     """Scores (P,), the multiplicative mask (P,) and the first collision step (P,).
     lane: lane_preference of each proposal; ignore: (A,) agents left out of the collision check
     (those we already overlap); ttc_ignore: (A,) left out of the time-to-collision term too (once
@@ -79,7 +78,8 @@ def score(roll, agents, ego_len, ego_wid, area, lane, ignore, ttc_ignore):
     projection would otherwise freeze us beside them; the collision check still covers them)."""
     ax, ay, ayaw, alen, awid = agents
     T1 = roll.x.shape[1]
-    coll = first_collision(roll.x, roll.y, roll.yaw, roll.v, ego_len, ego_wid, ax, ay, ayaw, alen, awid, ignore)
+    coll = first_collision(roll.x, roll.y, roll.yaw, roll.v, ego_len, ego_wid, ax, ay, ayaw, alen, awid, ignore,
+                           cfg.ego_margin)
     nc = coll >= T1
     dac = drivable(roll.x, roll.y, roll.yaw, ego_len, ego_wid, area)
     multi = nc & dac
@@ -90,15 +90,16 @@ def score(roll, agents, ego_len, ego_wid, area, lane, ignore, ttc_ignore):
     terms = np.zeros((len(Term), len(progress)))
     terms[Term.PROGRESS] = np.clip(progress / best, 0.0, 1.0) if best > 5.0 else np.ones_like(progress)
     terms[Term.TTC] = 1.0
-    for h in TTC_HORIZONS:
+    for h in cfg.ttc_horizons:
         fx = roll.x[:, :-h] + roll.v[:, :-h] * h * STEP_S * np.cos(roll.yaw[:, :-h])
         fy = roll.y[:, :-h] + roll.v[:, :-h] * h * STEP_S * np.sin(roll.yaw[:, :-h])
         if ax.shape[0]:
             c = first_collision(fx[:, ::2], fy[:, ::2], roll.yaw[:, :-h:2], roll.v[:, :-h:2], ego_len, ego_wid,
-                                ax[:, h::2], ay[:, h::2], ayaw[:, h::2], alen, awid, ttc_ignore)
+                                ax[:, h::2], ay[:, h::2], ayaw[:, h::2], alen, awid, ttc_ignore, cfg.ego_margin)
             terms[Term.TTC] = np.where(c < fx[:, ::2].shape[1], 0.0, terms[Term.TTC])
     terms[Term.LANE] = lane
     lo, hi = COMFORT_BOUNDS["lon_accel"]
     terms[Term.COMFORT] = ((roll.accel > lo) & (roll.accel < hi)).all(axis=1)
-    weighted = sum(WEIGHTS[t] * terms[t] for t in Term) / WEIGHTS.sum()  # summed in Term order
+    weights = np.array(cfg.weights)  # indexed by Term
+    weighted = sum(weights[t] * terms[t] for t in Term) / weights.sum()  # summed in Term order
     return multi * weighted, multi, coll

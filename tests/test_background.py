@@ -17,7 +17,7 @@ MINI = {e.id: e for e in load_route_set("mini54").routes}
 def test_the_traffic_around_the_ego_is_as_dense_as_upstreams_parameters_make_it(route_id):
     rec, _, record = play(route_id)
     spec = build_scenario(MINI[route_id]).spec
-    want = configured_density(spec.background.activity, spec.road["lanes"], spec.road["opposite_lanes"])
+    want = configured_density(spec.background.activity, spec.road.lanes, spec.road.opposite_lanes)
     counts = np.array([vehicles_near(sc) for sc in rec.scenes])
     assert 0.7 * want <= counts.mean() <= 1.5 * want, (counts.mean(), want)
     assert np.quantile(counts, 0.1) >= 0.3 * want  # all route long, not a crowd at the start that drives off

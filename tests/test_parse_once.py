@@ -2,6 +2,7 @@
 route's value, and a route value the field cannot take is refused before the route runs."""
 
 from dataclasses import replace
+from typing import Literal
 
 import pytest
 
@@ -49,3 +50,25 @@ def test_a_route_value_out_of_the_fields_range_is_refused_naming_the_route():
         check_entry(bad, load_scenario("InvadingTurn"), "routes[0]")
     assert e.value.file == entry.source and e.value.field == "routes[0].params"
     assert "actors[0].distance" in e.value.expected and e.value.got == "900"
+
+
+def test_a_road_block_is_the_schema_of_its_template():
+    """Each template has its own schema: a key another template reads is refused, naming the keys
+    this one takes; a template registered without a schema stops the import."""
+    from caad_sim.scenario import roads
+
+    road = {"template": "junction", "curve": 30.0}
+    with pytest.raises(SpecError) as e:
+        models.validated(models.ScenarioFile, {"type": "ParkedObstacle", "road": road}, "x.yaml")
+    assert e.value.field == "road.curve" and "ego_turn" in e.value.expected and "curve_radius" not in e.value.expected
+    with pytest.raises(SpecError, match="road.template must be one of road, junction, highway, highway_exit"):
+        models.validated(models.ScenarioFile, {"type": "ParkedObstacle", "road": {"template": "roundabout"}}, "x.yaml")
+    assert set(roads.TEMPLATES) == set(models.ROAD_TEMPLATES)
+
+    class Roundabout(models.Strict):
+        template: Literal["roundabout"]
+
+    with pytest.raises(ImportError, match="not a road schema"):
+        roads.template(Roundabout)
+    junction = load_scenario("NonSignalizedJunctionLeftTurn").road
+    assert isinstance(junction, models.JunctionTemplate) and junction.arms == ["N", "E", "S", "W"]

@@ -44,13 +44,13 @@ def test_a_bent_road_turns_by_the_routes_angle():
     checked = 0
     for b in BUILT.values():
         lay = b.layout
-        if lay.template != "road" or b.spec.road.get("curve", "route") != "route":
+        if lay.template != "road" or getattr(b.spec.road, "curve", "route") != "route":
             continue
         shape = lay.edges["road_fwd"].shape
         d = np.diff(shape, axis=0)
         turned = math.degrees(np.unwrap(np.arctan2(d[:, 1], d[:, 0]))[-1] - math.atan2(d[0, 1], d[0, 0]))
         # the arc is laid in 2 m steps, so it may overshoot by one step's turn (2 m / radius)
-        radius, theta = float(b.spec.road.get("curve_radius", 40.0)), math.radians(abs(b.entry.turn_deg))
+        radius, theta = float(b.spec.road.curve_radius), math.radians(abs(b.entry.turn_deg))
         if theta * radius > 0.6 * b.entry.length_m:  # the template tightens a bend that would not fit
             radius = max(0.6 * b.entry.length_m / theta, 12.0)
         step_turn = math.degrees(2.0 / radius)
@@ -108,11 +108,11 @@ def lay_exit(b) -> str:
 
 
 def test_a_road_block_a_template_cannot_lay_out_names_the_scenario_file():
-    import copy
+    from dataclasses import replace
 
     b = next(b for b in BUILT.values() if b.layout.template == "junction")
-    spec = copy.deepcopy(b.spec)
-    spec.road["arms"] = ["N", "S"] if b.layout.meta["ego_from"] not in ("N", "S") else ["E", "W"]
+    arms = ["N", "S"] if b.layout.meta["ego_from"] not in ("N", "S") else ["E", "W"]
+    spec = replace(b.spec, road=b.spec.road.model_copy(update={"arms": arms}))
     with pytest.raises(SpecError) as e:
         roads.build_layout(spec, b.entry)
     assert str(e.value).startswith(spec.path) and "road.arms" in str(e.value)

@@ -48,7 +48,7 @@ def check_entry(entry: RouteEntry, spec: ScenarioSpec, where: str) -> None:
     """What only the pair (route entry, scenario file) can show, before the route runs: every
     '$param' the scenario reads is in the entry and fits the field it fills, and every edge it
     names is on its road."""
-    refs = param_refs({"road": spec.road, "actors": [a.model_dump(by_alias=True, exclude_unset=True) for a in spec.actors]})
+    refs = param_refs({"road": spec.road.model_dump(), "actors": [a.model_dump(by_alias=True, exclude_unset=True) for a in spec.actors]})
     for name, field_path in refs:
         if name not in entry.params:
             raise SpecError(entry.source, f"{where}.params.{name}",
@@ -61,5 +61,5 @@ def check_entry(entry: RouteEntry, spec: ScenarioSpec, where: str) -> None:
             named.append(("lane", a.lane.rsplit("_", 1)[0]))
         for key, edge in named:
             if edge not in layout.edges:
-                raise SpecError(spec.path, f"actors[{i}].{key}", f"edges of the {spec.road['template']} road "
+                raise SpecError(spec.path, f"actors[{i}].{key}", f"edges of the {spec.road.template} road "
                                 f"({', '.join(sorted(layout.edges))})", edge)

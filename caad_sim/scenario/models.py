@@ -10,11 +10,21 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING, Annotated, Any, Literal, TypeVar, get_args
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Discriminator,
+    Field,
+    Tag,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
 
 from caad_sim.core.errors import SpecError
+from caad_sim.core.types import DEFAULT_SPEED_LIMIT
 from caad_sim.scenario.abilities import SCENARIO_TYPES
-from caad_sim.scenario.roads import TEMPLATES
 
 # Route ids and towns become parts of file names (RouteScenario_<id>_rep0_<town>_...): a safe
 # character set, no path separators, no leading dot.
@@ -24,14 +34,12 @@ NAME_PATTERN = ID_PATTERN  # a route set's name: part of the default results fol
 PARAM_REF = r"^\$[a-z_][a-z0-9_]*$"
 M = TypeVar("M", bound=BaseModel)
 
-# The closed vocabularies come from their one source (abilities.py, roads.py); a type checker sees
+# The closed vocabularies come from their one source (abilities.py); a type checker sees
 # them as the strings they are, pydantic as the Literal that refuses anything else.
 if TYPE_CHECKING:
     ScenarioTypeName = str
-    TemplateName = str
 else:
     ScenarioTypeName = Literal[tuple(SCENARIO_TYPES)]
-    TemplateName = Literal[tuple(TEMPLATES)]
 
 
 def rng(lo: float, hi: float) -> Any:
@@ -165,38 +173,97 @@ class LaneChoice(Strict):
     default: Annotated[int, Field(ge=0, le=5)] = 0
 
 
-class RoadBlock(Strict):
-    template: TemplateName  # the road templates roads.py lays out
-    lanes: Annotated[int, Field(strict=True, ge=1, le=6)] | None = None
-    opposite_lanes: Annotated[int, Field(strict=True, ge=0, le=6)] | None = None
-    lane_width: Annotated[float, rng(2.5, 5.0)] | None = None
-    speed_limit: Annotated[float, rng(1.0, 45.0)] | None = None
-    ramp_speed_limit: Annotated[float, rng(1.0, 45.0)] | None = None
-    exit_speed_limit: Annotated[float, rng(1.0, 45.0)] | None = None
-    curve: Literal["route"] | Annotated[float, rng(-180.0, 180.0)] | None = None
-    curve_radius: Annotated[float, rng(5.0, 2000.0)] | None = None
-    front_margin: Annotated[float, rng(0.0, 1000.0)] | None = None
-    approach: Annotated[float, rng(0.0, 1000.0)] | None = None
-    arm_length: Annotated[float, rng(0.0, 2000.0)] | None = None
-    weave_length: Annotated[float, rng(10.0, 2000.0)] | None = None
-    ramp_length: Annotated[float, rng(10.0, 2000.0)] | None = None
-    ramp_angle_deg: Annotated[float, rng(0.0, 70.0)] | Literal["route"] | None = None  # route: the ramp meets the motorway at minus the route's turn
-    exit_angle_deg: Annotated[float, rng(0.0, 90.0)] | None = None
-    merge_at: Annotated[float, rng(0.0, 2000.0)] | None = None
-    ego_lane: Literal["parking"] | Annotated[int, Field(strict=True, ge=0, le=5)] | LaneChoice | None = None
-    ego_turn: Literal["left", "right", "straight", "route"] | None = None
-    ego_approach: Literal["N", "S", "E", "W"] | None = None
-    ego_major: bool | None = None
-    ego_on: Literal["main", "ramp"] | None = None
-    ego_end_lane: Annotated[int, Field(strict=True, ge=0, le=5)] | None = None  # highway: the motorway lane a ramp start ends on
-    control: Literal["priority", "priority_stop", "traffic_light", "allway_stop", "right_before_left"] | None = None
-    arms: Annotated[list[Literal["N", "S", "E", "W"]], Field(min_length=2, max_length=4)] | None = None
-    lane_changes: Annotated[list[LaneChange], Field(max_length=8)] | None = None
-    sidewalk: bool | None = None
-    parking_lane: bool | None = None
-    left_parking_lane: bool | None = None
-    opposite_parking_lane: bool | None = None
-    bike_lane: bool | None = None
+# The road templates (roads.py lays each out; `template` picks the block's schema). The defaults
+# are the templates' own.
+DEFAULT_LANE_WIDTH = 3.5  # m
+FRONT_MARGIN = 60.0  # m of road beyond the route's end
+Lanes = Annotated[int, Field(strict=True, ge=1, le=6)]
+LaneIndex = Annotated[int, Field(strict=True, ge=0, le=5)]
+Turn = Literal["left", "right", "straight", "route"]
+
+
+class LaneExtras(Strict):
+    """The lanes beside the driving lanes of a town road (road and junction templates)."""
+    sidewalk: bool = False
+    parking_lane: bool = False  # on the right of the ego's lanes
+    bike_lane: bool = False
+    left_parking_lane: bool = False  # on the left of the ego's lanes
+
+
+class RoadTemplate(LaneExtras):
+    """A straight or bent road, `lanes` the ego's way and `opposite_lanes` the other (0: one-way)."""
+    template: Literal["road"]
+    lanes: Lanes = 1
+    opposite_lanes: Annotated[int, Field(strict=True, ge=0, le=6)] = 1
+    lane_width: Annotated[float, rng(2.5, 5.0)] = DEFAULT_LANE_WIDTH
+    speed_limit: Annotated[float, rng(1.0, 45.0)] = DEFAULT_SPEED_LIMIT
+    curve: Literal["route"] | Annotated[float, rng(-180.0, 180.0)] = "route"  # route: the route's turn_deg
+    curve_radius: Annotated[float, rng(5.0, 2000.0)] = 40.0
+    front_margin: Annotated[float, rng(0.0, 1000.0)] = FRONT_MARGIN
+    opposite_parking_lane: bool = False
+    ego_lane: Literal["parking"] | LaneIndex | LaneChoice = 0
+    lane_changes: Annotated[list[LaneChange], Field(max_length=8)] = []
+
+
+class JunctionTemplate(LaneExtras):
+    """A four-way (or, with `arms`, three-way) junction; the major road runs W-E."""
+    template: Literal["junction"]
+    control: Literal["priority", "priority_stop", "traffic_light", "allway_stop", "right_before_left"] = "priority"
+    lanes: Lanes = 1
+    lane_width: Annotated[float, rng(2.5, 5.0)] = DEFAULT_LANE_WIDTH
+    speed_limit: Annotated[float, rng(1.0, 45.0)] = DEFAULT_SPEED_LIMIT
+    approach: Annotated[float, rng(0.0, 1000.0)] | None = None  # m to the junction (default: 0.45 of the route, >= 15)
+    arm_length: Annotated[float, rng(0.0, 2000.0)] = 0.0  # at least (the template makes each arm long enough)
+    ego_approach: Literal["N", "S", "E", "W"] | None = None  # default: W on the major road (ego_major), else S
+    ego_major: bool = False
+    ego_turn: Turn = "route"  # route: from the route's turn_deg
+    arms: Annotated[list[Literal["N", "S", "E", "W"]], Field(min_length=2, max_length=4)] = ["N", "E", "S", "W"]
+
+
+class HighwayTemplate(Strict):
+    """A motorway with an on-ramp: main_in (N lanes) -> weave (N+1) -> main_out (N)."""
+    template: Literal["highway"]
+    lanes: Lanes = 2
+    lane_width: Annotated[float, rng(2.5, 5.0)] = 3.5
+    speed_limit: Annotated[float, rng(1.0, 45.0)] = 25.0
+    ramp_speed_limit: Annotated[float, rng(1.0, 45.0)] = 16.7
+    weave_length: Annotated[float, rng(10.0, 2000.0)] = 120.0
+    ramp_length: Annotated[float, rng(10.0, 2000.0)] | None = None  # default: 0.35 of the route, >= 40 m
+    ramp_angle_deg: Annotated[float, rng(0.0, 70.0)] | Literal["route"] = 8.0  # route: the ramp meets the motorway at minus the route's turn
+    ego_on: Literal["main", "ramp"] = "ramp"
+    merge_at: Annotated[float, rng(0.0, 2000.0)] | None = None  # m into the weave (default: 0.45 of it)
+    ego_end_lane: LaneIndex = 0  # the motorway lane a ramp start ends on
+    ego_lane: LaneIndex = 0
+
+
+class HighwayExitTemplate(Strict):
+    """A motorway with an exit ramp the route takes."""
+    template: Literal["highway_exit"]
+    lanes: Lanes = 3
+    lane_width: Annotated[float, rng(2.5, 5.0)] = 3.5
+    speed_limit: Annotated[float, rng(1.0, 45.0)] = 25.0
+    exit_speed_limit: Annotated[float, rng(1.0, 45.0)] = 16.7
+    approach: Annotated[float, rng(0.0, 1000.0)] | None = None  # m to the exit (default: 0.6 of the route, >= 50)
+    exit_angle_deg: Annotated[float, rng(0.0, 90.0)] = 10.0
+    ego_lane: LaneIndex = 1
+    lane_changes: Annotated[list[LaneChange], Field(max_length=8)] = []
+
+
+ROAD_TEMPLATES: dict[str, type[Strict]] = {get_args(m.model_fields["template"].annotation)[0]: m for m in
+                                          (RoadTemplate, JunctionTemplate, HighwayTemplate, HighwayExitTemplate)}
+TEMPLATE_NAMES = tuple(ROAD_TEMPLATES)
+ROAD_TAGS = {m.__name__: m for m in ROAD_TEMPLATES.values()}  # the union's tags
+
+
+def _template_tag(v: Any) -> str | None:
+    name = v.get("template") if isinstance(v, dict) else getattr(v, "template", None)
+    return ROAD_TEMPLATES[name].__name__ if name in ROAD_TEMPLATES else None
+
+
+# Tagged by class name: an error's location then reads road.<field>, as a class name is not a key
+RoadBlock = Annotated[Annotated[RoadTemplate, Tag("RoadTemplate")] | Annotated[JunctionTemplate, Tag("JunctionTemplate")]
+                      | Annotated[HighwayTemplate, Tag("HighwayTemplate")]
+                      | Annotated[HighwayExitTemplate, Tag("HighwayExitTemplate")], Discriminator(_template_tag)]
 
 
 class StopFront(Strict):
@@ -457,6 +524,13 @@ class ScenarioFile(Strict):
     signal: Annotated[dict, Field(max_length=0)] = {}  # reserved
     flags: Flags = Field(default_factory=Flags)
 
+    @field_validator("road", mode="before")
+    @classmethod
+    def _known_template(cls, v):  # one clear line instead of the union's
+        if isinstance(v, dict) and v.get("template") not in ROAD_TEMPLATES:
+            raise ValueError(f"road.template must be one of {', '.join(TEMPLATE_NAMES)}, got {v.get('template')!r}")
+        return v
+
     @field_validator("actors", mode="before")
     @classmethod
     def _known_behaviour(cls, v):  # one clear line instead of the union's eleven
@@ -563,7 +637,8 @@ def validated(model: type[M], doc: Any, path, prefix: str = "") -> M:
         loc = _field_path(tuple(err["loc"]), prefix, keep_last=err["type"] == "extra_forbidden")
         msg = err["msg"].removeprefix("Value error, ").removeprefix("Input should be ")
         if err["type"] == "extra_forbidden":
-            known = _known_fields(model, tuple(p for p in err["loc"][:-1] if not _is_tag(p) or p in BEHAVIOUR_NAMES))
+            known = _known_fields(model, tuple(p for p in err["loc"][:-1]
+                                               if not _is_tag(p) or p in BEHAVIOUR_NAMES or p in ROAD_TAGS))
             msg = f"a known key ({', '.join(known)})" if known else "no such key"
             raise SpecError(path, loc, msg) from None
         if err["type"] == "missing":
@@ -585,8 +660,8 @@ def _known_fields(model: type[BaseModel], loc: tuple) -> list[str]:
     for part in loc:
         if isinstance(part, int) or current is None:
             continue
-        if part in ACTOR_MODELS:
-            current = ACTOR_MODELS[part]
+        if part in ACTOR_MODELS or part in ROAD_TAGS:
+            current = ACTOR_MODELS.get(part) or ROAD_TAGS[part]
             continue
         field = current.model_fields.get(part) if hasattr(current, "model_fields") else None
         if field is None:

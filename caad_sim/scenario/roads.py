@@ -7,24 +7,23 @@ lane-level path. The layout is backend-agnostic; backends/sumo turns it into pla
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, TypeVar
+from typing import TypeVar, get_args
 
 import numpy as np
+from pydantic import BaseModel
 
 from caad_sim.core.errors import SpecError
-from caad_sim.core.types import DEFAULT_SPEED_LIMIT
+from caad_sim.scenario import models
+from caad_sim.scenario.models import FRONT_MARGIN
 
-if TYPE_CHECKING:
-    from pydantic import BaseModel
-A = TypeVar("A", bound="BaseModel")  # an actor's spec (models.py imports this module: no import of it here)
+A = TypeVar("A", bound=BaseModel)  # an actor's spec
 
-DEFAULT_LANE_WIDTH = 3.5
 SIDEWALK_WIDTH = 2.0
 BIKE_WIDTH = 1.5
 PARKING_WIDTH = 2.5
 BACK_MARGIN = 60.0  # m of road behind the ego's start, where background traffic comes from
-FRONT_MARGIN = 60.0
 
 
 @dataclass
@@ -92,16 +91,34 @@ class RoadLayout:
     meta: dict = field(default_factory=dict)
 
 
-def _lanes(block: dict, n_driving: int, width: float, with_extras: bool) -> list[LaneSpec]:
+TEMPLATES: dict[str, Callable] = {}  # template name -> the function that lays it out, filled by @template
+
+
+def template(block_model: type[models.Strict]):
+    """Register the function that lays out `block_model`'s template (one of models.py's
+    ROAD_TEMPLATES): the schema a scenario file's road block is validated with and the code that
+    builds it are named together."""
+    name = get_args(block_model.model_fields["template"].annotation)[0]
+    if models.ROAD_TEMPLATES.get(name) is not block_model:
+        raise ImportError(f"{block_model.__name__}: not a road schema of scenario/models.py")
+
+    def register(fn):
+        TEMPLATES[name] = fn
+        return fn
+
+    return register
+
+
+def _lanes(block: models.LaneExtras, n_driving: int, width: float) -> list[LaneSpec]:
     lanes = []
-    if with_extras and block.get("sidewalk"):
+    if block.sidewalk:
         lanes.append(LaneSpec("sidewalk", SIDEWALK_WIDTH))
-    if with_extras and block.get("parking_lane"):
+    if block.parking_lane:
         lanes.append(LaneSpec("parking", PARKING_WIDTH))
-    if with_extras and block.get("bike_lane"):
+    if block.bike_lane:
         lanes.append(LaneSpec("bike", BIKE_WIDTH))
     lanes += [LaneSpec("driving", width) for _ in range(n_driving)]
-    if with_extras and block.get("left_parking_lane"):  # a parking lane on the left of the ego's lanes
+    if block.left_parking_lane:  # a parking lane on the left of the ego's lanes
         lanes.append(LaneSpec("parking", PARKING_WIDTH))
     return lanes
 
@@ -128,42 +145,41 @@ def _bend_fitting(turn_deg: float, room: float, radius: float = 40.0, min_radius
     return radius if theta * radius <= room else max(room / max(theta, 1e-6), min_radius)
 
 
-def road_template(block: dict, entry) -> RoadLayout:
+@template(models.RoadTemplate)
+def road_template(block: models.RoadTemplate, entry) -> RoadLayout:
     """A straight or bent road, N lanes the ego's way and M the other (M may be 0)."""
-    width = float(block.get("lane_width", DEFAULT_LANE_WIDTH))
-    n_fwd = int(block.get("lanes", 1))
-    n_back = int(block.get("opposite_lanes", 1))
-    speed = float(block.get("speed_limit", DEFAULT_SPEED_LIMIT))
-    curve = block.get("curve", "route")
-    turn = float(entry.turn_deg if curve == "route" else curve)
+    width, n_fwd, n_back, speed = block.lane_width, block.lanes, block.opposite_lanes, block.speed_limit
+    turn = float(entry.turn_deg) if block.curve == "route" else float(block.curve)
     length = float(entry.length_m)
     # `front_margin`: road beyond the route's end, where oncoming flows start; the TwoWays types
     # need it long, so that an oncoming car is seen as far ahead as the gap the ego has to judge
-    total = BACK_MARGIN + length + float(block.get("front_margin", FRONT_MARGIN))
-    radius = _bend_fitting(turn, 0.6 * length, float(block.get("curve_radius", 40.0)), 12.0)
+    total = BACK_MARGIN + length + block.front_margin
+    radius = _bend_fitting(turn, 0.6 * length, block.curve_radius, 12.0)
     arc = abs(np.deg2rad(turn)) * radius
     bend_start = BACK_MARGIN + max(0.5 * (length - arc), 0.0)
     shape = _polyline(total, [(bend_start, turn, radius)])
     # The reference line is the road's centre: forward lanes lie to its right, opposite lanes to its left.
-    fwd = EdgeSpec("road_fwd", "A", "B", shape, _lanes(block, n_fwd, width, True), speed, 2)
+    fwd = EdgeSpec("road_fwd", "A", "B", shape, _lanes(block, n_fwd, width), speed, 2)
     edges = {fwd.id: fwd}
     if n_back > 0:
-        back_block = {**block, "parking_lane": block.get("opposite_parking_lane", False), "left_parking_lane": False}
-        edges["road_back"] = EdgeSpec("road_back", "B", "A", shape[::-1].copy(), _lanes(back_block, n_back, width, True), speed, 2)
+        back_block = block.model_copy(update={"parking_lane": block.opposite_parking_lane, "left_parking_lane": False})
+        edges["road_back"] = EdgeSpec("road_back", "B", "A", shape[::-1].copy(), _lanes(back_block, n_back, width), speed, 2)
     nodes = [{"id": "A", "x": shape[0, 0], "y": shape[0, 1], "type": "dead_end"},
              {"id": "B", "x": shape[-1, 0], "y": shape[-1, 1], "type": "dead_end"}]
-    lane_sel = block.get("ego_lane", 0)
-    if isinstance(lane_sel, dict):  # chosen by a route parameter, e.g. {param: direction, right: 1, left: 0}
-        lane_sel = lane_sel.get(str(entry.params.get(lane_sel["param"], "")), lane_sel.get("default", 0))
+    lane_sel = block.ego_lane
+    if isinstance(lane_sel, models.LaneChoice):  # chosen by a route parameter, e.g. {param: direction, right: 1, left: 0}
+        choice = lane_sel
+        by_value = {"left": choice.left, "right": choice.right, "opposite": choice.opposite}
+        chosen = by_value.get(str(entry.params.get(choice.param, "")))
+        lane_sel = chosen if chosen is not None else choice.default
     if lane_sel == "parking":
         ego_lane = next(i for i, lane in enumerate(fwd.lanes) if lane.kind == "parking")
     else:
         ego_lane = fwd.driving_index(int(lane_sel))
     legs, lane = [], ego_lane
-    for change in block.get("lane_changes", []) or []:  # [{after_m: 40, to: 1, length: 30}, ...] along the route
-        legs.append(Leg("road_fwd", lane, until=BACK_MARGIN + float(change["after_m"]),
-                        change_length=float(change.get("length", 30.0))))
-        lane = fwd.driving_index(int(change["to"]))
+    for change in block.lane_changes:  # [{after_m: 40, to: 1, length: 30}, ...] along the route
+        legs.append(Leg("road_fwd", lane, until=BACK_MARGIN + change.after_m, change_length=change.length))
+        lane = fwd.driving_index(change.to)
     legs.append(Leg("road_fwd", lane))
     traffic = [["road_fwd"]] + ([["road_back"]] if n_back > 0 else [])
     return RoadLayout("road", nodes, edges, [], legs, BACK_MARGIN, length,
@@ -183,8 +199,8 @@ CONTROLS = {"traffic_light": "traffic_light", "priority": "priority", "allway_st
 JUNCTION_TURN = {"left": (60.0, 120.0), "right": (-120.0, -60.0), "straight": (-30.0, 30.0)}
 
 
-def turn_of(block: dict, entry) -> str:
-    turn = block.get("ego_turn", "route")
+def turn_of(block: models.JunctionTemplate, entry) -> str:
+    turn = block.ego_turn
     if turn == "route":
         t = float(entry.turn_deg)
         return "straight" if abs(t) < 30 else ("left" if t > 0 else "right")
@@ -219,35 +235,31 @@ def resolve_actors(actors: tuple[A, ...], layout: RoadLayout) -> tuple[A, ...]:
     return tuple(out)
 
 
-def junction_template(block: dict, entry) -> RoadLayout:
+@template(models.JunctionTemplate)
+def junction_template(block: models.JunctionTemplate, entry) -> RoadLayout:
     """A four-way junction; the major road runs W-E (for priority control). The ego's exit arm
     leaves at the route's turn angle (kept within JUNCTION_TURN of its kind); what of the route's
     turn the junction cannot take is laid as bends of the approach and exit arms, half each, so the
     ego's heading changes over the route by the route's `turn_deg`."""
-    control = block.get("control", "priority")
-    if control not in CONTROLS:
-        raise RoadError("control", f"one of {sorted(CONTROLS)}", control)
-    width = float(block.get("lane_width", DEFAULT_LANE_WIDTH))
-    n = int(block.get("lanes", 1))
-    speed = float(block.get("speed_limit", DEFAULT_SPEED_LIMIT))
+    control, width, n, speed = block.control, block.lane_width, block.lanes, block.speed_limit
     length = float(entry.length_m)
     # m from the route's start to the junction: a type's own (the Vanilla routes start 4-7 m before
     # it), or 0.45 of the route and at least 15 m
-    approach = max(float(block["approach"]), 3.0) if "approach" in block else max(0.45 * length, 15.0)
-    arm = max(float(block.get("arm_length", 0.0)), approach + BACK_MARGIN, length - approach + FRONT_MARGIN, 80.0)
-    ego_from = block.get("ego_approach", "W" if block.get("ego_major", False) else "S")
+    approach = max(block.approach, 3.0) if block.approach is not None else max(0.45 * length, 15.0)
+    arm = max(block.arm_length, approach + BACK_MARGIN, length - approach + FRONT_MARGIN, 80.0)
+    ego_from = block.ego_approach or ("W" if block.ego_major else "S")
     turn = turn_of(block, entry)
     ego_to = {"left": LEFT_OF[ego_from], "right": RIGHT_OF[ego_from], "straight": OPPOSITE[ego_from]}[turn]
-    arms = [a for a in ARMS if a in block.get("arms", list(ARMS))]
+    arms = [a for a in ARMS if a in block.arms]
     for needed in (ego_from, ego_to):
         if needed not in arms:
             raise RoadError("arms", f"arms that include the ego's approach and exit ({ego_from}, {ego_to})", arms)
     nominal = {"left": 90.0, "right": -90.0, "straight": 0.0}[turn]
-    route_turn = float(entry.turn_deg) if block.get("ego_turn", "route") == "route" or abs(entry.turn_deg) > 1 else nominal
+    route_turn = float(entry.turn_deg) if block.ego_turn == "route" or abs(entry.turn_deg) > 1 else nominal
     at_junction = float(np.clip(route_turn, *JUNCTION_TURN[turn]))
     rest = route_turn - at_junction
     heading_in = ARM_ANGLE[ego_from] + 180.0
-    angle = {a: ARM_ANGLE[a] for a in arms}
+    angle: dict[str, float] = {a: ARM_ANGLE[a] for a in arms}
     angle[ego_to] = heading_in + at_junction
     # outward bends (at m from the centre, turn, radius); the ego drives the approach inwards, so
     # its arm bends the other way
@@ -265,8 +277,8 @@ def junction_template(block: dict, entry) -> RoadLayout:
         far = out[-1]
         nodes.append({"id": a, "x": far[0], "y": far[1], "type": "dead_end"})
         prio = 2 if a in ("W", "E") else 1
-        edges[f"{a}_in"] = EdgeSpec(f"{a}_in", a, "C", out[::-1].copy(), _lanes(block, n, width, True), speed, prio)
-        edges[f"{a}_out"] = EdgeSpec(f"{a}_out", "C", a, out, _lanes(block, n, width, True), speed, prio)
+        edges[f"{a}_in"] = EdgeSpec(f"{a}_in", a, "C", out[::-1].copy(), _lanes(block, n, width), speed, prio)
+        edges[f"{a}_out"] = EdgeSpec(f"{a}_out", "C", a, out, _lanes(block, n, width), speed, prio)
     first = edges[f"{ego_from}_in"]
     drv = first.driving_lanes
     ego_lane = drv[-1] if turn == "left" else drv[0]
@@ -284,19 +296,17 @@ def junction_template(block: dict, entry) -> RoadLayout:
 MERGE_STEP = 35.0  # m between a ramp start's lane changes across the motorway
 
 
-def highway_template(block: dict, entry) -> RoadLayout:
+@template(models.HighwayTemplate)
+def highway_template(block: models.HighwayTemplate, entry) -> RoadLayout:
     """A motorway with an on-ramp: main_in (N lanes) -> weave (N+1, lane 0 an acceleration lane that
     ends) -> main_out (N). The ego starts on the ramp unless `ego_on: main`."""
-    width = float(block.get("lane_width", 3.5))
-    n = int(block.get("lanes", 2))
-    speed = float(block.get("speed_limit", 25.0))
-    ramp_speed = float(block.get("ramp_speed_limit", 16.7))
+    width, n, speed, ramp_speed = block.lane_width, block.lanes, block.speed_limit, block.ramp_speed_limit
     length = float(entry.length_m)
-    weave = float(block.get("weave_length", 120.0))
-    ramp_len = float(block.get("ramp_length", max(0.35 * length, 40.0)))
+    weave = block.weave_length
+    ramp_len = block.ramp_length if block.ramp_length is not None else max(0.35 * length, 40.0)
     main_len = ramp_len + BACK_MARGIN
     out_len = max(length - ramp_len - weave, 0.0) + FRONT_MARGIN + 40.0
-    angle_deg = block.get("ramp_angle_deg", 8.0)
+    angle_deg = block.ramp_angle_deg
     # "route": the ramp meets the motorway at the route's turn, so that the ego ends parallel to it
     angle = np.deg2rad(float(np.clip(-float(entry.turn_deg), 3.0, 70.0)) if angle_deg == "route" else float(angle_deg))
     # The ramp's shape (its lane's left edge) meets the weave's lane 0 and runs parallel to the
@@ -307,7 +317,7 @@ def highway_template(block: dict, entry) -> RoadLayout:
         [-15.0 - run * np.cos(angle), -lateral - run * np.sin(angle)], [-15.0, -lateral], [0.0, -lateral]])
     # The route's turn is laid as one bend of the weave, after the merge has begun: the ego's
     # heading changes by -ramp angle on the ramp (or 0 on the motorway), the bend does the rest.
-    on_ramp = block.get("ego_on", "ramp") == "ramp"
+    on_ramp = block.ego_on == "ramp"
     bend = float(entry.turn_deg) + (np.rad2deg(angle) if on_ramp else 0.0)
     room = min(weave, length - (ramp_len if on_ramp else 0.0)) - 15.0
     weave_shape = _polyline(weave, [(10.0, bend, _bend_fitting(bend, room))] if abs(bend) >= 1.0 else [])
@@ -331,16 +341,16 @@ def highway_template(block: dict, entry) -> RoadLayout:
     conns = [{"from": "main_in", "to": "weave", "fromLane": i, "toLane": i + 1} for i in range(n)]
     conns += [{"from": "ramp", "to": "weave", "fromLane": 0, "toLane": 0}]
     conns += [{"from": "weave", "to": "main_out", "fromLane": i + 1, "toLane": i} for i in range(n)]
-    change_at = float(block.get("merge_at", 0.45 * weave))
+    change_at = block.merge_at if block.merge_at is not None else 0.45 * weave
     # The ego starts ramp_len m before the merge: on the ramp, or on the motorway beside it.
     if on_ramp:
         # onto the motorway's lane 0, then one lane at a time every MERGE_STEP m up to `ego_end_lane`
-        end = int(block.get("ego_end_lane", 0))
+        end = block.ego_end_lane
         legs = [Leg("ramp", 0), Leg("weave", 0, until=change_at)]
         legs += [Leg("weave", k, until=change_at + k * MERGE_STEP) for k in range(1, end + 1)]
         legs += [Leg("weave", end + 1), Leg("main_out", end)]
     else:
-        k = int(block.get("ego_lane", 0))
+        k = block.ego_lane
         legs = [Leg("main_in", k), Leg("weave", k + 1), Leg("main_out", k)]
     start = -ramp_len
     traffic = [["main_in", "weave", "main_out"], ["ramp", "weave", "main_out"]]
@@ -348,17 +358,16 @@ def highway_template(block: dict, entry) -> RoadLayout:
                       meta={"weave_length": weave, "lanes": n})
 
 
-def highway_exit_template(block: dict, entry) -> RoadLayout:
+@template(models.HighwayExitTemplate)
+def highway_exit_template(block: models.HighwayExitTemplate, entry) -> RoadLayout:
     """A motorway with an off-ramp: main_in (N lanes) -> X, where lane 0 may leave onto `exit` and
     main_out continues with N lanes. The ego starts on lane `ego_lane` and must reach lane 0 before
     the exit (lane changes at `lane_changes`)."""
-    width = float(block.get("lane_width", 3.5))
-    n = int(block.get("lanes", 3))
-    speed = float(block.get("speed_limit", 25.0))
+    width, n, speed = block.lane_width, block.lanes, block.speed_limit
     length = float(entry.length_m)
-    approach = float(block.get("approach", max(0.6 * length, 50.0)))
+    approach = block.approach if block.approach is not None else max(0.6 * length, 50.0)
     main_len = approach + BACK_MARGIN
-    angle = np.deg2rad(float(block.get("exit_angle_deg", 10.0)))
+    angle = np.deg2rad(block.exit_angle_deg)
     exit_len = max(length - approach, 20.0) + FRONT_MARGIN
     lateral = n * width  # the exit's shape starts at the right edge of the motorway
     # The route's turn: a bend to the right is the exit's own, after it has left the motorway; a
@@ -383,28 +392,28 @@ def highway_exit_template(block: dict, entry) -> RoadLayout:
     edges = {
         "main_in": EdgeSpec("main_in", "H0", "X", main_shape, main(n), speed, 3),
         "main_out": EdgeSpec("main_out", "X", "H1", np.array([[0.0, 0.0], [out_len, 0.0]]), main(n), speed, 3),
-        "exit": EdgeSpec("exit", "X", "E1", exit_shape, main(1), float(block.get("exit_speed_limit", 16.7)), 1),
+        "exit": EdgeSpec("exit", "X", "E1", exit_shape, main(1), block.exit_speed_limit, 1),
     }
     conns = [{"from": "main_in", "to": "main_out", "fromLane": i, "toLane": i} for i in range(n)]
     conns += [{"from": "main_in", "to": "exit", "fromLane": 0, "toLane": 0}]
-    lane = int(block.get("ego_lane", 1))
+    lane = block.ego_lane
     legs = []
-    for change in block.get("lane_changes", []) or []:
-        legs.append(Leg("main_in", lane, until=main_len - approach + float(change["after_m"])))
-        lane = int(change["to"])
+    for change in block.lane_changes:
+        legs.append(Leg("main_in", lane, until=main_len - approach + change.after_m))
+        lane = change.to
     legs += [Leg("main_in", lane), Leg("exit", 0)]
     traffic = [["main_in", "main_out"], ["main_in", "exit"]]
     return RoadLayout("highway_exit", nodes, edges, conns, legs, -approach, length, traffic_edges=traffic,
                       meta={"lanes": n})
 
 
-TEMPLATES = {"road": road_template, "junction": junction_template, "highway": highway_template,
-             "highway_exit": highway_exit_template}
+if set(TEMPLATES) != set(models.ROAD_TEMPLATES):  # a schema with no template, or a template with no schema
+    raise ImportError(f"road templates {sorted(TEMPLATES)} against schemas {sorted(models.ROAD_TEMPLATES)}")
 
 
 def build_layout(spec, entry) -> RoadLayout:
     """The road a scenario file's `road` block lays out for a route entry."""
     try:
-        return TEMPLATES[spec.road["template"]](spec.road, entry)
+        return TEMPLATES[spec.road.template](spec.road, entry)
     except RoadError as e:
         raise SpecError(spec.path, f"road.{e.field}", e.expected, e.got) from None

@@ -15,6 +15,7 @@ from caad_sim.scenario.models import (
     ActorSpec,
     Background,
     Flags,
+    RoadBlock,
     RouteEntryModel,
     RouteSetModel,
     ScenarioFile,
@@ -59,12 +60,11 @@ class RouteSet:
 
 @dataclass(frozen=True)
 class ScenarioSpec:
-    """A scenario file, validated once: its actors, background and flags are the typed models of
-    models.py (after `Scenario` is built for a route, with every '$name' resolved); the road block
-    stays the mapping the templates in roads.py read."""
+    """A scenario file, validated once: its road block, actors, background and flags are the typed
+    models of models.py (after `Scenario` is built for a route, with every '$name' resolved)."""
     type: str
     summary: str
-    road: dict
+    road: RoadBlock
     background: Background = field(default_factory=Background)
     actors: tuple[ActorSpec, ...] = ()
     flags: Flags = field(default_factory=Flags)
@@ -215,5 +215,5 @@ def load_scenario(scenario_type: str, source: str = "") -> ScenarioSpec:
     model = validated(ScenarioFile, doc, path)
     if model.type != scenario_type:
         raise SpecError(path, "type", f"'{scenario_type}' (the file's name)", model.type)
-    return ScenarioSpec(type=model.type, summary=model.summary, road=dict(doc["road"]), background=model.background,
+    return ScenarioSpec(type=model.type, summary=model.summary, road=model.road, background=model.background,
                         actors=tuple(model.actors), flags=model.flags, path=str(path))

@@ -72,3 +72,13 @@ def test_a_road_block_is_the_schema_of_its_template():
         roads.template(Roundabout)
     junction = load_scenario("NonSignalizedJunctionLeftTurn").road
     assert isinstance(junction, models.JunctionTemplate) and junction.arms == ["N", "E", "S", "W"]
+
+
+def test_the_docs_list_every_key_of_every_road_template():
+    from pathlib import Path
+
+    text = (Path(__file__).parents[1] / "docs" / "scenarios.md").read_text()
+    rows = {line.split("|")[1].strip().strip("`"): line for line in text.splitlines() if line.startswith("| `")}
+    for name, schema in models.ROAD_TEMPLATES.items():
+        keys = [k for k in schema.model_fields if k != "template"]
+        assert name in rows and all(f"`{k}`" in rows[name] for k in keys), (name, keys)

@@ -10,6 +10,7 @@ from caad_sim.core.errors import SpecError
 from caad_sim.scenario import models
 from caad_sim.scenario.builder import build_scenario, check_entry
 from caad_sim.scenario.spec import load_route_set, load_scenario
+from caad_sim.scenario.validation import validated
 
 BENCH = load_route_set("bench220")
 
@@ -59,10 +60,10 @@ def test_a_road_block_is_the_schema_of_its_template():
 
     road = {"template": "junction", "curve": 30.0}
     with pytest.raises(SpecError) as e:
-        models.validated(models.ScenarioFile, {"type": "ParkedObstacle", "road": road}, "x.yaml")
+        validated(models.ScenarioFile, {"type": "ParkedObstacle", "road": road}, "x.yaml")
     assert e.value.field == "road.curve" and "ego_turn" in e.value.expected and "curve_radius" not in e.value.expected
     with pytest.raises(SpecError, match="road.template must be one of road, junction, highway, highway_exit"):
-        models.validated(models.ScenarioFile, {"type": "ParkedObstacle", "road": {"template": "roundabout"}}, "x.yaml")
+        validated(models.ScenarioFile, {"type": "ParkedObstacle", "road": {"template": "roundabout"}}, "x.yaml")
     assert set(roads.TEMPLATES) == set(models.ROAD_TEMPLATES)
 
     class Roundabout(models.Strict):

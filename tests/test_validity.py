@@ -85,7 +85,7 @@ def test_the_experts_tunables_come_from_its_config_and_drive_it():
     from caad_sim.core.policy import EpisodeInfo
     from caad_sim.policies.expert import ExpertPolicy
     from caad_sim.policies.expert.config import ExpertParams
-    from caad_sim.scenario.models import validated
+    from caad_sim.scenario.validation import validated
 
     env = gym.make("caad_sim.envs:caad_sim/Route-v0", routes="mini54", route_id="1711")
     try:

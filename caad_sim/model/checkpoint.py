@@ -20,7 +20,8 @@ from caad_sim.core.errors import SpecError
 from caad_sim.core.observation import OBSERVATION_VERSION, SAME_LAYOUT
 from caad_sim.model.config import LEGACY, ModelConfig
 from caad_sim.model.features import NORM
-from caad_sim.scenario.models import Strict, validated
+from caad_sim.scenario.models import Strict
+from caad_sim.scenario.validation import validated
 
 FORMAT = "caad-sim-checkpoint"
 FORMAT_VERSION = 2  # 2: the driving head, speed anchors, the robust joint loss and the collision re-score are in the config

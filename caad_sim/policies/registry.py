@@ -17,8 +17,9 @@ from pydantic import BaseModel, Field
 from caad_sim.core.errors import SpecError
 from caad_sim.paths import data_dir
 from caad_sim.policies.expert.config import ExpertParams
-from caad_sim.scenario.models import Strict, validated
+from caad_sim.scenario.models import Strict
 from caad_sim.scenario.spec import load_yaml
+from caad_sim.scenario.validation import validated
 
 # The built-ins, named as a user's module:factory is: the registry sits below the model (layers:
 # docs/architecture.md), so the CaAD policy, which lives with its model, is found by reference.

@@ -61,8 +61,8 @@ class GateConfig(BaseModel):
 
 
 def load_config(path: str | Path | None, overrides: dict) -> GateConfig:
-    from caad_sim.scenario.models import validated
     from caad_sim.scenario.spec import load_yaml
+    from caad_sim.scenario.validation import validated
 
     doc: dict = {}
     if path is not None:

@@ -8,9 +8,10 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from caad_sim.core.errors import SpecError
-from caad_sim.scenario.models import InvadingFlowSpec, param_refs, resolve_refs
+from caad_sim.scenario.models import InvadingFlowSpec
 from caad_sim.scenario.roads import RoadLayout, build_layout, resolve_actors
 from caad_sim.scenario.spec import RouteEntry, ScenarioSpec, load_scenario
+from caad_sim.scenario.validation import param_refs, resolve_refs
 
 
 @dataclass(frozen=True)

@@ -19,8 +19,8 @@ from caad_sim.scenario.models import (
     RouteEntryModel,
     RouteSetModel,
     ScenarioFile,
-    validated,
 )
+from caad_sim.scenario.validation import validated
 
 
 @dataclass(frozen=True)

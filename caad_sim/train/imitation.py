@@ -19,7 +19,7 @@ from caad_sim.atomic import staged_folder, write_json_atomic
 from caad_sim.core.errors import SpecError
 from caad_sim.model.config import PRESETS, TrainConfig
 from caad_sim.model.features import NORM, model_inputs
-from caad_sim.scenario.models import validated
+from caad_sim.scenario.validation import validated
 from caad_sim.train.data import load_dataset, read_manifest
 
 CHUNK = 4096  # rows per feature-building chunk (bounds the float64 temporaries)

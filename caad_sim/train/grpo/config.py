@@ -10,7 +10,8 @@ from pydantic import Field
 from caad_sim.core.errors import SpecError
 from caad_sim.core.types import AGENT_KINDS
 from caad_sim.metrics.pdms import PDMParams
-from caad_sim.scenario.models import Strict, validated
+from caad_sim.scenario.models import Strict
+from caad_sim.scenario.validation import validated
 
 LANE_WIDTH = 3.5  # m: the Observation carries lane centrelines, not widths
 

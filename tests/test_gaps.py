@@ -13,12 +13,13 @@ from caad_sim.core.types import Lane, MapData
 from caad_sim.geometry.boxes import box_clearance
 from caad_sim.policies.expert.context import route_context
 from caad_sim.policies.expert.gaps import blind_gap
+from caad_sim.policies.expert.prediction import LanePredictor
 
 CROSS_X = 60.0
 
 
-def crossing_context(yaw: float = np.pi / 2):
-    """Our straight route and a flow lane through (CROSS_X, 0) heading `yaw`."""
+def crossing_context(yaw: float = np.pi / 2) -> tuple:
+    """(the route context, its forecaster): our straight route and a flow lane through (CROSS_X, 0) heading `yaw`."""
     m = straight_map()
     d = np.array([np.cos(yaw), np.sin(yaw)])
     c = np.array([CROSS_X, 0.0])
@@ -27,7 +28,8 @@ def crossing_context(yaw: float = np.pi / 2):
     area = shapely.union_all([m.drivable_area, LineString(cross.centreline).buffer(LANE_W / 2, cap_style="flat")])
     m = MapData(lanes=lanes, links=(), stop_lines=(), junctions={}, drivable_area=area)
     route = straight_route()
-    return route_context(WorldView(scene(0, 0.0), m, route))
+    ctx = route_context(WorldView(scene(0, 0.0), m, route))
+    return ctx, LanePredictor(ctx.map)
 
 
 def flow_cars(ys, speed=10.0):
@@ -37,15 +39,15 @@ def flow_cars(ys, speed=10.0):
 
 def plan(ctx, ego_x, ego_v, ys, speed=10.0):
     sc = scene(0, ego_x, speed=ego_v, agent_rows=flow_cars(ys, speed))
-    ctx.predictor.observe(sc.agents, sc.time)  # as the expert does each step: the forecasts place each car anew
-    return blind_gap(ctx, sc, ego_x, ego_v, sc.ego)
+    ctx[1].observe(sc.agents, sc.time)  # as the expert does each step: the forecasts place each car anew
+    return blind_gap(*ctx, sc, ego_x, ego_v, sc.ego)
 
 
 def test_no_blind_driver_on_our_path_means_no_gap_plan():
     ctx = crossing_context()
     sc = scene(0, 20.0, speed=5.0, agent_rows=[{"id": "bg.0", "role": "background", "x": CROSS_X, "y": -30.0,
                                                 "yaw": np.pi / 2, "speed": 10.0}])
-    assert blind_gap(ctx, sc, 20.0, 5.0, sc.ego) is None
+    assert blind_gap(*ctx, sc, 20.0, 5.0, sc.ego) is None
 
 
 STREAM = [45.0 - 10.0 * k for k in range(30)]  # 10 m apart at 10 m/s: 0.3 s between one car and the next
@@ -90,7 +92,7 @@ def test_a_driver_behind_us_in_our_lane_forbids_a_slow_merge():
     ctx = crossing_context()
     sc = scene(0, 50.0, speed=8.0, agent_rows=[{"id": "fl.b", "role": "flow", "x": 30.0, "y": 0.0, "yaw": 0.0,
                                                 "speed": 14.0}])
-    g = blind_gap(ctx, sc, 50.0, 8.0, sc.ego)
+    g = blind_gap(*ctx, sc, 50.0, 8.0, sc.ego)
     assert g is not None and g.accel > 0.0
 
 
@@ -108,8 +110,8 @@ def test_a_shallow_crossing_leaves_gaps_that_the_boxes_fit_in():
         rows = [{"id": f"fl.{k}", "role": "flow", "x": CROSS_X + s_k * d[0], "y": s_k * d[1], "yaw": yaw, "speed": 10.0}
                 for k, s_k in enumerate(stream)]
         sc = scene(step, x, speed=v, agent_rows=rows)
-        ctx.predictor.observe(sc.agents, sc.time)
-        g = blind_gap(ctx, sc, x, v, sc.ego)
+        ctx[1].observe(sc.agents, sc.time)
+        g = blind_gap(*ctx, sc, x, v, sc.ego)
         v = min(max(v + (g.accel if g is not None else 2.0) * 0.1, 0.0), 10.0)
         x += v * 0.1
         stream = stream + 1.0
@@ -128,8 +130,8 @@ def test_a_crossing_driver_outside_the_flow_is_planned_against_as_one_that_will_
     rows = flow_cars([5.0, -80.0]) + [{"id": "bg.0", "role": "background", "x": CROSS_X, "y": -30.0,
                                        "yaw": np.pi / 2, "speed": 10.0}]
     sc = scene(0, 40.0, speed=5.0, agent_rows=rows)
-    ctx.predictor.observe(sc.agents, sc.time)
-    g = blind_gap(ctx, sc, 40.0, 5.0, sc.ego)
+    ctx[1].observe(sc.agents, sc.time)
+    g = blind_gap(*ctx, sc, 40.0, 5.0, sc.ego)
     assert "bg.0" in g.handled
     assert g.accel < 2.0  # not the full-throttle start of the wide gap alone
     ctx = crossing_context()

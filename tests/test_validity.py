@@ -96,7 +96,7 @@ def test_the_experts_tunables_come_from_its_config_and_drive_it():
             expert.reset(EpisodeInfo(info["route_id"], info["scenario_type"], 0))
             plan = expert.act(None, env.unwrapped.world()).plan
             modes[len(fractions)] = len(plan.modes)
-            assert expert.ctx.cfg.gaps.box_margin == 0.5 and expert.ctx.predictor.p is expert.cfg.prediction
+            assert expert.ctx.cfg.gaps.box_margin == 0.5 and expert.predictor.p is expert.cfg.prediction
         assert modes[5] == 5 * modes[1] and modes[1] >= 1
     finally:
         env.close()

@@ -1,5 +1,7 @@
-"""What the expert knows of its route before it drives (`RouteContext`, built once per episode)
-and what it remembers from one step to the next (`ExpertMemory`, passed in and returned)."""
+"""What the expert knows of its route before it drives (`RouteContext`, built once per episode,
+frozen) and what it remembers from one step to the next (`ExpertMemory`, passed in and returned).
+The forecaster, which keeps the agents' last positions, is the policy's own (`ExpertPolicy.predictor`)
+and handed to the steps that forecast."""
 
 from __future__ import annotations
 
@@ -12,7 +14,6 @@ from caad_sim.core.policy import WorldView
 from caad_sim.core.progress import stop_lines_on
 from caad_sim.core.types import DEFAULT_SPEED_LIMIT, LaneLink, MapData, Route, StopLine
 from caad_sim.policies.expert.config import DEFAULT, ExpertConfig
-from caad_sim.policies.expert.prediction import LanePredictor
 
 
 @dataclass(frozen=True)
@@ -24,7 +25,6 @@ class RouteContext:
     stop_lines: tuple[tuple[float, StopLine], ...]  # (route s, stop line) of the lines on the route, in order
     junctions: tuple[tuple[int, int, LaneLink | None], ...]  # (entry index, exit index, link) in route order
     drivable: shapely.Geometry  # the drivable area with the tolerance, prepared
-    predictor: LanePredictor  # stateful: it keeps the agents' last positions (observe each step)
     cfg: ExpertConfig = DEFAULT  # the expert's tunables
     target_speeds: np.ndarray | None = None  # (N,) target_speed at each route point: what the expert will drive at
     gap_speeds: np.ndarray | None = None  # (N,) the same at gap_lat_accel: what it drives at through a gap in a blind flow
@@ -66,8 +66,7 @@ def route_context(world: WorldView, cfg: ExpertConfig = DEFAULT) -> RouteContext
     drivable = m.drivable_area.buffer(cfg.reference.drivable_tolerance)
     shapely.prepare(drivable)
     speed_limits = np.array([m.lanes[lid].speed_limit if lid in m.lanes else DEFAULT_SPEED_LIMIT for lid in route.lane_ids])
-    ctx = RouteContext(route, m, curvature, speed_limits, tuple(stop_lines), tuple(junctions), drivable,
-                       LanePredictor(m, cfg.prediction), cfg)
+    ctx = RouteContext(route, m, curvature, speed_limits, tuple(stop_lines), tuple(junctions), drivable, cfg)
     gap_lat = cfg.reference.gap_lat_accel
     return replace(ctx, target_speeds=np.array([target_speed(ctx, i, s) for i, s in enumerate(route.s)]),
                    gap_speeds=np.array([target_speed(ctx, i, s, gap_lat) for i, s in enumerate(route.s)]))

@@ -33,6 +33,7 @@ from caad_sim.core.vocab import AgentKind, AgentRole
 from caad_sim.geometry.boxes import box_clearance
 from caad_sim.geometry.frames import wrap_angle
 from caad_sim.policies.expert.context import RouteContext
+from caad_sim.policies.expert.prediction import LanePredictor
 from caad_sim.policies.expert.proposals import lookahead
 from caad_sim.policies.idm import idm_accel_scalar
 from caad_sim.vehicle.bicycle import BicycleParams
@@ -51,7 +52,7 @@ class GapPlan:
     start: tuple[float, float] | None = None  # (acceleration held, scene time of its full-throttle start); None: waiting
 
 
-def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
+def blind_gap(ctx: RouteContext, predictor: LanePredictor, scene, s_ego: float, v: float, ego,
               kept: tuple[float, float] | None = None) -> GapPlan | None:
     """The speed plan against the blind drivers near our route, or None when none comes onto it.
     `kept` is the last step's plan (GapPlan.start): its profile, continued, is a candidate again, so
@@ -71,7 +72,7 @@ def blind_gap(ctx: RouteContext, scene, s_ego: float, v: float, ego,
     sub = a.select(near & ((a.role == AgentRole.FLOW) | ((a.kind != AgentKind.PEDESTRIAN) & (a.speed > 0.3))))
     is_blind = sub.role == AgentRole.FLOW
     ts = np.arange(0.0, g.horizon + 1e-9, g.dt)
-    px, py, pyaw = ctx.predictor.predict(sub, ts)
+    px, py, pyaw = predictor.predict(sub, ts)
     r = ctx.route
     s_k, lat = r.polyline.project(np.stack([px.ravel(), py.ravel()], -1))
     s_k, lat = s_k.reshape(px.shape), lat.reshape(px.shape)

@@ -44,6 +44,7 @@ from caad_sim.policies.expert.context import (
 )
 from caad_sim.policies.expert.gaps import PROGRESS_AT, GapPlan, blind_gap
 from caad_sim.policies.expert.passing import LaneOptions, lane_options
+from caad_sim.policies.expert.prediction import LanePredictor
 from caad_sim.policies.expert.right_of_way import blocked_exits, emergency_behind, give_way, rule_stops
 from caad_sim.policies.expert.scoring import lane_preference, score
 from caad_sim.policies.expert.skills import ExpertSkills, Perception
@@ -93,6 +94,7 @@ class ExpertPolicy:
     def reset(self, episode: EpisodeInfo) -> None:
         self.ctx: RouteContext | None = None  # from the first WorldView
         self.tracker: RouteTracker | None = None
+        self.predictor: LanePredictor | None = None
         self.memory = ExpertMemory()
         self.perception = Perception(self.skills)
 
@@ -101,10 +103,11 @@ class ExpertPolicy:
 
     def drive(self, world: WorldView) -> Control:
         """PDM-Closed's steps, one call each, in order; each reads and leaves `self.memory`."""
-        if self.ctx is None or self.tracker is None:
+        if self.ctx is None or self.tracker is None or self.predictor is None:
             self.ctx, self.tracker = route_context(world, self.cfg), RouteTracker(world.route)
-        ctx, scene = self.ctx, self.perception.see(world.scene)
-        ctx.predictor.observe(scene.agents, scene.time, scene.signals)
+            self.predictor = LanePredictor(world.map, self.cfg.prediction)
+        scene = self.perception.see(world.scene)
+        self.predictor.observe(scene.agents, scene.time, scene.signals)
         f = self._where(scene.ego, self.tracker)  # 1
         lanes, make_way = self._lateral_targets(f, scene)  # 2
         paths = pr.build_paths(f.ref_xy, f.ref_h, f.s_grid, f.u0, f.d, lanes.targets,  # 3
@@ -152,7 +155,9 @@ class ExpertPolicy:
         speed: through a gap the turn is taken briskly (`gap_lat_accel`), and every proposal runs
         at that speed, or it would brake in the gap."""
         assert self.ctx is not None
-        gap = blind_gap(self.ctx, scene, f.s, f.v, f.ego, self.memory.gap_start) if self.skills.takes_gaps else None
+        assert self.predictor is not None
+        gap = blind_gap(self.ctx, self.predictor, scene, f.s, f.v, f.ego, self.memory.gap_start) \
+            if self.skills.takes_gaps else None
         self.memory = replace(self.memory, gap_start=gap.start if gap is not None else None)
         ref = self.cfg.reference
         lat_accel = ref.gap_lat_accel if gap is not None and not gap.waiting else ref.max_lat_accel
@@ -168,14 +173,15 @@ class ExpertPolicy:
             stops = blocked_exits(self.ctx, scene, f.s + 0.5 * f.ego.length, f.ego)
         hold: dict = {}
         if self.skills.yields:
-            yield_stops, hold, self.memory = give_way(self.ctx, scene, f.s, f.v, f.ego, self.memory)
+            assert self.predictor is not None
+            yield_stops, hold, self.memory = give_way(self.ctx, self.predictor, scene, f.s, f.v, f.ego, self.memory)
             stops += yield_stops
         return stops, hold
 
     def _forecast(self, f: Frame, scene, gap: GapPlan | None, hold: dict) -> Forecast:
         """6. The agents near enough to matter (the blind drivers the gap plan covers are its
         alone), forecast along their lanes, and projected on the reference path."""
-        assert self.ctx is not None
+        assert self.ctx is not None and self.predictor is not None
         a, ego = scene.agents, f.ego
         near = np.hypot(a.x - ego.x, a.y - ego.y) < self.cfg.planner.agent_range + 4.0 * f.v
         if not self.skills.takes_gaps:  # without gap acceptance, nothing else plans against the blind flows
@@ -184,7 +190,7 @@ class ExpertPolicy:
             near &= np.array([i not in gap.handled for i in a.ids], dtype=bool)
         a = a.select(near)
         t = np.arange(pr.HORIZON_STEPS + 1) * pr.DT
-        ax, ay, ayaw = self.ctx.predictor.predict(a, t, hold)
+        ax, ay, ayaw = self.predictor.predict(a, t, hold)
         if not len(a):
             none = np.zeros((0, len(t)))
             return Forecast(a, ax, ay, ayaw, none, none, none)

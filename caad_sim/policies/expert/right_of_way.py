@@ -14,6 +14,7 @@ from caad_sim import STEP_S
 from caad_sim.core.vocab import AgentKind, AgentRole
 from caad_sim.geometry.frames import wrap_angle
 from caad_sim.policies.expert.context import ExpertMemory, RouteContext, time_to_cover
+from caad_sim.policies.expert.prediction import LanePredictor
 
 YIELDING_LINKS = ("minor", "stop", "allway_stop", "right_before_left")
 
@@ -61,7 +62,7 @@ def blocked_exits(ctx: RouteContext, scene, front: float, ego) -> list[float]:
     return out
 
 
-def give_way(ctx: RouteContext, scene, s_ego: float, v: float, ego,
+def give_way(ctx: RouteContext, predictor: LanePredictor, scene, s_ego: float, v: float, ego,
              memory: ExpertMemory) -> tuple[list[float], dict[str, float], ExpertMemory]:
     """A stop point at the entry of the next junction where we lack the right of way, while a
     foe that could not stop comfortably would reach our path before we have cleared it; and the
@@ -83,7 +84,7 @@ def give_way(ctx: RouteContext, scene, s_ego: float, v: float, ego,
                 continue
         elif prio not in YIELDING_LINKS:
             continue
-        blocking, yielding = foes(ctx, scene, i0, i1, s_out, s_ego, v, ego)
+        blocking, yielding = foes(ctx, predictor, scene, i0, i1, s_out, s_ego, v, ego)
         if n in committed or front > s_in + 1.0:
             # On the junction: every foe that can still stop is expected to let us clear it.
             committed = committed | {n}
@@ -95,7 +96,8 @@ def give_way(ctx: RouteContext, scene, s_ego: float, v: float, ego,
     return out, hold, replace(memory, committed=committed)
 
 
-def foes(ctx: RouteContext, scene, i0: int, i1: int, s_out: float, s_ego: float, v: float, ego):
+def foes(ctx: RouteContext, predictor: LanePredictor, scene, i0: int, i1: int, s_out: float, s_ego: float, v: float,
+         ego):
     """(a foe we must wait for?, {id: distance it can still drive} for the foes that can stop)."""
     r = ctx.route
     j1 = min(i1 + 6, len(r.points) - 1)
@@ -114,7 +116,7 @@ def foes(ctx: RouteContext, scene, i0: int, i1: int, s_out: float, s_ego: float,
     if not len(idx):
         return False, yielding
     sub = a.select(idx)
-    px, py, _ = ctx.predictor.predict(sub, ts)
+    px, py, _ = predictor.predict(sub, ts)
     blocking = False
     for k in range(len(sub)):
         # traffic going our way on our path is a leader or a follower, not a foe

@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING
 from caad_sim.core.errors import SpecError
 
 if TYPE_CHECKING:
+    from caad_sim.metrics.record import RouteRecord
     from caad_sim.viz.recorder import Recording
 
 
@@ -29,7 +30,7 @@ class RunResult:
 
     folder: Path
     summary: dict
-    records: list[dict]
+    records: list[RouteRecord]
 
     @property
     def driving_score(self) -> float:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+from typing import Literal, TypedDict
 
 from caad_sim.core.vocab import Infraction
 from caad_sim.metrics import events as ev
@@ -42,7 +43,7 @@ def route_status(route_completion: float, infractions: dict, failure: str | None
     return "Failed"
 
 
-def is_success(record: dict) -> bool:
+def is_success(record: RouteRecord) -> bool:
     """Bench2Drive's success: Completed or Perfect, and no infraction but min speed."""
     if record["status"] not in ("Completed", "Perfect"):
         return False
@@ -63,17 +64,48 @@ def route_id_of(name: str) -> str:
     return m.group(1) if m else name
 
 
-def rep_of(record: dict) -> int:
+def rep_of(record: RouteRecord) -> int:
     """The repetition index of a record (`RouteScenario_<id>_rep<k>`)."""
     m = _NAME_RE.match(record["route_id"])
     return int(m.group(2)) if m else 0
+
+
+ScoreKey = Literal["score_route", "score_penalty", "score_composed"]
+SCORE_KEYS: tuple[ScoreKey, ...] = ("score_composed", "score_route", "score_penalty")  # the leaderboard's order
+
+
+class RouteScores(TypedDict):
+    score_route: float  # route completion, %
+    score_penalty: float  # the product of the infractions' penalty factors
+    score_composed: float  # the route's Driving Score
+
+
+class RouteMeta(TypedDict):
+    route_length: float  # m
+    duration_game: float  # s simulated
+    duration_system: float  # s wall clock
+
+
+class RouteRecord(TypedDict):
+    """One route's entry of `_checkpoint.records`, in Bench2Drive's format (research bench2drive.md)."""
+    index: int
+    route_id: str  # RouteScenario_<id>_rep<k>
+    scenario_name: str
+    weather_id: str
+    save_name: str
+    status: str
+    num_infractions: int
+    infractions: dict[str, list[str]]  # infraction key -> its messages
+    scores: RouteScores
+    meta: RouteMeta
+    town_name: str
 
 
 def build_record(
     *, index: int, route_id: str, rep: int = 0, scenario_name: str, weather_id: str, save_name: str, town: str,
     route_completion: float, events: list[ev.Event], failure: str | None, route_length: float,
     duration_game: float, duration_system: float,
-) -> dict:
+) -> RouteRecord:
     infractions = infractions_dict(events)
     penalty = score_penalty(events)
     score_route = round(route_completion, ROUND_SCORES)

@@ -10,7 +10,7 @@ from collections import defaultdict
 from caad_sim.core.vocab import Infraction
 from caad_sim.metrics import events as ev
 from caad_sim.metrics.comfort import route_smoothness
-from caad_sim.metrics.record import is_success, rep_of
+from caad_sim.metrics.record import SCORE_KEYS, RouteRecord, is_success, rep_of
 from caad_sim.scenario.abilities import ability_scores
 
 LABELS = [
@@ -39,14 +39,13 @@ def route_efficiency(info: dict) -> float | None:
     return sum(values) / len(values) if values else None
 
 
-def global_record(records: list[dict], total_routes: int, route_info: dict[str, dict]) -> dict:
+def global_record(records: list[RouteRecord], total_routes: int, route_info: dict[str, dict]) -> dict:
     """The leaderboard's `global_record` (compute_global_statistics). route_info: each record's
     route_info.json, by record route_id."""
     n = max(total_routes, 1)
-    keys = ("score_composed", "score_route", "score_penalty")
-    means = {k: round(sum(r["scores"][k] for r in records) / n, 6) for k in keys}
+    means = {k: round(sum(r["scores"][k] for r in records) / n, 6) for k in SCORE_KEYS}
     std = {}
-    for k in keys:
+    for k in SCORE_KEYS:
         vals = [r["scores"][k] for r in records] + [0.0] * (total_routes - len(records))
         mu = sum(vals) / n
         std[k] = round(math.sqrt(sum((v - mu) ** 2 for v in vals) / (n - 1)), 6) if n > 1 else 0.0
@@ -82,7 +81,7 @@ def leaderboard_values(glob: dict) -> list[str]:
     return [f"{v:.3f}" for v in vals]
 
 
-def ability_row(record: dict, info: dict) -> dict:
+def ability_row(record: RouteRecord, info: dict) -> dict:
     """What Bench2Drive's ability_benchmark.py reads of one route (see abilities.ability_successes)."""
     return {
         "scenario_type": info["scenario_type"], "success": is_success(record),
@@ -97,7 +96,7 @@ def route_comfort(metric_infos: dict[str, dict]) -> dict[str, tuple[float, float
     return {k: (route_smoothness(m), route_smoothness(m, corrected=True)) for k, m in metric_infos.items()}
 
 
-def summarize(records: list[dict], route_info: dict[str, dict], metric_infos: dict[str, dict], total_routes: int,
+def summarize(records: list[RouteRecord], route_info: dict[str, dict], metric_infos: dict[str, dict], total_routes: int,
               comfort: dict[str, tuple[float, float]] | None = None) -> dict:
     """Bench2Drive's headline numbers. route_info / metric_infos / comfort (route_comfort, computed
     here when not given) are keyed by record route_id."""
@@ -167,7 +166,7 @@ def spread(values: list[float | None]) -> dict | None:
     return {"mean": round(mu, 4), "std": round(sd, 4), "min": round(min(vs), 4), "max": round(max(vs), 4), "n": len(vs)}
 
 
-def summarize_reps(records: list[dict], route_info: dict, comfort: dict, reps: int, routes: int) -> dict:
+def summarize_reps(records: list[RouteRecord], route_info: dict, comfort: dict, reps: int, routes: int) -> dict:
     """Each repetition scored on its own as a full run of the route set, and the spread of every
     headline number over the repetitions. comfort: route_comfort of every record."""
     per_rep = []

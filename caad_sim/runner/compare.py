@@ -4,14 +4,15 @@ SUMO and on highway-env) or a before/after of two checkpoints on one engine."""
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 from caad_sim.atomic import write_json_atomic, write_text_atomic
 from caad_sim.core.errors import SpecError
-from caad_sim.metrics.record import is_success, rep_of, route_id_of
+from caad_sim.metrics.record import RouteRecord, is_success, rep_of, route_id_of
 from caad_sim.runner.readback import CHECKPOINT, read_results
 
 
-def _load(folder: str | Path) -> tuple[dict, dict]:
+def _load(folder: str | Path) -> tuple[dict, dict[str, RouteRecord]]:
     folder = Path(folder)
     run, records, _, _ = read_results(folder, lambda r: folder / r["save_name"] / "route_info.json")
     if not records:
@@ -19,7 +20,7 @@ def _load(folder: str | Path) -> tuple[dict, dict]:
     return run, {_key(r): r for r in records}
 
 
-def _key(record: dict) -> str:
+def _key(record: RouteRecord) -> str:
     """A record's route id, with its repetition when it is not the first (`2084 rep1`)."""
     rep = rep_of(record)
     return route_id_of(record["route_id"]) + (f" rep{rep}" if rep else "")
@@ -31,7 +32,7 @@ def _label(run: dict, folder) -> str:
     return f"{name} ({run.get('policy', '?')} on {run.get('backend', '?')})" if run else name
 
 
-def _type(record: dict) -> str:
+def _type(record: RouteRecord) -> str:
     return record["scenario_name"].rsplit("_", 1)[0]
 
 
@@ -47,7 +48,7 @@ def compare(a: str | Path, b: str | Path, wanted=None) -> dict:
         raise SpecError(b, "routes" if wanted is None else "--types/--abilities",
                         f"at least one route also in {a}{' of the selected types' if wanted else ''} "
                         f"(A has {', '.join(sorted(rec_a)[:5])}; B has {', '.join(sorted(rec_b)[:5])})")
-    rows = []
+    rows: list[dict[str, Any]] = []
     for rid in sorted(common, key=lambda r: rec_a[r]["index"]):
         ra, rb = rec_a[rid], rec_b[rid]
         rows.append({

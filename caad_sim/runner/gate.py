@@ -330,10 +330,10 @@ def gate(base_folder: str | Path | RunFolder, new_folder: str | Path | RunFolder
                 f"{ds_new - ds_base:+.2f} (the routes differ from each other; more routes would narrow it)")
         doubts.append(f"ΔDS {level} interval [{lo:+.2f}, {hi:+.2f}] straddles -{cfg.ds_margin:g}: not enough evidence "
                       f"either way; {more}")
-    for name, a in abilities.items():
-        if a["regression"]:
-            reasons.append(f"{name} success {a['success_base']:.1f}% -> {a['success_new']:.1f}% "
-                           f"(p = {a['p_drop']:.4f} < {ability_alpha:g})")
+    for name, ab in abilities.items():
+        if ab["regression"]:
+            reasons.append(f"{name} success {ab['success_base']:.1f}% -> {ab['success_new']:.1f}% "
+                           f"(p = {ab['p_drop']:.4f} < {ability_alpha:g})")
     if cfg.max_worse_routes is not None and len(worse_runs) > cfg.max_worse_routes:
         reasons.append(f"{len(worse_runs)} route runs got worse (more than {cfg.max_worse_routes})")
     verdict = "regression" if reasons else "inconclusive" if doubts else "pass"

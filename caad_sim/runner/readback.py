@@ -11,7 +11,7 @@ from pathlib import Path
 
 from caad_sim.core.errors import SpecError
 from caad_sim.metrics import events as ev
-from caad_sim.metrics.record import route_id_of
+from caad_sim.metrics.record import RouteRecord, ScoreKey, route_id_of
 
 CHECKPOINT = "checkpoint.json"
 RUN = "run.json"
@@ -75,7 +75,7 @@ def _check_record(r, path, i: int) -> None:
         number(r["meta"].get(key), path, f"{where}.meta.{key}", 0.0)
 
 
-def checkpoint_records(doc, path: Path) -> list[dict]:
+def checkpoint_records(doc, path: Path) -> list[RouteRecord]:
     """The records of a checkpoint.json, each checked for every field a reader relies on."""
     records = doc.get("_checkpoint", {}).get("records") if isinstance(doc, dict) else None
     if not isinstance(doc, dict) or not isinstance(doc.get("_checkpoint"), dict) or not isinstance(records, list):
@@ -89,7 +89,7 @@ def checkpoint_records(doc, path: Path) -> list[dict]:
     return records
 
 
-def progress(doc, path: Path, records: list[dict]) -> tuple[int, int]:
+def progress(doc, path: Path, records: list[RouteRecord]) -> tuple[int, int]:
     """(done, total) of a checkpoint.json, consistent with its records."""
     p = doc["_checkpoint"].get("progress", [len(records), len(records)])
     if not (isinstance(p, list) and len(p) == 2 and all(isinstance(v, int) and not isinstance(v, bool) for v in p)
@@ -98,7 +98,7 @@ def progress(doc, path: Path, records: list[dict]) -> tuple[int, int]:
     return p[0], p[1]
 
 
-def checked_route_info(info, path: Path, record: dict) -> dict:
+def checked_route_info(info, path: Path, record: RouteRecord) -> dict:
     """A record's route_info.json: an object naming the record's route, whose events are objects
     with a key and, where given, finite numbers."""
     if not isinstance(info, dict):
@@ -126,7 +126,7 @@ def checked_route_info(info, path: Path, record: dict) -> dict:
     return info
 
 
-def verify_scores(record: dict, info: dict, path: Path) -> None:
+def verify_scores(record: RouteRecord, info: dict, path: Path) -> None:
     """The record's penalty and Driving Score as its infractions and route completion give them
     (route_info.json holds the outside-lanes percentages the record keeps only as text)."""
     lanes = [float(e["value"]) for e in info.get("events", ()) if e["key"] == "outside_route_lanes"
@@ -138,7 +138,8 @@ def verify_scores(record: dict, info: dict, path: Path) -> None:
     penalty *= math.prod(1.0 - v / 100.0 for v in lanes)
     s = record["scores"]
     composed = max(s["score_route"] * penalty, 0.0)
-    for key, want in (("score_penalty", penalty), ("score_composed", composed)):
+    checks: tuple[tuple[ScoreKey, float], ...] = (("score_penalty", penalty), ("score_composed", composed))
+    for key, want in checks:
         if abs(s[key] - want) > SCORE_TOLERANCE * max(1.0, abs(want)):
             raise SpecError(path.parent.parent / CHECKPOINT, f"{record['route_id']}.scores.{key}",
                             f"{want:.6f}, as the record's route completion and infractions give it", s[key])
@@ -156,7 +157,7 @@ def read_run(folder: Path) -> dict:
     return run
 
 
-def read_results(folder: Path, route_info) -> tuple[dict, list[dict], dict[str, dict], tuple[int, int]]:
+def read_results(folder: Path, route_info) -> tuple[dict, list[RouteRecord], dict[str, dict], tuple[int, int]]:
     """(run settings, records, route_info by record name, progress) of a results folder, every
     record checked and its scores re-derived. `route_info(record)` is the path of its route_info.json."""
     folder = Path(folder)

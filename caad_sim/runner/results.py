@@ -11,7 +11,7 @@ from pathlib import Path
 from caad_sim import STEP_S
 from caad_sim.atomic import FolderLock, write_json_atomic, write_text_atomic
 from caad_sim.core.errors import SpecError
-from caad_sim.metrics.record import record_name
+from caad_sim.metrics.record import RouteRecord, record_name
 from caad_sim.metrics.summary import HEADLINE_LABELS, LABELS, global_record, leaderboard_values
 from caad_sim.runner.readback import (
     CHECKPOINT,
@@ -61,7 +61,7 @@ class ResultsFolder:
             self._lock.release()
             self._lock = None
 
-    def open(self, run: dict, resume: bool) -> tuple[dict, list[dict]]:
+    def open(self, run: dict, resume: bool) -> tuple[dict, list[RouteRecord]]:
         """Lock the folder and prepare it for `run`; returns the run settings in force and the
         records already written (on --resume)."""
         try:
@@ -78,7 +78,7 @@ class ResultsFolder:
             self.close()
             raise
 
-    def _prepare(self, run: dict, resume: bool) -> tuple[dict, list[dict]]:
+    def _prepare(self, run: dict, resume: bool) -> tuple[dict, list[RouteRecord]]:
         ckpt = self.out / CHECKPOINT
         if ckpt.exists() and not resume:
             raise SpecError(self.out, "--out", "an empty results folder, or --resume to continue this one "
@@ -108,7 +108,7 @@ class ResultsFolder:
         write_json_atomic(self.inside(save_name, "metric_info.json"), metric_info)
         write_json_atomic(self.inside(save_name, "route_info.json"), route_info)
 
-    def write_checkpoint(self, records: list[dict], total: int, finished: bool, route_info: dict[str, dict]) -> dict:
+    def write_checkpoint(self, records: list[RouteRecord], total: int, finished: bool, route_info: dict[str, dict]) -> dict:
         records = sorted(records, key=lambda r: r["index"])
         glob = global_record(records, total, route_info)
         doc = {
@@ -122,7 +122,7 @@ class ResultsFolder:
         write_json_atomic(self.out / CHECKPOINT, doc)  # a link there is replaced, not followed
         return doc
 
-    def load_route_info(self, records: list[dict]) -> dict[str, dict]:
+    def load_route_info(self, records: list[RouteRecord]) -> dict[str, dict]:
         """Each record's route_info.json, checked, with the record's scores re-derived from it."""
         infos = {}
         for r in records:
@@ -131,7 +131,7 @@ class ResultsFolder:
             verify_scores(r, infos[r["route_id"]], path)
         return infos
 
-    def load_metric_info(self, records: list[dict]) -> dict[str, dict]:
+    def load_metric_info(self, records: list[RouteRecord]) -> dict[str, dict]:
         return {r["route_id"]: read_json(self.inside(r["save_name"]) / "metric_info.json", "metric_info") for r in records}
 
     def write_summary(self, summary: dict, markdown: str) -> None:

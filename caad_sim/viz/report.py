@@ -18,7 +18,7 @@ from pathlib import Path
 
 from caad_sim import STEP_S, __version__
 from caad_sim.core.errors import SpecError
-from caad_sim.metrics.record import route_id_of
+from caad_sim.metrics.record import RouteRecord, route_id_of
 from caad_sim.metrics.summary import HEADLINE_LABELS, summarize
 from caad_sim.runner.readback import read_json, read_results
 
@@ -32,7 +32,7 @@ class RunView:
     label: str
     run: dict
     summary: dict
-    records: dict[str, dict]  # by record name (RouteScenario_<id>_rep<k>)
+    records: dict[str, RouteRecord]  # by record name (RouteScenario_<id>_rep<k>)
     per_route: dict[str, dict]  # summary rows by record name
 
 

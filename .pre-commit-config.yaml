@@ -8,6 +8,11 @@ repos:
         entry: ruff check --force-exclude
         language: system
         types: [python]
+      - id: ruff-format
+        name: ruff format (the files a commit touches; the tree is not reformatted wholesale)
+        entry: ruff format --force-exclude
+        language: system
+        types: [python]
       - id: mypy
         name: mypy (the package; settings in pyproject.toml)
         entry: mypy

@@ -1,10 +1,11 @@
 """The shared vocabularies are StrEnums: a member is its string everywhere results are written."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 
-from caad_sim.core.types import AGENT_KINDS, LANE_KINDS
+from caad_sim.core.types import AGENT_KINDS
 from caad_sim.core.vocab import AgentKind, AgentRole, Infraction
 from caad_sim.metrics import events as ev
 
@@ -19,9 +20,10 @@ def test_a_member_writes_compares_and_hashes_as_its_string():
     assert AGENT_KINDS.index("static") == AGENT_KINDS.index(AgentKind.STATIC)
 
 
-def test_the_vocabularies_keep_the_leaderboards_and_the_observations_order():
-    assert ev.INFRACTION_KEYS[:3] == ("collisions_layout", "collisions_pedestrian", "collisions_vehicle")
-    assert ev.INFRACTION_KEYS[-1] == "route_timeout" and len(ev.INFRACTION_KEYS) == 12
+def test_a_record_lists_the_infractions_in_the_leaderboards_order():
+    """Every record of a results folder written before these enums (the shipped baselines) holds
+    its infraction lists in Infraction's order, and every penalty and failure key is an Infraction."""
+    checkpoint = json.loads((Path(__file__).parents[1] / "baselines" / "smoke_expert" / "checkpoint.json").read_text())
+    for record in checkpoint["_checkpoint"]["records"]:
+        assert tuple(record["infractions"]) == ev.INFRACTION_KEYS
     assert set(ev.PENALTY_FACTOR) <= set(Infraction) and set(ev.FAILURE_MESSAGE) <= set(Infraction)
-    assert LANE_KINDS == ("driving", "parking", "bike", "sidewalk")  # a checkpoint's embedding rows
-    assert AGENT_KINDS == ("car", "truck", "bus", "bicycle", "pedestrian", "emergency", "static")

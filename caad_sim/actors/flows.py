@@ -204,13 +204,12 @@ class OppositeActorFlow(ActorFlow):
 
     def setup(self):
         ctx = self.ctx
-        limit = ctx.map.lanes[ctx.route.lane_ids[0]].speed_limit
         super().setup()
         self.s_ref = ctx.entry.trigger_at_m + float(self.spec.at)
         start = self.spec.start
         self.within_m, self.tta_s, self.idle_s = start.within_m, start.tta_s, start.idle_s
         lane = ctx.map.lanes[f"{self.edges[0]}_{self.lane}"]
-        beyond = OPPOSITE_TIME_DISTANCE * limit * 3.6 + OPPOSITE_BASE_DISTANCE
+        beyond = OPPOSITE_TIME_DISTANCE * self.settings.speed * 3.6 + OPPOSITE_BASE_DISTANCE  # the lane's limit
         source_xy, _ = _route_pose(ctx, self.s_ref + beyond, 0.0)
         self.source_pos = float(np.clip(lane.polyline.project(source_xy)[0], 0.0, lane.polyline.length - 1.0))
         self.depart_speed = 0.0  # upstream spawns them standing; their BasicAgents drive off

@@ -177,21 +177,21 @@ LaneIndex = Annotated[int, Field(strict=True, ge=0, le=5)]
 Turn = Literal["left", "right", "straight", "route"]
 
 
-class LaneExtras(Strict):
-    """The lanes beside the driving lanes of a town road (road and junction templates)."""
+class TownRoad(Strict):
+    """What the road and junction templates share: the ego's lanes and the lanes beside them."""
+    lanes: Lanes = 1
+    lane_width: Annotated[float, rng(2.5, 5.0)] = DEFAULT_LANE_WIDTH
+    speed_limit: Annotated[float, rng(1.0, 45.0)] = DEFAULT_SPEED_LIMIT
     sidewalk: bool = False
     parking_lane: bool = False  # on the right of the ego's lanes
     bike_lane: bool = False
     left_parking_lane: bool = False  # on the left of the ego's lanes
 
 
-class RoadTemplate(LaneExtras):
+class RoadTemplate(TownRoad):
     """A straight or bent road, `lanes` the ego's way and `opposite_lanes` the other (0: one-way)."""
     template: Literal["road"]
-    lanes: Lanes = 1
     opposite_lanes: Annotated[int, Field(strict=True, ge=0, le=6)] = 1
-    lane_width: Annotated[float, rng(2.5, 5.0)] = DEFAULT_LANE_WIDTH
-    speed_limit: Annotated[float, rng(1.0, 45.0)] = DEFAULT_SPEED_LIMIT
     curve: Literal["route"] | Annotated[float, rng(-180.0, 180.0)] = "route"  # route: the route's turn_deg
     curve_radius: Annotated[float, rng(5.0, 2000.0)] = 40.0
     front_margin: Annotated[float, rng(0.0, 1000.0)] = FRONT_MARGIN
@@ -200,13 +200,10 @@ class RoadTemplate(LaneExtras):
     lane_changes: Annotated[list[LaneChange], Field(max_length=8)] = []
 
 
-class JunctionTemplate(LaneExtras):
+class JunctionTemplate(TownRoad):
     """A four-way (or, with `arms`, three-way) junction; the major road runs W-E."""
     template: Literal["junction"]
     control: Literal["priority", "priority_stop", "traffic_light", "allway_stop", "right_before_left"] = "priority"
-    lanes: Lanes = 1
-    lane_width: Annotated[float, rng(2.5, 5.0)] = DEFAULT_LANE_WIDTH
-    speed_limit: Annotated[float, rng(1.0, 45.0)] = DEFAULT_SPEED_LIMIT
     approach: Annotated[float, rng(0.0, 1000.0)] | None = None  # m to the junction (default: 0.45 of the route, >= 15)
     arm_length: Annotated[float, rng(0.0, 2000.0)] = 0.0  # at least (the template makes each arm long enough)
     ego_approach: Literal["N", "S", "E", "W"] | None = None  # default: W on the major road (ego_major), else S
@@ -215,12 +212,16 @@ class JunctionTemplate(LaneExtras):
     arms: Annotated[list[Literal["N", "S", "E", "W"]], Field(min_length=2, max_length=4)] = ["N", "E", "S", "W"]
 
 
-class HighwayTemplate(Strict):
+class Motorway(Strict):
+    """What the highway templates share: the motorway's lanes (their number each template's own)."""
+    lane_width: Annotated[float, rng(2.5, 5.0)] = 3.5
+    speed_limit: Annotated[float, rng(1.0, 45.0)] = 25.0
+
+
+class HighwayTemplate(Motorway):
     """A motorway with an on-ramp: main_in (N lanes) -> weave (N+1) -> main_out (N)."""
     template: Literal["highway"]
     lanes: Lanes = 2
-    lane_width: Annotated[float, rng(2.5, 5.0)] = 3.5
-    speed_limit: Annotated[float, rng(1.0, 45.0)] = 25.0
     ramp_speed_limit: Annotated[float, rng(1.0, 45.0)] = 16.7
     weave_length: Annotated[float, rng(10.0, 2000.0)] = 120.0
     ramp_length: Annotated[float, rng(10.0, 2000.0)] | None = None  # default: 0.35 of the route, >= 40 m
@@ -231,12 +232,10 @@ class HighwayTemplate(Strict):
     ego_lane: LaneIndex = 0
 
 
-class HighwayExitTemplate(Strict):
+class HighwayExitTemplate(Motorway):
     """A motorway with an exit ramp the route takes."""
     template: Literal["highway_exit"]
     lanes: Lanes = 3
-    lane_width: Annotated[float, rng(2.5, 5.0)] = 3.5
-    speed_limit: Annotated[float, rng(1.0, 45.0)] = 25.0
     exit_speed_limit: Annotated[float, rng(1.0, 45.0)] = 16.7
     approach: Annotated[float, rng(0.0, 1000.0)] | None = None  # m to the exit (default: 0.6 of the route, >= 50)
     exit_angle_deg: Annotated[float, rng(0.0, 90.0)] = 10.0

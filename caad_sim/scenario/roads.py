@@ -109,7 +109,7 @@ def template(block_model: type[models.Strict]):
     return register
 
 
-def _lanes(block: models.LaneExtras, n_driving: int, width: float) -> list[LaneSpec]:
+def _lanes(block: models.TownRoad, n_driving: int, width: float) -> list[LaneSpec]:
     lanes = []
     if block.sidewalk:
         lanes.append(LaneSpec("sidewalk", SIDEWALK_WIDTH))

@@ -15,10 +15,10 @@ from pydantic import ConfigDict, Field
 
 from caad_sim.policies.expert.skills import ExpertSkills
 from caad_sim.policies.idm import IDMParams
-from caad_sim.scenario.models import Strict
+from caad_sim.scenario.models import Strict, rng
 
-M = Annotated[float, Field(ge=0.0, le=1000.0, allow_inf_nan=False)]  # metres, seconds, m/s, m/s^2
-ACCEL = Annotated[float, Field(ge=-20.0, le=20.0, allow_inf_nan=False)]
+M = Annotated[float, rng(0.0, 1000.0)]  # metres, seconds, m/s, m/s^2
+ACCEL = Annotated[float, rng(-20.0, 20.0)]
 
 
 class Section(Strict):

@@ -78,6 +78,7 @@ class Forecast:
     u: np.ndarray  # along the reference path
     lat: np.ndarray  # beside it (99 where far from it)
     v: np.ndarray  # speed along it
+    static: np.ndarray  # (A,) parked cars and props: room is kept to steer round them
 
 
 class ExpertPolicy:
@@ -191,15 +192,16 @@ class ExpertPolicy:
         a = a.select(near)
         t = np.arange(pr.HORIZON_STEPS + 1) * pr.DT
         ax, ay, ayaw = self.predictor.predict(a, t, hold)
+        static = (a.role == AgentRole.PARKED) | (a.kind == AgentKind.STATIC)
         if not len(a):
             none = np.zeros((0, len(t)))
-            return Forecast(a, ax, ay, ayaw, none, none, none)
+            return Forecast(a, ax, ay, ayaw, none, none, none, static)
         au, alat = project(f.ref_xy, f.s_grid, np.stack([ax.ravel(), ay.ravel()], -1))
         au, alat = au.reshape(ax.shape), alat.reshape(ax.shape)
         # speed along the path; agents crossing or coming towards us are obstacles at their projection
         along = a.speed[:, None] * np.cos(wrap_angle(ayaw - np.interp(au, f.s_grid, f.ref_h)))
         far = (np.abs(alat) > 8.0) | (au <= f.s_grid[0] + 0.5) | (au >= f.s_grid[-1] - 0.5)
-        return Forecast(a, ax, ay, ayaw, au, np.where(far, 99.0, alat), np.maximum(along, 0.0))
+        return Forecast(a, ax, ay, ayaw, au, np.where(far, 99.0, alat), np.maximum(along, 0.0), static)
 
     def _rollout(self, f: Frame, seen: Forecast, paths, path_of, v0, stops: list[float]) -> pr.Rollout:
         """7. One batched closed-loop rollout of every proposal (a path times a target speed) with
@@ -207,10 +209,9 @@ class ExpertPolicy:
         ego, a = f.ego, seen.agents
         stops_u = np.array([[s - f.s + f.u0 for s in stops]] * len(path_of)).reshape(len(path_of), len(stops))
         state = BicycleState(ego.x, ego.y, ego.yaw, f.v, ego.steer, ego.acc_lon)
-        static = (a.role == AgentRole.PARKED) | (a.kind == AgentKind.STATIC)
         return pr.rollout(self.model, state, paths, path_of, v0, f.ref_xy, seen.u, seen.lat, seen.v, a.length,
                           a.width, stops_u, ego.length, ego.width, self.idm,
-                          np.where(static, self.cfg.planner.static_standoff, 0.0))
+                          np.where(seen.static, self.cfg.planner.static_standoff, 0.0))
 
     def _score(self, f: Frame, seen: Forecast, roll, paths, path_of, lanes: LaneOptions, make_way: bool):
         """8. Scoring: no collision x drivable, then progress, time to collision, lane and comfort.
@@ -219,7 +220,6 @@ class ExpertPolicy:
         assert self.ctx is not None
         ego, a = f.ego, seen.agents
         ax, ay, ayaw = seen.x, seen.y, seen.yaw
-        static = (a.role == AgentRole.PARKED) | (a.kind == AgentKind.STATIC)
         ignore = np.zeros(len(a), dtype=bool)
         reach = np.zeros(0, dtype=bool)
         if len(a):
@@ -230,7 +230,7 @@ class ExpertPolicy:
             reach = ((ax >= lo[0]) & (ax <= hi[0]) & (ay >= lo[1]) & (ay <= hi[1])).any(axis=1)
         targets = paths.targets[path_of]
         lane = lane_preference(targets, self.memory.preferred, lanes.opposite_target, lanes.opposite_committed, make_way)
-        ttc_ignore = ignore | static if lanes.opposite_committed else ignore
+        ttc_ignore = ignore | seen.static if lanes.opposite_committed else ignore
         return score(roll, (ax[reach], ay[reach], ayaw[reach], a.length[reach], a.width[reach]), ego.length,
                      ego.width, self.ctx.drivable, lane, ignore[reach], ttc_ignore[reach], self.cfg.scoring)
 

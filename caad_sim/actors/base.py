@@ -25,6 +25,14 @@ class SumoContext:
     rng: np.random.Generator
     ego_edges: list[str]
     road: dict  # what the road template says of the road it laid out (RoadLayout.meta: turn, approaches, ...)
+    # m within which SUMO maps a placed vehicle to a lane: its default on a template's few lanes; less
+    # on a CARLA town, where the default radius takes in hundreds of lanes and a call costs ~0.7 ms
+    match_m: float = 100.0
+
+    def move(self, vid: str, x: float, y: float, angle: float, keep_route: int = 2, edge: str = "",
+             lane: int = -1) -> None:
+        """Place a vehicle at a front-bumper pose (SUMO's moveToXY)."""
+        self.ls.vehicle.moveToXY(vid, edge, lane, x, y, angle, keepRoute=keep_route, matchThreshold=self.match_m)
 
 
 def sumo_pose(x, y, yaw, length):

@@ -42,6 +42,7 @@ class FlowSettings:
     brake_for_ego: bool
     blind: bool
     wakes: bool
+    source_m: float = 0.0  # m along the first edge's lane where vehicles enter
 
 
 @behaviour(models.ActorFlowSpec)
@@ -64,7 +65,7 @@ class ActorFlow(Actor):
     def flow(self) -> FlowSettings:
         s = self.spec
         return FlowSettings(list(s.edges), s.lane, s.lanes, float(s.speed), s.gap, s.vtype, s.prefill, s.brake_for_ego,
-                            s.blind, s.wakes)
+                            s.blind, s.wakes, float(s.source_m))
 
     def setup(self):
         ls, ctx = self.ctx.ls, self.ctx
@@ -78,7 +79,7 @@ class ActorFlow(Actor):
         self.gap_spec = f.gap
         self.count = 0
         self.last = None
-        self.source_pos = 0.0  # m along the first edge's lane where vehicles enter
+        self.source_pos = f.source_m  # m along the first edge's lane where vehicles enter
         self.depart_speed = None  # m/s they enter at (None: the flow's speed)
         self.prefilled: list[str] = []
         self.next_gap = _gap(self.gap_spec, ctx.rng)
@@ -92,7 +93,7 @@ class ActorFlow(Actor):
             total = float(sum(lengths))
             s = total - 5.0
             positions = []
-            while s > 2.0:
+            while s > 2.0 + f.source_m:
                 positions.append(s)
                 s -= _gap(self.gap_spec, ctx.rng)
             for s in sorted(positions):  # upstream first, so the last added is the one nearest the source
@@ -304,7 +305,7 @@ class InvadingFlow(Actor):
             car[1] = s_car + v * STEP_S
             xy, heading = self.path.interpolate(car[1])
             fx, fy, angle = sumo_pose(xy[0], xy[1], float(heading), 4.6)
-            ls.vehicle.moveToXY(vid, self.edge, self.lane_index, fx, fy, angle, keepRoute=2)
+            self.ctx.move(vid, fx, fy, angle, edge=self.edge, lane=self.lane_index)
             ls.vehicle.setSpeed(vid, v)
         return []
 

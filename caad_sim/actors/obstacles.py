@@ -85,7 +85,7 @@ class Obstacle(Actor):
             if it["released"]:
                 continue
             fx, fy, angle = sumo_pose(*it["xy"], it["heading"], it["length"])
-            ls.vehicle.moveToXY(it["id"], "", -1, fx, fy, angle, keepRoute=2)
+            self.ctx.move(it["id"], fx, fy, angle)
             ls.vehicle.setSpeed(it["id"], 0.0)
 
     def update(self, progress, time):

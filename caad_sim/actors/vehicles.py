@@ -37,7 +37,7 @@ class ScriptedVehicle(Actor):
     def _place(self, vid, s, lateral, speed, length=4.6, yaw_extra=0.0):
         xy, heading = _route_pose(self.ctx, s, lateral)
         fx, fy, angle = sumo_pose(xy[0], xy[1], heading + yaw_extra, length)
-        self.ctx.ls.vehicle.moveToXY(vid, "", -1, fx, fy, angle, keepRoute=2)
+        self.ctx.move(vid, fx, fy, angle)
         self.ctx.ls.vehicle.setSpeed(vid, max(speed, 0.0))
         return xy
 
@@ -137,7 +137,7 @@ class RampCutIn(ScriptedVehicle):
     def _place_on_path(self):
         xy, heading = self.path.interpolate(self.s)
         fx, fy, angle = sumo_pose(xy[0], xy[1], float(heading), 4.6)
-        self.ctx.ls.vehicle.moveToXY(self.id, "", -1, fx, fy, angle, keepRoute=2)
+        self.ctx.move(self.id, fx, fy, angle)
         self.ctx.ls.vehicle.setSpeed(self.id, max(self.v, 0.0))
         return np.asarray(xy)
 
@@ -338,12 +338,21 @@ class PriorityRunner(Actor):
 
         ctx = self.ctx
         meta = self.ctx.road
-        ego_from = meta.get("ego_from", "S")
         direction = self.spec.direction
         # upstream: it enters from the approach `direction` names and goes straight across
-        src = {"right": RIGHT_OF[ego_from], "left": LEFT_OF[ego_from], "opposite": OPPOSITE[ego_from]}[direction]
-        dst = OPPOSITE[src]
-        self.edges = [f"{src}_in", f"{dst}_out"]
+        if "edge_roles" in meta:  # a CARLA town (scenario/towns.py): the real junction's arms
+            across = {"right": "left", "left": "right", "opposite": "approach"}[direction]
+            roles = meta["edge_roles"]
+            if f"{direction}_in" not in roles or f"{across}_out" not in roles:
+                raise ValueError(f"the route's junction has no arm {direction} of the ego's to come from and "
+                                 f"one across it to leave by")
+            self.edges = [roles[f"{direction}_in"][-1], roles[f"{across}_out"][0]]
+        else:
+            ego_from = meta.get("ego_from", "S")
+            src = {"right": RIGHT_OF[ego_from], "left": LEFT_OF[ego_from], "opposite": OPPOSITE[ego_from]}[direction]
+            self.edges = [f"{src}_in", f"{OPPOSITE[src]}_out"]
+        self.lanes = [min((lane.index for lane in ctx.map.lanes.values() if lane.road_id == e and lane.kind == "driving"),
+                          default=0) for e in self.edges]
         self.id = f"sc.run{self.index}"
         self.speed = float(self.spec.speed)
         # no bluelight device: with one, SUMO slows an emergency vehicle to a crawl at a red light
@@ -354,7 +363,7 @@ class PriorityRunner(Actor):
         j = np.flatnonzero(r.in_junction)
         i = max(int(j[0]) - 1, 0) if len(j) else len(r.s) // 2
         self.meet = r.points[i]
-        src_lane, dst_lane = ctx.map.lanes.get(f"{src}_in_0"), ctx.map.lanes.get(f"{dst}_out_0")
+        src_lane, dst_lane = (ctx.map.lanes.get(f"{e}_{k}") for e, k in zip(self.edges, self.lanes))
         if src_lane is not None and dst_lane is not None:
             p, q = r.points[i], src_lane.centreline[-1]
             d1 = np.array([np.cos(r.heading[i]), np.sin(r.heading[i])])
@@ -377,13 +386,13 @@ class PriorityRunner(Actor):
         ls, ctx = self.ctx.ls, self.ctx
         if self.state == "hidden" and progress >= ctx.entry.trigger_at_m:
             self.state = "standing"
-            lane = f"{self.edges[0]}_0"
+            lane = f"{self.edges[0]}_{self.lanes[0]}"
             pos = max(ls.lane.getLength(lane) - float(self.spec.stand_m), 0.0)
             for vid in ls.edge.getLastStepVehicleIDs(self.edges[0]):  # upstream clears the runner's entry
                 if vid.startswith("bg."):
                     ls.vehicle.remove(vid)
             ls.route.add(f"{self.id}.route", self.edges)
-            ls.vehicle.add(self.id, f"{self.id}.route", typeID=self.vtype, departLane="0", departPos=f"{pos:.2f}",
+            ls.vehicle.add(self.id, f"{self.id}.route", typeID=self.vtype, departLane=str(self.lanes[0]), departPos=f"{pos:.2f}",
                            departSpeed="0")
             # ignores lights, right of way and everyone (bit 5: not even foes already on the junction)
             ls.vehicle.setSpeedMode(self.id, IGNORE_EVERYONE)

@@ -29,7 +29,8 @@ def cmd_run(args) -> int:
     summary = run_routes(route_set, args.policy, out, jobs=args.jobs, seed=args.seed, backend=args.backend,
                          resume=args.resume, route_ids=args.route_ids, progress=not args.quiet,
                          rerun=_recording(args.rerun), route_timeout=args.route_timeout or None, checkpoint=args.checkpoint,
-                         reps=args.reps, executor=args.executor, address=args.address, controller=args.controller)
+                         reps=args.reps, executor=args.executor, address=args.address, controller=args.controller,
+                         roads=args.roads)
     print(format_summary(summary, out))
     return 0
 
@@ -52,6 +53,11 @@ def add(sub) -> None:
                           "`--policy caad` without it runs the shipped CaAD checkpoint")
     run.add_argument("--backend", default=DEFAULT_ENGINE, choices=list(ENGINES),
                      help="traffic engine: " + ", ".join(f"{e.name} ({e.summary})" for e in ENGINES.values()))
+    run.add_argument("--roads", default="template", choices=["template", "carla"],
+                     help="what each route is laid on: template (default), caad-sim's road templates built from the "
+                          "route's length, turn and parameters; carla, its CARLA town's own roads from the route's "
+                          "waypoints (public towns only: Town01-07, Town10HD; the set bench220-towns holds their 55 "
+                          "routes; docs/roads.md)")
     run.add_argument("--controller", default=DEFAULT_CONTROLLER, choices=list(CONTROLLERS),
                      help="how a policy's Plan becomes the ego's acceleration and steering: tracker (default) executes "
                           "it as planned; hipad is HiP-AD's Bench2Drive PID, which trails plans that change speed "

@@ -8,7 +8,7 @@ import logging
 import math
 import re
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -143,6 +143,23 @@ def save_name(task: RouteRun, stamp: str) -> str:
     return f"{task.name}_{e.town}_{e.scenario_name}_{e.weather_id}_{stamp}"
 
 
+def on_roads(route_set: RouteSet, entries: list[RouteEntry], roads: str, backend: str) -> list[RouteEntry]:
+    """The entries laid on `roads`: caad-sim's templates, or (`carla`) their towns' own nets, where
+    every route must be in a town with a public map (one line naming the first that is not)."""
+    from caad_sim.scenario.towns import ROAD_SOURCES, check_town_route
+
+    if roads not in ROAD_SOURCES:
+        raise SpecError("--roads", "roads", f"one of {', '.join(ROAD_SOURCES)}", roads)
+    if roads == "template":
+        return entries
+    if backend != "sumo":
+        raise SpecError("--roads", "roads", "--backend sumo with --roads carla (highway-env has no town roads)", backend)
+    index = {e.id: i for i, e in enumerate(route_set.routes)}
+    for e in entries:
+        check_town_route(e, f"routes[{index[e.id]}]")
+    return [replace(e, roads=roads) for e in entries]
+
+
 def validate(route_set: RouteSet) -> None:
     """Fail before anything runs: every scenario file is valid, every route entry gives what its
     scenario reads."""
@@ -225,11 +242,12 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
                backend: str = DEFAULT_ENGINE, resume: bool = False, route_ids: list[str] | None = None,
                progress: bool = True, rerun: Recording | None = None, route_timeout: float | None = ROUTE_TIMEOUT_S,
                checkpoint: str | None = None, reps: int = 1, executor: str = "local", address: str | None = None,
-               controller: str = DEFAULT_CONTROLLER) -> dict:
+               controller: str = DEFAULT_CONTROLLER, roads: str = "template") -> dict:
     if controller not in CONTROLLERS:
         raise SpecError("--controller", "controller", f"one of {', '.join(CONTROLLERS)}", controller)
     entries = list(route_set.subset(route_ids).routes if route_ids else route_set.routes)
     validate(route_set)
+    entries = on_roads(route_set, entries, roads, backend)
     entries, left_out = playable(backend, entries)  # an engine plays what it can; the rest is named
     if left_out:
         types = sorted({e.scenario_type for e in route_set.routes if e.id in left_out})
@@ -250,7 +268,7 @@ def run_routes(route_set: RouteSet, policy_name: str, out: str, *, jobs: int = 1
     folder = ResultsFolder(out)
     run = {"caad_sim": __version__, "route_set": route_set.name, "route_set_file": route_set.path,
            "route_ids": [e.id for e in entries], "policy": policy_name, "privileged": checked["privileged"],
-           "seed": seed, "backend": backend, "controller": controller,
+           "seed": seed, "backend": backend, **({"roads": roads} if roads != "template" else {}), "controller": controller,
            "controller_revision": CONTROLLERS[controller].revision, "checkpoint": checkpoint_identity(checkpoint), "reps": reps, "results_format": RESULTS_FORMAT,
            "routes_sha256": routes_digest(entries), "started": time.strftime("%m_%d_%H_%M_%S"), "left_out": left_out}
     try:

@@ -29,10 +29,10 @@ LOCK = ".lock"  # held (flock) by the one run writing the folder; the OS drops i
 # 2: route_info.json keeps the numbers of the events (min-speed percentages, metres outside the
 # route lanes), which the summary and the global record are computed from.
 RESULTS_FORMAT = 2
-RUN_KEYS = ("route_set", "route_ids", "routes_sha256", "policy", "checkpoint", "seed", "backend", "controller",
-            "controller_revision", "reps", "results_format")
+RUN_KEYS = ("route_set", "route_ids", "routes_sha256", "policy", "checkpoint", "seed", "backend", "roads",
+            "controller", "controller_revision", "reps", "results_format")
 # what a run.json written before the key existed meant
-RUN_DEFAULTS = {"reps": 1, "results_format": 1, "controller": "hipad", "controller_revision": 1}
+RUN_DEFAULTS = {"reps": 1, "results_format": 1, "controller": "hipad", "controller_revision": 1, "roads": "template"}
 
 
 class ResultsFolder:

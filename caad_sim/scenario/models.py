@@ -144,7 +144,8 @@ Ref = Annotated[str, Field(pattern=PARAM_REF), AfterValidator(_known_param)]  # 
 
 Side = Literal["left", "right"] | Ref
 Gap = Annotated[float, rng(3.0, 1000.0)] | Interval | Ref
-EdgeList = Annotated[list[Annotated[str, Field(pattern=r"^[A-Za-z0-9_]{1,32}$")]], Field(min_length=1, max_length=16)]
+# a template's edge names, or (roads carla) the SUMO edge ids of a CARLA town: "-83", "12#1", ...
+EdgeList = Annotated[list[Annotated[str, Field(pattern=r"^[A-Za-z0-9_.#+-]{1,64}$")]], Field(min_length=1, max_length=64)]
 
 
 class LaneChange(Strict):
@@ -444,8 +445,9 @@ class DriveOffSpec(Strict):
 class ActorFlowSpec(Strict):
     behaviour: Literal["actor_flow"]
     edges: EdgeList
-    lane: Annotated[int, Field(ge=0, le=5)] = 0
-    lanes: Annotated[list[Annotated[int, Field(ge=0, le=5)]], Field(min_length=1, max_length=16)] | None = None
+    lane: Annotated[int, Field(ge=0, le=15)] = 0
+    lanes: Annotated[list[Annotated[int, Field(ge=0, le=15)]], Field(min_length=1, max_length=64)] | None = None
+    source_m: Annotated[float, rng(0.0, 2000.0)] = 0.0  # m along the first edge's lane where its vehicles enter
     speed: Annotated[float, rng(0.0, 45.0)] | Ref = 10.0
     gap: Gap = Interval(lo=15.0, hi=25.0)
     vtype: Literal["sc_car", "sc_bicycle", "emergency", "bg_car", "bg_truck", "bg_bicycle"] = "sc_car"

@@ -89,6 +89,7 @@ class RoadLayout:
     # Edges with background traffic and how many vehicles/hour each driving lane gets
     traffic_edges: list[list[str]] = field(default_factory=list)  # each an edge route for a flow
     meta: dict = field(default_factory=dict)
+    net_file: str = ""  # a network converted beforehand (a CARLA town, scenario/towns.py): netconvert is not run
 
 
 TEMPLATES: dict[str, Callable] = {}  # template name -> the function that lays it out, filled by @template
@@ -224,13 +225,35 @@ def resolve_edge(name: str, layout: RoadLayout) -> str:
     return f"{roles[role]}_{rest}" if role in roles and rest else name
 
 
+def resolve_edges(names, layout: RoadLayout, key: str = "edges") -> list[str]:
+    """A scenario's role-named edges as this layout's edges. On a template, one name each; on a
+    CARLA town (scenario/towns.py) a role is a chain of the town's edges, and a light's `green_with`
+    names the chain's edge at the junction."""
+    chains = layout.meta.get("edge_roles")
+    if chains is None:
+        return [resolve_edge(str(e), layout) for e in names]
+    if key == "green_with":
+        return [chains[str(e)][-1] if str(e) in chains else str(e) for e in names]
+    return [e for n in names for e in chains.get(str(n), [str(n)])]
+
+
 def resolve_actors(actors: tuple[A, ...], layout: RoadLayout) -> tuple[A, ...]:
     """The scenario's actors (typed specs) with their role-named edges (`edges`, `green_with`) made
-    compass names."""
+    this layout's edges. On a town, a flow's lane (the k-th driving lane from the right on a
+    template) becomes each edge's own lane index."""
     out = []
     for a in actors:
-        names = {key: [resolve_edge(str(e), layout) for e in getattr(a, key)]
-                 for key in ("edges", "green_with") if getattr(a, key, None)}
+        names: dict[str, object] = {key: resolve_edges(getattr(a, key), layout, key)
+                                    for key in ("edges", "green_with") if getattr(a, key, None)}
+        if "edges" in names and "edge_roles" in layout.meta and getattr(a, "lane", None) is not None:
+            k = int(a.lanes[0] if getattr(a, "lanes", None) else a.lane)  # type: ignore[attr-defined]
+            flow = layout.meta.get("flow") if isinstance(a, models.ActorFlowSpec) else None
+            if flow:  # the route's own source and sink positions (upstream's start/end_actor_flow)
+                names.update(edges=flow["edges"], lanes=flow["lanes"][min(k, len(flow["lanes"]) - 1)],
+                             source_m=flow["source_m"])
+            else:
+                names["lanes"] = [layout.edges[e].driving_lanes[min(k, len(layout.edges[e].driving_lanes) - 1)]
+                                  for e in resolve_edges(a.edges, layout)]  # type: ignore[attr-defined]
         out.append(a.model_copy(update=names) if names else a)
     return tuple(out)
 
@@ -413,6 +436,10 @@ if set(TEMPLATES) != set(models.ROAD_TEMPLATES):  # a schema with no template, o
 
 def build_layout(spec, entry) -> RoadLayout:
     """The road a scenario file's `road` block lays out for a route entry."""
+    if entry.roads == "carla":
+        from caad_sim.scenario.towns import town_layout
+
+        return town_layout(spec, entry)
     try:
         return TEMPLATES[spec.road.template](spec.road, entry)
     except RoadError as e:

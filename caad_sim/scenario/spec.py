@@ -35,6 +35,7 @@ class RouteEntry:
     params: dict
     seed: int
     source: str = ""  # the route-set file it came from
+    roads: str = "template"  # what the route is laid on: caad-sim's road templates, or "carla" (its town's net)
 
     @property
     def scenario_name(self) -> str:

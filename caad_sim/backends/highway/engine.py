@@ -10,12 +10,13 @@ import functools
 
 from caad_sim import EGO_LENGTH, EGO_WIDTH
 from caad_sim.backends.registry import ENGINES
-from caad_sim.backends.sumo.engine import NETWORKS_KEPT, VTYPES, SumoBackend, background_flows, load_network
+from caad_sim.backends.sumo.engine import VTYPES, SumoBackend, background_flows, load_network
 from caad_sim.core.engine import EngineError
 from caad_sim.core.errors import SpecError
+from caad_sim.scenario.netcache import NETS_KEPT
 
 
-@functools.lru_cache(maxsize=NETWORKS_KEPT)
+@functools.lru_cache(maxsize=NETS_KEPT)
 def road_graph(net_path: str):
     """highway-env's road graph of a generated network, kept as long as its parsed network."""
     from caad_sim.backends.highway.network import build_road_graph

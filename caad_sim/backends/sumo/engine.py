@@ -21,8 +21,10 @@ from caad_sim.core.progress import RouteTracker
 from caad_sim.core.types import Agents, EgoState, ScenarioState, Scene, row_value
 from caad_sim.scenario.builder import Scenario
 from caad_sim.scenario.models import DEFAULT_VEHICLES_PER_HOUR
+from caad_sim.scenario.netcache import NETS_KEPT, read_net
 
 WARMUP_S = 40.0
+TOWN_MATCH_M = 15.0  # m: on a CARLA town, the radius SUMO maps a placed vehicle in (SumoContext.match_m)
 SUMO_OPTIONS = [
     "--step-length", str(STEP_S), "--no-step-log", "true", "--time-to-teleport", "-1",
     "--collision.action", "warn", "--collision.mingap-factor", "0", "--collision.check-junctions", "true",
@@ -77,15 +79,10 @@ def background_flows(layout, spec) -> list[tuple[list[str], float]]:
 
 # A worker reuses a network's parsed form across its routes; a long-lived process (a gym training
 # loop over many route types) keeps only the most recent ones.
-NETWORKS_KEPT = 16
-
-
-@functools.lru_cache(maxsize=NETWORKS_KEPT)
+@functools.lru_cache(maxsize=NETS_KEPT)
 def load_network(net_path: str) -> tuple:
     """(sumolib net, MapData) of a generated .net.xml."""
-    import sumolib
-
-    net = sumolib.net.readNet(net_path, withInternal=True)
+    net = read_net(net_path)
     return net, build_map(net)
 
 
@@ -128,7 +125,8 @@ class SumoBackend:
             ls.vehicle.add("ego", "ego.route", typeID="ego", depart="now", departPos="0", departSpeed="0")
             ls.vehicle.setSpeedMode("ego", 0)
             ls.vehicle.setLaneChangeMode("ego", 0)
-            self.ctx = SumoContext(ls, map_data, route, entry, self.rng, ego_edges, layout.meta)
+            self.ctx = SumoContext(ls, map_data, route, entry, self.rng, ego_edges, layout.meta,
+                                  match_m=TOWN_MATCH_M if layout.net_file else 100.0)
             self.actors = [BEHAVIOURS[a.behaviour](a, self.ctx, i)
                            for i, a in enumerate(spec.actors)]
             setup_events = [m for a in self.actors for m in a.setup()]
@@ -224,7 +222,7 @@ class SumoBackend:
     # -- step ------------------------------------------------------------------------------------
     def _place_ego(self, ego: EgoState):
         fx, fy, angle = sumo_pose(ego.x, ego.y, ego.yaw, ego.length)
-        self.ls.vehicle.moveToXY("ego", "", -1, fx, fy, angle, keepRoute=3)
+        self.ctx.move("ego", fx, fy, angle, keep_route=3)
         self.ls.vehicle.setSpeed("ego", max(float(ego.speed), 0.0))
 
     def step(self, ego: EgoState) -> Scene:

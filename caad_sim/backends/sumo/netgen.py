@@ -2,16 +2,13 @@
 
 from __future__ import annotations
 
-import hashlib
 import os
-import subprocess
 import tempfile
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-import platformdirs
-
-from caad_sim.atomic import write_bytes_atomic, write_text_atomic
+from caad_sim.paths import cache_dir
+from caad_sim.scenario.netcache import converted
 from caad_sim.scenario.roads import RoadLayout
 
 NETCONVERT_OPTIONS = (
@@ -28,15 +25,6 @@ NETCONVERT_OPTIONS = (
 )
 
 
-def cache_dir() -> Path:
-    """Where generated networks are kept: CAAD_SIM_CACHE, else the platform's user cache folder
-    (~/.cache/caad-sim on Linux, honouring XDG_CACHE_HOME)."""
-    root = os.environ.get("CAAD_SIM_CACHE") or platformdirs.user_cache_dir("caad-sim", appauthor=False)
-    path = Path(root) / "nets"
-    path.mkdir(parents=True, exist_ok=True)
-    return path
-
-
 def check_cache_dir() -> Path:
     """The network cache, made and written once in the main process before any route: an unusable
     one is the environment's fault, bad input here, not a crash charged to every route."""
@@ -51,19 +39,6 @@ def check_cache_dir() -> Path:
     except OSError as e:
         raise SpecError(var, "cache", f"a folder caad-sim can create and write ({e.strerror}: {e.filename})") from None
     return path
-
-
-def _digest_file(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
-
-
-def _cached(out: Path) -> bool:
-    """A cached network is used only when its bytes are the ones written (the sidecar's sha256):
-    a truncated or edited file is converted again, not trusted."""
-    try:
-        return out.is_file() and out.with_suffix(".sha256").read_text().strip() == _digest_file(out)
-    except OSError:
-        return False
 
 
 def _fmt(v: float) -> str:
@@ -92,39 +67,12 @@ def plain_xml(layout: RoadLayout) -> dict[str, str]:
     return {"nod": "\n".join(nodes) + "\n", "edg": "\n".join(edges) + "\n", "con": "\n".join(cons) + "\n"}
 
 
-def netconvert_binary() -> str:
-    import sumolib
-
-    return sumolib.checkBinary("netconvert")
-
-
 def build_network(layout: RoadLayout) -> Path:
-    """The .net.xml for a layout, from the cache when the same inputs were converted before."""
-    import sumo
-
+    """The .net.xml for a layout: a CARLA town's converted net as it is, else the template's
+    plain XML converted (both from the cache when the same inputs were converted before)."""
+    if layout.net_file:
+        return Path(layout.net_file)
     files = plain_xml(layout)
-    key = hashlib.sha256()
-    for k in ("nod", "edg", "con"):
-        key.update(files[k].encode())
-    key.update(" ".join(NETCONVERT_OPTIONS).encode())
-    key.update(str(getattr(sumo, "__version__", "")).encode())
-    digest = key.hexdigest()[:20]
-    out = cache_dir() / f"{layout.template}_{digest}.net.xml"
-    if _cached(out):
-        return out
-    with tempfile.TemporaryDirectory(prefix="caad-net-") as tmp:
-        paths = {}
-        for k, text in files.items():
-            paths[k] = Path(tmp) / f"net.{k}.xml"
-            paths[k].write_text(text)
-        target = Path(tmp) / "net.net.xml"
-        cmd = [netconvert_binary(), "-n", str(paths["nod"]), "-e", str(paths["edg"]), "-x", str(paths["con"]),
-               "-o", str(target), *NETCONVERT_OPTIONS]
-        proc = subprocess.run(cmd, capture_output=True, text=True)
-        if proc.returncode != 0 or not target.exists():
-            raise RuntimeError(f"netconvert failed for a {layout.template} road: {proc.stderr.strip()[-500:]}")
-        # Atomic publish, the net before its digest: parallel workers never see a half-written file
-        data = target.read_bytes()
-        write_bytes_atomic(out, data)
-        write_text_atomic(out.with_suffix(".sha256"), hashlib.sha256(data).hexdigest() + "\n")
-    return out
+    return converted(layout.template, {f"{k}.xml": files[k].encode() for k in ("nod", "edg", "con")}, NETCONVERT_OPTIONS,
+                     lambda p: ["-n", str(p["nod.xml"]), "-e", str(p["edg.xml"]), "-x", str(p["con.xml"])],
+                     f"a {layout.template} road")

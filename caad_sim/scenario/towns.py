@@ -126,12 +126,13 @@ def match_lanes(town: str, points: np.ndarray) -> list[tuple[Any, float] | None]
     best: list[tuple[Any, float] | None] = [None] * len(points)
     for i in near:  # a route's few dozen lanes, each against all its points at once
         line = Polyline(np.array(lanes[i].getShape(), dtype=float))
-        pos, lateral = line.project(points)
-        _, lane_heading = line.interpolate(pos)
+        pos, _ = line.project(points)
+        at, lane_heading = line.interpolate(pos)
+        dist = np.hypot(*(at - points).T)  # to the lane's nearest point: a point past its end is off it
         dh = np.abs((lane_heading - headings + np.pi) % (2 * np.pi) - np.pi)
-        ok = (np.abs(lateral) <= MATCH_RADIUS) & (dh < MATCH_HEADING) & (np.abs(lateral) < best_d)
+        ok = (dist <= MATCH_RADIUS) & (dh < MATCH_HEADING) & (dist < best_d)
         for k in np.flatnonzero(ok):
-            best_d[k], best[k] = abs(lateral[k]), (lanes[i], float(pos[k]))
+            best_d[k], best[k] = dist[k], (lanes[i], float(pos[k]))
     return best
 
 
@@ -289,9 +290,11 @@ def _nearest_driving(town: str, xy, radius: float = FLOW_RADIUS):
                           & (boxes[:, 1] - radius <= y) & (boxes[:, 3] + radius >= y))
     best = None
     for i in near:
-        pos, lateral = Polyline(np.array(lanes[i].getShape(), dtype=float)).project(np.array([[x, y]]))
-        if abs(lateral[0]) <= radius and (best is None or abs(lateral[0]) < best[2]):
-            best = (lanes[i], float(pos[0]), abs(float(lateral[0])))
+        line = Polyline(np.array(lanes[i].getShape(), dtype=float))
+        pos, _ = line.project(np.array([[x, y]]))
+        dist = float(np.hypot(*(line.interpolate(pos)[0][0] - (x, y))))
+        if dist <= radius and (best is None or dist < best[2]):
+            best = (lanes[i], float(pos[0]), dist)
     return best[:2] if best else None
 
 

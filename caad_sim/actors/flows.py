@@ -200,7 +200,7 @@ class OppositeActorFlow(ActorFlow):
         # at the ego lane's speed limit, with no prefill, braking for the ego; a BasicAgent drives
         # its target speed: a vType without SUMO's spread of desired speeds
         limit = self.ctx.map.lanes[self.ctx.route.lane_ids[0]].speed_limit
-        return FlowSettings(list(self.spec.edges), self.spec.lane, None, float(limit), self.spec.gap, "sc_agent",
+        return FlowSettings(list(self.spec.edges), self.spec.lane, self.spec.lanes, float(limit), self.spec.gap, "sc_agent",
                             prefill=False, brake_for_ego=True, blind=False, wakes=True)
 
     def setup(self):
@@ -209,7 +209,7 @@ class OppositeActorFlow(ActorFlow):
         self.s_ref = ctx.entry.trigger_at_m + float(self.spec.at)
         start = self.spec.start
         self.within_m, self.tta_s, self.idle_s = start.within_m, start.tta_s, start.idle_s
-        lane = ctx.map.lanes[f"{self.edges[0]}_{self.lane}"]
+        lane = ctx.map.lanes[f"{self.edges[0]}_{self._lane_on(0)}"]
         beyond = OPPOSITE_TIME_DISTANCE * self.settings.speed * 3.6 + OPPOSITE_BASE_DISTANCE  # the lane's limit
         source_xy, _ = _route_pose(ctx, self.s_ref + beyond, 0.0)
         self.source_pos = float(np.clip(lane.polyline.project(source_xy)[0], 0.0, lane.polyline.length - 1.0))

@@ -53,15 +53,23 @@ class Obstacle(Actor):
             vid = f"{'st' if kind in STATIC_KINDS else 'pk'}.{self.index}.{j}"
             lane_id, pos, _, _ = route_lane_position(ctx, max(s, 0.0))
             edge = ctx.map.lanes[lane_id].road_id
-            ls.route.add(f"{vid}.route", [edge])
-            ls.vehicle.add(vid, f"{vid}.route", typeID=VTYPE_OF.get(kind, "parked_car"),
-                           departLane=str(ctx.map.lanes[lane_id].index), departPos=f"{pos:.2f}", departSpeed="0")
-            ls.vehicle.setSpeedMode(vid, 0)
-            ls.vehicle.setLaneChangeMode(vid, 0)
-            length = ls.vehicletype.getLength(VTYPE_OF.get(kind, "parked_car"))
-            width = ls.vehicletype.getWidth(VTYPE_OF.get(kind, "parked_car"))
+            vtype = VTYPE_OF.get(kind, "parked_car")
+            length, width = ls.vehicletype.getLength(vtype), ls.vehicletype.getWidth(vtype)
+            # On a CARLA town a thing at the kerb, clear of the ego's lane, stands where the road has
+            # no parking lane to hold it, and SUMO would map it onto a driving lane and queue its
+            # drivers behind it for good: it is played outside SUMO (its agent row), as CARLA's
+            # traffic passes a parked car. On a template it stands in the parking lane.
+            kerbside = "town" in ctx.road and abs(lateral) - 0.5 * width >= 0.5 * ctx.map.lanes[lane_id].width
+            if not kerbside:
+                ls.route.add(f"{vid}.route", [edge])
+                ls.vehicle.add(vid, f"{vid}.route", typeID=vtype, departLane=str(ctx.map.lanes[lane_id].index),
+                               departPos=f"{pos:.2f}", departSpeed="0")
+                ls.vehicle.setSpeedMode(vid, 0)
+                ls.vehicle.setLaneChangeMode(vid, 0)
             self.items.append({"id": vid, "edge": edge, "xy": xy, "heading": heading, "length": length, "width": width,
-                               "door": item.door, "side": side, "released": False})
+                               "door": item.door, "side": side, "released": False, "kerbside": kerbside,
+                               "kind": "static" if kind in STATIC_KINDS else "car",  # as the Scene reads SUMO's
+                               "type_id": f"{'static.prop' if kind in STATIC_KINDS else 'vehicle'}.{vtype}"})
         self.s_first = float(ctx.route.polyline.project(self.items[0]["xy"])[0])  # fixed: project once
         self.door_open = False
         self.release_after = spec.release_after_s
@@ -82,7 +90,7 @@ class Obstacle(Actor):
     def _hold(self):
         ls = self.ctx.ls
         for it in self.items:
-            if it["released"]:
+            if it["released"] or it["kerbside"]:
                 continue
             fx, fy, angle = sumo_pose(*it["xy"], it["heading"], it["length"])
             self.ctx.move(it["id"], fx, fy, angle)
@@ -106,7 +114,7 @@ class Obstacle(Actor):
                 self.release_clock = time
                 events.append(f"the ego is within {self.release_within:g} m of the blocker")
             if self.release_clock is not None and time - self.release_clock >= float(self.release_after):
-                for it in self.items:
+                for it in (it for it in self.items if not it["kerbside"]):
                     it["released"] = True
                     ls.vehicle.setSpeedMode(it["id"], 31)
                     ls.vehicle.setSpeed(it["id"], -1)
@@ -133,9 +141,12 @@ class Obstacle(Actor):
         return [it["xy"] for it in self.items]
 
     def agent_rows(self):
+        rows = [{"id": it["id"], "kind": it["kind"], "type_id": it["type_id"],
+                 "role": "parked", "x": it["xy"][0], "y": it["xy"][1],
+                 "yaw": it["heading"], "speed": 0.0, "length": it["length"], "width": it["width"],
+                 "emergency_lights": False, "door_open": False} for it in self.items if it["kerbside"]]
         if not self.door_open:
-            return []
-        rows = []
+            return rows
         for it in self.items:
             if not it["door"]:
                 continue

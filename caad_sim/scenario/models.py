@@ -468,7 +468,8 @@ class ActorFlowSpec(Strict):
 class OppositeFlowSpec(Strict):
     behaviour: Literal["opposite_flow"]
     edges: EdgeList
-    lane: Annotated[int, Field(ge=0, le=5)] = 0
+    lane: Annotated[int, Field(ge=0, le=15)] = 0
+    lanes: Annotated[list[Annotated[int, Field(ge=0, le=15)]], Field(min_length=1, max_length=64)] | None = None
     at: Annotated[float, rng(0.0, 500.0)] | Ref = 0.0  # m past the trigger: the reference point (the obstacle)
     start: NearTrigger = Field(default_factory=NearTrigger)
     gap: Gap = Interval(lo=20.0, hi=100.0)  # upstream's `frequency` default

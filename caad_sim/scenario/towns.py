@@ -34,6 +34,28 @@ TOWN_OPTIONS = (
     "--tls.layout", "incoming", "--tls.green.time", "10", "--tls.yellow.time", "3", "--tls.allred.time", "2",
     "--no-warnings", "true",
 )
+# What each OpenDRIVE lane type becomes (netconvert's --type-files): the road's lanes allow what
+# they allow in CARLA, and caad-sim's obstacles (custom1: a crashed car stands in a driving lane);
+# a parking lane holds parked cars only, as a template's parking lane does; shoulders, borders and medians are not lanes of SUMO's at all
+# (SUMO's own OpenDRIVE typemap discards them too), so no driver is ever put on one.
+VEHICLES = "passenger truck trailer bus coach delivery motorcycle moped bicycle emergency authority evehicle taxi custom1"
+TOWN_TYPEMAP = f"""<types>
+  <type id="driving" priority="1" speed="13.89" width="3.5" allow="{VEHICLES}"/>
+  <type id="bidirectional" priority="1" speed="13.89" width="3.5" allow="{VEHICLES}"/>
+  <type id="entry" priority="1" speed="22.22" width="3.5" allow="{VEHICLES}"/>
+  <type id="exit" priority="1" speed="22.22" width="3.5" allow="{VEHICLES}"/>
+  <type id="onRamp" priority="1" speed="22.22" width="3.5" allow="{VEHICLES}"/>
+  <type id="offRamp" priority="1" speed="22.22" width="3.5" allow="{VEHICLES}"/>
+  <type id="parking" priority="1" speed="1.39" width="2.5" allow="custom1"/>
+  <type id="sidewalk" priority="-2" speed="2.78" width="2.0" allow="pedestrian"/>
+  <type id="biking" priority="-1" speed="5.56" width="1.5" allow="bicycle"/>
+  <type id="shoulder" priority="0" speed="1.39" width="1.0" disallow="all" discard="true"/>
+  <type id="border" priority="0" speed="1.39" width="0.1" disallow="all" discard="true"/>
+  <type id="median" priority="0" speed="1.39" width="0.1" disallow="all" discard="true"/>
+  <type id="none" priority="0" speed="1.39" width="1.0" disallow="all" discard="true"/>
+  <type id="restricted" priority="0" speed="13.89" width="3.5" disallow="all" discard="true"/>
+</types>
+"""
 MATCH_RADIUS = 2.0  # m: a waypoint lies on a lane whose centre line is this close, heading its way
 MATCH_HEADING = math.radians(40.0)
 FLOW_RADIUS = 5.0  # m: a flow's source or sink position names the driving lane this close
@@ -50,7 +72,8 @@ def town_net(town: str, lights: tuple[str, ...] = ()) -> str:
     `lights`, the junctions (node ids) given a traffic light of netconvert's (--tls.set)."""
     data = gzip.decompress(town_map_path(town).read_bytes())
     options = TOWN_OPTIONS + (("--tls.set", ",".join(lights)) if lights else ())
-    out = converted(town, {"xodr": data}, options, lambda p: ["--opendrive", str(p["xodr"])], f"CARLA's {town}")
+    out = converted(town, {"xodr": data, "typ.xml": TOWN_TYPEMAP.encode()}, options,
+                    lambda p: ["--opendrive", str(p["xodr"]), "--type-files", str(p["typ.xml"])], f"CARLA's {town}")
     return str(out)
 
 
@@ -246,36 +269,32 @@ def chain(edge, incoming: bool, metres: float = CHAIN_M) -> list[str]:
 def junction_roles(net, node, approach, exit_edge) -> dict[str, list[str]]:
     """The real junction's arms named from the ego's point of view, as the templates name them
     (`approach`, `exit`, `opposite`, `left`, `right`, `feeder`; each with `_in` and `_out`), as
-    edge chains. An arm is the one whose far end lies within ARM_SECTOR degrees of behind the ego
-    (its own approach), ahead, left or right of the ego's heading as it arrives."""
+    edge chains. Each arm's far end is measured against the ego's heading as it arrives (behind it,
+    ahead, left, right), and the names are given nearest first, each once, within ARM_SECTOR
+    degrees: a skewed junction's arm 45 degrees off goes to whichever side is still free."""
     lane = next(ln for ln in approach.getLanes() if driving(ln))
     heading = _heading_at(lane, lane.getLength() - 0.5)
     sector = {"approach": 180.0, "opposite": 0.0, "left": 90.0, "right": -90.0}
 
-    def arm_of(edge, incoming: bool) -> str | None:
+    def off(edge, incoming: bool, centre: float) -> float:
         rel = math.degrees((_bearing(edge, incoming, node) - heading + math.pi) % (2 * math.pi) - math.pi)
-        for name, centre in sector.items():
-            if abs((rel - centre + 180.0) % 360.0 - 180.0) <= ARM_SECTOR:
-                return name
-        return None
+        return abs((rel - centre + 180.0) % 360.0 - 180.0)
 
     roles: dict[str, list[str]] = {"approach_in": chain(approach, True), "exit_out": chain(exit_edge, False)}
     ego_edges = {approach.getID(), exit_edge.getID()}
-    for edge in node.getIncoming():
-        if edge.getID().startswith(":") or edge.getID() in ego_edges or not any(driving(ln) for ln in edge.getLanes()):
-            continue
-        arm = arm_of(edge, True)
-        if arm and arm != "approach" and f"{arm}_in" not in roles:
-            roles[f"{arm}_in"] = chain(edge, True)
-    for edge in node.getOutgoing():
-        if edge.getID().startswith(":") or edge.getID() in ego_edges or not any(driving(ln) for ln in edge.getLanes()):
-            continue
-        arm = arm_of(edge, False)
-        if arm and f"{arm}_out" not in roles:
-            roles[f"{arm}_out"] = chain(edge, False)
-    exit_arm = arm_of(exit_edge, False)
+    for incoming, suffix in ((True, "_in"), (False, "_out")):
+        arms = [e for e in (node.getIncoming() if incoming else node.getOutgoing())
+                if not e.getID().startswith(":") and e.getID() not in ego_edges and any(driving(ln) for ln in e.getLanes())]
+        pairs = sorted((off(e, incoming, c), e.getID(), name) for e in arms for name, c in sector.items())
+        taken: set[str] = set()
+        for dist, eid, name in pairs:
+            if dist <= ARM_SECTOR and eid not in taken and f"{name}{suffix}" not in roles \
+                    and not (incoming and name == "approach"):
+                roles[f"{name}{suffix}"] = chain(net.getEdge(eid), incoming)
+                taken.add(eid)
+    exit_arm = min(sector, key=lambda name: off(exit_edge, False, sector[name]))
     # the approach whose straight-on traffic ends in the ego's exit; when the ego goes straight on, its right
-    feeder = {"left": "right", "right": "left", "opposite": "right"}.get(exit_arm or "", "")
+    feeder = {"left": "right", "right": "left", "opposite": "right"}.get(exit_arm, "")
     if feeder and f"{feeder}_in" in roles:
         roles["feeder_in"] = roles[f"{feeder}_in"]
     return roles
@@ -343,6 +362,24 @@ def positioned_flow(net, town: str, params: dict) -> dict | None:
             "source_xy": [float(src[0]), float(src[1])]}
 
 
+def _out_of_parking(net, spec, entry, legs: list[Leg], start: float) -> list[Leg]:
+    """A type whose ego starts parked (the road block's `ego_lane: parking`, ParkingExit) starts in
+    the parking lane beside the route's first lane, on the side of its `direction`, and pulls out
+    as the block's first lane change says (upstream moves the ego into the parking spot)."""
+    if getattr(spec.road, "ego_lane", None) != "parking":
+        return legs
+    edge = net.getEdge(legs[0].edge)
+    step = 1 if str(entry.params.get("direction", "right")) == "left" else -1
+    k = legs[0].lane + step
+    kinds = edge.getType().split("|")
+    if not (0 <= k < len(kinds)) or kinds[k] != "parking":
+        return legs  # no parking lane there: the ego starts on the route's lane
+    change = spec.road.lane_changes[0] if spec.road.lane_changes else None
+    pull = Leg(legs[0].edge, k, until=start + (change.after_m if change else 0.0),
+               change_length=change.length if change else 9.0)
+    return [pull, *legs]
+
+
 def _reverse(net, edge):
     """The edge of the same road the other way (CARLA's road id with the sign flipped), or None."""
     for cand in edge.getToNode().getOutgoing():
@@ -366,6 +403,7 @@ def town_layout(spec, entry) -> RoadLayout:
     first = next(m for m in matched if m is not None)
     start = float(first[1])
     length = route_length(pts, matched)
+    legs = _out_of_parking(net, spec, entry, legs, start)
     ego_edges = [leg.edge for i, leg in enumerate(legs) if i == 0 or legs[i - 1].edge != leg.edge]
     edges = {e: _edge_spec(net.getEdge(e)) for e in ego_edges}
     # the junction the route crosses (the first one, where its edges change); its roles

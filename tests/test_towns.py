@@ -91,26 +91,34 @@ def test_the_junction_arms_are_named_from_the_egos_point_of_view():
     assert 45 < turn < 135
 
 
-def first_spawned(backend, steps: int = 600):
-    """The first flow vehicle that enters after the episode's start (past the prefill), at its first step."""
+def first_spawned(backend, steps: int = 600, every_flow: bool = False):
+    """The first flow vehicle that enters after the episode's start (past the prefill), at its
+    first step; with `every_flow`, (id, edge, front position) of the first of each flow, each
+    read at its own first step (a flow per lane: EnterActorFlow)."""
     from caad_sim.core.types import EgoState
 
     r = backend.route
     ego = EgoState(float(r.points[0][0]), float(r.points[0][1]), float(r.heading[0]), 0.0)
     seen = {v for v in backend.ls.vehicle.getIDList() if v.startswith("fl.")}
+    flows = {v.split(".")[1] for v in seen}
+    first: dict[str, str] = {}
     for _ in range(steps):
         backend.step(ego)
-        new = [v for v in backend.ls.vehicle.getIDList() if v.startswith("fl.") and v not in seen]
-        if new:
-            return new[0]
-    return None
+        for v in backend.ls.vehicle.getIDList():
+            if v.startswith("fl.") and v not in seen and v.split(".")[1] not in first:
+                first[v.split(".")[1]] = (v, backend.ls.vehicle.getRoadID(v), np.array(backend.ls.vehicle.getPosition(v))) \
+                    if every_flow else v
+        if first and (not every_flow or set(first) >= flows):
+            return list(first.values()) if every_flow else next(iter(first.values()))
+    return list(first.values()) if every_flow else None
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("route_id", ["26401", "27506"])
 def test_a_flow_starts_at_its_source_position(route_id):
     """A flow from upstream's start_actor_flow (MergerIntoSlowTrafficV2 26401, EnterActorFlow 27506)
-    enters there: the front of each car it spawns is within 2 m of the source."""
+    enters there: the front of the first car the source lane's flow spawns is within 2 m of the
+    source, and each other lane's flow (EnterActorFlow has one per lane) enters beside it."""
     from caad_sim.backends.registry import make_backend
 
     geo = towns.route_geometries()[route_id]
@@ -119,10 +127,11 @@ def test_a_flow_starts_at_its_source_position(route_id):
     backend.reset(scenario, 1)
     src = towns.carla_to_sumo(towns.read_town(geo["town"]),
                               [float(geo["params"]["start_actor_flow"][k]) for k in ("x", "y")])[0]
-    vid = first_spawned(backend)
-    assert vid is not None, "no vehicle of the flow entered at its source in 60 s"
-    assert backend.ls.vehicle.getRoadID(vid) == scenario.layout.meta["flow"]["edges"][0]
-    assert np.hypot(*(np.array(backend.ls.vehicle.getPosition(vid)) - src)) < 2.0
+    cars = first_spawned(backend, every_flow=True)
+    assert cars, "no vehicle of the flow entered at its source in 60 s"
+    assert all(edge == scenario.layout.meta["flow"]["edges"][0] for _, edge, _ in cars)
+    d = sorted(float(np.hypot(*(front - src))) for _, _, front in cars)
+    assert d[0] < 2.0 and d[-1] < 2.0 + 3.5 * (len(d) - 1), d
     backend.close()
 
 

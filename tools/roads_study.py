@@ -86,15 +86,14 @@ def main(root: str, out: str = "docs/reports/roads-study.md") -> None:
                  for k in sorted(deltas["expert"])
                  if len({runs[("template", p)][k]["scores"]["score_composed"] for p in POLICIES}) > 1
                  and len({runs[("carla", p)][k]["scores"]["score_composed"] for p in POLICIES}) > 1]
-    worst = sorted(deltas["expert"], key=lambda k: -abs(deltas["expert"][k]))[:12]
-    most = ["| route | type | town | expert DS template → town | idm | cruise | caad | road: template / town |",
-            "|---|---|---|---|---:|---:|---:|---|"]
+    worst = sorted(deltas["expert"], key=lambda k: -statistics.mean(abs(deltas[p][k]) for p in POLICIES))[:15]
+    most = ["| route | type | town | expert | idm | cruise | caad | road: template / town |",
+            "|---|---|---|---:|---:|---:|---:|---|"]
     for k in worst:
         e = entries[k.split(" ")[0]]
-        t, c = runs[("template", "expert")][k], runs[("carla", "expert")][k]
-        cells = " | ".join(f"{deltas[p][k]:+.1f}" for p in ("idm", "cruise", "caad"))
-        most.append(f"| {e.id} | {e.scenario_type} | {e.town} | {t['scores']['score_composed']:.1f} → "
-                    f"{c['scores']['score_composed']:.1f} ({c['status']}) | {cells} | "
+        cells = " | ".join(f"{runs[('template', p)][k]['scores']['score_composed']:.0f} → "
+                           f"{runs[('carla', p)][k]['scores']['score_composed']:.0f}" for p in POLICIES)
+        most.append(f"| {e.id} | {e.scenario_type} | {e.town} | {cells} | "
                     f"{road_facts(e, 'template')} / {road_facts(e, 'carla')} |")
     text = "\n".join([
         "# Templates against the real roads: the measured tables", "",
@@ -106,9 +105,10 @@ def main(root: str, out: str = "docs/reports/roads-study.md") -> None:
         f"Rank correlation (Spearman) of the four policies' DS, templates against towns: **{rho:.2f}**. "
         f"Per route, over the {len(per_route)} routes where the four policies do not all score alike on "
         f"either road: median {statistics.median(per_route):.2f}.", "",
-        "## The routes where the expert's score moves most", "",
-        "ΔDS columns: town minus template, per policy. Lanes: the ego's driving lanes where the route "
-        "starts (the town's road may also carry shoulders, parking and sidewalks as lanes of their own).", "",
+        "## The routes whose scores move most", "",
+        "The 15 routes with the largest mean |ΔDS| over the four policies; each cell is DS on the template → "
+        "on the town. Lanes: the ego's driving lanes where the route starts; arms: the junction's arms "
+        "by their role (the town's as `scenario/towns.py` names them).", "",
         *most, "",
     ])
     Path(out).write_text(text)

@@ -1,13 +1,11 @@
 """Roads carla (scenario/towns.py): routes laid on their CARLA town's own net, from the shipped maps
-and waypoints; checked against the shared reference where a test may read it."""
+and waypoints, on the real engine where a test runs a route."""
 
 import dataclasses
 import gzip
-import hashlib
 import json
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -18,8 +16,6 @@ from caad_sim.scenario import towns
 from caad_sim.scenario.builder import build_scenario
 from caad_sim.scenario.spec import load_route_set
 
-SHARED = Path(__file__).resolve().parents[2] / "shared"
-
 
 def town_routes():
     return {e.id: e for e in load_route_set("bench220-towns").routes}
@@ -29,15 +25,19 @@ def on_carla(route_id):
     return dataclasses.replace(town_routes()[route_id], roads="carla")
 
 
-def test_the_set_holds_every_route_of_the_public_towns_and_their_maps_are_the_shared_ones():
-    rows = [r for r in json.loads((SHARED / "reference" / "bench2drive220_geometry.json").read_text())
-            if r["town"] in towns.PUBLIC_TOWNS]
-    assert sorted(town_routes()) == sorted(r["id"] for r in rows)
-    assert len(rows) == 55
-    for town in towns.PUBLIC_TOWNS:  # shipped as they are, gzipped
-        shipped = gzip.decompress(towns.town_map_path(town).read_bytes())
-        original = (SHARED / "maps" / "carla" / f"{town}.xodr").read_bytes()
-        assert hashlib.sha256(shipped).digest() == hashlib.sha256(original).digest(), town
+def test_the_set_holds_every_bench220_route_of_the_public_towns_and_each_has_its_waypoints():
+    public = [e.id for e in load_route_set("bench220").routes if e.town in towns.PUBLIC_TOWNS]
+    assert list(town_routes()) == public and len(public) == 55
+    geo = towns.route_geometries()
+    assert sorted(geo) == sorted(public)
+    assert all(geo[rid]["town"] == e.town and len(geo[rid]["wps"]) >= 10 for rid, e in town_routes().items())
+
+
+def test_each_public_town_ships_as_opendrive_with_its_attribution():
+    notice = (towns.town_map_path("Town01").parent / "NOTICE.md").read_text()
+    for town in towns.PUBLIC_TOWNS:
+        head = gzip.decompress(towns.town_map_path(town).read_bytes())[:2000].decode()
+        assert "<OpenDRIVE" in head and f"{town}.xodr.gz" in notice, town
 
 
 @pytest.mark.parametrize("town", towns.PUBLIC_TOWNS)

@@ -21,6 +21,7 @@ import numpy as np
 
 from caad_sim.scenario.generate import generate, route_set_yaml
 from caad_sim.scenario.spec import RouteEntry, load_route_set
+from caad_sim.scenario.towns import PUBLIC_TOWNS
 
 OUT = Path(__file__).resolve().parent.parent / "routes"
 TRAIN_PER_TYPE = 6
@@ -76,6 +77,10 @@ def main(csv_path: str, md_path: str | None = None) -> None:
     mini = sorted((r for r in rows if r["in_mini54"] == "True"), key=lambda r: int(r["mini54_order"]))
     write("mini54", "The 54 routes of the CaAD paper's Bench2Drive-mini split (table A1), in that order.",
           [entry_of(r, weather.get(r["route_id"], 0), int(r["route_id"])) for r in mini])
+    towns = [entry_of(r, weather.get(r["route_id"], 0), int(r["route_id"])) for r in rows if r["town"] in PUBLIC_TOWNS]
+    write("bench220-towns", f"The {len(towns)} Bench2Drive-220 routes in the CARLA towns whose maps are public\n"
+          f"({', '.join(PUBLIC_TOWNS)}), in file order: run them on their towns' own roads\n"
+          "with --roads carla, or on the templates as every other set (docs/roads.md).", towns)
     rng = np.random.default_rng(2026)
     train, k = [], 0
     by_type = {}

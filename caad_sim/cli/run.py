@@ -37,6 +37,7 @@ def cmd_run(args) -> int:
 
 def add(sub) -> None:
     from caad_sim.backends.registry import DEFAULT_ENGINE, ENGINES
+    from caad_sim.scenario.towns import ROAD_SOURCES
     from caad_sim.vehicle.controller import CONTROLLERS, DEFAULT_CONTROLLER
 
     run = sub.add_parser("run", help="evaluate a policy on a route set",
@@ -53,7 +54,7 @@ def add(sub) -> None:
                           "`--policy caad` without it runs the shipped CaAD checkpoint")
     run.add_argument("--backend", default=DEFAULT_ENGINE, choices=list(ENGINES),
                      help="traffic engine: " + ", ".join(f"{e.name} ({e.summary})" for e in ENGINES.values()))
-    run.add_argument("--roads", default="template", choices=["template", "carla"],
+    run.add_argument("--roads", default="template", choices=list(ROAD_SOURCES),
                      help="what each route is laid on: template (default), caad-sim's road templates built from the "
                           "route's length, turn and parameters; carla, its CARLA town's own roads from the route's "
                           "waypoints (public towns only: Town01-07, Town10HD; the set bench220-towns holds their 55 "

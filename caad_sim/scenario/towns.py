@@ -118,10 +118,6 @@ def _heading_at(lane, pos: float) -> float:
     return math.atan2(b[1] - a[1], b[0] - a[0])
 
 
-def _angle_diff(a: float, b: float) -> float:
-    return abs((a - b + math.pi) % (2 * math.pi) - math.pi)
-
-
 def driving(lane) -> bool:
     return lane.allows("passenger") and not lane.getEdge().getID().startswith(":")
 

@@ -86,3 +86,17 @@ def read_net(path: str):
 
     with quiet_sumolib():
         return sumolib.net.readNet(path, withInternal=True)
+
+
+def lane_kind(lane) -> str:
+    """A sumolib lane's kind, from what it allows (a template's lanes and a town's, typemapped, alike)."""
+    fn = lane.getEdge().getFunction()
+    if fn in ("walkingarea", "crossing"):
+        return "sidewalk"
+    if lane.allows("passenger"):
+        return "driving"
+    if lane.allows("pedestrian") and not lane.allows("bicycle"):
+        return "sidewalk"
+    if lane.allows("bicycle"):
+        return "bike"
+    return "parking"

@@ -21,7 +21,7 @@ import numpy as np
 from caad_sim.core.errors import SpecError
 from caad_sim.geometry.polyline import Polyline
 from caad_sim.paths import data_dir
-from caad_sim.scenario.netcache import converted, read_net
+from caad_sim.scenario.netcache import converted, lane_kind, read_net
 from caad_sim.scenario.roads import EdgeSpec, LaneSpec, Leg, RoadLayout
 
 PUBLIC_TOWNS = ("Town01", "Town02", "Town03", "Town04", "Town05", "Town06", "Town07", "Town10HD")
@@ -221,8 +221,7 @@ def _merged(legs: list[Leg]) -> list[Leg]:
 
 
 def _edge_spec(edge) -> EdgeSpec:
-    lanes = [LaneSpec("driving" if ln.allows("passenger") else "sidewalk" if ln.allows("pedestrian") else "parking",
-                      float(ln.getWidth())) for ln in edge.getLanes()]
+    lanes = [LaneSpec(lane_kind(ln), float(ln.getWidth())) for ln in edge.getLanes()]
     shape = np.array(edge.getShape(), dtype=float)
     return EdgeSpec(edge.getID(), edge.getFromNode().getID(), edge.getToNode().getID(), shape, lanes,
                     float(edge.getSpeed()), int(edge.getPriority()))

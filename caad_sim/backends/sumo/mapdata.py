@@ -8,6 +8,7 @@ from shapely.geometry import LineString, Polygon
 
 from caad_sim.core.types import COMMAND_INDEX, Lane, LaneLink, MapData, Route, StopLine
 from caad_sim.geometry.polyline import Polyline, polyline_headings, resample_polyline
+from caad_sim.scenario.netcache import lane_kind
 from caad_sim.scenario.roads import RoadLayout
 
 LINK_PRIORITY = {"M": "major", "m": "minor", "s": "stop", "w": "allway_stop", "=": "right_before_left",
@@ -15,19 +16,6 @@ LINK_PRIORITY = {"M": "major", "m": "minor", "s": "stop", "w": "allway_stop", "=
 TURN_COMMAND = {"l": "left", "L": "left", "r": "right", "R": "right", "s": "straight", "t": "left"}
 COMMAND_LEAD_IN = 10.0  # m before a junction where the turn command already applies
 TARGET_SPACING = 50.0  # m between sparse target points
-
-
-def lane_kind(lane) -> str:
-    fn = lane.getEdge().getFunction()
-    if fn in ("walkingarea", "crossing"):
-        return "sidewalk"
-    if lane.allows("passenger"):
-        return "driving"
-    if lane.allows("pedestrian") and not lane.allows("bicycle"):
-        return "sidewalk"
-    if lane.allows("bicycle"):
-        return "bike"
-    return "parking"
 
 
 def via_chain(net, conn) -> tuple[str, ...]:

@@ -108,6 +108,8 @@ class Policy(Protocol):
     privileged: bool  # True: act() also receives a WorldView
     # Optional `uses_observation = False`: act() gets obs=None, for a privileged policy that plans
     # from the WorldView alone (building the Observation is a third of the harness step).
+    # Optional `observation_version`: the Observation act() gets (core/observation.py LAYOUT);
+    # the newest when it is not set. A policy trained on layout 1 asks for "caad-obs-2".
 
     def reset(self, episode: EpisodeInfo) -> None: ...
 

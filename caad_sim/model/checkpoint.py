@@ -17,15 +17,17 @@ from pydantic import Field
 
 from caad_sim.atomic import write_text_atomic
 from caad_sim.core.errors import SpecError
-from caad_sim.core.observation import OBSERVATION_VERSION, SAME_LAYOUT
-from caad_sim.model.config import LEGACY, ModelConfig
+from caad_sim.core.observation import LAYOUT, V1, V2
+from caad_sim.model.config import LAYOUT_1, LEGACY, ModelConfig
 from caad_sim.model.features import NORM
 from caad_sim.scenario.models import Strict
 from caad_sim.scenario.validation import validated
 
 FORMAT = "caad-sim-checkpoint"
-FORMAT_VERSION = 2  # 2: the driving head, speed anchors, the robust joint loss and the collision re-score are in the config
-READS = (1, 2)
+# 2: the driving head, speed anchors, the robust joint loss and the collision re-score are in the
+# config; 3: the Observation layout the model reads (`model.observation`)
+FORMAT_VERSION = 3
+READS = (1, 2, 3)
 CONFIG, WEIGHTS = "config.json", "model.safetensors"
 MODEL_CLASSES = ("CaADPlanner",)
 MAX_HEADER = 16 * 1024 * 1024
@@ -111,10 +113,13 @@ def read_config(folder) -> CheckpointConfig:
     if doc["format_version"] == 1 and isinstance(doc.get("model"), dict):  # drives as it was trained to
         m = doc["model"]
         doc = {**doc, "model": {**LEGACY, "drive": "joint" if m.get("joint", True) else "marginal", **m}}
+    if doc["format_version"] in (1, 2) and isinstance(doc.get("model"), dict):
+        doc = {**doc, "model": {**LAYOUT_1, **doc["model"]}}
     cfg = validated(CheckpointConfig, doc, path)
-    if cfg.observation_version not in SAME_LAYOUT:
-        raise SpecError(path, "observation_version", f"one of {list(SAME_LAYOUT)}, the Observations this caad-sim reads",
-                        cfg.observation_version)
+    if LAYOUT.get(cfg.observation_version) != cfg.model.observation:
+        read = [v for v, layout in LAYOUT.items() if layout == cfg.model.observation]
+        raise SpecError(path, "observation_version", f"one of {read}, the Observations of the layout this model reads "
+                        f"(model.observation {cfg.model.observation})", cfg.observation_version)
     if cfg.normalisation != NORM:
         raise SpecError(path, "normalisation", f"the constants this model reads, {NORM}", cfg.normalisation)
     return cfg
@@ -195,7 +200,7 @@ def save(folder, model, provenance: dict) -> Path:
     # one metadata key: safetensors keeps metadata in a hash map, so two keys come out in either order
     save_file(state, str(folder / WEIGHTS), metadata={"format": f"{FORMAT}/{FORMAT_VERSION}"})
     cfg = {"format": FORMAT, "format_version": FORMAT_VERSION, "model_class": type(model).__name__,
-           "model": model.cfg.model_dump(), "observation_version": OBSERVATION_VERSION,
+           "model": model.cfg.model_dump(), "observation_version": V2 if model.cfg.observation == 2 else V1,
            "normalisation": NORM, "provenance": provenance}
     write_text_atomic(folder / CONFIG, json.dumps(cfg, indent=2, sort_keys=True) + "\n")
     return folder

@@ -29,6 +29,10 @@ class ModelConfig(Strict):
     joint_modes: Annotated[int, _int(1, 16)] = 6  # M ego-centric joint scene modes
     max_agents: Annotated[int, _int(1, 32)] = 16  # nearest agents the model reads (the Observation holds 32)
     max_polylines: Annotated[int, _int(1, 32)] = 24
+    # The Observation layout it reads (core/observation.py LAYOUT): 2 adds the agents' blinkers,
+    # acceleration and flags, the lanes' attributes and lights, the junction areas and the ego's
+    # right of way (checkpoint format 3; a format 1 or 2 checkpoint reads layout 1)
+    observation: Literal[1, 2] = 2
     # --- table 3's switches ---
     joint: bool = True  # the ego-centric joint-causal module (False: the Base model)
     selection: Literal["spatial", "temporal"] = "spatial"  # the ego cue that selects interacting agents
@@ -55,6 +59,7 @@ class ModelConfig(Strict):
 
 # What a checkpoint of format 1 (before these switches) was: read with these values, it drives as it did
 LEGACY = {"anchors": "progress", "joint_loss": "wta-nll", "collision_rescore": False}
+LAYOUT_1 = {"observation": 1}  # what a checkpoint of format 1 or 2 (before Observation v2) reads
 
 
 class TrainConfig(Strict):

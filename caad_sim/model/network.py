@@ -20,7 +20,16 @@ from torch import nn
 
 from caad_sim.core.observation import ROUTE_POINTS
 from caad_sim.model.config import FUTURE_STEPS, PATH_POINTS, PLAN_STEPS, ModelConfig
-from caad_sim.model.features import AGENT_FRAME_FEATURES, EGO_FEATURES, FRAMES, N_AGENT_KINDS, N_LANE_KINDS, NORM
+from caad_sim.model.features import (
+    AGENT_ATTR_FEATURES,
+    AGENT_FRAME_FEATURES,
+    FRAMES,
+    MAP_ATTR_FEATURES,
+    N_AGENT_KINDS,
+    N_LANE_KINDS,
+    NORM,
+    ego_features,
+)
 
 POS_SCALE = 10.0  # m per unit of a head's output
 LOG_SIGMA = (-3.0, 3.0)  # clamp of the ego head's log sigma (metres), joint_loss "wta-nll"
@@ -104,8 +113,11 @@ class CaADPlanner(nn.Module):
         self.map_point = _mlp(3, d, d)
         self.map_kind = nn.Embedding(N_LANE_KINDS, d)
         self.route_in = _mlp(ROUTE_POINTS * 3, d, 2 * d)
-        self.ego_in = _mlp(EGO_FEATURES, d, 2 * d)
-        self.token_type = nn.Embedding(4, d)  # ego, route, agent, map
+        self.ego_in = _mlp(ego_features(cfg.observation), d, 2 * d)
+        self.token_type = nn.Embedding(5 if cfg.observation == 2 else 4, d)  # ego, route, agent, map (, junction)
+        if cfg.observation == 2:  # layout 2: attributes added to the agent and lane tokens; junction outline tokens
+            self.agent_attr = nn.Linear(AGENT_ATTR_FEATURES, d)
+            self.map_attr = nn.Linear(MAP_ATTR_FEATURES, d)
         self.encoder = nn.TransformerEncoder(_layer(d, h), cfg.encoder_layers, enable_nested_tensor=False)
         # speed-profile anchors, fitted to the training data and saved with the weights: accelerations
         # over each 0.5 s applied to the ego's speed (anchors "speed"), or metres travelled (format 1)
@@ -139,9 +151,16 @@ class CaADPlanner(nn.Module):
         map_tok = map_tok + self.map_kind(x["map_kind"]) + self.token_type.weight[3]
         ego_tok = (self.ego_in(x["ego"]) + self.token_type.weight[0])[:, None]
         route_tok = (self.route_in(x["route"]) + self.token_type.weight[1])[:, None]
-        tokens = torch.cat([ego_tok, route_tok, agent_tok, map_tok], 1)
+        parts, valid_parts = [ego_tok, route_tok, agent_tok, map_tok], [x["agent_valid"], x["map_valid"]]
+        if self.cfg.observation == 2:
+            parts[2] = agent_tok + self.agent_attr(x["agent_attr"])
+            parts[3] = map_tok + self.map_attr(x["map_attr"])
+            jp = self.map_point(x["junctions"]).masked_fill(x["junctions"][..., -1:] <= 0, -1e4).amax(2)
+            parts.append(torch.where(x["junction_valid"][..., None], jp, torch.zeros_like(jp)) + self.token_type.weight[4])
+            valid_parts.append(x["junction_valid"])
+        tokens = torch.cat(parts, 1)
         always = torch.ones(B, 2, dtype=torch.bool, device=tokens.device)
-        valid = torch.cat([always, x["agent_valid"], x["map_valid"]], 1)
+        valid = torch.cat([always, *valid_parts], 1)
         return self.encoder(tokens, src_key_padding_mask=~valid), valid
 
     def anchors_for(self, anchors: torch.Tensor, x: dict[str, torch.Tensor]) -> torch.Tensor:

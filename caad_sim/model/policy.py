@@ -68,10 +68,12 @@ def occupied_slots(x: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
 
     na, nm = last(x["agent_valid"]), last(x["map_valid"])
     out = dict(x)
-    for k in ("agents", "agent_kind", "agent_valid"):
-        out[k] = x[k][:, :na]
-    for k in ("map", "map_kind", "map_valid"):
-        out[k] = x[k][:, :nm]
+    for k in ("agents", "agent_kind", "agent_valid", "agent_attr"):
+        if k in x:
+            out[k] = x[k][:, :na]
+    for k in ("map", "map_kind", "map_valid", "map_attr"):
+        if k in x:
+            out[k] = x[k][:, :nm]
     return out
 
 
@@ -105,6 +107,7 @@ class CaADPolicy:
         self.checkpoint = Path(checkpoint) if checkpoint else shipped_checkpoint()
         self._loaded = _loaded(self.checkpoint)
         self.model, self.config = self._loaded.model, self._loaded.config
+        self.observation_version = self.config.observation_version  # the Observation it was trained on
         self._inputs, self._columns, self._torch = model_inputs, observation_columns, torch
 
     def _tensors(self, obs, trim: bool = True):

@@ -14,7 +14,7 @@ from pathlib import Path
 from caad_sim import MAX_STEPS, STEP_S
 from caad_sim.core.engine import EngineError
 from caad_sim.core.errors import short
-from caad_sim.core.observation import ObservationBuilder
+from caad_sim.core.observation import OBSERVATION_VERSION, ObservationBuilder
 from caad_sim.core.observer import EpisodeObserver
 from caad_sim.core.policy import Control, EpisodeInfo, Plan, WorldView
 from caad_sim.core.types import EgoState
@@ -109,6 +109,7 @@ class Episode:
         self.step = 0
         self.done = False
         self.build_observations = True  # False for a policy that plans from the WorldView alone
+        self.observation_version = OBSERVATION_VERSION  # the Observation the policy asks for
         self._result: EpisodeResult | None = None
 
     def start(self):
@@ -126,7 +127,7 @@ class Episode:
         if self.observer:
             self.observer.on_reset(self.entry, self.map, self.route, self.scene)
         self.criteria = CriteriaSet(self.map, self.route)
-        self.obs_builder = ObservationBuilder(self.map, self.route)
+        self.obs_builder = ObservationBuilder(self.map, self.route, self.observation_version)
         self.model, self.controller = BicycleModel(self.params), make_controller(self.controller_name, self.params)
         ego = self.scene.ego
         self.state = BicycleState(ego.x, ego.y, ego.yaw, ego.speed, 0.0, 0.0)
@@ -215,6 +216,7 @@ def run_episode(entry: RouteEntry, policy, backend, run_seed: int = 0, observer:
                 max_steps: int = MAX_STEPS, controller: str = DEFAULT_CONTROLLER) -> EpisodeResult:
     episode = Episode(entry, backend, run_seed, observer, max_steps, controller)
     episode.build_observations = getattr(policy, "uses_observation", True)
+    episode.observation_version = getattr(policy, "observation_version", OBSERVATION_VERSION)
     obs = episode.start()
     if episode.done:
         return episode.result()

@@ -16,6 +16,7 @@ from multiprocessing.connection import wait
 import numpy as np
 
 from caad_sim.core.errors import SpecError, short
+from caad_sim.core.observation import OBSERVATION_VERSION
 from caad_sim.core.policy import Control, Plan
 from caad_sim.runner.pool import _death, _Garbled, _read_reply, _send_reply, die_with_parent
 
@@ -94,7 +95,8 @@ def _build(ref: str, checkpoint: str | None):
     try:
         policy = make_policy(ref, checked=True, checkpoint=checkpoint)
         return policy, ["ready", {"name": str(policy.name), "privileged": bool(policy.privileged),
-                                  "uses_observation": bool(getattr(policy, "uses_observation", True))}]
+                                  "uses_observation": bool(getattr(policy, "uses_observation", True)),
+                                  "observation_version": str(getattr(policy, "observation_version", OBSERVATION_VERSION))}]
     except SpecError as e:
         return None, ["bad_input", [e.file, e.field, e.expected, None if e.got is None else str(e.got)]]
     except BaseException as e:  # noqa: BLE001 (a constructor may raise anything)
@@ -155,6 +157,7 @@ class RemotePolicy:
             raise PolicyFailed(f"the policy's constructor raised {value}")
         self.name, self.privileged = str(value.get("name")), bool(value.get("privileged"))
         self.uses_observation = bool(value.get("uses_observation", True))
+        self.observation_version = str(value.get("observation_version", OBSERVATION_VERSION))
 
     def renew(self) -> RemotePolicy:
         """A fresh policy instance in the same process, for the next route."""

@@ -24,7 +24,7 @@ from caad_sim.model.features import OBS_FIELDS
 from caad_sim.runner.pool import supervised_map
 from caad_sim.runner.signals import deferred_signals
 
-FRAMES_VERSION = 1
+FRAMES_VERSION = 2  # 2: the Observations are of layout 2 (Observation v2)
 
 
 FRAME_STRIDE = 5  # steps of 0.1 s: a frame every 0.5 s of the expert's drive

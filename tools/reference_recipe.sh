@@ -19,11 +19,11 @@ select_on_heldout() {  # closed-loop DS of checkpoint $1 on its held-out trainin
 select_on_heldout "$W/g1"
 [ -f "$W/dagger1/manifest.json" ] || caad-sim collect --routes train --student "$W/g1" --max-steps 600 --out "$W/dagger1" --jobs "$J"
 [ -f "$W/g2/config.json" ] || caad-sim train --data "$W/expert" "$W/dagger1" --config caad-small --seed "$SEED" \
-  --epochs 8 --init "$W/g1" --out "$W/g2"
+  --epochs 10 --init "$W/g1" --out "$W/g2"
 select_on_heldout "$W/g2"
 [ -f "$W/dagger2/manifest.json" ] || caad-sim collect --routes train --student "$W/g2" --max-steps 600 --out "$W/dagger2" --jobs "$J"
 [ -f "$W/g3/config.json" ] || caad-sim train --data "$W/expert" "$W/dagger1" "$W/dagger2" --config caad-small \
-  --seed "$SEED" --epochs 6 --init "$W/g2" --out "$W/g3"
+  --seed "$SEED" --epochs 8 --init "$W/g2" --out "$W/g3"
 select_on_heldout "$W/g3"
 for g in g1 g2 g3; do
   python -c "import json,sys; s=json.load(open(sys.argv[1])); print(sys.argv[2], 'held-out DS', s['driving_score'], 'SR', s['success_rate'])" \

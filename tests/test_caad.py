@@ -288,6 +288,8 @@ def _mutations():
     return {
         "format_version": (cfg_edit(format_version=99), "config.json", "format_version"),
         "observation_version": (cfg_edit(observation_version="caad-obs-0"), "config.json", "observation_version"),
+        # a layout-2 model that says it was trained on layout-1 Observations
+        "observation_layout": (cfg_edit(observation_version="caad-obs-2"), "config.json", "model.observation 2"),
         "normalisation": (cfg_edit(normalisation={"position_m": 1.0}), "config.json", "normalisation"),
         "unknown_key": (cfg_edit(extra_field=1), "config.json", "extra_field"),
         "missing_tensor": (tensors(lambda s: s.pop(first(s))), "model.safetensors", "missing"),
@@ -318,6 +320,42 @@ def test_a_checkpoint_for_a_policy_that_takes_none_is_refused(tiny_ckpt, tmp_pat
     code = main(["run", "--routes", "smoke", "--route-ids", "2084", "--policy", "idm", "--checkpoint", str(tiny_ckpt),
                  "--out", str(tmp_path / "r"), "--quiet"])
     assert code == 2 and "takes none" in capsys.readouterr().err
+
+
+def test_a_format_2_checkpoint_reads_layout_1_and_asks_for_it(tiny_ckpt, tmp_path):
+    """The shipped checkpoint predates Observation v2: it is read as a layout-1 model and its policy
+    asks the harness for layout-1 Observations; a layout-2 model asks for layout 2 and reads its
+    new inputs (a change to an agent's attributes moves its plan)."""
+    assert CaADPolicy().config.model.observation == 1 and CaADPolicy().observation_version == "caad-obs-2"
+    fresh = CaADPolicy(str(tiny_ckpt))
+    assert fresh.config.model.observation == 2 and fresh.observation_version == OBSERVATION_VERSION
+    c = json.loads((tiny_ckpt / "config.json").read_text())
+    c.update(format_version=2)
+    c["model"].pop("observation")
+    old = tmp_path / "old"
+    shutil.copytree(tiny_ckpt, old)
+    (old / "config.json").write_text(json.dumps(c))
+    with pytest.raises(SpecError, match="model.observation 1"):  # read as layout 1, it cannot say caad-obs-3
+        ckpt.read_config(old)
+
+
+def test_a_layout_2_model_reads_the_agents_attributes_and_the_junctions(collected, tiny_ckpt):
+    from caad_sim.model.features import model_inputs, observation_columns
+
+    caad._LOADED.clear()
+    policy = CaADPolicy(str(tiny_ckpt))
+    obs = next(o for o in _observations(collected, 40) if o.agents_mask[:4, -1].any())
+    x = model_inputs(observation_columns(obs), policy.config.model)
+    assert x["agent_attr"].shape[-1] == 6 and x["junctions"].shape[1:] == (4, 16, 3)
+    x["junctions"][0, 0] = np.concatenate([np.random.default_rng(0).normal(size=(16, 2)), np.ones((16, 1))], -1)
+    x["junction_valid"][0, 0] = True  # these training roads have no junction: one is drawn in
+    net = policy.model
+    base = net({k: torch.from_numpy(v) for k, v in x.items()})["plan_temporal"]
+    for key in ("agent_attr", "junctions", "map_attr"):
+        y = dict(x)
+        y[key] = (x[key] + 0.5 * (x[key] != 0)).astype(np.float32)
+        moved = net({k: torch.from_numpy(v) for k, v in y.items()})["plan_temporal"]
+        assert not torch.allclose(base, moved), key
 
 
 def test_the_shipped_checkpoint_loads_and_was_trained_on_train_routes():

@@ -12,7 +12,7 @@ import torch
 from caad_sim.core.observation import POLYLINE_POINTS, ROUTE_POINTS
 from caad_sim.model import checkpoint as ckpt
 from caad_sim.model.config import PRESETS, ModelConfig
-from caad_sim.model.features import AGENT_FRAME_FEATURES, EGO_FEATURES, FRAMES
+from caad_sim.model.features import AGENT_ATTR_FEATURES, AGENT_FRAME_FEATURES, FRAMES, MAP_ATTR_FEATURES, ego_features
 from caad_sim.model.losses import caad_loss
 from caad_sim.model.network import SIGMA_FLOOR, CaADPlanner, anchor_progress, chosen_plan
 from caad_sim.train.imitation import fit_speed_anchors
@@ -24,7 +24,7 @@ B, T = 3, 8
 def inputs(cfg: ModelConfig, speed: float = 10.0) -> dict:
     g = torch.Generator().manual_seed(0)
     A, P = cfg.max_agents, cfg.max_polylines
-    ego = torch.zeros(B, EGO_FEATURES)
+    ego = torch.zeros(B, ego_features(cfg.observation))
     ego[:, 0] = speed / 15.0
     agents = torch.randn(B, A, len(FRAMES), AGENT_FRAME_FEATURES, generator=g) * 0.2
     agents[..., -1] = 1.0
@@ -33,7 +33,10 @@ def inputs(cfg: ModelConfig, speed: float = 10.0) -> dict:
             "agents": agents, "agent_kind": torch.zeros(B, A, dtype=torch.long),
             "agent_valid": torch.ones(B, A, dtype=torch.bool),
             "map": torch.randn(B, P, POLYLINE_POINTS, 3, generator=g).abs(),
-            "map_kind": torch.zeros(B, P, dtype=torch.long), "map_valid": torch.ones(B, P, dtype=torch.bool)}
+            "map_kind": torch.zeros(B, P, dtype=torch.long), "map_valid": torch.ones(B, P, dtype=torch.bool),
+            # layout 2's inputs (a layout-1 model reads none of them)
+            "agent_attr": torch.zeros(B, A, AGENT_ATTR_FEATURES), "map_attr": torch.zeros(B, P, MAP_ATTR_FEATURES),
+            "junctions": torch.zeros(B, 4, 16, 3), "junction_valid": torch.zeros(B, 4, dtype=torch.bool)}
 
 
 def labels(cfg: ModelConfig) -> dict:

@@ -95,8 +95,8 @@ class Observation:
     map_successors: np.ndarray | None = None  # (MAX_POLYLINES, MAX_POLYLINES) bool: [i, j] lane j follows lane i
     junctions: np.ndarray | None = None  # (MAX_JUNCTIONS, JUNCTION_POINTS, 2) the nearest junction areas' outlines
     junctions_mask: np.ndarray | None = None  # (MAX_JUNCTIONS,)
-    route_priority: int = -1  # index into LINK_PRIORITIES: the ego's right of way at its next junction, -1 none
-    junction_distance: float = -1.0  # m along the route to that junction's entry, -1 if none within STOP_LOOKAHEAD
+    route_priority: int | None = None  # index into LINK_PRIORITIES: the ego's right of way at its next junction, -1 none
+    junction_distance: float | None = None  # m along the route to that junction's entry, -1 if none within STOP_LOOKAHEAD
 
 
 class ObservationBuilder:
@@ -142,11 +142,8 @@ class ObservationBuilder:
             attr[k] = (lane.in_junction, lane.id in on_route, lane.speed_limit, 0,
                        LINK_PRIORITIES.index(link.priority) if link and link.priority in LINK_PRIORITIES else -1)
         self._lane_attr = attr
-        self._lane_stops = [(index[sl.lane_id], sl) for sl in m.stop_lines if sl.lane_id in index]
-        self._successors = np.zeros((len(lanes), len(lanes)), dtype=bool)
-        for k, lane in enumerate(lanes):
-            nxt = [index[t] for t in lane.successors if t in index]
-            self._successors[k, nxt] = True
+        self._stop_of = {index[sl.lane_id]: sl for sl in m.stop_lines if sl.lane_id in index}
+        self._successors = [[index[t] for t in lane.successors if t in index] for lane in lanes]
         outlines, centres = [], []
         for poly in m.junctions.values():
             ring = np.asarray(poly.exterior.coords)
@@ -228,15 +225,18 @@ class ObservationBuilder:
         attr[:, 3:] = -1.0
         lane_attr = self._lane_attr[near].copy()
         lane_attr[:, 3] = -1.0
-        where = {k: i for i, k in enumerate(near.tolist())}
-        for k, sl in self._lane_stops:
-            i = where.get(k)
-            if i is not None:
+        successors = np.zeros((MAX_POLYLINES, MAX_POLYLINES), dtype=bool)
+        slot = {k: i for i, k in enumerate(near.tolist())}
+        for i, k in enumerate(near.tolist()):
+            sl = self._stop_of.get(k)
+            if sl is not None:
                 state = "stop" if sl.kind == "stop_sign" else scene.signals.get(sl.id, "green")
                 lane_attr[i, 3] = STOP_STATES.index(state) if state in STOP_STATES else 0
+            for t in self._successors[k]:
+                j = slot.get(t)
+                if j is not None:
+                    successors[i, j] = True
         attr[:n] = lane_attr
-        successors = np.zeros((MAX_POLYLINES, MAX_POLYLINES), dtype=bool)
-        successors[:n, :n] = self._successors[np.ix_(near, near)]
         junctions = np.zeros((MAX_JUNCTIONS, JUNCTION_POINTS, 2))
         jmask = np.zeros(MAX_JUNCTIONS, dtype=bool)
         if len(self._junction_centre):

@@ -21,7 +21,7 @@ from gymnasium import spaces
 from caad_sim.backends.registry import DEFAULT_ENGINE, engine, make_backend
 from caad_sim.core import observation as ob
 from caad_sim.core.policy import SPATIAL_POINTS, TEMPORAL_STEPS, Control, Plan
-from caad_sim.core.types import AGENT_KINDS, COMMANDS, LANE_KINDS
+from caad_sim.core.types import AGENT_KINDS, COMMANDS, LANE_KINDS, LINK_PRIORITIES
 from caad_sim.metrics import events as ev
 from caad_sim.metrics.record import build_record, score_penalty
 from caad_sim.runner.episode import Episode
@@ -54,6 +54,14 @@ def observation_space() -> spaces.Dict:
         "traffic_light": spaces.Discrete(len(ob.LIGHT_STATES)),
         "stop_kind": spaces.Discrete(len(ob.STOP_KINDS)),
         "stop_distance": box((1,), -1.0, BIG),
+        # Observation v2 (layout 2)
+        "agents_attr": box((ob.MAX_AGENTS, len(ob.AGENT_ATTRS))),
+        "map_attr": box((ob.MAX_POLYLINES, len(ob.MAP_ATTRS))),
+        "map_successors": spaces.MultiBinary((ob.MAX_POLYLINES, ob.MAX_POLYLINES)),
+        "junctions": box((ob.MAX_JUNCTIONS, ob.JUNCTION_POINTS, 2)),
+        "junctions_mask": spaces.MultiBinary(ob.MAX_JUNCTIONS),
+        "route_priority": spaces.Box(-1, len(LINK_PRIORITIES) - 1, shape=(1,), dtype=np.int64),
+        "junction_distance": box((1,), -1.0, BIG),
     })
 
 
@@ -68,6 +76,11 @@ def to_space(obs: ob.Observation) -> dict:
         "map_mask": np.asarray(obs.map_mask, dtype=i8), "map_kind": np.asarray(obs.map_kind, dtype=np.int64),
         "traffic_light": int(obs.traffic_light), "stop_kind": int(obs.stop_kind),
         "stop_distance": np.array([obs.stop_distance], dtype=np.float64),
+        "agents_attr": np.asarray(obs.agents_attr, dtype=np.float64), "map_attr": np.asarray(obs.map_attr, dtype=np.float64),
+        "map_successors": np.asarray(obs.map_successors, dtype=i8), "junctions": np.asarray(obs.junctions, dtype=np.float64),
+        "junctions_mask": np.asarray(obs.junctions_mask, dtype=i8),
+        "route_priority": np.array([obs.route_priority], dtype=np.int64),
+        "junction_distance": np.array([obs.junction_distance], dtype=np.float64),
     }
 
 

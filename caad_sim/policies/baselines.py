@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from caad_sim import EGO_LENGTH, STEP_S
-from caad_sim.core.observation import LIGHT_STATES, STOP_KINDS, Observation
+from caad_sim.core.observation import LIGHT_STATES, STOP_KINDS, V1, Observation
 from caad_sim.core.policy import TEMPORAL_DT, TRAJECTORY_STEPS, EpisodeInfo, Plan
 from caad_sim.policies.idm import IDMParams, idm_accel
 
@@ -25,6 +25,7 @@ def _route_path(obs: Observation) -> np.ndarray:
 class CruisePolicy:
     name = "cruise"
     privileged = False
+    observation_version = V1  # it reads layout 1's fields only; layout 2's would be built for nothing
 
     def __init__(self, speed: float = 8.0):
         self.speed = speed
@@ -40,6 +41,7 @@ class CruisePolicy:
 class IDMPolicy:
     name = "idm"
     privileged = False
+    observation_version = V1  # it reads layout 1's fields only
 
     def __init__(self, params: IDMParams | None = None):
         self.params = params or IDMParams()

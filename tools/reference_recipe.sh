@@ -3,7 +3,9 @@
 # generated training routes, two DAgger rounds, each checkpoint selected by closed-loop DS on the
 # held-out training routes. Run from the repository root with caad-sim installed:
 #     bash tools/reference_recipe.sh [WORK_DIR] [TRAINING_SEED]
-# About 80 minutes on 2 cores. Nothing here reads an evaluation route.
+# About 80 minutes on 2 cores. Nothing here reads an evaluation route. Interrupted, it is run
+# again with the same arguments: a collection or held-out run resumes (one that finished has
+# nothing left to do) and a training whose checkpoint exists is skipped.
 set -euo pipefail
 W=${1:-work}
 SEED=${2:-0}
@@ -12,18 +14,18 @@ mkdir -p "$W"
 heldout() { python -c "import json,sys; print(' '.join(json.load(open(sys.argv[1]))['provenance']['heldout_routes']))" "$1/config.json"; }
 select_on_heldout() {  # closed-loop DS of checkpoint $1 on its held-out training routes
   caad-sim run --routes train --route-ids $(heldout "$1") --policy caad --checkpoint "$1" \
-    --out "$W/heldout_$(basename "$1")" --jobs "$J" --quiet
+    --out "$W/heldout_$(basename "$1")" --jobs "$J" --quiet --resume
 }
-[ -f "$W/expert/manifest.json" ] || caad-sim collect --routes train --out "$W/expert" --jobs "$J"
+caad-sim collect --routes train --out "$W/expert" --jobs "$J" --resume
 [ -f "$W/g1/config.json" ] || caad-sim train --data "$W/expert" --config caad-small --seed "$SEED" --out "$W/g1"
 select_on_heldout "$W/g1"
-[ -f "$W/dagger1/manifest.json" ] || caad-sim collect --routes train --student "$W/g1" --max-steps 600 --out "$W/dagger1" --jobs "$J"
+caad-sim collect --routes train --student "$W/g1" --max-steps 600 --out "$W/dagger1" --jobs "$J" --resume
 [ -f "$W/g2/config.json" ] || caad-sim train --data "$W/expert" "$W/dagger1" --config caad-small --seed "$SEED" \
-  --epochs 10 --init "$W/g1" --out "$W/g2"
+  --epochs 8 --init "$W/g1" --out "$W/g2"
 select_on_heldout "$W/g2"
-[ -f "$W/dagger2/manifest.json" ] || caad-sim collect --routes train --student "$W/g2" --max-steps 600 --out "$W/dagger2" --jobs "$J"
+caad-sim collect --routes train --student "$W/g2" --max-steps 600 --out "$W/dagger2" --jobs "$J" --resume
 [ -f "$W/g3/config.json" ] || caad-sim train --data "$W/expert" "$W/dagger1" "$W/dagger2" --config caad-small \
-  --seed "$SEED" --epochs 8 --init "$W/g2" --out "$W/g3"
+  --seed "$SEED" --epochs 6 --init "$W/g2" --out "$W/g3"
 select_on_heldout "$W/g3"
 for g in g1 g2 g3; do
   python -c "import json,sys; s=json.load(open(sys.argv[1])); print(sys.argv[2], 'held-out DS', s['driving_score'], 'SR', s['success_rate'])" \

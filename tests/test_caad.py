@@ -323,17 +323,25 @@ def test_a_checkpoint_for_a_policy_that_takes_none_is_refused(tiny_ckpt, tmp_pat
 
 
 def test_a_format_2_checkpoint_reads_layout_1_and_asks_for_it(tiny_ckpt, tmp_path):
-    """The shipped checkpoint predates Observation v2: it is read as a layout-1 model and its policy
-    asks the harness for layout-1 Observations; a layout-2 model asks for layout 2 and reads its
-    new inputs (a change to an agent's attributes moves its plan)."""
-    assert CaADPolicy().config.model.observation == 1 and CaADPolicy().observation_version == "caad-obs-2"
+    """A checkpoint from before Observation v2 (format 2, no `model.observation`) is read as a
+    layout-1 model and its policy asks the harness for layout-1 Observations; a layout-2 model
+    asks for layout 2; a format-2 config that names a layout-2 Observation is refused."""
+    from caad_sim.model.network import CaADPlanner
+
+    torch.manual_seed(0)
+    old = tmp_path / "old"
+    ckpt.save(old, CaADPlanner(TINY.model_copy(update={"observation": 1})), {"route_set": "train"})
+    c = json.loads((old / "config.json").read_text())
+    assert c["observation_version"] == "caad-obs-2"
+    c["format_version"] = 2
+    c["model"].pop("observation")
+    (old / "config.json").write_text(json.dumps(c))
+    caad._LOADED.clear()
+    policy = CaADPolicy(str(old))
+    assert policy.config.model.observation == 1 and policy.observation_version == "caad-obs-2"
     fresh = CaADPolicy(str(tiny_ckpt))
     assert fresh.config.model.observation == 2 and fresh.observation_version == OBSERVATION_VERSION
-    c = json.loads((tiny_ckpt / "config.json").read_text())
-    c.update(format_version=2)
-    c["model"].pop("observation")
-    old = tmp_path / "old"
-    shutil.copytree(tiny_ckpt, old)
+    c["observation_version"] = OBSERVATION_VERSION
     (old / "config.json").write_text(json.dumps(c))
     with pytest.raises(SpecError, match="model.observation 1"):  # read as layout 1, it cannot say caad-obs-3
         ckpt.read_config(old)

@@ -200,6 +200,7 @@ def test_collect_resume_redoes_only_the_routes_the_manifest_lacks_and_the_same_b
         collect(few, str(out), CollectSettings(stride=3), progress=False, resume=True)
     got = collect(few, str(out), CollectSettings(), progress=False, resume=True)
     assert got["routes"]["train_Accident_0"]["sha256"] == kept["sha256"]
+    assert got["wall_s"] > manifest["wall_s"] > 0  # the first run's time and the resumed one's
     assert (out / "train_ParkingExit_1.parquet").stat().st_mtime_ns == untouched
 
 

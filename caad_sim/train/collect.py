@@ -187,6 +187,7 @@ def _collect(route_set, folder: Path, settings: CollectSettings, jobs: int, prog
         if old.get("settings") != manifest["settings"] or old.get("route_set") != route_set.name:
             raise SpecError(folder / "manifest.json", "settings", "the same settings to --resume", old.get("settings"))
         manifest["routes"] = old["routes"]
+        manifest["wall_s"] = old.get("wall_s", 0.0)  # the collection's time so far; a resumed run adds its own
     todo = [e for e in route_set.routes if e.id not in manifest["routes"]]
     t0 = time.perf_counter()
     with logs.progress(progress, total=len(route_set.routes), initial=len(route_set.routes) - len(todo), unit="route",
@@ -206,7 +207,7 @@ def _collect(route_set, folder: Path, settings: CollectSettings, jobs: int, prog
 
         supervised_map(collect_route, todo, (str(folder.resolve()), settings), jobs, on_result, timeout=route_timeout,
                        name=lambda e: e.id)
-    manifest["wall_s"] = round(time.perf_counter() - t0, 1)
+    manifest["wall_s"] = round(manifest.get("wall_s", 0.0) + time.perf_counter() - t0, 1)
     manifest["rows"] = sum(v["rows"] for v in manifest["routes"].values())
     write_manifest(folder, manifest)
     return manifest

@@ -116,7 +116,9 @@ def tiny_model(joint: bool = True) -> CaADPlanner:
     cfg = TrainConfig.model_validate(PRESETS["tiny"]).model
     torch.set_num_threads(1)  # a worker of the test run: one core
     torch.manual_seed(0)
-    return CaADPlanner(cfg.model_copy(update={"joint": joint}))
+    # the layout-1 model these hand-built columns are for (a layout-2 model also reads the agents'
+    # and lanes' attributes, the junctions and the right of way, which they do not hold)
+    return CaADPlanner(cfg.model_copy(update={"joint": joint, "observation": 1}))
 
 
 @pytest.mark.parametrize("joint", [True, False])  # CaAD (Model E) and the marginal alignment (Model A)

@@ -300,8 +300,7 @@ class ObservationBuilder:
         chosen = order[d[order] <= AGENT_RADIUS][:MAX_AGENTS]
         chosen_codes = cand[chosen]
         self.slot_ids = [self._ids[k] for k in chosen_codes]
-        kinds[: len(chosen)] = np.asarray(self._kinds, dtype=int)[chosen_codes] if self.v2 else \
-            [AGENT_KINDS.index(k) for k in now.kind[chosen]]
+        kinds[: len(chosen)] = np.asarray(self._kinds, dtype=int)[chosen_codes]  # an agent's kind, kept by its code
         slot_of = np.full(len(self._ids), -1, dtype=np.intp)
         slot_of[chosen_codes] = np.arange(len(chosen))
         # every kept step at once: which slot each past row fills, at which time index

@@ -9,12 +9,14 @@ import resource
 import subprocess
 import sys
 import threading
+from pathlib import Path
 
 import pytest
 import yaml
 from procs import cli, env, one_error_line
 
 from caad_sim.cli.main import main
+from caad_sim.core.errors import SpecError
 
 pytestmark = [pytest.mark.slow, pytest.mark.engine]  # CLI processes and real routes; tiers: docs/testing.md
 
@@ -151,15 +153,28 @@ def test_a_50_mib_exception_message_is_cut_in_the_results(tmp_path):
     assert "characters cut" in json.loads(infos[0].read_text())["error"]
 
 
-def test_a_huge_weights_file_is_refused_before_it_is_read(tmp_path, capsys):
+def test_a_huge_weights_file_is_refused_before_it_is_read(tmp_path, capsys, monkeypatch):
+    import builtins
     import shutil
 
+    from caad_sim.model import checkpoint
     from caad_sim.model.policy import shipped_checkpoint
 
     ckpt = tmp_path / "ckpt"
     shutil.copytree(shipped_checkpoint(), ckpt)
     with open(ckpt / "model.safetensors", "r+b") as f:
         f.truncate(5 * 2**30)  # sparse: 5 GiB that occupy no disk
+
+    def not_the_weights(path):
+        assert not str(path).endswith("model.safetensors"), f"{path} read before its size was checked"
+
+    read_bytes = Path.read_bytes
+    with monkeypatch.context() as m:  # the digest a run takes of a checkpoint (its identity) reads nothing first
+        m.setattr(checkpoint, "open", lambda path, *a, **k: not_the_weights(path) or builtins.open(path, *a, **k),  # noqa: SIM115
+                  raising=False)
+        m.setattr(Path, "read_bytes", lambda self: not_the_weights(self) or read_bytes(self))
+        with pytest.raises(SpecError, match="at most"):
+            checkpoint.content_digest(ckpt)
     for argv in (["collect", "--routes", "train", "--out", str(tmp_path / "d"), "--student", str(ckpt)],
                  ["run", "--routes", "smoke", "--route-ids", ROUTE, "--policy", "caad", "--checkpoint", str(ckpt),
                   "--out", str(tmp_path / "r"), "--quiet"]):

@@ -9,7 +9,6 @@ chunks mean at Bench2Drive's 20 Hz). Both use dt = 0.1 s, our true frame spacing
 from __future__ import annotations
 
 import numpy as np
-from scipy.signal import savgol_filter
 
 from caad_sim import STEP_S
 from caad_sim.core.comfort import COMFORT_BOUNDS
@@ -28,6 +27,8 @@ def _sg(x, window, deriv=0):
     m = x.shape[-1]
     if m < 3:
         return np.gradient(x, DT, axis=-1) if deriv and m > 1 else (np.zeros_like(x) if deriv else x)
+    from scipy.signal import savgol_filter  # imported here: ~0.8 s, and only a run's summary needs it
+
     w = min(window, m)
     if w % 2 == 0:
         w -= 1

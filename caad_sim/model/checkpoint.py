@@ -32,6 +32,7 @@ CONFIG, WEIGHTS = "config.json", "model.safetensors"
 MODEL_CLASSES = ("CaADPlanner",)
 MAX_HEADER = 16 * 1024 * 1024
 MAX_WEIGHTS = 4 * 1024 ** 3  # a CaAD planner is a few MB; a file this big is not one
+MAX_CONFIG = 16 * 1024 ** 2  # config.json is a few kB
 
 
 if TYPE_CHECKING:  # a type checker sees strings; pydantic refuses any other value
@@ -101,6 +102,8 @@ def read_config(folder) -> CheckpointConfig:
     path = folder / CONFIG
     if not path.is_file():
         raise SpecError(path, "<file>", f"the checkpoint's {CONFIG} (missing)")
+    if (size := path.stat().st_size) > MAX_CONFIG:
+        raise SpecError(path, "<file>", f"a file of at most {MAX_CONFIG >> 20} MiB", f"{size} bytes")
     try:
         doc = json.loads(path.read_text(encoding="utf-8"))
     except (UnicodeDecodeError, json.JSONDecodeError) as e:
@@ -129,9 +132,16 @@ def content_digest(folder) -> str:
     """sha256 of a checkpoint's config and weights (a missing file counts as empty): what
     identifies a checkpoint for --resume and for a worker's cache of traced models, not its path."""
     digest = hashlib.sha256()
-    for name in (CONFIG, WEIGHTS):
+    for name, limit in ((CONFIG, MAX_CONFIG), (WEIGHTS, MAX_WEIGHTS)):
         path = Path(folder) / name
-        digest.update(path.read_bytes() if path.is_file() else b"")
+        if not path.is_file():
+            continue
+        size = path.stat().st_size
+        if size > limit:  # refused before it is read: a run digests the checkpoint before it loads it
+            raise SpecError(path, "<file>", f"a file of at most {limit >> 20} MiB", f"{size} bytes")
+        with open(path, "rb") as f:  # in chunks: the weights are never all in memory for this
+            while chunk := f.read(1 << 20):
+                digest.update(chunk)
     return digest.hexdigest()
 
 

@@ -8,7 +8,7 @@ import logging
 import math
 import re
 import time
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -85,7 +85,11 @@ def run_route(task: RouteRun, policy_name: str, backend_name: str, seed: int, op
     finally:
         if recorder:  # a complete file even when something outside the episode loop raised
             recorder.close()
-    return asdict(result)  # plain data: the events go as dicts and are rebuilt in the main process
+    # plain data: the events go as dicts and are rebuilt in the main process. The other fields are
+    # plain already; asdict's deep copy of a long route's metric_info cost about 0.1 s a route
+    payload = {f.name: getattr(result, f.name) for f in fields(result)}
+    payload["events"] = [asdict(e) for e in result.events]
+    return payload
 
 
 def _checked_payload(entry: RouteEntry, payload) -> tuple[dict, list[ev.Event]]:

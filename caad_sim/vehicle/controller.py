@@ -25,7 +25,6 @@ from __future__ import annotations
 from collections import deque
 
 import numpy as np
-from scipy.optimize import brentq
 
 from caad_sim import STEP_S
 from caad_sim.core.policy import TEMPORAL_DT  # s between temporal waypoints
@@ -178,6 +177,8 @@ def steer_through(bearing: float, dist: float, params: BicycleParams) -> float:
     def excess(delta: float) -> float:
         beta = np.arctan(0.5 * np.tan(delta))
         return 2.0 * np.sin(bearing - beta) / dist - np.cos(beta) * np.tan(delta) / params.wheelbase
+
+    from scipy.optimize import brentq  # imported here: ~0.8 s, and only a driving process needs it
 
     lo, hi = -params.max_steer, params.max_steer
     if excess(lo) <= 0.0:

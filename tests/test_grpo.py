@@ -1,6 +1,8 @@
 """GRPO post-training (caad_sim/train/grpo/): the truncated advantage and the clipped objective on
-hand-computed groups, the reward of rollouts in an Observation's frame, and a GRPO step on a tiny
-model that raises the mean reward of its samples on a fixed batch."""
+hand-computed groups, the correlated noise's density, the reward of rollouts in an Observation's
+frame (a red light, progress against the expert), and GRPO steps on a tiny model: they raise the
+mean reward of its samples on a fixed batch, and move the mode choice off the modes that run a red
+light."""
 
 import numpy as np
 import pytest
@@ -15,10 +17,11 @@ from caad_sim.train.grpo import (
     RewardCache,
     RLConfig,
     clipped_objective,
-    gaussian_logp,
+    correlated_logp,
     grpo_step,
     rollout_rewards,
     row_map,
+    time_correlation,
     truncated_advantages,
 )
 from caad_sim.train.imitation import build_tensors
@@ -49,11 +52,19 @@ def test_clipped_objective_of_hand_computed_ratios():
     np.testing.assert_allclose(logp.grad.numpy(), [0.0, 0.0, -1.1 * 2.0 / 4, -0.5 * 1.0 / 4], rtol=1e-6)
 
 
-def test_gaussian_log_likelihood_sums_over_steps_and_coordinates():
+def test_the_log_likelihood_of_independent_and_of_correlated_noise():
     mu, sigma = torch.zeros(8, 2), torch.full((8, 2), 2.0)
     x = torch.ones(8, 2)
+    _, eye = time_correlation(8, 0.5, 0.0)
     want = 16 * (-0.5 * 0.25 - np.log(2.0) - 0.5 * np.log(2 * np.pi))
-    assert float(gaussian_logp(x, mu, sigma)) == pytest.approx(want)
+    assert float(correlated_logp(x, mu, sigma, eye)) == pytest.approx(want, rel=1e-6)
+    chol, chol_inv = time_correlation(8, 0.5, 1.0)
+    cov = 4.0 * (chol @ chol.T).double()  # sigma 2 m at every step, correlated over 1 s
+    assert torch.allclose(torch.diagonal(cov), torch.full((8,), 4.0, dtype=torch.float64), atol=1e-4)
+    x = torch.randn(8, 2, generator=torch.Generator().manual_seed(1))
+    mvn = torch.distributions.MultivariateNormal(torch.zeros(8, dtype=torch.float64), covariance_matrix=cov)
+    ref = float(mvn.log_prob(x[:, 0].double()) + mvn.log_prob(x[:, 1].double()))  # the two coordinates apart
+    assert float(correlated_logp(x, mu, sigma, chol_inv)) == pytest.approx(ref, rel=1e-4)
 
 
 def columns(n: int, speed: float = 8.0, agent_at: float | None = None) -> dict:
@@ -127,10 +138,10 @@ def test_a_grpo_step_raises_the_mean_reward_of_its_samples_on_a_fixed_batch(join
     cols = columns(4)
     x = build_tensors(cols, model.cfg)
     rows = np.arange(4)
-    cfg = RLConfig(lr=3e-3, il_weight=0.0, group_size=8, inner_epochs=2, sigma_floor=0.5, base_sigma=0.5)
+    cfg = RLConfig(lr=2e-3, il_weight=0.0, group_size=48, inner_epochs=2, sigma_floor=0.5, base_sigma=0.5)
     target = np.array([30.0, 0.0])
 
-    def reward(rollouts, b, m, out):  # closer to 30 m ahead is better; ending left of the lane is a crash
+    def reward(rollouts, modes, b, out):  # closer to 30 m ahead is better; ending left of the lane is a crash
         end = rollouts[:, -1]
         return -np.linalg.norm(end - target, axis=-1) / 10.0, end[:, 1] > 2.0
 
@@ -143,7 +154,86 @@ def test_a_grpo_step_raises_the_mean_reward_of_its_samples_on_a_fixed_batch(join
 
     before = mean_reward(123)
     gen = torch.Generator().manual_seed(0)
-    for _ in range(10):
+    for _ in range(15):
         grpo_step(model, opt, x, rows, RewardCache(cols), cfg, gen, reward_fn=reward)
     after = mean_reward(123)  # the same noise draws as `before`
-    assert after > before + 0.2, (before, after)
+    assert after > before + 0.3, (before, after)
+
+
+def red_light(cols: dict, at: float = 14.0, state: str = "red") -> dict:
+    from caad_sim.core.observation import LIGHT_STATES, STOP_KINDS
+
+    cols["traffic_light"][:] = LIGHT_STATES.index(state)
+    cols["stop_kind"][:] = STOP_KINDS.index("traffic_light")
+    cols["stop_distance"][:] = at
+    return cols
+
+
+def test_the_reward_knows_a_red_light_and_measures_progress_against_the_expert():
+    t = np.arange(1, 9) * 0.5
+    cruise = np.stack([8.0 * t, np.zeros(8)], -1)  # 32 m in 4 s, through a stop line 14 m ahead
+    stop = np.stack([np.minimum(8.0 * t - 2.0 * t * t, 8.0), np.zeros(8)], -1)  # brakes at 4 m/s^2: 8 m
+    p = PDMParams()
+    for state, runs_red in (("red", True), ("green", False)):
+        cols = red_light(columns(1, speed=8.0), state=state)
+        r, bad = rollout_rewards(np.stack([cruise, stop])[None], cols["agent_future"][0][None],
+                                 cols["agent_future_mask"][0][None], cols, 0, row_map(cols, 0), p)
+        assert bad[0].tolist() == [runs_red, False], state
+        assert (r[0, 0] == 0.0) == runs_red and r[0, 1] > 0.0
+    # EP against the expert's logged plan: driving faster than the expert (here 16 m in 4 s) earns no more
+    cols = columns(1, speed=4.0)
+    cols["gt_temporal"][0] = np.stack([4.0 * t, np.zeros(8)], -1)
+    fast, slow = cruise, np.stack([2.0 * t, np.zeros(8)], -1)
+    m = row_map(cols, 0)
+    from caad_sim.train.grpo.reward import expert_progress
+
+    assert expert_progress(cols, 0, m) == pytest.approx(16.0, abs=0.1)
+    r, _ = rollout_rewards(np.stack([fast, cols["gt_temporal"][0], slow])[None], cols["agent_future"][0][None],
+                           cols["agent_future_mask"][0][None], cols, 0, m, p)
+    assert r[0, 2] < r[0, 1]  # half the expert's progress costs
+    assert r[0, 0] <= r[0, 1] + 0.05  # twice the expert's progress gains nothing (its comfort may differ)
+
+
+def test_grpo_moves_the_mode_choice_off_the_modes_that_run_a_red_light():
+    """A tiny marginal model whose six modes are its speed anchors along the route, from full braking
+    to accelerating, at 8 m/s before a stop line 14 m ahead: some cross it and some stop short.
+    GRPO on the real reward, without the imitation loss and with only the mode classifier free to
+    learn (the plans stay as they are), trained once with the light red and once green from the same
+    start: the red light lowers the probability of the modes that cross the line."""
+    from caad_sim.train.grpo.reward import ran_red_light
+
+    def trained(state):
+        model = tiny_model(joint=False)
+        with torch.no_grad():  # the speed anchors as fitted ones would be: m/s^2 over each 0.5 s of the horizon
+            model.plan_anchors.copy_(torch.tensor([-6.0, -3.0, -1.0, 0.0, 1.0, 2.0])[:, None].expand(6, 8))
+        head = model.plan_head[2]  # its last output is the mode's logit, the others the plan
+        with torch.no_grad():  # no residuals: each mode's plan is its anchor's speed profile along the route
+            head.weight[:-1] = 0.0
+            head.bias[:-1] = 0.0
+        for q in model.parameters():
+            q.requires_grad_(False)
+        for q in (head.weight, head.bias):
+            q.requires_grad_(True)
+            q.register_hook(lambda g: torch.cat([torch.zeros_like(g[:-1]), g[-1:]]))
+        cols = red_light(columns(4, speed=8.0), state=state)
+        x = build_tensors(cols, model.cfg)
+        cache = RewardCache(cols)
+        with torch.no_grad():
+            plans = model(x)["plan_temporal"].double().numpy()
+        cfg = RLConfig(lr=3e-2, il_weight=0.0, group_size=48, inner_epochs=2, base_sigma=0.3)
+        opt = torch.optim.Adam([head.weight, head.bias], lr=cfg.lr)
+        gen = torch.Generator().manual_seed(0)
+        for _ in range(12):
+            grpo_step(model, opt, x, np.arange(4), cache, cfg, gen, params=PDMParams())
+        with torch.no_grad():
+            out = model(x)
+        assert np.allclose(out["plan_temporal"].double().numpy(), plans)  # only the choice among them moved
+        return plans, out["plan_logits"].softmax(-1).numpy()
+
+    plans, on_red = trained("red")
+    _, on_green = trained("green")
+    cols = red_light(columns(4, speed=8.0))
+    crossing = np.stack([ran_red_light(plans[b], cols, b, row_map(cols, b)) for b in range(4)])  # (B, M)
+    assert crossing.any(1).all() and (~crossing).any(1).all()  # some modes cross the line, some stop short
+    red, green = float((on_red * crossing).sum(1).mean()), float((on_green * crossing).sum(1).mean())
+    assert red < green - 0.1, (red, green)

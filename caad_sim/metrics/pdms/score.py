@@ -63,12 +63,22 @@ def pdm_score(ego: EgoTrajectories, agents: AgentFutures, m: PDMMap, p: PDMParam
     return PDMResult(nc, dac, ddc, ep, ttc, c, multi * weighted, raw, coll_step, ttc_step, onc, areas)
 
 
+def _progress_against(raw, multiplier, reference, threshold):
+    """EP against a reference progress per trajectory (the expert's logged plan of its row, as NAVSIM
+    normalises against PDM-Closed): the fraction of it made, at most 1; a reference under the
+    threshold gives 1 (0 where the multiplier is 0). Going faster than the expert earns nothing more."""
+    masked = raw * multiplier
+    ok = reference > threshold
+    return np.where(ok, np.minimum(masked / np.where(ok, reference, 1.0), 1.0), np.where(multiplier == 0.0, 0.0, 1.0))
+
+
 def caad_reward(ego: EgoTrajectories, agents: AgentFutures, m: PDMMap, p: PDMParams = PDMParams(),
-                groups: np.ndarray | None = None) -> PDMResult:
+                groups: np.ndarray | None = None, progress_ref: np.ndarray | None = None) -> PDMResult:
     """CaAD's continuous training reward (appendix A): NC binary, DAC the in-area fraction of
     steps 1..T, DD linear from 1 at 2 m to 0 at 6 m of oncoming progress, TTC the first
     infraction step over the horizon, comfort min_k exp(-Δ_k/α_k); NC·DAC·DD times
-    (5·EP + 5·TTC + 2·C)/12, EP normalised within each group (its G rollouts)."""
+    (5·EP + 5·TTC + 2·C)/12, EP normalised within each group (its G rollouts), or with
+    `progress_ref` (B,) against that reference progress of each trajectory."""
     areas, nc, coll_step, ttc, ttc_step, onc, raw, sig = _score_parts(ego, agents, m, p)
     T = ego.shape[1] - 1
     nc = (nc == 1.0).astype(float)
@@ -76,7 +86,8 @@ def caad_reward(ego: EgoTrajectories, agents: AgentFutures, m: PDMMap, p: PDMPar
     dd = np.clip(1.0 - (onc - p.ddc_compliance) / (p.ddc_violation - p.ddc_compliance), 0.0, 1.0)
     ttc = np.minimum(ttc_step, T) / T
     multi = nc * dac * dd
-    ep = _normalised_progress(raw, multi, groups, p.progress_threshold)
+    ep = (_normalised_progress(raw, multi, groups, p.progress_threshold) if progress_ref is None
+          else _progress_against(raw, multi, np.asarray(progress_ref, dtype=float), p.progress_threshold))
     c = comfort_continuous(sig)
     weighted = (p.w_ttc * ttc + p.w_ep * ep + p.w_comfort * c) / (p.w_ttc + p.w_ep + p.w_comfort)
     return PDMResult(nc, dac, dd, ep, ttc, c, multi * weighted, raw, coll_step, ttc_step, onc, areas)

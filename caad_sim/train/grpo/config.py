@@ -33,10 +33,13 @@ class RLConfig(Strict):
 
     steps: Annotated[int, Field(ge=1, le=100000)] = 200
     rows_per_step: Annotated[int, Field(ge=1, le=512)] = 8
-    group_size: Annotated[int, Field(ge=2, le=64)] = 8  # G rollouts per (row, mode)
+    # G samples per row, over its modes: 48 keeps the former budget of 8 per (row, mode) of 6 modes
+    group_size: Annotated[int, Field(ge=2, le=256)] = 48
     clip_eps: Annotated[float, Field(gt=0.0, le=1.0)] = 0.2
     inner_epochs: Annotated[int, Field(ge=1, le=16)] = 2  # updates on one batch of rollouts (so the clip acts)
     sigma_floor: Annotated[float, Field(gt=0.0, le=5.0)] = 0.1  # m
+    # s: the correlation length of a sample's noise over its horizon (0: every waypoint on its own)
+    noise_corr_s: Annotated[float, Field(ge=0.0, le=10.0)] = 1.0
     base_sigma: Annotated[float, Field(gt=0.0, le=5.0)] = 0.5  # m: Model A's fixed sigma
     lr: Annotated[float, Field(gt=0.0, le=1.0)] = 2e-5
     # the anchor: on labels that show the expert's gap waits it lifts the held-out reward from 0.51

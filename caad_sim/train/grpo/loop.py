@@ -12,8 +12,8 @@ import numpy as np
 from caad_sim import __version__, logs
 from caad_sim.atomic import staged_folder, write_json_atomic
 from caad_sim.metrics.pdms import PDMParams
-from caad_sim.train.grpo.config import RLConfig
-from caad_sim.train.grpo.objective import clipped_objective, gaussian_logp, truncated_advantages
+from caad_sim.train.grpo.config import STEPS_05, RLConfig
+from caad_sim.train.grpo.objective import clipped_objective, correlated_logp, time_correlation, truncated_advantages
 from caad_sim.train.grpo.reward import RewardCache, mode_futures, rollout_rewards
 
 # ---------------------------------------------------------------------------------------------
@@ -23,52 +23,76 @@ log = logging.getLogger(__name__)
 
 
 def policy_heads(out: dict, joint: bool, base_sigma: float):
-    """(mu, sigma) of the ego's Gaussian per scene mode (B, M, 8, 2)."""
+    """(mu, sigma) of the ego's Gaussian per mode (B, M, 8, 2) and the mode logits (B, M) of the
+    head that drives."""
     import torch
 
     if joint:
-        return out["joint_ego_mu"], out["joint_ego_log_sigma"].exp()
+        return out["joint_ego_mu"], out["joint_ego_log_sigma"].exp(), out["joint_ego_logits"]
     mu = out["plan_temporal"]
-    return mu, torch.full_like(mu, base_sigma)
+    return mu, torch.full_like(mu, base_sigma), out["plan_logits"]
+
+
+def of_modes(x, modes):
+    """A per-mode head x (B, M, ...) at each sample's mode (B, G) -> (B, G, ...)."""
+    import torch
+
+    return torch.take_along_dim(x, modes.reshape(modes.shape + (1,) * (x.dim() - 2)), 1)
+
+
+def policy_logp(samples, modes, mu, sigma, logits, chol_inv):
+    """log pi(mode, trajectory) of samples (B, G, 8, 2) of modes (B, G): the mode's probability
+    under the classifier, times the trajectory's density around that mode's mu."""
+    import torch
+
+    return (torch.log_softmax(logits, -1).gather(1, modes)
+            + correlated_logp(samples, of_modes(mu, modes), of_modes(sigma, modes), chol_inv))
 
 
 def grpo_step(model, opt, batch: dict, rows: np.ndarray, cache: RewardCache, cfg: RLConfig, gen, params=None,
               reward_fn=None) -> dict[str, float]:
-    """One GRPO update on a batch: sample G rollouts per (row, mode), score them, update
-    `inner_epochs` times. `reward_fn(rollouts (G, 8, 2), b, m, out) -> (rewards, collided)` replaces
-    the reward (tests). Returns the batch's mean reward and the losses."""
+    """One GRPO update on a batch. The policy is the driving head's mode choice and trajectory:
+    for each row, G samples each draw a mode from the classifier, then a trajectory around that
+    mode's mu with noise correlated over the horizon (`noise_corr_s`). They are scored, z-scored
+    within the row's group and updated `inner_epochs` times, so the gradient reaches the classifier
+    as well as the trajectories. `reward_fn(rollouts (G, 8, 2), modes (G,), b, out) -> (rewards,
+    infractions)` replaces the reward (tests). Returns the batch's mean reward and the losses."""
     import torch
 
     from caad_sim.model.losses import caad_loss
 
     params = params or PDMParams()
     joint = model.cfg.drive == "joint"  # the head that drives is the one the policy gradient moves
+    G = cfg.group_size
+    chol, chol_inv = time_correlation(STEPS_05, 0.5, cfg.noise_corr_s)
     with torch.no_grad():
         out = model(batch)
-        mu, sigma = policy_heads(out, joint, cfg.base_sigma)
+        mu, sigma, logits = policy_heads(out, joint, cfg.base_sigma)
         sigma = sigma.clamp(min=cfg.sigma_floor)
-        B, M = mu.shape[:2]
-        noise = torch.randn((B, M, cfg.group_size) + tuple(mu.shape[2:]), generator=gen)
-        samples = mu[:, :, None] + sigma[:, :, None] * noise  # (B, M, G, 8, 2)
-        logp_old = gaussian_logp(samples, mu[:, :, None], sigma[:, :, None])
-        fut, fvalid = mode_futures(out, batch, joint, cfg.futures)
-    rewards = np.zeros((B, M, cfg.group_size))
-    collided = np.zeros((B, M, cfg.group_size), dtype=bool)
-    s_np, f_np, v_np = samples.double().numpy(), fut.double().numpy(), fvalid.numpy()
+        B = mu.shape[0]
+        modes = torch.multinomial(logits.softmax(-1), G, replacement=True, generator=gen)  # (B, G)
+        noise = torch.einsum("ts,bgsc->bgtc", chol, torch.randn((B, G) + tuple(mu.shape[2:]), generator=gen))
+        samples = of_modes(mu, modes) + of_modes(sigma, modes) * noise  # (B, G, 8, 2)
+        logp_old = policy_logp(samples, modes, mu, sigma, logits, chol_inv)
+        fut, fvalid = mode_futures(out, batch, joint, cfg.futures)  # (B, A, M, 8, 2), (B, A, M, 8)
+    rewards = np.zeros((B, G))
+    infraction = np.zeros((B, G), dtype=bool)
+    s_np, m_np = samples.double().numpy(), modes.numpy()
+    f_np, v_np = fut.double().numpy(), fvalid.numpy()
     for b in range(B):
         if reward_fn is not None:
-            for m in range(M):
-                rewards[b, m], collided[b, m] = reward_fn(s_np[b, m], b, m, out)
-        else:
-            rewards[b], collided[b] = rollout_rewards(s_np[b], f_np[b].transpose(1, 0, 2, 3), v_np[b].transpose(1, 0, 2),
-                                                      cache.cols, int(rows[b]), cache.map(int(rows[b])), params)
-    adv = truncated_advantages(torch.from_numpy(rewards).float(), torch.from_numpy(collided))
-    stats = {"reward": float(rewards.mean()), "collided": float(collided.mean()), "adv_pos": float((adv > 0).float().mean())}
+            rewards[b], infraction[b] = reward_fn(s_np[b], m_np[b], b, out)
+        else:  # each sample against the futures of its own mode: a scene of its own
+            r, c = rollout_rewards(s_np[b][:, None], f_np[b][:, m_np[b]].transpose(1, 0, 2, 3),
+                                   v_np[b][:, m_np[b]].transpose(1, 0, 2), cache.cols, int(rows[b]),
+                                   cache.map(int(rows[b])), params)
+            rewards[b], infraction[b] = r[:, 0], c[:, 0]
+    adv = truncated_advantages(torch.from_numpy(rewards).float(), torch.from_numpy(infraction))
+    stats = {"reward": float(rewards.mean()), "collided": float(infraction.mean()), "adv_pos": float((adv > 0).float().mean())}
     for _ in range(cfg.inner_epochs):
         out = model(batch)
-        mu, sigma = policy_heads(out, joint, cfg.base_sigma)
-        sigma = sigma.clamp(min=cfg.sigma_floor)
-        logp = gaussian_logp(samples, mu[:, :, None], sigma[:, :, None])
+        mu, sigma, logits = policy_heads(out, joint, cfg.base_sigma)
+        logp = policy_logp(samples, modes, mu, sigma.clamp(min=cfg.sigma_floor), logits, chol_inv)
         rl = clipped_objective(logp, logp_old, adv, cfg.clip_eps)
         il, _ = caad_loss(out, batch, model.cfg) if cfg.il_weight > 0 else (torch.zeros(()), {})
         loss = rl + cfg.il_weight * il

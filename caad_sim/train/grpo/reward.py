@@ -6,6 +6,8 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
+from caad_sim import EGO_LENGTH
+from caad_sim.core.observation import LIGHT_STATES
 from caad_sim.core.types import LANE_KINDS
 from caad_sim.metrics.pdms import AgentFutures, EgoTrajectories, PDMMap, PDMParams, caad_reward, lane_polygon
 from caad_sim.train.grpo.config import DT, LANE_WIDTH, ON_ROUTE_M, STATIC, STEPS_05
@@ -62,11 +64,31 @@ def _kinematics(xy: np.ndarray, yaw0: np.ndarray, v0: np.ndarray):
     return heading, speed, accel
 
 
+def ran_red_light(traj05: np.ndarray, cols: dict, i: int, pdm_map: PDMMap) -> np.ndarray:
+    """(...) bool: rollouts (..., 8, 2) of row i whose front bumper passes the stop line of a red
+    light ahead on the route (the Observation's next stop line: its light and its distance along
+    the route from the ego's centre), as Bench2Drive's RunningRedLight counts it."""
+    if int(cols["traffic_light"][i]) != LIGHT_STATES.index("red") or float(cols["stop_distance"][i]) < 0.0:
+        return np.zeros(traj05.shape[:-2], dtype=bool)
+    s, _ = pdm_map.centreline.project(traj05, extend=True)
+    return (s + 0.5 * EGO_LENGTH > float(cols["stop_distance"][i])).any(-1)
+
+
+def expert_progress(cols: dict, i: int, pdm_map: PDMMap) -> float | None:
+    """Metres along the route the expert's logged plan of row i makes in the horizon (None without it)."""
+    if "gt_temporal" not in cols:
+        return None
+    s, _ = pdm_map.centreline.project(np.asarray(cols["gt_temporal"][i], dtype=float)[[-1]], extend=True)
+    return float(max(s[0], 0.0))
+
+
 def rollout_rewards(traj05: np.ndarray, agents05: np.ndarray, agents_valid: np.ndarray, cols: dict, i: int,
                     pdm_map: PDMMap, params: PDMParams):
-    """CaAD's reward and at-fault collision (M, G) of rollouts (M, G, 8, 2) of row i, those of
+    """CaAD's reward and at-fault infraction (M, G) of rollouts (M, G, 8, 2) of row i, those of
     mode m against agents' futures (M, A, 8, 2) with (M, A, 8) validity, all in the row's ego frame
-    at 0.5 s. One scorer call: each mode is a scene of its own, its G rollouts a group for EP."""
+    at 0.5 s. One scorer call: each mode is a scene of its own. EP is each rollout's progress
+    against the expert's logged plan of the row (within each mode's G rollouts where the row has
+    none). A rollout that runs a red light scores 0 and counts as an infraction, as a collision does."""
     M, G = traj05.shape[:2]
     v0 = float(cols["ego_status"][i][0])
     ego_xy = _upsample(traj05.reshape(M * G, STEPS_05, 2), np.zeros(2))
@@ -88,8 +110,11 @@ def rollout_rewards(traj05: np.ndarray, agents05: np.ndarray, agents_valid: np.n
         kinds = np.tile(np.asarray(cols["agents_kind"][i])[:A][keep], M)
         futures = AgentFutures(a_xy[..., 0], a_xy[..., 1], a_yaw, a_speed, np.tile(now[keep, 5], M),
                                np.tile(now[keep, 6], M), kinds != STATIC, present, scene=np.repeat(np.arange(M), n))
-    res = caad_reward(ego, futures, pdm_map, params, groups=scene)
-    return res.score.reshape(M, G), (res.nc < 1.0).reshape(M, G)
+    ref = expert_progress(cols, i, pdm_map)
+    res = caad_reward(ego, futures, pdm_map, params, groups=scene,
+                      progress_ref=None if ref is None else np.full(M * G, ref))
+    red = ran_red_light(traj05, cols, i, pdm_map)
+    return np.where(red, 0.0, res.score.reshape(M, G)), (res.nc < 1.0).reshape(M, G) | red
 
 
 def mode_futures(out: dict, batch: dict, joint: bool, futures: str):

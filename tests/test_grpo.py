@@ -172,7 +172,7 @@ def red_light(cols: dict, at: float = 14.0, state: str = "red") -> dict:
 def test_the_reward_knows_a_red_light_and_measures_progress_against_the_expert():
     t = np.arange(1, 9) * 0.5
     cruise = np.stack([8.0 * t, np.zeros(8)], -1)  # 32 m in 4 s, through a stop line 14 m ahead
-    stop = np.stack([np.minimum(8.0 * t - 2.0 * t * t, 8.0), np.zeros(8)], -1)  # brakes at 4 m/s^2: 8 m
+    stop = np.stack([np.where(t < 2.0, 8.0 * t - 2.0 * t * t, 8.0), np.zeros(8)], -1)  # brakes at 4 m/s^2: 8 m
     p = PDMParams()
     for state, runs_red in (("red", True), ("green", False)):
         cols = red_light(columns(1, speed=8.0), state=state)
@@ -202,6 +202,8 @@ def test_grpo_moves_the_mode_choice_off_the_modes_that_run_a_red_light():
     start: the red light lowers the probability of the modes that cross the line."""
     from caad_sim.train.grpo.reward import ran_red_light
 
+    ROWS = 1  # noqa: N806 (every sample is driven by the tracker, a few ms each)
+
     def trained(state):
         model = tiny_model(joint=False)
         with torch.no_grad():  # the speed anchors as fitted ones would be: m/s^2 over each 0.5 s of the horizon
@@ -215,16 +217,16 @@ def test_grpo_moves_the_mode_choice_off_the_modes_that_run_a_red_light():
         for q in (head.weight, head.bias):
             q.requires_grad_(True)
             q.register_hook(lambda g: torch.cat([torch.zeros_like(g[:-1]), g[-1:]]))
-        cols = red_light(columns(4, speed=8.0), state=state)
+        cols = red_light(columns(ROWS, speed=8.0), state=state)
         x = build_tensors(cols, model.cfg)
         cache = RewardCache(cols)
         with torch.no_grad():
             plans = model(x)["plan_temporal"].double().numpy()
-        cfg = RLConfig(lr=3e-2, il_weight=0.0, group_size=48, inner_epochs=2, base_sigma=0.3)
+        cfg = RLConfig(lr=3e-2, il_weight=0.0, group_size=16, inner_epochs=2, base_sigma=0.3)
         opt = torch.optim.Adam([head.weight, head.bias], lr=cfg.lr)
         gen = torch.Generator().manual_seed(0)
-        for _ in range(12):
-            grpo_step(model, opt, x, np.arange(4), cache, cfg, gen, params=PDMParams())
+        for _ in range(10):
+            grpo_step(model, opt, x, np.arange(ROWS), cache, cfg, gen, params=PDMParams())
         with torch.no_grad():
             out = model(x)
         assert np.allclose(out["plan_temporal"].double().numpy(), plans)  # only the choice among them moved
@@ -232,8 +234,8 @@ def test_grpo_moves_the_mode_choice_off_the_modes_that_run_a_red_light():
 
     plans, on_red = trained("red")
     _, on_green = trained("green")
-    cols = red_light(columns(4, speed=8.0))
-    crossing = np.stack([ran_red_light(plans[b], cols, b, row_map(cols, b)) for b in range(4)])  # (B, M)
+    cols = red_light(columns(ROWS, speed=8.0))
+    crossing = np.stack([ran_red_light(plans[b], cols, b, row_map(cols, b)) for b in range(ROWS)])  # (B, M)
     assert crossing.any(1).all() and (~crossing).any(1).all()  # some modes cross the line, some stop short
     red, green = float((on_red * crossing).sum(1).mean()), float((on_green * crossing).sum(1).mean())
     assert red < green - 0.1, (red, green)

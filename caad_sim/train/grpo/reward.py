@@ -11,6 +11,8 @@ from caad_sim.core.observation import LIGHT_STATES
 from caad_sim.core.types import LANE_KINDS
 from caad_sim.metrics.pdms import AgentFutures, EgoTrajectories, PDMMap, PDMParams, caad_reward, lane_polygon
 from caad_sim.train.grpo.config import DT, LANE_WIDTH, ON_ROUTE_M, STATIC, STEPS_05
+from caad_sim.vehicle.bicycle import BicycleState
+from caad_sim.vehicle.tracker import track_trajectory
 
 # ---------------------------------------------------------------------------------------------
 # the reward of rollouts in an Observation's ego frame
@@ -64,13 +66,13 @@ def _kinematics(xy: np.ndarray, yaw0: np.ndarray, v0: np.ndarray):
     return heading, speed, accel
 
 
-def ran_red_light(traj05: np.ndarray, cols: dict, i: int, pdm_map: PDMMap) -> np.ndarray:
-    """(...) bool: rollouts (..., 8, 2) of row i whose front bumper passes the stop line of a red
+def ran_red_light(traj: np.ndarray, cols: dict, i: int, pdm_map: PDMMap) -> np.ndarray:
+    """(...) bool: trajectories (..., T, 2) of row i whose front bumper passes the stop line of a red
     light ahead on the route (the Observation's next stop line: its light and its distance along
     the route from the ego's centre), as Bench2Drive's RunningRedLight counts it."""
     if int(cols["traffic_light"][i]) != LIGHT_STATES.index("red") or float(cols["stop_distance"][i]) < 0.0:
-        return np.zeros(traj05.shape[:-2], dtype=bool)
-    s, _ = pdm_map.centreline.project(traj05, extend=True)
+        return np.zeros(traj.shape[:-2], dtype=bool)
+    s, _ = pdm_map.centreline.project(traj, extend=True)
     return (s + 0.5 * EGO_LENGTH > float(cols["stop_distance"][i])).any(-1)
 
 
@@ -86,15 +88,22 @@ def rollout_rewards(traj05: np.ndarray, agents05: np.ndarray, agents_valid: np.n
                     pdm_map: PDMMap, params: PDMParams):
     """CaAD's reward and at-fault infraction (M, G) of rollouts (M, G, 8, 2) of row i, those of
     mode m against agents' futures (M, A, 8, 2) with (M, A, 8) validity, all in the row's ego frame
-    at 0.5 s. One scorer call: each mode is a scene of its own. EP is each rollout's progress
+    at 0.5 s. Each rollout is first driven by the open-loop tracker on the bicycle model from the
+    row's speed, acceleration and steering, and scored as driven (as `caad-sim pdms` scores a
+    plan). One scorer call: each mode is a scene of its own. EP is each rollout's progress
     against the expert's logged plan of the row (within each mode's G rollouts where the row has
     none). A rollout that runs a red light scores 0 and counts as an infraction, as a collision does."""
     M, G = traj05.shape[:2]
-    v0 = float(cols["ego_status"][i][0])
-    ego_xy = _upsample(traj05.reshape(M * G, STEPS_05, 2), np.zeros(2))
-    yaw, speed, accel = _kinematics(ego_xy, np.zeros(M * G), np.full(M * G, v0))
+    status = np.asarray(cols["ego_status"][i], dtype=float)  # speed, acc_lon, acc_lat, yaw_rate, steer, limit
+    start = BicycleState(0.0, 0.0, 0.0, float(status[0]), float(status[4]), float(status[1]))
+    times = np.arange(STEPS_05 + 1) * 0.5
+    flat = traj05.reshape(M * G, STEPS_05, 2)
+    # each sample as the ego would drive it: tracked on the bicycle model, as `caad-sim pdms` scores a plan
+    x, y, yaw, speed, accel, _ = np.stack([track_trajectory(times, np.vstack([np.zeros(2), t]), start,
+                                                            STEPS_05 * 5, DT) for t in flat], 1)
     scene = np.repeat(np.arange(M), G)
-    ego = EgoTrajectories(ego_xy[..., 0], ego_xy[..., 1], yaw, speed, accel, scene=scene)
+    ego = EgoTrajectories(x, y, yaw, speed, accel, scene=scene)
+    ego_xy = np.stack([x, y], -1)
     A = agents05.shape[1]
     now = np.asarray(cols["agents"][i], dtype=float)[:A, -1]  # x, y, cos, sin, speed, length, width
     keep = agents_valid[0, :, 0] & (now[:, 5] > 0)
@@ -113,7 +122,7 @@ def rollout_rewards(traj05: np.ndarray, agents05: np.ndarray, agents_valid: np.n
     ref = expert_progress(cols, i, pdm_map)
     res = caad_reward(ego, futures, pdm_map, params, groups=scene,
                       progress_ref=None if ref is None else np.full(M * G, ref))
-    red = ran_red_light(traj05, cols, i, pdm_map)
+    red = ran_red_light(ego_xy.reshape(M, G, -1, 2), cols, i, pdm_map)
     return np.where(red, 0.0, res.score.reshape(M, G)), (res.nc < 1.0).reshape(M, G) | red
 
 

@@ -21,6 +21,7 @@ import tempfile
 import time
 
 import numpy as np
+from model_cost import median_ms  # this folder is on the path when the script runs
 
 IMPORTS = {
     "the CLI (caad_sim.cli.main)": "import caad_sim.cli.main",
@@ -35,15 +36,6 @@ def import_ms(stmt: str, n: int = 3) -> float:
     code = f"import time; t = time.perf_counter(); {stmt}; print(time.perf_counter() - t)"
     return float(np.median([float(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                                                  check=True).stdout) for _ in range(n)])) * 1e3
-
-
-def median_ms(fn, n: int) -> float:
-    ts = []
-    for _ in range(n):
-        t = time.perf_counter()
-        fn()
-        ts.append(time.perf_counter() - t)
-    return float(np.median(ts)) * 1e3
 
 
 def main() -> int:
@@ -72,18 +64,18 @@ def main() -> int:
     t = time.perf_counter()
     build_network(scenario.layout)
     rows.append(("road network, netconvert (empty cache)", (time.perf_counter() - t) * 1e3))
-    rows.append(("road network, from the cache", median_ms(lambda: build_network(scenario.layout), 5)))
+    rows.append(("road network, from the cache", median_ms(lambda: build_network(scenario.layout), 5, warm=0)))
     backend = make_backend("sumo")
     seed = episode_seed(entry.seed, 0)
     rows.append(("engine start, warm-up and actors (`reset`), the process's first", median_ms(
-        lambda: backend.reset(scenario, seed), 1)))  # the network is read once per process (load_network)
-    rows.append(("the same, a later route on that network", median_ms(lambda: backend.reset(scenario, seed), 5)))
+        lambda: backend.reset(scenario, seed), 1, warm=0)))  # the network is read once per process (load_network)
+    rows.append(("the same, a later route on that network", median_ms(lambda: backend.reset(scenario, seed), 5, warm=0)))
     map_data, route, scene = backend.reset(scenario, seed)
-    first = median_ms(lambda: ObservationBuilder(map_data, route).build(scene), 5)
+    first = median_ms(lambda: ObservationBuilder(map_data, route).build(scene), 5, warm=0)
     builder = ObservationBuilder(map_data, route)
     builder.build(scene)
     rows.append(("first Observation (builder and one build)", first))
-    rows.append(("a later Observation", median_ms(lambda: builder.build(scene), 50)))
+    rows.append(("a later Observation", median_ms(lambda: builder.build(scene), 50, warm=0)))
     backend.close()
 
     ep = Episode(entry, make_backend("sumo"))
@@ -91,9 +83,9 @@ def main() -> int:
     import torch  # noqa: F401  (its import is a row above)
 
     caad_policy._LOADED.clear()  # as in a fresh worker: no checkpoint loaded yet
-    rows.append(("CaAD checkpoint: load, trace, first act", median_ms(lambda: make_policy("caad").act(obs), 1)))
+    rows.append(("CaAD checkpoint: load, trace, first act", median_ms(lambda: make_policy("caad").act(obs), 1, warm=0)))
     rows.append(("CaAD: a route's policy and first act from the worker's cache",
-                 median_ms(lambda: make_policy("caad").act(obs), 5)))
+                 median_ms(lambda: make_policy("caad").act(obs), 5, warm=0)))
     ep.backend.close()
 
     # the unit: one harness step of this route with cruise, the route driven for 200 steps

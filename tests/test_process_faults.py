@@ -6,6 +6,7 @@ import json
 import os
 import pickle
 import signal
+import subprocess
 import sys
 import time
 
@@ -150,6 +151,33 @@ def _hung_run(tmp_path, **env):
     workers_started(proc.pid, 1)
     assert wait_for(lambda: (tmp_path / "res" / "checkpoint.json").exists(), 60)  # a route is already saved
     return proc, children(proc.pid)
+
+
+STOP_IN_A_CALLBACK = """
+import os, signal, sys, weakref
+from caad_sim.runner import pool
+signal.signal(signal.SIGTERM, pool._stop)
+if sys.argv[1] == "hook":
+    sys.unraisablehook = pool._stop_again
+class Thing:
+    pass
+thing = Thing()
+# the stop arrives while a weakref callback runs, as it does during an import's module-lock cleanup
+ref = weakref.ref(thing, lambda _: os.kill(os.getpid(), signal.SIGTERM) or sum(range(1000)))
+try:
+    del thing
+    sum(range(10**6))
+    print("ran on")
+except pool.WorkerStop:
+    print("stopped")
+"""
+
+
+@pytest.mark.parametrize(("hook", "out", "quiet"), [("hook", "stopped", True), ("none", "ran on", False)])
+def test_a_stop_that_lands_in_a_callback_still_stops_the_worker_quietly(hook, out, quiet):
+    p = subprocess.run([sys.executable, "-c", STOP_IN_A_CALLBACK, hook], capture_output=True, text=True, timeout=60)
+    assert p.stdout.strip() == out, p.stderr  # without the hook the stop is printed and lost: the worker runs on
+    assert (p.stderr.strip() == "") == quiet, p.stderr
 
 
 @pytest.mark.parametrize(("how", "code", "word"), [(signal.SIGTERM, 143, "terminated"), (signal.SIGINT, 130, "interrupted")])

@@ -61,6 +61,19 @@ def _stop(*_):
     raise WorkerStop()
 
 
+def _stop_again(unraisable) -> None:
+    """sys.unraisablehook of a worker: a stop that landed where Python ignores exceptions (a weakref
+    callback or a __del__; most often an import's module lock, as a worker imports a library at its
+    first use of it) is raised again a millisecond later, once that code has returned (a timer: a
+    signal sent from here would land in the hook, which ignores exceptions too), instead of being
+    printed and lost. Anything else is reported as Python does."""
+    if isinstance(unraisable.exc_value, WorkerStop):
+        signal.signal(signal.SIGALRM, _stop)
+        signal.setitimer(signal.ITIMER_REAL, 0.001)
+        return
+    sys.__unraisablehook__(unraisable)
+
+
 def _prctl(option: int, value: int) -> None:
     if sys.platform.startswith("linux"):
         import ctypes
@@ -125,6 +138,7 @@ def _worker_main(conn, parent_pid: int, work: Callable, magic: bytes) -> None:
         os.setpgid(0, 0)  # a group of its own, so that its policy's processes can be ended with it
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the main process's to handle, not ours
     signal.signal(signal.SIGTERM, _stop)
+    sys.unraisablehook = _stop_again
     try:
         _send_reply(conn.fileno(), magic, ["ready", None])  # imported and set up: its routes' clocks start now
         while True:

@@ -53,13 +53,24 @@ class CheckpointConfig(Strict):
     provenance: dict[str, Any] = {}
 
 
+LIMITS = {CONFIG: (MAX_CONFIG, "a config file"), WEIGHTS: (MAX_WEIGHTS, "weights")}
+
+
+def checked_size(path: Path) -> int:
+    """The size of a checkpoint's file (config.json or the weights), refused above its limit before
+    anything reads it."""
+    limit, what = LIMITS[path.name]
+    size = path.stat().st_size
+    if size > limit:
+        raise SpecError(path, "<file>", f"{what} of at most {limit >> 20} MiB", f"{size} bytes")
+    return size
+
+
 def _safetensors_header(path: Path) -> dict:
     """The header of a safetensors file, read by hand first so that a pickle, a zip (torch.save)
     or a truncated file is named as such rather than as a parser's message."""
     try:
-        total = path.stat().st_size
-        if total > MAX_WEIGHTS:
-            raise SpecError(path, "<file>", f"weights of at most {MAX_WEIGHTS >> 20} MiB", f"{total} bytes")
+        total = checked_size(path)
         with open(path, "rb") as f:  # the header only: the weights are read once, by load_file
             raw = f.read(8)
             if len(raw) == 8:
@@ -102,8 +113,7 @@ def read_config(folder) -> CheckpointConfig:
     path = folder / CONFIG
     if not path.is_file():
         raise SpecError(path, "<file>", f"the checkpoint's {CONFIG} (missing)")
-    if (size := path.stat().st_size) > MAX_CONFIG:
-        raise SpecError(path, "<file>", f"a file of at most {MAX_CONFIG >> 20} MiB", f"{size} bytes")
+    checked_size(path)
     try:
         doc = json.loads(path.read_text(encoding="utf-8"))
     except (UnicodeDecodeError, json.JSONDecodeError) as e:
@@ -132,13 +142,11 @@ def content_digest(folder) -> str:
     """sha256 of a checkpoint's config and weights (a missing file counts as empty): what
     identifies a checkpoint for --resume and for a worker's cache of traced models, not its path."""
     digest = hashlib.sha256()
-    for name, limit in ((CONFIG, MAX_CONFIG), (WEIGHTS, MAX_WEIGHTS)):
+    for name in (CONFIG, WEIGHTS):
         path = Path(folder) / name
         if not path.is_file():
             continue
-        size = path.stat().st_size
-        if size > limit:  # refused before it is read: a run digests the checkpoint before it loads it
-            raise SpecError(path, "<file>", f"a file of at most {limit >> 20} MiB", f"{size} bytes")
+        checked_size(path)  # refused before it is read: a run digests the checkpoint before it loads it
         with open(path, "rb") as f:  # in chunks: the weights are never all in memory for this
             while chunk := f.read(1 << 20):
                 digest.update(chunk)

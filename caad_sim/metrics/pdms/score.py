@@ -32,12 +32,10 @@ def progress(ego: EgoTrajectories, m: PDMMap) -> np.ndarray:
 def _normalised_progress(raw, multiplier, groups, threshold):
     """EP: progress over the best multiplier-masked progress of the trajectory's group; a group
     whose best is under the threshold gets 1 (0 where the multiplier is 0)."""
-    masked = raw * multiplier
     g = np.zeros(len(raw), dtype=int) if groups is None else np.unique(groups, return_inverse=True)[1]
     best = np.zeros(g.max() + 1 if len(g) else 0)
-    np.maximum.at(best, g, masked)
-    top = best[g]
-    return np.where(top > threshold, masked / np.where(top > threshold, top, 1.0), np.where(multiplier == 0.0, 0.0, 1.0))
+    np.maximum.at(best, g, raw * multiplier)
+    return _progress_against(raw, multiplier, best[g], threshold)  # the group's best: the cap at 1 never binds
 
 
 def _score_parts(ego, agents, m, p):

@@ -34,8 +34,8 @@ def add(sub) -> None:
                                     "reward.")
     tr.add_argument("--data", required=True, nargs="+", metavar="DIR", help="data folder(s)")
     tr.add_argument("--config", default="caad-small", metavar="NAME|FILE",
-                    help="a named configuration (caad-small, base, temporal-selection, no-ego-centric, tiny) or a "
-                         "YAML file of TrainConfig fields (default: caad-small)")
+                    help="a named configuration (caad-small, base, joint-drives, layout-1, temporal-selection, "
+                         "no-ego-centric, tiny) or a YAML file of TrainConfig fields (default: caad-small)")
     tr.add_argument("--out", required=True, help="the checkpoint folder to write")
     tr.add_argument("--seed", type=int, help="training seed (default: the config's)")
     tr.add_argument("--epochs", type=_positive, help="epochs (default: the config's)")

@@ -85,6 +85,7 @@ PRESETS: dict[str, dict] = {
     "caad-small": {},
     "base": {"model": {"joint": False}},  # Base: no joint module
     "joint-drives": {"model": {"drive": "joint"}},  # the joint head's mu drives (not the paper's inference)
+    "layout-1": {"model": LAYOUT_1},  # reads Observation v1 only: the control for v2's inputs
     "temporal-selection": {"model": {"selection": "temporal"}},  # Model B: temporal cue
     "no-ego-centric": {"model": {"ego_centric": False}},  # Model C: all-agent winner-takes-all
     "tiny": {"epochs": 1, "batch_size": 16, "warmup_steps": 0,

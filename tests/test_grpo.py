@@ -239,3 +239,47 @@ def test_grpo_moves_the_mode_choice_off_the_modes_that_run_a_red_light():
     assert crossing.any(1).all() and (~crossing).any(1).all()  # some modes cross the line, some stop short
     red, green = float((on_red * crossing).sum(1).mean()), float((on_green * crossing).sum(1).mean())
     assert red < green - 0.1, (red, green)
+
+
+def test_the_reward_knows_a_stop_sign_as_runningstop_counts_it():
+    """A stop sign 11 m ahead at 8 m/s: cruising through it and rolling through it at 3 m/s are
+    infractions; braking to a stand short of the line, waiting and then creeping over it is not."""
+    from caad_sim.core.observation import STOP_KINDS
+
+    t = np.arange(1, 9) * 0.5
+    cruise = np.stack([8.0 * t, np.zeros(8)], -1)
+    roll = np.stack([3.0 * t, np.zeros(8)], -1)  # 12 m in 4 s: the front passes the line, never below 0.1 m/s
+    brake = np.where(t <= 2.0, 8.0 * t - 2.0 * t * t, 8.0)  # at 4 m/s^2 to a stand at 8 m by 2 s
+    go = np.where(t > 2.5, 8.0 + (t - 2.5) ** 2, brake)  # stand to 2.5 s, then 2 m/s^2: 2.25 m more by 4 s
+    stop_and_go = np.stack([go, np.zeros(8)], -1)
+    cols = columns(1, speed=8.0)
+    cols["stop_kind"][:], cols["stop_distance"][:] = STOP_KINDS.index("stop_sign"), 11.0
+    r, bad = rollout_rewards(np.stack([cruise, roll, stop_and_go])[None], cols["agent_future"][0][None],
+                             cols["agent_future_mask"][0][None], cols, 0, row_map(cols, 0), PDMParams())
+    assert bad[0].tolist() == [True, True, False]
+    assert r[0, 0] == 0.0 and r[0, 1] == 0.0 and r[0, 2] > 0.0
+    cols["stop_kind"][:] = STOP_KINDS.index("traffic_light")  # a light's line (green here) asks no stop
+    _, bad = rollout_rewards(np.stack([cruise, roll, stop_and_go])[None], cols["agent_future"][0][None],
+                             cols["agent_future_mask"][0][None], cols, 0, row_map(cols, 0), PDMParams())
+    assert not bad.any()
+
+
+def test_the_rows_junction_areas_are_drivable_in_the_reward():
+    """A left turn across a junction square where the row's lanes only run straight: off the
+    drivable area without the junction's outline, on it with the outline."""
+    from caad_sim.core.observation import JUNCTION_POINTS, MAX_JUNCTIONS
+    from caad_sim.metrics.pdms import EgoTrajectories, ego_areas
+
+    cols = columns(1, speed=5.0)
+    square = np.array([[5.0, -5.0], [25.0, -5.0], [25.0, 15.0], [5.0, 15.0]])
+    k = np.linspace(0, 4, JUNCTION_POINTS, endpoint=False)
+    outline = square[k.astype(int)] + (k % 1)[:, None] * (np.roll(square, -1, 0)[k.astype(int)] - square[k.astype(int)])
+    ang = np.linspace(0.0, np.pi / 2, 41)
+    x, y = 10.0 + 8.0 * np.sin(ang), 8.0 * (1 - np.cos(ang))  # a quarter circle inside the square
+    ego = EgoTrajectories(x[None], y[None], ang[None], np.full((1, 41), 5.0), np.zeros((1, 41)))
+    without = ego_areas(ego, row_map(cols, 0)).non_drivable
+    cols["junctions"] = np.zeros((1, MAX_JUNCTIONS, JUNCTION_POINTS, 2))
+    cols["junctions"][0, 0], cols["junctions_mask"] = outline, np.eye(1, MAX_JUNCTIONS, dtype=bool)
+    m = row_map(cols, 0)
+    assert bool(without.any()) and not bool(ego_areas(ego, m).non_drivable.any())
+    assert bool(ego_areas(ego, m).in_intersection.any())

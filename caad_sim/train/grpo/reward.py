@@ -7,8 +7,9 @@ import numpy as np
 import shapely
 
 from caad_sim import EGO_LENGTH
-from caad_sim.core.observation import LIGHT_STATES
+from caad_sim.core.observation import LIGHT_STATES, STOP_KINDS
 from caad_sim.core.types import LANE_KINDS
+from caad_sim.metrics.criteria import RunningStop
 from caad_sim.metrics.pdms import AgentFutures, EgoTrajectories, PDMMap, PDMParams, caad_reward, lane_polygon
 from caad_sim.train.grpo.config import DT, LANE_WIDTH, ON_ROUTE_M, STATIC, STEPS_05
 from caad_sim.vehicle.bicycle import BicycleState
@@ -39,7 +40,17 @@ def row_map(cols: dict, i: int) -> PDMMap:
     corridor = lane_polygon(route, LANE_WIDTH)  # the route itself is always drivable and on-route
     lanes.append(corridor)
     on_route.append(True)
-    return PDMMap.from_polygons(lanes, on_route, shapely.union_all(areas + [corridor]), [], route)
+    junctions = row_junctions(cols, i)  # drivable, and the scorer's intersections
+    return PDMMap.from_polygons(lanes, on_route, shapely.union_all(areas + [corridor] + junctions), junctions, route)
+
+
+def row_junctions(cols: dict, i: int) -> list:
+    """The junction areas of row i (Observation v2's outlines) as polygons; none in layout-1 rows."""
+    if "junctions" not in cols:
+        return []
+    outlines = np.asarray(cols["junctions"][i], dtype=float)[np.asarray(cols["junctions_mask"][i], dtype=bool)]
+    polys = [shapely.make_valid(shapely.Polygon(pts)) for pts in outlines if len(np.unique(pts, axis=0)) >= 3]
+    return [p for p in polys if p.area > 0.0]
 
 
 def _upsample(points05: np.ndarray, start: np.ndarray) -> np.ndarray:
@@ -76,6 +87,29 @@ def ran_red_light(traj: np.ndarray, cols: dict, i: int, pdm_map: PDMMap) -> np.n
     return (s + 0.5 * EGO_LENGTH > float(cols["stop_distance"][i])).any(-1)
 
 
+def ran_stop_sign(traj: np.ndarray, plan05: np.ndarray, cols: dict, i: int, pdm_map: PDMMap) -> np.ndarray:
+    """(...) bool: driven trajectories (..., T, 2) at DT whose front bumper passes the stop sign's
+    line ahead before their plan (..., 8, 2) at 0.5 s has stood: a step of the plan under
+    RunningStop's 0.1 m/s. The stand is read off the plan, not the driven speed: held to one plan,
+    the tracker does not settle within a half-second hold (it creeps at about 0.8 m/s), where in
+    closed loop the policy replans from the stand. A row whose ego is already within the sign's
+    4 m zone may have stopped there before (the Observation does not say), so it is not judged;
+    nor is one standing now."""
+    none = np.zeros(traj.shape[:-2], dtype=bool)
+    d = float(cols["stop_distance"][i])
+    if int(cols["stop_kind"][i]) != STOP_KINDS.index("stop_sign") or d < 0.0:
+        return none
+    if d - 0.5 * EGO_LENGTH <= RunningStop.ZONE_LENGTH or float(cols["ego_status"][i][0]) < RunningStop.SPEED_THRESHOLD:
+        return none
+    s, _ = pdm_map.centreline.project(traj, extend=True)
+    past = s + 0.5 * EGO_LENGTH > d
+    crossed_at = np.where(past.any(-1), np.argmax(past, axis=-1) * DT, np.inf)  # s, when the front first passes
+    steps = np.diff(np.concatenate([np.zeros(plan05.shape[:-2] + (1, 2)), plan05], -2), axis=-2)
+    stands = np.linalg.norm(steps, axis=-1) / 0.5 < RunningStop.SPEED_THRESHOLD
+    stood_by = np.where(stands.any(-1), (np.argmax(stands, axis=-1) + 1) * 0.5, np.inf)  # s, the first stand's end
+    return np.isfinite(crossed_at) & (stood_by > crossed_at + 1e-9)
+
+
 def expert_progress(cols: dict, i: int, pdm_map: PDMMap) -> float | None:
     """Metres along the route the expert's logged plan of row i makes in the horizon (None without it)."""
     if "gt_temporal" not in cols:
@@ -92,7 +126,8 @@ def rollout_rewards(traj05: np.ndarray, agents05: np.ndarray, agents_valid: np.n
     row's speed, acceleration and steering, and scored as driven (as `caad-sim pdms` scores a
     plan). One scorer call: each mode is a scene of its own. EP is each rollout's progress
     against the expert's logged plan of the row (within each mode's G rollouts where the row has
-    none). A rollout that runs a red light scores 0 and counts as an infraction, as a collision does."""
+    none). A rollout that runs a red light or a stop sign scores 0 and counts as an infraction, as
+    a collision does; the junction areas are drivable and are the scorer's intersections."""
     M, G = traj05.shape[:2]
     status = np.asarray(cols["ego_status"][i], dtype=float)  # speed, acc_lon, acc_lat, yaw_rate, steer, limit
     start = BicycleState(0.0, 0.0, 0.0, float(status[0]), float(status[4]), float(status[1]))
@@ -122,8 +157,9 @@ def rollout_rewards(traj05: np.ndarray, agents05: np.ndarray, agents_valid: np.n
     ref = expert_progress(cols, i, pdm_map)
     res = caad_reward(ego, futures, pdm_map, params, groups=scene,
                       progress_ref=None if ref is None else np.full(M * G, ref))
-    red = ran_red_light(ego_xy.reshape(M, G, -1, 2), cols, i, pdm_map)
-    return np.where(red, 0.0, res.score.reshape(M, G)), (res.nc < 1.0).reshape(M, G) | red
+    driven = ego_xy.reshape(M, G, -1, 2)
+    ran = ran_red_light(driven, cols, i, pdm_map) | ran_stop_sign(driven, traj05, cols, i, pdm_map)
+    return np.where(ran, 0.0, res.score.reshape(M, G)), (res.nc < 1.0).reshape(M, G) | ran
 
 
 def mode_futures(out: dict, batch: dict, joint: bool, futures: str):

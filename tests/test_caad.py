@@ -179,6 +179,30 @@ def test_training_is_the_same_for_a_seed_and_records_its_provenance(collected, t
     assert (other / "model.safetensors").read_bytes() != (tiny_ckpt / "model.safetensors").read_bytes()
 
 
+def test_grpo_keeps_the_step_with_the_best_closed_loop_driving_score_on_held_out_routes(collected, tiny_ckpt, tmp_path):
+    """select: closed-loop drives each evaluated step on the --init checkpoint's held-out training
+    routes and keeps the step with the best DS (ties to the reward); each run stays in --out."""
+    from caad_sim.train.grpo import RLConfig, train_rl
+
+    cfg = RLConfig(steps=1, eval_every=1, rows_per_step=2, group_size=4, eval_rows=8, lr=0.05, select="closed-loop",
+                   threads=1)
+    res = train_rl([str(collected)], str(tiny_ckpt), str(tmp_path / "rl"), cfg, progress=False)
+    held = json.loads((tiny_ckpt / "config.json").read_text())["provenance"]["heldout_routes"]
+    evals = res["evals"]
+    assert [e["step"] for e in evals] == [0, 1]
+    for e in evals:  # the DS recorded is the run's, and the run drove exactly the held-out routes
+        run = tmp_path / "rl" / "selection" / f"step_{e['step']}" / "heldout"
+        names = [r["route_id"] for r in json.loads((run / "checkpoint.json").read_text())["_checkpoint"]["records"]]
+        assert sorted(names) == sorted(f"RouteScenario_{h}_rep0" for h in held)
+        assert e["heldout_ds"] == pytest.approx(json.loads((run / "summary.json").read_text())["driving_score"], abs=1e-4)
+    best = max(evals, key=lambda e: (e["heldout_ds"], e["reward"]))
+    assert res["provenance"]["step_selected"] == best["step"]
+    bare = ckpt.save(tmp_path / "bare", ckpt.load(str(tiny_ckpt))[0], {})  # no held-out list to keep
+    with pytest.raises(SpecError, match="select"):  # and none drawn: nothing to drive
+        train_rl([str(collected)], str(bare), str(tmp_path / "rl2"), cfg.model_copy(update={"heldout_fraction": 0.0}),
+                 progress=False)
+
+
 def test_collect_refuses_evaluation_routes(tmp_path):
     with pytest.raises(SpecError, match="training route set"):
         collect(load_route_set("mini54"), str(tmp_path / "d"), CollectSettings(), progress=False)

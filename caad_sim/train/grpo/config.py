@@ -47,6 +47,11 @@ class RLConfig(Strict):
     il_weight: Annotated[float, Field(ge=0.0, le=100.0)] = 1.0
     futures: Literal["predicted", "logged"] = "logged"
     eval_every: Annotated[int, Field(ge=1, le=100000)] = 50
+    # how a step is kept: "reward", the held-out open-loop reward; "closed-loop", the Driving Score of
+    # a closed-loop run on the held-out training routes at every evaluation (ties go to the reward)
+    select: Literal["reward", "closed-loop"] = "reward"
+    select_routes: str = "train"  # the route set that holds those routes (a name or a YAML file)
+    select_jobs: Annotated[int, Field(ge=1, le=256)] = 2
     eval_rows: Annotated[int, Field(ge=1, le=100000)] = 256
     grad_clip: Annotated[float, Field(gt=0.0, le=100.0)] = 5.0
     heldout_fraction: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.1

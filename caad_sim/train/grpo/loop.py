@@ -11,6 +11,7 @@ import numpy as np
 
 from caad_sim import __version__, logs
 from caad_sim.atomic import staged_folder, write_json_atomic
+from caad_sim.core.errors import SpecError
 from caad_sim.metrics.pdms import PDMParams
 from caad_sim.train.grpo.config import STEPS_05, RLConfig
 from caad_sim.train.grpo.objective import clipped_objective, correlated_logp, time_correlation, truncated_advantages
@@ -131,6 +132,19 @@ def heldout_reward(model, x: dict, idx: np.ndarray, cache: RewardCache, params=N
             "plan_ade": round(float(np.mean(ade)), 4)}
 
 
+def closed_loop_ds(model, folder: Path, route_set: str, route_ids: list[str], jobs: int) -> float:
+    """The Driving Score of `model` run closed-loop (run seed 0) on held-out training routes: the
+    model is written to `folder` as a checkpoint and driven as `--policy caad --checkpoint` drives
+    it. The run's results stay in `folder/heldout`."""
+    from caad_sim import api
+    from caad_sim.model import checkpoint as ckpt
+
+    ckpt.save(folder, model, {"stage": "rl-candidate"})
+    res = api.run(routes=route_set, policy="caad", checkpoint=str(folder), route_ids=route_ids,
+                  out=folder / "heldout", jobs=jobs, seed=0, resume=True)
+    return round(float(res.driving_score), 4)
+
+
 def train_rl(data: list[str], init: str, out: str, cfg: RLConfig, progress: bool = True) -> dict:
     """GRPO post-training of `init` into `out`, held and written as `train` does."""
     from caad_sim.model import checkpoint as ckpt
@@ -163,10 +177,25 @@ def _train_rl(data: list[str], init: str, out: str, cfg: RLConfig, progress: boo
     model.train()
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=0.0)
     history, evals = [], []
-    first = heldout_reward(model, x, eval_idx, cache)
-    evals.append({"step": 0, **first})
-    best = (first["reward"], {k: v.detach().clone() for k, v in model.state_dict().items()}, 0)
-    log.info(f"step 0: held-out reward {first['reward']:.4f}, collisions {first['collision_rate']:.3f}")
+    held_routes = sorted(set(routes[held].tolist()))
+    if cfg.select == "closed-loop" and not held_routes:
+        raise SpecError("--rl-config", "select", "'reward' when the data hold no held-out route to drive", "closed-loop")
+
+    def evaluate(step: int) -> dict:
+        e = {"step": step, **heldout_reward(model, x, eval_idx, cache)}
+        if cfg.select == "closed-loop":  # inside --out, beside the checkpoint it chooses
+            e["heldout_ds"] = closed_loop_ds(model, Path(out) / "selection" / f"step_{step}", cfg.select_routes,
+                                             held_routes, cfg.select_jobs)
+        return e
+
+    def merit(e: dict) -> tuple:
+        return (e["heldout_ds"], e["reward"]) if cfg.select == "closed-loop" else (e["reward"],)
+
+    first = evaluate(0)
+    evals.append(first)
+    best = (merit(first), {k: v.detach().clone() for k, v in model.state_dict().items()}, 0)
+    log.info(f"step 0: held-out reward {first['reward']:.4f}, collisions {first['collision_rate']:.3f}"
+             + (f", DS {first['heldout_ds']:.2f}" if "heldout_ds" in first else ""))
     with logs.progress(progress, total=cfg.steps, unit="step", desc="train rl (GRPO)") as bar:
         for step in range(1, cfg.steps + 1):
             rows = np.sort(rng.choice(train_idx, size=min(cfg.rows_per_step, len(train_idx)), replace=False))
@@ -174,12 +203,12 @@ def _train_rl(data: list[str], init: str, out: str, cfg: RLConfig, progress: boo
             stats = grpo_step(model, opt, batch, rows, cache, cfg, gen)
             history.append({"step": step, **{k: round(v, 5) for k, v in stats.items()}})
             if step % cfg.eval_every == 0 or step == cfg.steps:
-                e = heldout_reward(model, x, eval_idx, cache)
-                evals.append({"step": step, **e})
+                e = evaluate(step)
+                evals.append(e)
                 log.info(f"step {step}: held-out reward {e['reward']:.4f}, collisions {e['collision_rate']:.3f}, "
-                         f"plan ADE {e['plan_ade']:.3f} m")
-                if e["reward"] > best[0]:
-                    best = (e["reward"], {k: v.detach().clone() for k, v in model.state_dict().items()}, step)
+                         f"plan ADE {e['plan_ade']:.3f} m" + (f", DS {e['heldout_ds']:.2f}" if "heldout_ds" in e else ""))
+                if merit(e) > best[0]:
+                    best = (merit(e), {k: v.detach().clone() for k, v in model.state_dict().items()}, step)
             if bar:
                 bar.set_postfix_str(f"reward {np.mean([h['reward'] for h in history[-20:]]):.3f}")
                 bar.update(1)
@@ -189,7 +218,7 @@ def _train_rl(data: list[str], init: str, out: str, cfg: RLConfig, progress: boo
     provenance = {
         "caad_sim": __version__, "commit": _commit(), "stage": "rl", "init": str(Path(init).name),
         "data": [str(Path(d).name) for d in data], "data_sha256": data_hash, "samples": int(len(train_idx)),
-        "heldout_routes": sorted(set(routes[held].tolist())), "rl": cfg.model_dump(), "step_selected": best[2],
+        "heldout_routes": held_routes, "rl": cfg.model_dump(), "step_selected": best[2],
         "heldout_before": first, "heldout": chosen, "train_wall_s": round(time.perf_counter() - t0, 1),
         "imitation": start_cfg.provenance,
     }
@@ -200,7 +229,8 @@ def _train_rl(data: list[str], init: str, out: str, cfg: RLConfig, progress: boo
     report = (f"\ncheckpoint {folder} (GRPO step {best[2]} of {cfg.steps} from {Path(init).name}, "
               f"{provenance['train_wall_s']:.0f} s)\n  held-out reward {first['reward']:.4f} -> {chosen['reward']:.4f}, "
               f"collisions {first['collision_rate']:.3f} -> {chosen['collision_rate']:.3f}, plan ADE "
-              f"{first['plan_ade']:.3f} -> {chosen['plan_ade']:.3f} m")
+              f"{first['plan_ade']:.3f} -> {chosen['plan_ade']:.3f} m"
+              + (f", closed-loop DS {first['heldout_ds']:.2f} -> {chosen['heldout_ds']:.2f}" if "heldout_ds" in chosen else ""))
     return {"report": report, "provenance": provenance, "evals": evals, "history": history}
 
 

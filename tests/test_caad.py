@@ -203,6 +203,15 @@ def test_grpo_keeps_the_step_with_the_best_closed_loop_driving_score_on_held_out
                  progress=False)
 
 
+def test_a_grpo_budget_in_epochs_runs_the_steps_that_draw_that_many_training_rows(collected, tiny_ckpt, tmp_path):
+    from caad_sim.train.grpo import RLConfig, train_rl
+
+    cfg = RLConfig(epochs=0.04, rows_per_step=2, group_size=4, eval_rows=8, eval_every=1000, threads=1)
+    prov = train_rl([str(collected)], str(tiny_ckpt), str(tmp_path / "rl"), cfg, progress=False)["provenance"]
+    assert prov["steps_run"] == math.ceil(0.04 * prov["samples"] / 2) > 1
+    assert prov["epochs_run"] == pytest.approx(0.04, abs=2 / prov["samples"])
+
+
 def test_collect_refuses_evaluation_routes(tmp_path):
     with pytest.raises(SpecError, match="training route set"):
         collect(load_route_set("mini54"), str(tmp_path / "d"), CollectSettings(), progress=False)

@@ -14,6 +14,8 @@ def cmd_train(args) -> int:
         cfg = load_rl_config(args.rl_config)
         cfg = cfg.model_copy(update={k: v for k, v in (("seed", args.seed), ("steps", args.steps),
                                                        ("futures", args.futures)) if v is not None})
+        if args.steps is not None:  # --steps is the budget, over an `epochs` in the YAML
+            cfg = cfg.model_copy(update={"epochs": None})
         result = train_rl(args.data, args.init, args.out, cfg, progress=not args.quiet)
         print(result["report"])
         return 0

@@ -32,6 +32,8 @@ class RLConfig(Strict):
     """GRPO settings (docs/training.md gives the choices and where they come from)."""
 
     steps: Annotated[int, Field(ge=1, le=100000)] = 200
+    # when set, the budget in epochs of the training rows instead (steps = epochs x rows / rows_per_step)
+    epochs: Annotated[float | None, Field(gt=0.0, le=100.0)] = None
     rows_per_step: Annotated[int, Field(ge=1, le=512)] = 8
     # G samples per row, over its modes: 48 keeps the former budget of 8 per (row, mode) of 6 modes
     group_size: Annotated[int, Field(ge=2, le=256)] = 48

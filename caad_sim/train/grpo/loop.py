@@ -196,13 +196,14 @@ def _train_rl(data: list[str], init: str, out: str, cfg: RLConfig, progress: boo
     best = (merit(first), {k: v.detach().clone() for k, v in model.state_dict().items()}, 0)
     log.info(f"step 0: held-out reward {first['reward']:.4f}, collisions {first['collision_rate']:.3f}"
              + (f", DS {first['heldout_ds']:.2f}" if "heldout_ds" in first else ""))
-    with logs.progress(progress, total=cfg.steps, unit="step", desc="train rl (GRPO)") as bar:
-        for step in range(1, cfg.steps + 1):
+    n_steps = cfg.steps if cfg.epochs is None else max(1, int(np.ceil(cfg.epochs * len(train_idx) / cfg.rows_per_step)))
+    with logs.progress(progress, total=n_steps, unit="step", desc="train rl (GRPO)") as bar:
+        for step in range(1, n_steps + 1):
             rows = np.sort(rng.choice(train_idx, size=min(cfg.rows_per_step, len(train_idx)), replace=False))
             batch = {k: v[torch.from_numpy(rows)] for k, v in x.items()}
             stats = grpo_step(model, opt, batch, rows, cache, cfg, gen)
             history.append({"step": step, **{k: round(v, 5) for k, v in stats.items()}})
-            if step % cfg.eval_every == 0 or step == cfg.steps:
+            if step % cfg.eval_every == 0 or step == n_steps:
                 e = evaluate(step)
                 evals.append(e)
                 log.info(f"step {step}: held-out reward {e['reward']:.4f}, collisions {e['collision_rate']:.3f}, "
@@ -219,6 +220,7 @@ def _train_rl(data: list[str], init: str, out: str, cfg: RLConfig, progress: boo
         "caad_sim": __version__, "commit": _commit(), "stage": "rl", "init": str(Path(init).name),
         "data": [str(Path(d).name) for d in data], "data_sha256": data_hash, "samples": int(len(train_idx)),
         "heldout_routes": held_routes, "rl": cfg.model_dump(), "step_selected": best[2],
+        "steps_run": n_steps, "epochs_run": round(n_steps * min(cfg.rows_per_step, len(train_idx)) / max(len(train_idx), 1), 4),
         "heldout_before": first, "heldout": chosen, "train_wall_s": round(time.perf_counter() - t0, 1),
         "imitation": start_cfg.provenance,
     }
@@ -226,7 +228,7 @@ def _train_rl(data: list[str], init: str, out: str, cfg: RLConfig, progress: boo
         ckpt.save(stage, model, provenance)
         write_json_atomic(stage / "rl_log.json", {"history": history, "evals": evals}, indent=1)
         _plot_rl(history, evals, stage / "reward_curve.png")
-    report = (f"\ncheckpoint {folder} (GRPO step {best[2]} of {cfg.steps} from {Path(init).name}, "
+    report = (f"\ncheckpoint {folder} (GRPO step {best[2]} of {n_steps} from {Path(init).name}, "
               f"{provenance['train_wall_s']:.0f} s)\n  held-out reward {first['reward']:.4f} -> {chosen['reward']:.4f}, "
               f"collisions {first['collision_rate']:.3f} -> {chosen['collision_rate']:.3f}, plan ADE "
               f"{first['plan_ade']:.3f} -> {chosen['plan_ade']:.3f} m"

@@ -83,6 +83,54 @@ def test_the_collision_rescore_passes_over_a_mode_that_meets_a_forecast():
     assert chosen_plan(_rescore_out(10.0), cfg)["mode"].tolist() == [0]  # both meet it: the scores decide
 
 
+def test_the_box_test_sees_a_crossing_car_the_centre_test_misses_and_not_the_oncoming_lane():
+    """The ego at 8 m/s straight on; a car crossing from the right, forecast 2.6 m to the ego's side
+    of its centre when the ego passes (the boxes overlap, the centres are 2.6 m apart); an oncoming
+    car 3.5 m to the left in its own lane (no overlap)."""
+    cfg = TINY.model_copy(update={"collision_rescore": True, "collision_test": "box"})
+    t = torch.arange(1, T + 1) * 0.5
+    fast, slow = torch.stack([8.0 * t, torch.zeros(T)], -1), torch.stack([3.0 * t, torch.zeros(T)], -1)
+    crossing = torch.stack([torch.full((T,), 16.0), -2.6 + 4.0 * (t - 2.0)], -1)  # at (16, -2.6) at 2 s
+    oncoming = torch.stack([40.0 - 8.0 * t, torch.full((T,), 3.5)], -1)
+    for futures, now, hit_box in ((crossing, [16.0, -10.6, 0.0, 1.0], True), (oncoming, [40.0, 3.5, -1.0, 0.0], False)):
+        out = {"plan_temporal": torch.stack([fast, slow])[None], "plan_spatial": torch.zeros(1, 2, 10, 2),
+               "plan_logits": torch.tensor([[2.0, 1.0]]), "agent_traj": futures.expand(1, 1, 1, T, 2).clone(),
+               "agent_logits": torch.zeros(1, 1, 1), "agent_ahead": torch.tensor([[True]]),
+               "agent_now": torch.tensor([[now + [4.8, 1.9]]])}
+        assert chosen_plan(out, cfg)["mode"].tolist() == [1 if hit_box else 0]
+        assert chosen_plan(out, cfg.model_copy(update={"collision_test": "centre"}))["mode"].tolist() == [0]
+
+
+def test_the_box_test_agrees_with_shapely_on_random_boxes():
+    import shapely
+
+    from caad_sim import EGO_LENGTH, EGO_WIDTH
+    from caad_sim.model.network import box_collisions
+
+    g = torch.Generator().manual_seed(3)
+    n = 400
+    ego_step = torch.randn(n, 1, 1, 2, generator=g) * 3.0  # one step: its direction is the ego's heading
+    start = torch.randn(n, 1, 2, generator=g) * 4.0
+    heading0 = torch.rand(n, 1, generator=g) * 2 * np.pi
+    agent_step = torch.randn(n, 1, 1, 2, generator=g) * 2.0
+    size = 1.0 + 4.0 * torch.rand(n, 1, 2, generator=g)
+    now = torch.cat([start, heading0.cos()[..., None], heading0.sin()[..., None], size], -1)
+    fut = start[:, :, None] + agent_step
+    got = box_collisions(ego_step.double(), fut.double(), torch.ones(n, 1, dtype=torch.bool), now.double())[:, 0]
+
+    def box(c, u, length, width):
+        d, w = u * length / 2, np.array([-u[1], u[0]]) * width / 2
+        return shapely.Polygon([c + d + w, c + d - w, c - d - w, c - d + w])
+
+    for i in range(n):
+        e = ego_step[i, 0, 0].numpy()
+        a, st = fut[i, 0, 0].numpy(), agent_step[i, 0, 0].numpy()
+        ua = st / np.linalg.norm(st) if np.linalg.norm(st) > 0.05 else now[i, 0, 2:4].numpy()
+        want = box(e, e / np.linalg.norm(e), EGO_LENGTH, EGO_WIDTH).intersects(box(a, ua, *size[i, 0].numpy()))
+        assert bool(got[i]) == want, i
+    assert 0.1 < got.double().mean() < 0.9  # both outcomes are exercised
+
+
 def test_the_speed_anchors_hold_a_stop_from_15_mps_and_the_expert_s_profiles():
     rng = np.random.default_rng(0)
     speed = rng.uniform(0, 15, 400)

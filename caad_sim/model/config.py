@@ -43,6 +43,9 @@ class ModelConfig(Strict):
     anchors: Literal["speed", "progress"] = "speed"  # speed: acceleration profiles from the ego's own speed; progress: absolute (format 1)
     joint_loss: Literal["robust", "wta-nll"] = "robust"  # robust: anchor-assigned modes, L1 on mu, NLL on a detached mu, softplus sigma
     collision_rescore: bool = True  # HiP-AD: a mode that meets an agent's forecast is passed over (if another does not)
+    # how "meets" is tested: "centre", centres within 2 m at one time; "box", the ego's and the agent's
+    # boxes (their sizes, headings along their paths) overlap at one time
+    collision_test: Literal["centre", "box"] = "centre"
     # --- loss weights (HiP-AD: classification 0.5, regression 1.0) ---
     w_cls: Annotated[float, Field(ge=0.0, le=10.0)] = 0.5
     w_reg: Annotated[float, Field(ge=0.0, le=10.0)] = 1.0

@@ -217,6 +217,9 @@ class CaADPlanner(nn.Module):
         out["plan_logits"] = p[..., -1]
         out["plan_anchors"] = plan_anchors
         out["agent_ahead"] = x["agent_valid"] & (x["agents"][:, :, -1, 0] * NORM["position_m"] > BEHIND_M)
+        now = x["agents"][:, :, -1]
+        out["agent_now"] = torch.cat([now[..., :2] * NORM["position_m"], now[..., 2:4], now[..., 5:6] * NORM["length_m"],
+                                      now[..., 6:7] * NORM["width_m"]], -1)  # x, y, cos, sin, length, width (m)
         a = self.agent_head(agents).reshape(B, A, cfg.agent_modes, FUTURE_STEPS * 2 + 1)
         out["agent_traj"] = here + a[..., :-1].reshape(B, A, cfg.agent_modes, FUTURE_STEPS, 2) * POS_SCALE
         out["agent_logits"] = a[..., -1]
@@ -236,6 +239,43 @@ def mode_collisions(modes: torch.Tensor, futures: torch.Tensor, agents: torch.Te
     return ((d < COLLISION_RADIUS).any(-1) & agents[:, None]).any(-1)
 
 
+def path_headings(traj: torch.Tensor, start: torch.Tensor, cos0: torch.Tensor, sin0: torch.Tensor):
+    """(cos, sin) (..., T) of trajectories (..., T, 2) from `start` (..., 2): the direction of each
+    step; a step under 5 cm keeps the heading before it (the first, (cos0, sin0) (...))."""
+    d = traj - torch.cat([start[..., None, :], traj[..., :-1, :]], -2)
+    n = torch.linalg.vector_norm(d, dim=-1)
+    moving = n > 0.05
+    steps = torch.arange(traj.shape[-2], device=traj.device).expand(n.shape)
+    last = torch.cummax(torch.where(moving, steps, torch.full_like(steps, -1)), -1).values  # the last moving step
+    u = d / n.clamp(min=1e-6)[..., None]
+    u = torch.take_along_dim(u, last.clamp(min=0)[..., None], -2)
+    first = torch.stack([cos0, sin0], -1)[..., None, :].expand(u.shape)
+    u = torch.where((last >= 0)[..., None], u, first)
+    return u[..., 0], u[..., 1]
+
+
+def box_collisions(modes: torch.Tensor, futures: torch.Tensor, agents: torch.Tensor, agent_now: torch.Tensor) -> torch.Tensor:
+    """(B, M) bool: the ego's box along mode m (B, M, T, 2) overlaps, at one time, the box of some
+    agent in `agents` (B, A) along its forecast (B, A, T, 2); `agent_now` (B, A, 6) is each agent's
+    present x, y, cos, sin, length and width (m). The separating-axis test of two rectangles."""
+    from caad_sim import EGO_LENGTH, EGO_WIDTH
+
+    B, M, T = modes.shape[:3]
+    zero = torch.zeros_like(modes[..., 0, 0])
+    ec, es = path_headings(modes, torch.zeros_like(modes[..., 0, :]), torch.ones_like(zero), zero)  # (B, M, T)
+    ac, as_ = path_headings(futures, agent_now[..., :2], agent_now[..., 2], agent_now[..., 3])  # (B, A, T)
+    c = futures[:, None] - modes[:, :, None]  # (B, M, A, T, 2): the agent's centre from the ego's
+    ec, es, ac, as_ = ec[:, :, None], es[:, :, None], ac[:, None], as_[:, None]
+    hl, hw = 0.5 * agent_now[:, None, :, None, 4], 0.5 * agent_now[:, None, :, None, 5]
+    el, ew = 0.5 * EGO_LENGTH, 0.5 * EGO_WIDTH
+    sep = torch.zeros(c.shape[:-1], dtype=torch.bool, device=c.device)
+    for (x, y) in ((ec, es), (-es, ec), (ac, as_), (-as_, ac)):  # the four axes
+        reach = (el * (ec * x + es * y).abs() + ew * (-es * x + ec * y).abs()
+                 + hl * (ac * x + as_ * y).abs() + hw * (-as_ * x + ac * y).abs())
+        sep = sep | ((c[..., 0] * x + c[..., 1] * y).abs() > reach)
+    return ((~sep).any(-1) & agents[:, None]).any(-1)
+
+
 def chosen_plan(out: dict[str, torch.Tensor], cfg: ModelConfig) -> dict[str, torch.Tensor]:
     """The plan a policy follows: the most likely planning mode of the marginal head, as the paper
     drives, passed over for the next most likely when it meets an agent's most likely forecast and
@@ -250,7 +290,10 @@ def chosen_plan(out: dict[str, torch.Tensor], cfg: ModelConfig) -> dict[str, tor
     futures = torch.take_along_dim(out["agent_traj"], k[..., None, None, None], 2)[:, :, 0]
     logits = out["plan_logits"]
     if cfg.collision_rescore:
-        hit = mode_collisions(out["plan_temporal"], futures, out["agent_ahead"])
+        if cfg.collision_test == "box":
+            hit = box_collisions(out["plan_temporal"], futures, out["agent_ahead"], out["agent_now"])
+        else:
+            hit = mode_collisions(out["plan_temporal"], futures, out["agent_ahead"])
         logits = logits - 1e4 * (hit & ~hit.all(-1, keepdim=True)).float()
     m = logits.argmax(-1)
     return {"temporal": pick(out["plan_temporal"], m, 1), "spatial": pick(out["plan_spatial"], m, 1), "mode": m,

@@ -3,7 +3,8 @@
 # generated training routes, two DAgger rounds, each checkpoint selected by closed-loop DS on the
 # held-out training routes. Run from the repository root with caad-sim installed:
 #     bash tools/reference_recipe.sh [WORK_DIR] [TRAINING_SEED]
-# CONFIG=NAME|FILE.yaml trains another configuration (default caad-small), e.g. the layout-1 control;
+# CONFIG=NAME|FILE.yaml trains another configuration (default layout-1, the shipped model; caad-small
+# is the Observation v2 model);
 # ROUNDS=N runs N DAgger rounds (default 2).
 # About 80 minutes on 2 cores. Nothing here reads an evaluation route. Interrupted, it is run
 # again with the same arguments: a collection or held-out run resumes (one that finished has
@@ -12,7 +13,7 @@ set -euo pipefail
 W=${1:-work}
 SEED=${2:-0}
 J=${JOBS:-2}
-C=${CONFIG:-caad-small}
+C=${CONFIG:-layout-1}
 R=${ROUNDS:-2}  # DAgger rounds after the expert's data: R + 1 checkpoints, g1 ... g<R+1>
 EPOCHS=(12 8 6)  # epochs of g1, g2, g3; later rounds train the last of them
 mkdir -p "$W"

@@ -136,13 +136,15 @@ def closed_loop_ds(model, folder: Path, route_set: str, route_ids: list[str], jo
     """The Driving Score of `model` run closed-loop (run seed 0) on held-out training routes: the
     model is written to `folder` as a checkpoint and driven as `--policy caad --checkpoint` drives
     it. The run's results stay in `folder/heldout`."""
-    from caad_sim import api
     from caad_sim.model import checkpoint as ckpt
+    from caad_sim.runner.executor import run_routes, selected_route_ids
+    from caad_sim.scenario.spec import load_route_set
 
     ckpt.save(folder, model, {"stage": "rl-candidate"})
-    res = api.run(routes=route_set, policy="caad", checkpoint=str(folder), route_ids=route_ids,
-                  out=folder / "heldout", jobs=jobs, seed=0, resume=True)
-    return round(float(res.driving_score), 4)
+    routes = load_route_set(route_set)
+    summary = run_routes(routes, "caad", str(folder / "heldout"), jobs=jobs, seed=0, resume=True, progress=False,
+                         route_ids=selected_route_ids(routes, route_ids, None, None), checkpoint=str(folder))
+    return round(float(summary["driving_score"]), 4)
 
 
 def train_rl(data: list[str], init: str, out: str, cfg: RLConfig, progress: bool = True) -> dict:

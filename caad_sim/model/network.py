@@ -18,6 +18,7 @@ from __future__ import annotations
 import torch
 from torch import nn
 
+from caad_sim import EGO_LENGTH, EGO_WIDTH
 from caad_sim.core.observation import ROUTE_POINTS
 from caad_sim.model.config import FUTURE_STEPS, PATH_POINTS, PLAN_STEPS, ModelConfig
 from caad_sim.model.features import (
@@ -258,9 +259,6 @@ def box_collisions(modes: torch.Tensor, futures: torch.Tensor, agents: torch.Ten
     """(B, M) bool: the ego's box along mode m (B, M, T, 2) overlaps, at one time, the box of some
     agent in `agents` (B, A) along its forecast (B, A, T, 2); `agent_now` (B, A, 6) is each agent's
     present x, y, cos, sin, length and width (m). The separating-axis test of two rectangles."""
-    from caad_sim import EGO_LENGTH, EGO_WIDTH
-
-    B, M, T = modes.shape[:3]
     zero = torch.zeros_like(modes[..., 0, 0])
     ec, es = path_headings(modes, torch.zeros_like(modes[..., 0, :]), torch.ones_like(zero), zero)  # (B, M, T)
     ac, as_ = path_headings(futures, agent_now[..., :2], agent_now[..., 2], agent_now[..., 3])  # (B, A, T)

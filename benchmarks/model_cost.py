@@ -1,8 +1,9 @@
 """What the CaAD reference planner costs on this CPU, measured in one run on one thread.
 
 For one Observation of a real route (the ego's first steps on it): the network's forward pass
-eager and traced (TorchScript), every slot and the occupied ones (as `CaADPolicy` runs it), the whole
-`CaADPolicy.act` (features, forward, Plan), the Observation build that precedes it, a route's new
+eager and traced (TorchScript), every slot and the occupied ones (as `CaADPolicy` runs it), and
+in ONNX Runtime where the folder has a current plan.onnx (`caad-sim export`); the whole
+`CaADPolicy.act` (features, forward, Plan) by each runtime, the Observation build that precedes it, a route's new
 policy and first act with the checkpoint loaded and traced or taken from the worker's cache, each
 the median of many calls; and
 the training throughput (samples/s, batch 128, 2 threads) of the same config.
@@ -13,6 +14,8 @@ the training throughput (samples/s, batch 128, 2 threads) of the same config.
 from __future__ import annotations
 
 import argparse
+import shutil
+import tempfile
 import time
 
 import numpy as np
@@ -24,6 +27,7 @@ from caad_sim.core.observation import ObservationBuilder
 from caad_sim.core.policy import Plan
 from caad_sim.core.types import EgoState
 from caad_sim.model import policy as caad_policy
+from caad_sim.model.checkpoint import CONFIG, WEIGHTS
 from caad_sim.model.config import ModelConfig
 from caad_sim.model.losses import caad_loss
 from caad_sim.model.network import CaADPlanner
@@ -84,7 +88,27 @@ def main():
     with torch.no_grad():
         traced_ms = median_ms(lambda: policy._loaded.traced(x))
         occupied_ms = median_ms(lambda: policy._loaded.traced(xo))
-    act_ms = median_ms(lambda: policy.act(obs))
+    # act over every Observation of the drive, by each runtime: the folder's plan.onnx in ONNX
+    # Runtime where it has a current one, and the TorchScript trace of the same weights (a copy
+    # of the folder without plan.onnx), interleaved
+    with tempfile.TemporaryDirectory() as tmp:
+        for name in (CONFIG, WEIGHTS):
+            shutil.copy(policy.checkpoint / name, tmp)
+        traced_policy = CaADPolicy(tmp)
+        runtimes = {"torchscript": traced_policy, "onnxruntime": policy} if policy._loaded.runtime == "onnxruntime" \
+            else {"torchscript": traced_policy}
+        act = {k: [] for k in runtimes}
+        for _ in range(3):
+            for k, p in runtimes.items():
+                for o in obs_list:
+                    t = time.perf_counter()
+                    p.act(o)
+                    act[k].append(time.perf_counter() - t)
+    act_ms = {k: float(np.median(v)) * 1e3 for k, v in act.items()}
+    onnx_ms = None
+    if policy._loaded.runtime == "onnxruntime":
+        xn = {k: v.numpy() for k, v in xo.items()}
+        onnx_ms = median_ms(lambda: policy._loaded.plan(xn))
 
     def new_route(cold: bool):  # a worker's next route: a new policy and its first step
         if cold:
@@ -121,10 +145,16 @@ def main():
     print(f"  forward, traced        {traced_ms:7.3f} ms   (eager / traced = {eager_ms / traced_ms:.2f})")
     print(f"  forward, traced, occupied slots ({xo['agents'].shape[1]} agents, {xo['map'].shape[1]} polylines) "
           f"{occupied_ms:7.3f} ms   (traced / occupied = {traced_ms / occupied_ms:.2f})")
-    print(f"  CaADPolicy.act         {act_ms:7.3f} ms   (features + traced forward + Plan)")
+    if onnx_ms is not None:
+        print(f"  forward, ONNX Runtime, occupied slots {onnx_ms:7.3f} ms   (traced / ONNX Runtime = {occupied_ms / onnx_ms:.2f})")
+    for k, v in act_ms.items():
+        print(f"  CaADPolicy.act, {k:12s} {v:7.3f} ms   (features + forward + Plan; median over the drive's "
+              f"{len(obs_list)} Observations, three passes)")
     print(f"  a route's policy and first act: {cold_ms:7.1f} ms loading and tracing the checkpoint, "
           f"{warm_ms:7.1f} ms from the worker's cache")
-    print(f"  act / Observation build {act_ms / build_ms:6.2f}")
+    if "onnxruntime" in act_ms:
+        print(f"  act, torchscript / onnxruntime {act_ms['torchscript'] / act_ms['onnxruntime']:6.2f}")
+    print(f"  act / Observation build {min(act_ms.values()) / build_ms:6.2f}")
     print(f"  training, batch {B}, 2 threads: {train_ms:.1f} ms / step = {B / train_ms * 1e3:.0f} samples/s")
 
 

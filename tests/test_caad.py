@@ -290,6 +290,85 @@ def test_a_process_reuses_a_loaded_checkpoint_only_while_its_content_is_the_same
     assert not np.array_equal(again.act(obs).temporal, before.temporal)
 
 
+def _exported(tiny_ckpt, folder):
+    shutil.copytree(tiny_ckpt, folder)
+    assert main(["export", str(folder)]) == 0
+    caad._LOADED.clear()
+    return folder
+
+
+def test_an_exported_plan_runs_in_onnx_runtime_and_plans_as_the_trace_does(collected, tiny_ckpt, tmp_path):
+    caad._LOADED.clear()
+    traced = CaADPolicy(str(tiny_ckpt))
+    folder = _exported(tiny_ckpt, tmp_path / "exported")
+    exported = CaADPolicy(str(folder))
+    assert (traced._loaded.runtime, exported._loaded.runtime) == ("torchscript", "onnxruntime")
+    slots = set()
+    for obs in _observations(collected, 40):
+        pa, pb = traced.act(obs), exported.act(obs)
+        slots.add(int(obs.agents_mask[:, -1].sum()))
+        assert pa.selected_mode == pb.selected_mode
+        for f in ("temporal", "spatial", "modes", "mode_scores", "agent_futures"):
+            assert np.allclose(getattr(pa, f), getattr(pb, f), atol=1e-4), f
+        assert np.array_equal(pa.agent_ids, pb.agent_ids)
+    assert len(slots) > 1  # the graph's agent slots are dynamic: several counts were planned
+    again = (tmp_path / "again")
+    _exported(tiny_ckpt, again)  # the same weights export to the same bytes
+    assert (again / "plan.onnx").read_bytes() == (folder / "plan.onnx").read_bytes()
+
+
+def test_a_plan_onnx_from_other_weights_is_passed_over_for_the_trace_with_a_warning(collected, tiny_ckpt, tmp_path, capsys):
+    folder = _exported(tiny_ckpt, tmp_path / "ck")  # `caad-sim export`: its log lines go to stderr
+    state = _in_memory(folder / "model.safetensors")
+    save_file({k: v * 0.5 if v.is_floating_point() else v for k, v in state.items()}, str(folder / "model.safetensors"))
+    capsys.readouterr()
+    policy = CaADPolicy(str(folder))
+    assert policy._loaded.runtime == "torchscript"
+    err = capsys.readouterr().err
+    assert str(folder / "plan.onnx") in err and "another config or weights" in err and "TorchScript" in err
+    obs = _observations(collected)[0]
+    eager = chosen_plan(policy.raw_outputs(obs), policy.config.model)  # the new weights' plan, not the export's
+    assert np.allclose(policy.act(obs).temporal, eager["temporal"][0, :6].numpy(), atol=1e-5)
+
+
+def _external_data_graph() -> bytes:
+    """A valid ONNX graph whose one weight lies in a file beside it."""
+    import onnx
+    from onnx import TensorProto, helper, numpy_helper
+
+    w = numpy_helper.from_array(np.zeros(4, np.float32), "w")
+    w.data_location = TensorProto.EXTERNAL
+    w.ClearField("raw_data")
+    for k, v in (("location", "w.bin"), ("offset", "0"), ("length", "16")):
+        w.external_data.add(key=k, value=v)
+    g = helper.make_graph([helper.make_node("Add", ["x", "w"], ["y"])], "g",
+                          [helper.make_tensor_value_info("x", TensorProto.FLOAT, [4])],
+                          [helper.make_tensor_value_info("y", TensorProto.FLOAT, [4])], [w])
+    return helper.make_model(g, opset_imports=[onnx.helper.make_opsetid("", 18)], ir_version=9).SerializeToString()
+
+
+@pytest.mark.parametrize("content", ["garbage", "external_data"])
+def test_a_plan_onnx_that_is_not_an_export_is_one_line_and_exit_2_before_any_route(content, tiny_ckpt, tmp_path, capsys):
+    bad = tmp_path / "bad"
+    shutil.copytree(tiny_ckpt, bad)
+    (bad / "w.bin").write_bytes(np.arange(4, dtype=np.float32).tobytes())
+    (bad / "plan.onnx").write_bytes(b"not a graph" * 10 if content == "garbage" else _external_data_graph())
+    caad._LOADED.clear()
+    out = tmp_path / "res"
+    code = main(["run", "--routes", "smoke", "--route-ids", "2084", "--policy", "caad", "--checkpoint", str(bad),
+                 "--out", str(out), "--quiet", "--jobs", "1"])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and len(err.splitlines()) == 1, err
+    assert str(bad / "plan.onnx") in err and "weights inline" in err
+    assert not (out / "checkpoint.json").exists()
+
+
+def test_the_shipped_checkpoint_runs_its_own_current_export():
+    caad._LOADED.clear()
+    policy = CaADPolicy()
+    assert policy._loaded.runtime == "onnxruntime"  # plan.onnx was exported from these very weights
+
+
 def _in_memory(path):
     return {k: v.clone() for k, v in load_file(str(path)).items()}
 

@@ -41,3 +41,4 @@ for ((k = 1; k <= R + 1; k++)); do
   python -c "import json,sys; s=json.load(open(sys.argv[1])); print(sys.argv[2], 'held-out DS', s['driving_score'], 'SR', s['success_rate'])" \
     "$W/heldout_g$k/summary.json" "g$k"
 done
+echo "keep the round with the best held-out DS, then: caad-sim export $W/g<k> (its plan.onnx runs about twice as fast)"

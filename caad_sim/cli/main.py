@@ -7,10 +7,10 @@ import argparse
 import sys
 
 from caad_sim import __version__, logs
-from caad_sim.cli import collect, compare, gate, listing, pdms, replay, report, routes, run, train, validity
+from caad_sim.cli import collect, compare, export, gate, listing, pdms, replay, report, routes, run, train, validity
 from caad_sim.cli.common import EXIT_INTERRUPTED, EXIT_TERMINATED, _error
 
-COMMANDS = (run, collect, train, replay, compare, report, gate, validity, pdms, routes, listing)  # --help's order
+COMMANDS = (run, collect, train, export, replay, compare, report, gate, validity, pdms, routes, listing)  # --help's order
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -57,7 +57,8 @@ def along_path(spatial: torch.Tensor, progress: torch.Tensor) -> torch.Tensor:
     seg = path[..., 1:, :] - path[..., :-1, :]
     length = torch.linalg.vector_norm(seg, dim=-1).clamp(min=1e-3)
     cum = torch.cumsum(length, -1)
-    idx = torch.searchsorted(cum[..., :-1].contiguous(), progress.contiguous())  # segment of each point
+    # the segment of each point: the number of segment ends before it (searchsorted, which ONNX lacks)
+    idx = (cum[..., None, :-1] < progress[..., None]).sum(-1)
     start = torch.gather(cum - length, -1, idx)
     t = (progress - start) / torch.gather(length, -1, idx)
     i2 = idx[..., None].expand(*idx.shape, 2)
@@ -192,7 +193,7 @@ class CaADPlanner(nn.Module):
     def forward(self, x: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
         cfg = self.cfg
         memory, valid = self._encode(x)
-        B, A = x["agent_valid"].shape
+        B, A = x["agents"].shape[:2]
         ego, agents = memory[:, 0], memory[:, 2 : 2 + A]
         out: dict[str, torch.Tensor] = {}
         here = x["agents"][:, :, -1, None, None, :2] * NORM["position_m"]  # each agent's present position (m)
@@ -227,10 +228,18 @@ class CaADPlanner(nn.Module):
         return out
 
 
+def take(x: torch.Tensor, idx: torch.Tensor, dim: int) -> torch.Tensor:
+    """torch.take_along_dim for an idx of x's rank, broadcast explicitly: a gather, which the ONNX
+    export of the plan (`model/export.py`) has and take_along_dim has not."""
+    shape = list(x.shape)
+    shape[dim] = idx.shape[dim]
+    return torch.gather(x, dim, idx.expand(shape))
+
+
 def pick(x: torch.Tensor, idx: torch.Tensor, dim: int) -> torch.Tensor:
     """x indexed along `dim` by idx, whose shape is x's up to dim (a (B,) idx picks one mode per row)."""
     shape = idx.shape + (1,) * (x.dim() - idx.dim())
-    return torch.take_along_dim(x, idx.reshape(shape), dim).squeeze(dim)
+    return take(x, idx.reshape(shape), dim).squeeze(dim)
 
 
 def mode_collisions(modes: torch.Tensor, futures: torch.Tensor, agents: torch.Tensor) -> torch.Tensor:
@@ -249,7 +258,7 @@ def path_headings(traj: torch.Tensor, start: torch.Tensor, cos0: torch.Tensor, s
     steps = torch.arange(traj.shape[-2], device=traj.device).expand(n.shape)
     last = torch.cummax(torch.where(moving, steps, torch.full_like(steps, -1)), -1).values  # the last moving step
     u = d / n.clamp(min=1e-6)[..., None]
-    u = torch.take_along_dim(u, last.clamp(min=0)[..., None], -2)
+    u = take(u, last.clamp(min=0)[..., None], -2)
     first = torch.stack([cos0, sin0], -1)[..., None, :].expand(u.shape)
     u = torch.where((last >= 0)[..., None], u, first)
     return u[..., 0], u[..., 1]
@@ -274,6 +283,12 @@ def box_collisions(modes: torch.Tensor, futures: torch.Tensor, agents: torch.Ten
     return ((~sep).any(-1) & agents[:, None]).any(-1)
 
 
+def likely_futures(out: dict[str, torch.Tensor]) -> torch.Tensor:
+    """(B, A, T, 2): each agent's most likely marginal mode."""
+    k = out["agent_logits"].argmax(-1)
+    return take(out["agent_traj"], k[..., None, None, None], 2)[:, :, 0]
+
+
 def chosen_plan(out: dict[str, torch.Tensor], cfg: ModelConfig) -> dict[str, torch.Tensor]:
     """The plan a policy follows: the most likely planning mode of the marginal head, as the paper
     drives, passed over for the next most likely when it meets an agent's most likely forecast and
@@ -284,8 +299,7 @@ def chosen_plan(out: dict[str, torch.Tensor], cfg: ModelConfig) -> dict[str, tor
         return {"temporal": pick(out["joint_ego_mu"], m, 1), "spatial": pick(out["joint_ego_spatial"], m, 1), "mode": m,
                 "modes": out["joint_ego_mu"], "scores": out["joint_ego_logits"].softmax(-1),
                 "agent_futures": pick(out["joint_agent_traj"], m, 2)}
-    k = out["agent_logits"].argmax(-1)  # (B, A): each agent's most likely marginal mode
-    futures = torch.take_along_dim(out["agent_traj"], k[..., None, None, None], 2)[:, :, 0]
+    futures = likely_futures(out)
     logits = out["plan_logits"]
     if cfg.collision_rescore:
         if cfg.collision_test == "box":

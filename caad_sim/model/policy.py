@@ -3,12 +3,15 @@ without unpickling, traced once per process with TorchScript, run on one thread 
 
 from __future__ import annotations
 
+import logging
 from pathlib import Path
 
 import numpy as np
 
 from caad_sim.core.policy import TEMPORAL_STEPS, EpisodeInfo, Plan
 from caad_sim.paths import data_dir
+
+log = logging.getLogger("caad_sim.model")
 
 SHIPPED = "caad"  # policies/caad/: config.json + model.safetensors
 
@@ -18,34 +21,30 @@ def shipped_checkpoint() -> Path:
 
 
 class _Loaded:
-    """One checkpoint in one process: the model, its config, and the traced plan module. A worker
-    builds a policy per route; loading and tracing once per checkpoint instead saves about 0.35 s
-    a route (docs/performance.md). The traced graph does not depend on the example it was traced
-    on (no data-dependent branch in the network), so which route traced it does not matter."""
+    """One checkpoint in one process: the model, its config, and how its plan runs: the folder's
+    plan.onnx in ONNX Runtime where it is current (`caad-sim export`, about twice as fast),
+    else the network traced with TorchScript. A worker builds a policy per route; loading and
+    tracing once per checkpoint instead saves about 0.35 s a route (docs/performance.md). The
+    traced graph does not depend on the example it was traced on (no data-dependent branch in
+    the network), so which route traced it does not matter."""
 
-    def __init__(self, folder: Path):
-        import torch
-
+    def __init__(self, folder: Path, digest: str):
         from caad_sim.model.checkpoint import load
-        from caad_sim.model.network import chosen_plan
+        from caad_sim.model.export import PLAN_ONNX, StaleExport, load_exported, plan_module
 
         self.model, self.config = load(folder)
-        model_cfg = self.config.model
-
-        class _Plan(torch.nn.Module):
-            def __init__(self, net):
-                super().__init__()
-                self.net = net
-
-            def forward(self, x):
-                p = chosen_plan(self.net(x), model_cfg)
-                return p["temporal"], p["spatial"], p["modes"], p["scores"], p["mode"], p["agent_futures"]
-
-        self._plan = _Plan(self.model).eval()
+        self._plan = plan_module(self.model)
         self._traced = None
+        try:
+            self._onnx = load_exported(folder, digest, self.config.model.observation)
+        except StaleExport as e:
+            log.warning("%s: %s; the plan runs as a TorchScript trace (caad-sim export %s writes a current one)",
+                        folder / PLAN_ONNX, e, folder)
+            self._onnx = None
+        self.runtime = "onnxruntime" if self._onnx is not None else "torchscript"
 
     def traced(self, x):
-        """The frozen TorchScript plan module (traced on its first input), applied to x."""
+        """The frozen TorchScript plan module (traced on its first input), applied to x (tensors)."""
         if self._traced is None:  # TorchScript halves the per-step cost of many small ops
             import warnings
 
@@ -55,6 +54,15 @@ class _Loaded:
                 warnings.simplefilter("ignore")
                 self._traced = torch.jit.freeze(torch.jit.trace(self._plan, (x,), strict=False, check_trace=False))
         return self._traced(x)
+
+    def plan(self, x: dict[str, np.ndarray]) -> list[np.ndarray]:
+        """The plan module's outputs (export.OUTPUTS) for a batch of arrays, by either runtime."""
+        if self._onnx is not None:
+            return self._onnx(x)
+        import torch
+
+        with torch.no_grad():
+            return [t.numpy() for t in self.traced({k: torch.from_numpy(v) for k, v in x.items()})]
 
 
 def occupied_slots(x: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
@@ -77,18 +85,22 @@ def occupied_slots(x: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     return out
 
 
-_LOADED: dict[str, _Loaded] = {}  # content digest -> the loaded checkpoint, per process
+_LOADED: dict[tuple[str, str | None], _Loaded] = {}  # (content digest, plan.onnx's) -> the loaded checkpoint, per process
 _KEEP = 2  # checkpoints kept per process (a comparison holds two)
 
 
 def _loaded(folder: Path) -> _Loaded:
+    from caad_sim.atomic import file_hash
     from caad_sim.model.checkpoint import content_digest
+    from caad_sim.model.export import PLAN_ONNX
 
-    key = content_digest(folder)
+    digest = content_digest(folder)
+    onnx = folder / PLAN_ONNX
+    key = (digest, file_hash(onnx) if onnx.is_file() else None)  # an export added or replaced is loaded anew
     if key not in _LOADED:
         while len(_LOADED) >= _KEEP:
             _LOADED.pop(next(iter(_LOADED)))
-        _LOADED[key] = _Loaded(folder)
+        _LOADED[key] = _Loaded(folder, digest)
     return _LOADED[key]
 
 
@@ -110,11 +122,12 @@ class CaADPolicy:
         self.observation_version = self.config.observation_version  # the Observation it was trained on
         self._inputs, self._columns, self._torch = model_inputs, observation_columns, torch
 
-    def _tensors(self, obs, trim: bool = True):
+    def _arrays(self, obs, trim: bool = True) -> dict[str, np.ndarray]:
         x = self._inputs(self._columns(obs), self.config.model)
-        if trim:
-            x = occupied_slots(x)
-        return {k: self._torch.from_numpy(v) for k, v in x.items()}
+        return occupied_slots(x) if trim else x
+
+    def _tensors(self, obs, trim: bool = True):
+        return {k: self._torch.from_numpy(v) for k, v in self._arrays(obs, trim).items()}
 
     def raw_outputs(self, obs):
         """The network's every head for one Observation, every slot included (for tests and analysis)."""
@@ -125,12 +138,9 @@ class CaADPolicy:
         pass
 
     def act(self, obs, world=None) -> Plan:
-        torch = self._torch
-        x = self._tensors(obs)
-        with torch.no_grad():
-            temporal, spatial, modes, scores, mode, futures = self._loaded.traced(x)
+        temporal, spatial, modes, scores, mode, futures = self._loaded.plan(self._arrays(obs))
         valid = np.asarray(obs.agents_mask)[: futures.shape[1], -1]
-        return Plan(temporal=temporal[0, :TEMPORAL_STEPS].double().numpy(), spatial=spatial[0].double().numpy(),
-                    modes=modes[0].double().numpy(), mode_scores=scores[0].double().numpy(),
-                    selected_mode=int(mode[0]), agent_futures=futures[0].double().numpy()[valid],
-                    agent_ids=np.flatnonzero(valid))
+        f64 = np.float64
+        return Plan(temporal=temporal[0, :TEMPORAL_STEPS].astype(f64), spatial=spatial[0].astype(f64),
+                    modes=modes[0].astype(f64), mode_scores=scores[0].astype(f64), selected_mode=int(mode[0]),
+                    agent_futures=futures[0].astype(f64)[valid], agent_ids=np.flatnonzero(valid))

@@ -121,12 +121,16 @@ def _failure_payload(entry: RouteEntry, failure: str, message: str) -> dict:
 
 
 def checkpoint_identity(checkpoint: str | None) -> dict | None:
-    """What --resume compares of a checkpoint: its weights' and config's content, not its path."""
+    """What --resume compares of a checkpoint: its weights' and config's content, not its path, and
+    the exported plan beside them (which runs in their place, to float rounding)."""
     if checkpoint is None:
         return None
+    from caad_sim.atomic import file_hash
     from caad_sim.model.checkpoint import content_digest
+    from caad_sim.model.export import PLAN_ONNX
 
-    return {"sha256": content_digest(checkpoint)}
+    onnx = Path(checkpoint) / PLAN_ONNX
+    return {"sha256": content_digest(checkpoint), "plan_onnx": file_hash(onnx) if onnx.is_file() else None}
 
 
 def routes_digest(entries: list[RouteEntry]) -> str:

@@ -164,12 +164,12 @@ def rollout_rewards(traj05: np.ndarray, agents05: np.ndarray, agents_valid: np.n
 
 def mode_futures(out: dict, batch: dict, joint: bool, futures: str):
     """The agents' futures each mode's rollouts are scored against: (B, A, M, 8, 2) and (B, A, M, 8)."""
-    import torch
 
     if futures == "logged" or not joint:
         if futures == "predicted":  # the Base model: each agent's most likely marginal mode, in every plan mode
-            k = out["agent_logits"].argmax(-1)
-            f = torch.take_along_dim(out["agent_traj"], k[..., None, None, None], 2)[:, :, 0]
+            from caad_sim.model.network import likely_futures
+
+            f = likely_futures(out)
             valid = batch["agent_valid"][..., None].expand(*f.shape[:3])
         else:
             f, valid = batch["agent_future"], batch["agent_future_mask"]

@@ -197,6 +197,12 @@ def test_grpo_keeps_the_step_with_the_best_closed_loop_driving_score_on_held_out
         assert e["heldout_ds"] == pytest.approx(json.loads((run / "summary.json").read_text())["driving_score"], abs=1e-4)
     best = max(evals, key=lambda e: (e["heldout_ds"], e["reward"]))
     assert res["provenance"]["step_selected"] == best["step"]
+    # the weights written are the very candidate that drove the kept step's run, and not the other's
+    kept = load_file(str(tmp_path / "rl" / "model.safetensors"))
+    for e in evals:
+        cand = load_file(str(tmp_path / "rl" / "selection" / f"step_{e['step']}" / "model.safetensors"))
+        same = all(torch.equal(kept[k], cand[k]) for k in kept)
+        assert same == (e["step"] == best["step"]), e["step"]
     bare = ckpt.save(tmp_path / "bare", ckpt.load(str(tiny_ckpt))[0], {})  # no held-out list to keep
     with pytest.raises(SpecError, match="select"):  # and none drawn: nothing to drive
         train_rl([str(collected)], str(bare), str(tmp_path / "rl2"), cfg.model_copy(update={"heldout_fraction": 0.0}),

@@ -35,9 +35,11 @@ def add(sub) -> None:
                                     "--stage rl post-trains --init with GRPO, selecting the step by the held-out "
                                     "reward.")
     tr.add_argument("--data", required=True, nargs="+", metavar="DIR", help="data folder(s)")
+    from caad_sim.model.config import PRESETS  # pydantic only: the parser is built before every command
+
     tr.add_argument("--config", default="caad-small", metavar="NAME|FILE",
-                    help="a named configuration (caad-small, base, joint-drives, layout-1, temporal-selection, "
-                         "no-ego-centric, tiny) or a YAML file of TrainConfig fields (default: caad-small)")
+                    help=f"a named configuration ({', '.join(PRESETS)}) or a YAML file of TrainConfig fields "
+                         "(default: caad-small)")
     tr.add_argument("--out", required=True, help="the checkpoint folder to write")
     tr.add_argument("--seed", type=int, help="training seed (default: the config's)")
     tr.add_argument("--epochs", type=_positive, help="epochs (default: the config's)")

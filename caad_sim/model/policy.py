@@ -21,27 +21,43 @@ def shipped_checkpoint() -> Path:
 
 
 class _Loaded:
-    """One checkpoint in one process: the model, its config, and how its plan runs: the folder's
-    plan.onnx in ONNX Runtime where it is current (`caad-sim export`, about twice as fast),
-    else the network traced with TorchScript. A worker builds a policy per route; loading and
-    tracing once per checkpoint instead saves about 0.35 s a route (docs/performance.md). The
-    traced graph does not depend on the example it was traced on (no data-dependent branch in
-    the network), so which route traced it does not matter."""
+    """One checkpoint in one process: its config, and how its plan runs: the folder's plan.onnx
+    in ONNX Runtime where it is current (`caad-sim export`, about twice as fast), else the
+    network traced with TorchScript. A current export was made from these very bytes of config
+    and weights (its digest says so), so a process that runs it never imports torch (about 2 s
+    a worker); the network is loaded, and torch imported, only for the trace or when `model`
+    is asked for. A worker builds a policy per route; loading once per checkpoint instead
+    saves about 0.35 s a route (docs/performance.md). The traced graph does not depend on the
+    example it was traced on (no data-dependent branch in the network), so which route traced
+    it does not matter."""
 
     def __init__(self, folder: Path, digest: str):
-        from caad_sim.model.checkpoint import load
-        from caad_sim.model.export import PLAN_ONNX, StaleExport, load_exported, plan_module
+        from caad_sim.model.checkpoint import read_config
+        from caad_sim.model.export import PLAN_ONNX, StaleExport, load_exported
 
-        self.model, self.config = load(folder)
-        self._plan = plan_module(self.model)
-        self._traced = None
+        self.folder, self.config = folder, read_config(folder)
+        self._model = self._traced = None
         try:
             self._onnx = load_exported(folder, digest, self.config.model.observation)
         except StaleExport as e:
             log.warning("%s: %s; the plan runs as a TorchScript trace (caad-sim export %s writes a current one)",
                         folder / PLAN_ONNX, e, folder)
             self._onnx = None
+        if self._onnx is None:
+            self.model  # noqa: B018  (loaded now: a bad checkpoint is refused before any route)
         self.runtime = "onnxruntime" if self._onnx is not None else "torchscript"
+
+    @property
+    def model(self):
+        """The network (eval mode), loaded on first use."""
+        if self._model is None:
+            import torch
+
+            from caad_sim.model.checkpoint import load
+
+            torch.set_num_threads(1)  # one process per core is faster than threads under load
+            self._model, _ = load(self.folder)
+        return self._model
 
     def traced(self, x):
         """The frozen TorchScript plan module (traced on its first input), applied to x (tensors)."""
@@ -50,9 +66,12 @@ class _Loaded:
 
             import torch
 
+            from caad_sim.model.export import plan_module
+
             with warnings.catch_warnings():  # torch 2.13 marks TorchScript deprecated; it is still the fastest here
                 warnings.simplefilter("ignore")
-                self._traced = torch.jit.freeze(torch.jit.trace(self._plan, (x,), strict=False, check_trace=False))
+                self._traced = torch.jit.freeze(torch.jit.trace(plan_module(self.model), (x,), strict=False,
+                                                                check_trace=False))
         return self._traced(x)
 
     def plan(self, x: dict[str, np.ndarray]) -> list[np.ndarray]:
@@ -111,27 +130,33 @@ class CaADPolicy:
     privileged = False
 
     def __init__(self, checkpoint: str | None = None):
-        import torch
-
         from caad_sim.model.features import model_inputs, observation_columns
 
-        torch.set_num_threads(1)  # one process per core is faster than threads under load
         self.checkpoint = Path(checkpoint) if checkpoint else shipped_checkpoint()
         self._loaded = _loaded(self.checkpoint)
-        self.model, self.config = self._loaded.model, self._loaded.config
+        self.config = self._loaded.config
         self.observation_version = self.config.observation_version  # the Observation it was trained on
-        self._inputs, self._columns, self._torch = model_inputs, observation_columns, torch
+        self._inputs, self._columns = model_inputs, observation_columns
+
+    @property
+    def model(self):
+        """The network itself (loaded, with torch, on first use where the plan runs in ONNX Runtime)."""
+        return self._loaded.model
 
     def _arrays(self, obs, trim: bool = True) -> dict[str, np.ndarray]:
         x = self._inputs(self._columns(obs), self.config.model)
         return occupied_slots(x) if trim else x
 
     def _tensors(self, obs, trim: bool = True):
-        return {k: self._torch.from_numpy(v) for k, v in self._arrays(obs, trim).items()}
+        import torch
+
+        return {k: torch.from_numpy(v) for k, v in self._arrays(obs, trim).items()}
 
     def raw_outputs(self, obs):
         """The network's every head for one Observation, every slot included (for tests and analysis)."""
-        with self._torch.inference_mode():
+        import torch
+
+        with torch.inference_mode():
             return self.model(self._tensors(obs, trim=False))
 
     def reset(self, episode: EpisodeInfo) -> None:

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -28,7 +29,10 @@ IMPORTS = {
     "a worker's modules (runner, episode)": "import caad_sim.runner.executor, caad_sim.runner.episode",
     "scipy.optimize (the tracker's first steer)": "import scipy.optimize",
     "scipy.signal (a run's summary: Comfortness)": "import scipy.signal",
-    "torch (a worker of caad)": "import torch",
+    "torch (a worker of caad without a current plan.onnx)": "import torch",
+    "onnxruntime (a worker of caad with one)": "import onnxruntime",
+    # the shipped checkpoint in a fresh process: the ONNX Runtime path never imports torch
+    "a caad policy, fresh process (shipped plan.onnx)": "from caad_sim.model.policy import CaADPolicy; CaADPolicy()",
 }
 
 
@@ -83,9 +87,14 @@ def main() -> int:
     import torch  # noqa: F401  (its import is a row above)
 
     caad_policy._LOADED.clear()  # as in a fresh worker: no checkpoint loaded yet
-    rows.append(("CaAD checkpoint: load, trace, first act", median_ms(lambda: make_policy("caad").act(obs), 1, warm=0)))
+    rows.append(("CaAD checkpoint: open plan.onnx, first act", median_ms(lambda: make_policy("caad").act(obs), 1, warm=0)))
     rows.append(("CaAD: a route's policy and first act from the worker's cache",
                  median_ms(lambda: make_policy("caad").act(obs), 5, warm=0)))
+    with tempfile.TemporaryDirectory() as tmp:  # the same weights without their export: loaded and traced
+        for name in ("config.json", "model.safetensors"):
+            shutil.copy(caad_policy.shipped_checkpoint() / name, tmp)
+        rows.append(("CaAD checkpoint without plan.onnx: load, trace, first act",
+                     median_ms(lambda: make_policy("caad", checkpoint=tmp).act(obs), 1, warm=0)))
     ep.backend.close()
 
     # the unit: one harness step of this route with cruise, the route driven for 200 steps

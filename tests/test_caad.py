@@ -337,6 +337,15 @@ def test_a_plan_onnx_from_other_weights_is_passed_over_for_the_trace_with_a_warn
     assert np.allclose(policy.act(obs).temporal, eager["temporal"][0, :6].numpy(), atol=1e-5)
 
 
+def test_without_onnxruntime_an_export_is_passed_over_for_the_trace(collected, tiny_ckpt, tmp_path, monkeypatch, capsys):
+    folder = _exported(tiny_ckpt, tmp_path / "ck")
+    monkeypatch.setitem(sys.modules, "onnxruntime", None)  # as installed with pip --no-deps: the import fails
+    capsys.readouterr()
+    policy = CaADPolicy(str(folder))
+    assert policy._loaded.runtime == "torchscript" and "onnxruntime is not installed" in capsys.readouterr().err
+    assert policy.act(_observations(collected)[0]).temporal.shape == (6, 2)
+
+
 def _external_data_graph() -> bytes:
     """A valid ONNX graph whose one weight lies in a file beside it."""
     import onnx

@@ -144,8 +144,9 @@ def export(folder) -> Path:
     return folder / PLAN_ONNX
 
 
-class StaleExport(Exception):
-    """A plan.onnx that is not this checkpoint's (other weights, or an older export)."""
+class UnusableExport(Exception):
+    """A plan.onnx that is not this checkpoint's (other weights, or an older export), or one that
+    cannot run here (no onnxruntime): the network is traced instead."""
 
 
 class OnnxPlan:
@@ -172,21 +173,26 @@ class OnnxPlan:
 
 
 def load_exported(folder: Path, digest: str, observation: int) -> OnnxPlan | None:
-    """folder/plan.onnx in ONNX Runtime, or None when there is none; StaleExport when it was
-    exported from other weights or by another export version; SpecError for a file that is
-    not an exported plan."""
+    """folder/plan.onnx in ONNX Runtime, or None when there is none; UnusableExport when it was
+    exported from other weights or by another export version, or onnxruntime is missing;
+    SpecError for a file that is not an exported plan."""
     path = folder / PLAN_ONNX
     if not path.is_file():
         return None
     size = path.stat().st_size
     if size > MAX_ONNX:
         raise SpecError(path, "<file>", f"an exported plan of at most {MAX_ONNX >> 20} MiB", f"{size} bytes")
+    try:
+        import onnxruntime  # noqa: F401
+    except ImportError:  # installed without caad-sim's dependencies (pip --no-deps)
+        raise UnusableExport("onnxruntime is not installed (pip install onnxruntime)") from None
     plan = OnnxPlan(path.read_bytes(), path)  # from bytes: an external-data reference has nothing to resolve against
     if plan.metadata.get(META_VERSION) != EXPORT_VERSION:
-        raise StaleExport(f"exported by another caad-sim (export version {plan.metadata.get(META_VERSION)}, "
-                          f"this one reads {EXPORT_VERSION})")
+        raise UnusableExport(f"exported by another caad-sim (export version {plan.metadata.get(META_VERSION)}, "
+                             f"this one reads {EXPORT_VERSION}; caad-sim export {folder} writes a current one)")
     if plan.metadata.get(META_DIGEST) != digest:
-        raise StaleExport("exported from another config or weights than the folder's")
+        raise UnusableExport(f"exported from another config or weights than the folder's (caad-sim export {folder} "
+                             "writes a current one)")
     if plan.inputs != input_names(observation):
         raise SpecError(path, "<inputs>", f"the inputs {list(input_names(observation))}", list(plan.inputs))
     return plan

@@ -33,15 +33,14 @@ class _Loaded:
 
     def __init__(self, folder: Path, digest: str):
         from caad_sim.model.checkpoint import read_config
-        from caad_sim.model.export import PLAN_ONNX, StaleExport, load_exported
+        from caad_sim.model.export import PLAN_ONNX, UnusableExport, load_exported
 
         self.folder, self.config = folder, read_config(folder)
         self._model = self._traced = None
         try:
             self._onnx = load_exported(folder, digest, self.config.model.observation)
-        except StaleExport as e:
-            log.warning("%s: %s; the plan runs as a TorchScript trace (caad-sim export %s writes a current one)",
-                        folder / PLAN_ONNX, e, folder)
+        except UnusableExport as e:
+            log.warning("%s: %s; the plan runs as a TorchScript trace", folder / PLAN_ONNX, e)
             self._onnx = None
         if self._onnx is None:
             self.model  # noqa: B018  (loaded now: a bad checkpoint is refused before any route)

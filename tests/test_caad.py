@@ -318,8 +318,13 @@ def test_an_exported_plan_runs_in_onnx_runtime_and_plans_as_the_trace_does(colle
             assert np.allclose(getattr(pa, f), getattr(pb, f), atol=1e-4), f
         assert np.array_equal(pa.agent_ids, pb.agent_ids)
     assert len(slots) > 1  # the graph's agent slots are dynamic: several counts were planned
-    again = (tmp_path / "again")
-    _exported(tiny_ckpt, again)  # the same weights export to the same bytes
+    again = tmp_path / "again"  # the same weights export to the same bytes, from the command a user types
+    shutil.copytree(tiny_ckpt, again)
+    cli = Path(sys.executable).with_name("caad-sim")
+    p = subprocess.run([str(cli), "export", str(again)], capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    # it says where the export went, and not torch.onnx's or onnxscript's log of their internals
+    assert "plan.onnx" in p.stderr and "torchvision" not in p.stderr and "constant folding" not in p.stderr, p.stderr
     assert (again / "plan.onnx").read_bytes() == (folder / "plan.onnx").read_bytes()
 
 

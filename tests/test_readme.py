@@ -80,8 +80,8 @@ def test_every_usage_command_of_the_readme_runs(tmp_path):
         env = dict(os.environ, PATH=f"{bin_dir}{os.pathsep}{os.environ.get('PATH', '')}")
         env.pop("PYTHONPATH", None)
         while "=" in words[0]:  # VAR=value before the command
-            k, v = words.pop(0).split("=", 1)
-            env[k] = v
+            name, value = words.pop(0).split("=", 1)
+            env[name] = value
         assert words[0] == "caad-sim", f"README usage line is not a caad-sim command: {line}"
         argv = small(words, k)
         if "--web" in argv:  # it serves until stopped: it must listen on loopback, then end on SIGTERM
@@ -104,5 +104,5 @@ def test_every_usage_command_of_the_readme_runs(tmp_path):
         assert p.returncode in ok, f"{line}\n  ran as: {shlex.join(argv)}\n  exit {p.returncode}: {p.stderr[-800:]}"
     # what the commands said they write is there
     for path in ("results/mine/summary.json", "results/r/report.html", "ab.html", "shot.png", "1773.mp4",
-                 "gate.xml", "ckpt/model.safetensors", "ckpt-rl/model.safetensors", "data/train/manifest.json"):
+                 "gate.xml", "ckpt/model.safetensors", "ckpt/plan.onnx", "ckpt-rl/model.safetensors", "data/train/manifest.json"):
         assert (work / path).is_file(), path

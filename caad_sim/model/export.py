@@ -114,6 +114,12 @@ def export(folder) -> Path:
     # would be taken for a broadcast and fixed in the graph
     x = {k: torch.from_numpy(v) for k, v in example_inputs(cfg, min(3, cfg.max_agents), min(5, cfg.max_polylines)).items()}
     module = plan_module(model)
+    # torch.onnx logs a line for each torchvision operator it cannot register, and onnxscript's
+    # optimiser one for each node it leaves unfolded: nothing a user acts on
+    loggers = [logging.getLogger(name) for name in ("torch.onnx", "onnxscript")]
+    levels = [lg.level for lg in loggers]
+    for lg in loggers:
+        lg.setLevel(logging.ERROR)
     with warnings.catch_warnings(), torch.no_grad():
         warnings.simplefilter("ignore")
         try:
@@ -122,6 +128,9 @@ def export(folder) -> Path:
         except Exception as e:  # torch.onnx's report is pages long; its first line names the failing part
             raise SpecError(folder / CONFIG, "model", "a model torch.onnx can export (the TorchScript trace still runs "
                             f"it): {str(e).strip().splitlines()[0][:300]}") from None
+        finally:
+            for lg, lv in zip(loggers, levels):
+                lg.setLevel(lv)
     assert program is not None  # dynamo=True returns the program
     proto = program.model_proto
     digest = content_digest(folder)

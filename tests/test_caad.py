@@ -325,7 +325,9 @@ def test_an_exported_plan_runs_in_onnx_runtime_and_plans_as_the_trace_does(colle
     assert p.returncode == 0, p.stderr
     # it says where the export went, and not torch.onnx's or onnxscript's log of their internals
     assert "plan.onnx" in p.stderr and "torchvision" not in p.stderr and "constant folding" not in p.stderr, p.stderr
-    assert (again / "plan.onnx").read_bytes() == (folder / "plan.onnx").read_bytes()
+    data = (again / "plan.onnx").read_bytes()
+    assert data == (folder / "plan.onnx").read_bytes()  # whoever calls the export
+    assert b'File "' not in data and str(Path.cwd()).encode() not in data  # no stack traces, no paths
 
 
 def test_a_plan_onnx_from_other_weights_is_passed_over_for_the_trace_with_a_warning(collected, tiny_ckpt, tmp_path, capsys):

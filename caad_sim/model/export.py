@@ -15,6 +15,7 @@ library is registered), so it cannot make caad-sim run code either."""
 from __future__ import annotations
 
 import logging
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -89,6 +90,20 @@ def example_inputs(cfg, agents: int, polylines: int, seed: int = 0) -> dict[str,
     return {k: x[k] for k in input_names(cfg.observation)}
 
 
+def _strip_metadata(message) -> None:
+    """Clear every doc string and metadata entry of an ONNX message and the messages in it.
+    torch.onnx writes each node's Python stack there: absolute paths of the exporting machine,
+    and bytes that depend on who called the export."""
+    for field, value in message.ListFields():
+        if field.name == "metadata_props":
+            del value[:]
+        elif field.name == "doc_string":
+            message.ClearField("doc_string")
+        elif field.message_type is not None:
+            for m in value if isinstance(value, Sequence) else (value,):
+                _strip_metadata(m)
+
+
 def export(folder) -> Path:
     """Write folder/plan.onnx from the checkpoint in `folder`; checked against the network on
     two slot counts before it is written (atomically). Needs the `export` extra."""
@@ -133,6 +148,7 @@ def export(folder) -> Path:
                 lg.setLevel(lv)
     assert program is not None  # dynamo=True returns the program
     proto = program.model_proto
+    _strip_metadata(proto)
     digest = content_digest(folder)
     onnx.helper.set_model_props(proto, {META_DIGEST: digest, META_VERSION: EXPORT_VERSION})
     data = proto.SerializeToString()
